@@ -1,0 +1,45 @@
+cmake_minimum_required(VERSION 3.18)
+project(seahop VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(SEAHOP_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(SEAHOP_BUILD_BENCHMARKS "Build the Google Benchmark executables" ON)
+option(SEAHOP_BUILD_EXAMPLES "Build the example programs" ON)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(PkgConfig REQUIRED)
+# Debian's Ipopt 3.11 needs the pkg-config cflags (they carry -DHAVE_CSTDDEF).
+pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
+
+add_compile_options(-Wall -Wextra)
+
+# Modules; dependencies only point down: cli -> reach -> ocp -> models, sysid -> models.
+add_subdirectory(models)
+foreach(module ocp reach sysid)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
+    add_subdirectory(${module})
+  endif()
+endforeach()
+add_subdirectory(cli)
+
+if(SEAHOP_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
+if(SEAHOP_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()
+if(SEAHOP_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(benchmarks)
+endif()

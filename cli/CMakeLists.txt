@@ -1,0 +1,10 @@
+# Every cli/cmd_*.cpp registers its subcommands with the registry in commands.h at static-initialisation
+# time, so a module adds its commands by adding one file here and nothing else.
+file(GLOB SEAHOP_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
+add_executable(seahop main.cpp common.cpp ${SEAHOP_CLI_SOURCES})
+target_link_libraries(seahop PRIVATE seahop::models CLI11::CLI11)
+foreach(lib ocp reach sysid)
+  if(TARGET seahop_${lib})
+    target_link_libraries(seahop PRIVATE seahop_${lib})
+  endif()
+endforeach()

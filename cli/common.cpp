@@ -1,0 +1,72 @@
+#include "common.h"
+
+#include <iostream>
+#include <sstream>
+
+#include "commands.h"
+#include "seahop/models/config.h"
+#include "seahop/models/errors.h"
+#include "seahop/models/io.h"
+
+namespace seahop::cli {
+
+namespace {
+std::vector<CommandAdder>& registry() {
+  static std::vector<CommandAdder> adders;
+  return adders;
+}
+}  // namespace
+
+bool register_commands(CommandAdder adder) {
+  registry().push_back(adder);
+  return true;
+}
+
+void add_registered_commands(CLI::App& app) {
+  for (auto adder : registry()) adder(app);
+}
+
+void ParamOptions::add_to(CLI::App* cmd) {
+  std::string presets;
+  for (const auto& n : preset_names()) presets += (presets.empty() ? "" : "|") + n;
+  cmd->add_option("--preset", preset, "parameter preset (" + presets + ")")->capture_default_str();
+  cmd->add_option("--config", config, "YAML file of parameter keys applied over the preset");
+  std::string keys;
+  for (const auto& k : param_keys()) keys += (keys.empty() ? "" : " ") + k;
+  cmd->add_option("--set", overrides, "override KEY=VALUE (repeatable); keys: " + keys)->allow_extra_args(false);
+}
+
+Params ParamOptions::resolve() const { return resolve_params(preset, config, overrides); }
+
+std::vector<double> parse_list(const std::string& text, const std::string& option, size_t expected) {
+  std::vector<double> out;
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ',')) out.push_back(parse_number(item, option));
+  if (out.empty() || (expected && out.size() != expected))
+    throw InputError(option + " '" + text + "': expected " +
+                     (expected ? std::to_string(expected) + " comma-separated numbers" : "comma-separated numbers"));
+  return out;
+}
+
+double parse_angle_deg(const std::string& text, const std::string& option, bool* is_number) {
+  if (text == "neutral") {
+    *is_number = false;
+    return 0.0;
+  }
+  *is_number = true;
+  return parse_number(text, option + " (degrees or 'neutral')");
+}
+
+void write_json_result(const nlohmann::json& j, const std::string& dir, const std::string& name,
+                       bool also_stdout) {
+  write_text_file(dir, name, dump_json(j));
+  if (also_stdout) std::cout << dump_json(j);
+}
+
+void write_text_file(const std::string& dir, const std::string& name, const std::string& content) {
+  ensure_directory(dir);
+  write_file_atomic(dir + "/" + name, content);
+}
+
+}  // namespace seahop::cli

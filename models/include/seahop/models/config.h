@@ -1,0 +1,24 @@
+#pragma once
+// Parameter configuration: a preset, then a YAML file, then KEY=VALUE overrides, applied in that order.
+#include <string>
+#include <vector>
+
+#include "seahop/models/params.h"
+
+namespace seahop {
+
+// Reads a YAML mapping of parameter keys (any subset, see param_keys(); an optional `preset: NAME` selects
+// the base instead of `base`) and applies it over `base`. Throws InputError naming the file, line and key.
+Params load_config(const std::string& path, const Params& base);
+
+// Applies "KEY=VALUE" overrides in order. Throws InputError naming the override.
+void apply_overrides(Params& p, const std::vector<std::string>& overrides);
+
+// preset -> optional config file -> overrides -> validate. The one entry point the command line uses.
+Params resolve_params(const std::string& preset_name, const std::string& config_path,
+                      const std::vector<std::string>& overrides);
+
+// Parses a finite double; throws InputError("<what>: expected a number, got '<text>'").
+double parse_number(const std::string& text, const std::string& what);
+
+}  // namespace seahop

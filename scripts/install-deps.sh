@@ -1,0 +1,16 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages seahop builds against. Idempotent: packages already present are skipped.
+set -euo pipefail
+pkgs=(build-essential cmake pkg-config
+      coinor-libipopt-dev libeigen3-dev libcgal-dev libgmp-dev libmpfr-dev libceres-dev
+      libgtest-dev libbenchmark-dev libboost-dev
+      libyaml-cpp-dev nlohmann-json3-dev libcli11-dev)
+missing=()
+for p in "${pkgs[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  SUDO=""; [ "$(id -u)" -ne 0 ] && SUDO=sudo
+  $SUDO apt-get update
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y --no-install-recommends "${missing[@]}"
+fi

@@ -1,0 +1,7 @@
+include(GoogleTest)
+# One test executable per module folder (tests/<module>/CMakeLists.txt), each owned by its module.
+foreach(module models ocp reach sysid examples cli)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
+    add_subdirectory(${module})
+  endif()
+endforeach()
