@@ -1,0 +1,111 @@
+// `seahop apex` (one apex-to-apex step) and `seahop neutral` (the neutral touchdown angle).
+#include <cmath>
+#include <iostream>
+
+#include "commands.h"
+#include "common.h"
+#include "seahop/models/errors.h"
+#include "seahop/models/io.h"
+#include "seahop/models/simulator.h"
+
+namespace seahop::cli {
+namespace {
+
+struct ApexArgs {
+  ParamOptions params;
+  std::string apex = "1.0,0.7";
+  std::string alpha = "neutral";
+  std::string motion = "none";
+  double t0 = 0, amp = 0;
+  double rtol = 1e-10;
+  std::string trajectory;
+  bool json = false;
+};
+
+// Resolves --alpha-td: degrees, or the neutral angle of the passive map.
+double touchdown_angle(const Params& p, double xdot, double y, const std::string& text) {
+  bool is_number = false;
+  const double deg = parse_angle_deg(text, "--alpha-td", &is_number);
+  if (is_number) {
+    if (!(deg > 0 && deg < 180)) throw InputError("--alpha-td " + text + ": expected degrees in (0, 180)");
+    return deg * M_PI / 180;
+  }
+  const NeutralResult n = neutral_touchdown_angle(p, xdot, y);
+  if (!n.ok) throw InputError("--alpha-td neutral: " + n.message);
+  return n.alpha_td;
+}
+
+void add_apex_command(CLI::App& app) {
+  auto args = std::make_shared<ApexArgs>();
+  auto* cmd = app.add_subcommand("apex", "one apex-to-apex step of the actuated lossy SLIP");
+  args->params.add_to(cmd);
+  cmd->add_option("--apex", args->apex, "apex start XDOT_MPS,Y_M (COM speed [m/s], height [m])")->capture_default_str();
+  cmd->add_option("--alpha-td", args->alpha, "touchdown angle [deg, CCW from +x] or 'neutral'")->capture_default_str();
+  cmd->add_option("--motion", args->motion, "actuator motion: none|unit|ramp|accel")->capture_default_str();
+  cmd->add_option("--t0", args->t0, "motion start after touchdown [s]")->capture_default_str();
+  cmd->add_option("--amp", args->amp, "motion amplitude A [m] (positive lengthens the actuator)")->capture_default_str();
+  cmd->add_option("--rtol", args->rtol, "integrator relative tolerance")->capture_default_str();
+  cmd->add_option("--trajectory", args->trajectory, "write the stance trajectory to FILE.csv");
+  cmd->add_flag("--json", args->json, "print the result as JSON");
+  cmd->callback([args] {
+    const Params p = args->params.resolve();
+    const auto a = parse_list(args->apex, "--apex", 2);
+    if (!std::isfinite(args->t0) || args->t0 < 0) throw InputError("--t0: expected a time >= 0 [s]");
+    if (!std::isfinite(args->amp)) throw InputError("--amp: expected a finite amplitude [m]");
+    if (!(args->rtol > 0 && args->rtol < 1e-2)) throw InputError("--rtol: expected a tolerance in (0, 1e-2)");
+    if (args->amp < p.La_min || args->amp > p.La_max)
+      throw InputError("--amp " + std::to_string(args->amp) + ": outside the actuator travel [La_min, La_max] = [" +
+                       std::to_string(p.La_min) + ", " + std::to_string(p.La_max) + "] m");
+    const MotionClass mc = parse_motion_class(args->motion);
+    const double alpha = touchdown_angle(p, a[0], a[1], args->alpha);
+    StepOptions opt;
+    opt.rtol = args->rtol;
+    opt.record_trajectory = !args->trajectory.empty();
+    const StepResult r =
+        apex_step(p, a[0], a[1], alpha, ActuatorProfile::step(mc, args->t0, args->amp, p.v_max, p.a_max), opt);
+    if (!args->trajectory.empty()) write_file_atomic(args->trajectory, trajectory_csv(r));
+    if (args->json) {
+      std::cout << dump_json(to_json(r));
+      return;
+    }
+    std::cout << "status: " << to_string(r.status) << "\n"
+              << "touchdown angle: " << alpha * 180 / M_PI << " deg\n";
+    if (r.status == StepStatus::ok)
+      std::cout << "next apex: x = " << r.x << " m, xdot = " << r.xdot << " m/s, y = " << r.y << " m\n";
+    if (r.status != StepStatus::no_touchdown)
+      std::cout << "stance time: " << r.stance_time << " s, min spring length: " << r.min_spring_length << " m"
+                << (r.bottomed_out ? " (bottomed out)" : "") << "\n"
+                << "energy: lost at TD " << r.lost_touchdown << " J, lost at TO " << r.lost_takeoff
+                << " J, actuator work " << r.actuator_work << " J\n";
+  });
+}
+
+void add_neutral_command(CLI::App& app) {
+  auto params = std::make_shared<ParamOptions>();
+  auto apex = std::make_shared<std::string>("1.0,0.7");
+  auto json = std::make_shared<bool>(false);
+  auto* cmd = app.add_subcommand("neutral", "touchdown angle for which the passive step keeps the apex speed");
+  params->add_to(cmd);
+  cmd->add_option("--apex", *apex, "apex start XDOT_MPS,Y_M")->capture_default_str();
+  cmd->add_flag("--json", *json, "print the result as JSON");
+  cmd->callback([params, apex, json] {
+    const Params p = params->resolve();
+    const auto a = parse_list(*apex, "--apex", 2);
+    const NeutralResult n = neutral_touchdown_angle(p, a[0], a[1]);
+    if (!n.ok) throw InputError("no neutral touchdown angle for apex " + *apex + ": " + n.message);
+    if (*json)
+      std::cout << dump_json({{"alpha_td_deg", n.alpha_td * 180 / M_PI}});
+    else
+      std::cout << "neutral touchdown angle: " << n.alpha_td * 180 / M_PI << " deg\n";
+  });
+}
+
+void add_commands(CLI::App& app) {
+  add_apex_command(app);
+  add_neutral_command(app);
+}
+
+const bool registered = register_commands(&add_commands);
+
+}  // namespace
+}  // namespace seahop::cli
