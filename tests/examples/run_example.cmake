@@ -1,0 +1,11 @@
+# Runs one example into a fresh folder; fails if it exits non-zero or writes no file.
+file(REMOVE_RECURSE ${OUT})
+file(MAKE_DIRECTORY ${OUT})
+execute_process(COMMAND ${EXE} ${OUT} RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "${EXE} exited with ${rc}")
+endif()
+file(GLOB written ${OUT}/*)
+if(NOT written)
+  message(FATAL_ERROR "${EXE} wrote nothing into ${OUT}")
+endif()
