@@ -1,0 +1,58 @@
+#pragma once
+// Solves an Nlp (nlp.h) with Ipopt through a TNLP adapter: sparse Jacobian and Hessian assembled from the
+// blocks' dense AD derivatives. Options in, Summary out (the Ceres pattern); a failed solve is a status in
+// the Summary, never an exception or a crash.
+#include <string>
+#include <vector>
+
+#include "seahop/ocp/nlp.h"
+
+namespace seahop::ocp {
+
+enum class HessianMode {
+  exact,  // exact Hessian of the Lagrangian by nested-Jet AD of every block (default)
+  lbfgs,  // Ipopt's limited-memory quasi-Newton approximation
+};
+enum class JacobianMode {
+  autodiff,           // Jet AD of every block (default)
+  finite_difference,  // central differences of every block (benchmark reference)
+};
+
+struct SolverOptions {
+  HessianMode hessian = HessianMode::exact;
+  JacobianMode jacobian = JacobianMode::autodiff;
+  double tol = 1e-10;              // Ipopt tol (scaled NLP error)
+  double constr_viol_tol = 1e-10;  // absolute constraint violation at convergence
+  double acceptable_tol = 1e-7;
+  int max_iter = 300;
+  double max_cpu_time_s = 30;
+  std::string linear_solver = "mumps";  // set explicitly; Debian's Ipopt 3.11 ships MUMPS
+  int print_level = 0;                  // 0: silent (the banner is suppressed too)
+  bool warm_start = false;              // smaller initial barrier for an initial guess near the solution
+  double mu_init = 1e-4;                // barrier when warm_start
+};
+
+enum class SolveStatus {
+  solved,              // Ipopt: Solve_Succeeded
+  acceptable,          // Solved_To_Acceptable_Level
+  infeasible,          // Infeasible_Problem_Detected
+  max_iterations,      // Maximum_Iterations_Exceeded / Maximum_CpuTime_Exceeded
+  restoration_failed,  // Restoration_Failed
+  numerical_error,     // anything else (step too small, invalid number, exceptions, ...)
+};
+std::string to_string(SolveStatus s);
+
+struct Summary {
+  SolveStatus status = SolveStatus::numerical_error;
+  std::string ipopt_status;           // Ipopt's ApplicationReturnStatus name
+  int iterations = 0;
+  double time_s = 0;                  // wall time of the solve
+  double constraint_violation = 0;    // max bound/constraint violation of the returned point
+  double objective = 0;
+  bool success() const { return status == SolveStatus::solved || status == SolveStatus::acceptable; }
+};
+
+// Solves from nlp.initial(); *x receives the final iterate (also after a failure, if Ipopt returned one).
+Summary solve(const Nlp& nlp, const SolverOptions& options, std::vector<double>* x);
+
+}  // namespace seahop::ocp
