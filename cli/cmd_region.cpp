@@ -1,0 +1,48 @@
+// `seahop region compare A.json B.json`: areas, overlap and Hausdorff distance of two region files.
+// A thin wrapper: reading is read_region_file, the numbers are compare_regions (reach/region*.h).
+#include <iostream>
+#include <memory>
+
+#include "commands.h"
+#include "common.h"
+#include "seahop/models/io.h"
+#include "seahop/reach/region_io.h"
+
+namespace seahop::cli {
+namespace {
+
+struct CompareOptions {
+  std::string file_a, file_b;
+  RegionSelector select;
+};
+
+void add_region_commands(CLI::App& app) {
+  auto* region = app.add_subcommand("region", "Planar apex regions: compare region files");
+  region->require_subcommand(1);
+
+  auto opts = std::make_shared<CompareOptions>();
+  auto* cmp = region->add_subcommand(
+      "compare",
+      "Print, as JSON, the areas of regions A and B, the area of their intersection, the areas of A not in B and "
+      "B not in A, and the Hausdorff distance between their boundaries. A file is an OCP boundary.json "
+      "('boundary'), a sampled-families region.json ('families'; the concave hull selected by --family and "
+      "--limit is used) or a plain {\"vertices\": [[x, y], ...]} object.");
+  cmp->add_option("A", opts->file_a, "first region file")->required();
+  cmp->add_option("B", opts->file_b, "second region file")->required();
+  cmp->add_option("--family", opts->select.family, "family taken from a region.json")
+      ->check(CLI::IsMember({"unit", "ramp", "accel"}))
+      ->capture_default_str();
+  cmp->add_option("--limit", opts->select.limit, "spring-limit setting taken from a region.json")
+      ->check(CLI::IsMember({"no_limit", "limit"}))
+      ->capture_default_str();
+  cmp->callback([opts] {
+    const Region a = read_region_file(opts->file_a, opts->select);
+    const Region b = read_region_file(opts->file_b, opts->select);
+    std::cout << dump_json(to_json(compare_regions(a, b)));
+  });
+}
+
+const bool registered = register_commands(&add_region_commands);
+
+}  // namespace
+}  // namespace seahop::cli
