@@ -58,7 +58,18 @@ struct TranscriptionOptions {
   std::vector<double> control_lo, control_hi;  // per control component (empty: unbounded)
   std::vector<double> path_lo, path_hi;        // per path output (kPath entries)
   int path_first_knot = 0, path_last_knot = -1;  // knots with path constraints (-1: the last knot)
+  // Defect i is divided by h^defect_power[i] (empty: none). Ipopt's constr_viol_tol then bounds the error in
+  // that unit: a chain L_a' = v, v' = u with powers 2 and 1 makes the replayed cubic's second derivative
+  // (a second difference of knot values, which amplifies a defect by 1/h^2) equal u to that tolerance.
+  std::vector<int> defect_power;
 };
+
+template <class T>
+T scaled(const T& defect, const T& h, int power) {
+  T d = defect;
+  for (int p = 0; p < power; ++p) d = d / h;
+  return d;
+}
 
 template <class Sys>
 struct HermiteSimpsonDefect {
@@ -66,6 +77,7 @@ struct HermiteSimpsonDefect {
   static constexpr int kIn = 2 * nx + 2 * nu + 1, kOut = nx + np;
   Sys sys;
   int intervals;
+  std::array<int, nx> power{};
   template <class T>
   void operator()(const T* in, T* out) const {
     const T* zk = in;
@@ -80,7 +92,7 @@ struct HermiteSimpsonDefect {
     for (int i = 0; i < nx; ++i) zc[i] = 0.5 * (zk[i] + z1[i]) + h * (fk[i] - f1[i]) / 8.0;
     for (int j = 0; j < nu; ++j) uc[j] = 0.5 * (u0[j] + u1[j]);
     sys.rhs(zc.data(), uc.data(), fc.data());
-    for (int i = 0; i < nx; ++i) out[i] = z1[i] - zk[i] - h * (fk[i] + 4.0 * fc[i] + f1[i]) / 6.0;
+    for (int i = 0; i < nx; ++i) out[i] = scaled(z1[i] - zk[i] - h * (fk[i] + 4.0 * fc[i] + f1[i]) / 6.0, h, power[i]);
     if constexpr (np > 0) sys.path(zc.data(), uc.data(), out + nx);
   }
 };
@@ -91,6 +103,7 @@ struct TrapezoidDefect {
   static constexpr int kIn = 2 * nx + 2 * nu + 1, kOut = nx;
   Sys sys;
   int intervals;
+  std::array<int, nx> power{};
   template <class T>
   void operator()(const T* in, T* out) const {
     const T* zk = in;
@@ -101,7 +114,7 @@ struct TrapezoidDefect {
     std::array<T, nx> fk, f1;
     sys.rhs(zk, u0, fk.data());
     sys.rhs(z1, u1, f1.data());
-    for (int i = 0; i < nx; ++i) out[i] = z1[i] - zk[i] - h * (fk[i] + f1[i]) / 2.0;
+    for (int i = 0; i < nx; ++i) out[i] = scaled(z1[i] - zk[i] - h * (fk[i] + f1[i]) / 2.0, h, power[i]);
   }
 };
 
@@ -139,16 +152,18 @@ Mesh transcribe(Nlp& nlp, const Sys& sys, const TranscriptionOptions& o) {
   std::vector<double> zero(m.nx, 0.0);
   std::shared_ptr<const Block> defect;
   std::vector<double> lo = zero, hi = zero;
+  std::array<int, Sys::kStates> power{};
+  for (size_t i = 0; i < o.defect_power.size() && i < power.size(); ++i) power[i] = o.defect_power[i];
   if (o.scheme == Scheme::hermite_simpson) {
     using D = HermiteSimpsonDefect<Sys>;
-    defect = make_autodiff_block<D::kIn, D::kOut>(D{sys, N});
+    defect = make_autodiff_block<D::kIn, D::kOut>(D{sys, N, power});
     if constexpr (Sys::kPath > 0) {
       lo.insert(lo.end(), o.path_lo.begin(), o.path_lo.end());
       hi.insert(hi.end(), o.path_hi.begin(), o.path_hi.end());
     }
   } else {
     using D = TrapezoidDefect<Sys>;
-    defect = make_autodiff_block<D::kIn, D::kOut>(D{sys, N});
+    defect = make_autodiff_block<D::kIn, D::kOut>(D{sys, N, power});
   }
   for (int k = 0; k < N; ++k)
     nlp.add_constraint({"defect[" + std::to_string(k) + "]", defect, m.interval_inputs(k), lo, hi});

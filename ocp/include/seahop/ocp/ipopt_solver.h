@@ -28,6 +28,12 @@ struct SolverOptions {
   double max_cpu_time_s = 30;
   std::string linear_solver = "mumps";  // set explicitly; Debian's Ipopt 3.11 ships MUMPS
   int print_level = 0;                  // 0: silent (the banner is suppressed too)
+  std::string nlp_scaling = "gradient-based";  // Ipopt nlp_scaling_method
+  // Ipopt relaxes variable bounds by bound_relax_factor (1e-8 relative) while iterating and, by default,
+  // clips the final point back onto them, which breaks equality constraints (a defect changes by the
+  // clipped amount / h^2). We keep the point Ipopt converged at: bounds then hold to 1e-8 relative and
+  // the constraints to constr_viol_tol.
+  bool honor_original_bounds = false;
   bool warm_start = false;              // smaller initial barrier for an initial guess near the solution
   double mu_init = 1e-4;                // barrier when warm_start
 };

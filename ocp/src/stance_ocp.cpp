@@ -1,0 +1,298 @@
+// The stance OCP on top of the generic transcription: the hopper's system (stance_rhs from dynamics.h plus
+// the actuator chain L_a' = v, v' = u), its limits, take-off and apex blocks.
+#include "seahop/ocp/stance_ocp.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "seahop/models/dynamics.h"
+#include "seahop/models/errors.h"
+
+namespace seahop::ocp {
+
+ActuatorLimits parse_limits(const std::string& name, const std::string& option) {
+  if (name == "unit") return ActuatorLimits::unit;
+  if (name == "ramp") return ActuatorLimits::ramp;
+  if (name == "accel") return ActuatorLimits::accel;
+  throw InputError(option + ": expected accel, ramp or unit, got '" + name + "'");
+}
+
+std::string to_string(ActuatorLimits l) {
+  switch (l) {
+    case ActuatorLimits::unit: return "unit";
+    case ActuatorLimits::ramp: return "ramp";
+    case ActuatorLimits::accel: return "accel";
+  }
+  return "accel";
+}
+
+MotionClass motion_class(ActuatorLimits l) {
+  switch (l) {
+    case ActuatorLimits::unit: return MotionClass::unit;
+    case ActuatorLimits::ramp: return MotionClass::ramp;
+    case ActuatorLimits::accel: return MotionClass::accel;
+  }
+  return MotionClass::accel;
+}
+
+double LimitViolation::max() const { return std::max({travel, speed, accel, spring}); }
+
+namespace {
+
+// z = [L, L', alpha, alpha', L_a, L_a'], u = L_a''; path output: the spring length.
+struct HopperStance {
+  static constexpr int kStates = 6, kControls = 1, kPath = 1;
+  Params p;
+  template <class T>
+  void rhs(const T* z, const T* u, T* zd) const {
+    const Vec4<T> s(z[0], z[1], z[2], z[3]);
+    const Vec4<T> d = stance_rhs<T>(s, z[4], p);
+    for (int i = 0; i < 4; ++i) zd[i] = d[i];
+    zd[4] = z[5];
+    zd[5] = u[0];
+  }
+  template <class T>
+  void path(const T* z, const T*, T* out) const {
+    out[0] = spring_length<T>(z[0], z[4], p);
+  }
+};
+
+// Inner Bernstein coefficients of the interval's cubic L_a and quadratic L_a' (inputs La_k, v_k, u0,
+// La_k+1, v_k+1, T): the whole curve lies in the hull of its coefficients.
+struct ActuatorHull {
+  int intervals;
+  template <class T>
+  void operator()(const T* in, T* out) const {
+    const T h = in[5] / double(intervals);
+    out[0] = in[0] + h * in[1] / 3.0;
+    out[1] = in[3] - h * in[4] / 3.0;
+    out[2] = in[1] + h * in[2] / 2.0;
+  }
+};
+
+template <class T>
+Vec4<T> apex_at(const T* z, const Params& p) {
+  const Vec4<T> s(z[0], z[1], z[2], z[3]);
+  const T leg = p.L_f + z[4] + p.Lk_max();  // MODEL.md §1: leg length at take-off
+  return takeoff_to_apex<T>(s, leg, p);
+}
+
+// Take-off at the last knot: spring on its stop, rising, and a flight.
+struct Takeoff {
+  Params p;
+  template <class T>
+  void operator()(const T* z, T* out) const {
+    out[0] = spring_length<T>(z[0], z[4], p) - p.Lk_max();
+    out[1] = z[1] - z[5];  // L_k' = L' - L_a'
+    out[2] = apex_at(z, p)[3];
+  }
+};
+
+struct ApexLinear {
+  Params p;
+  std::array<double, 3> a;
+  template <class T>
+  void operator()(const T* z, T* out) const {
+    const Vec4<T> apex = apex_at(z, p);
+    out[0] = a[0] * apex[0] + a[1] * apex[1] + a[2] * apex[2];
+  }
+};
+
+double lerp(double a, double b, double f) { return a + (b - a) * f; }
+
+// Resamples a trajectory onto N intervals (linear in normalised time).
+StanceTrajectory resample(const StanceTrajectory& g, int N) {
+  if (g.intervals() == N) return g;
+  StanceTrajectory r;
+  r.duration = g.duration;
+  const int M = g.intervals();
+  for (int k = 0; k <= N; ++k) {
+    const double s = double(k) * M / N;
+    const int i = std::min(static_cast<int>(s), M - 1);
+    const double f = s - i;
+    std::array<double, 6> z;
+    for (int c = 0; c < 6; ++c) z[c] = lerp(g.z[i][c], g.z[i + 1][c], f);
+    r.z.push_back(z);
+  }
+  for (int k = 0; k < N; ++k) {
+    const double s = (k + 0.5) * M / N;
+    const int i = std::min(static_cast<int>(s), M - 1);
+    const double u = 0.5 * (g.u[i][0] + g.u[i][1]);
+    r.u.push_back({u, u});
+  }
+  return r;
+}
+
+}  // namespace
+
+StanceOcp::StanceOcp(const Params& p, double xdot, double y, double alpha_td, const StanceOcpOptions& o)
+    : p_(p), xdot_(xdot), y_(y), alpha_td_(alpha_td), opt_(o) {
+  if (o.intervals < 2) throw InputError("intervals: expected at least 2, got " + std::to_string(o.intervals));
+  td_ = touchdown(p, xdot, y, alpha_td);
+}
+
+StanceTrajectory StanceOcp::guess(const ActuatorProfile& La) const {
+  StanceTrajectory g;
+  if (!td_.ok) return g;
+  const int N = opt_.intervals;
+  const double dt = 2e-4;
+  auto f = [&](double t, const Vec4<double>& s) { return stance_rhs<double>(s, La.position(t), p_); };
+  std::vector<Vec4<double>> samples{td_.state};
+  Vec4<double> s = td_.state;
+  double t = 0, T = -1;
+  while (t < p_.t_max) {
+    const Vec4<double> k1 = f(t, s), k2 = f(t + dt / 2, s + dt / 2 * k1), k3 = f(t + dt / 2, s + dt / 2 * k2),
+                       k4 = f(t + dt, s + dt * k3);
+    const Vec4<double> s1 = s + dt / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
+    const double lk0 = spring_length(s[kL], La.position(t), p_), lk1 = spring_length(s1[kL], La.position(t + dt), p_);
+    samples.push_back(s1);
+    if (s1[kL] * std::sin(s1[kAlpha]) <= 0) return g;  // fell
+    if (t > 10 * dt && lk1 >= p_.Lk_max()) {
+      const double frac = lk1 > lk0 ? std::clamp((p_.Lk_max() - lk0) / (lk1 - lk0), 0.0, 1.0) : 1.0;
+      T = t + frac * dt;
+      break;
+    }
+    s = s1;
+    t += dt;
+  }
+  if (T <= 0) return g;
+  g.duration = T;
+  const bool v_bounded = opt_.limits != ActuatorLimits::unit;
+  const bool a_bounded = opt_.limits == ActuatorLimits::accel;
+  for (int k = 0; k <= N; ++k) {
+    const double tk = T * k / N;
+    const double q = tk / dt;
+    const size_t i = std::min(static_cast<size_t>(q), samples.size() - 2);
+    const double fr = std::clamp(q - i, 0.0, 1.0);
+    const Vec4<double> sk = samples[i] + fr * (samples[i + 1] - samples[i]);
+    double v = La.velocity(tk);
+    if (v_bounded) v = std::clamp(v, -p_.v_max, p_.v_max);
+    g.z.push_back({sk[0], sk[1], sk[2], sk[3], std::clamp(La.position(tk), p_.La_min, p_.La_max), v});
+  }
+  for (int k = 0; k < N; ++k) {
+    double u0 = La.acceleration(T * k / N), u1 = La.acceleration(T * (k + 1) / N - 1e-12);
+    if (a_bounded) {
+      u0 = std::clamp(u0, -p_.a_max, p_.a_max);
+      u1 = std::clamp(u1, -p_.a_max, p_.a_max);
+    }
+    g.u.push_back({u0, u1});
+  }
+  return g;
+}
+
+Nlp StanceOcp::build_nlp(const ApexGoal& goal, const StanceTrajectory& guess, double margin) const {
+  const int N = opt_.intervals;
+  const bool v_bounded = opt_.limits != ActuatorLimits::unit;
+  const bool a_bounded = opt_.limits == ActuatorLimits::accel;
+  Nlp nlp;
+  TranscriptionOptions o;
+  o.scheme = opt_.scheme;
+  o.intervals = N;
+  o.duration_lo = opt_.min_duration;
+  o.duration_hi = p_.t_max;
+  o.duration_init = guess.empty() ? 0.2 : guess.duration;
+  // L > 0 keeps eq. (3) finite; 0 < alpha < pi keeps the body above the ground.
+  o.state_lo = {0.05 * p_.L0, -kInf, 0.0, -kInf, p_.La_min, v_bounded ? -p_.v_max : -kInf};
+  o.state_hi = {2.0 * p_.L0 + p_.La_max, kInf, M_PI, kInf, p_.La_max, v_bounded ? p_.v_max : kInf};
+  o.control_lo = {a_bounded ? -p_.a_max : -kInf};
+  o.control_hi = {a_bounded ? p_.a_max : kInf};
+  o.path_lo = {opt_.spring_limit ? p_.Lk_min + margin : -kInf};
+  o.path_hi = {p_.Lk_max()};
+  o.path_first_knot = 1;      // knot 0 is the fixed touchdown state
+  o.path_last_knot = N - 1;   // knot N is take-off, constrained below
+  o.defect_power = {0, 0, 0, 0, 2, 1};  // L_a defect in m/s^2, L_a' defect in m/s^2 (see collocation.h)
+  const Mesh m = transcribe(nlp, HopperStance{p_}, o);
+
+  // Fixed touchdown state, L_a(0) = 0, L_a'(0) = 0.
+  const std::array<double, 6> z0{td_.state[0], td_.state[1], td_.state[2], td_.state[3], 0.0, 0.0};
+  for (int i = 0; i < 6; ++i) nlp.set_bounds(m.state(0, i), z0[i], z0[i]);
+
+  auto hull = make_autodiff_block<6, 3>(ActuatorHull{N});
+  const double big = kInf;
+  for (int k = 0; k < N; ++k)
+    nlp.add_constraint({"actuator_hull[" + std::to_string(k) + "]", hull,
+                        {m.state(k, 4), m.state(k, 5), m.control(k, 0, 0), m.state(k + 1, 4), m.state(k + 1, 5),
+                         m.duration},
+                        {p_.La_min, p_.La_min, v_bounded ? -p_.v_max : -big},
+                        {p_.La_max, p_.La_max, v_bounded ? p_.v_max : big}});
+
+  std::vector<int> last;
+  for (int i = 0; i < 6; ++i) last.push_back(m.state(N, i));
+  nlp.add_constraint({"takeoff", make_autodiff_block<6, 3>(Takeoff{p_}), last, {0.0, 0.0, opt_.min_takeoff_vy},
+                      {0.0, kInf, kInf}});
+  for (size_t r = 0; r < goal.rows.size(); ++r)
+    nlp.add_constraint({"apex_row[" + std::to_string(r) + "]",
+                        make_autodiff_block<6, 1>(ApexLinear{p_, goal.rows[r].a}), last, {goal.rows[r].lo},
+                        {goal.rows[r].hi}});
+  nlp.add_cost({"apex_objective", make_autodiff_block<6, 1>(ApexLinear{p_, goal.minimise}), last, 1.0});
+
+  if (!guess.empty()) {
+    const StanceTrajectory g = resample(guess, N);
+    for (int k = 0; k <= N; ++k)
+      for (int i = 0; i < 6; ++i) nlp.set_initial(m.state(k, i), g.z[k][i]);
+    for (int k = 0; k < N; ++k)
+      for (int s = 0; s < 2; ++s) nlp.set_initial(m.control(k, s, 0), g.u[k][s]);
+    nlp.set_initial(m.duration, g.duration);
+  }
+  return nlp;
+}
+
+std::array<double, 4> StanceOcp::apex_of(const StanceTrajectory& t) const {
+  const Vec4<double> a = apex_at(t.z.back().data(), p_);
+  return {a[0], a[1], a[2], a[3]};
+}
+
+StanceSolution StanceOcp::solve(const ApexGoal& goal, const StanceTrajectory& guess_in, bool warm_start) const {
+  StanceSolution sol;
+  if (!td_.ok) {
+    sol.summary.status = SolveStatus::infeasible;
+    sol.summary.ipopt_status = "no_touchdown";
+    return sol;
+  }
+  StanceTrajectory start = guess_in.empty() ? passive_guess() : guess_in;
+  if (start.empty()) {
+    sol.summary.status = SolveStatus::numerical_error;
+    sol.summary.ipopt_status = "no_initial_guess";
+    return sol;
+  }
+  const int N = opt_.intervals;
+  double margin = 0;
+  int iterations = 0;
+  double time_s = 0;
+  for (int round = 0;; ++round) {
+    const Nlp nlp = build_nlp(goal, start, margin);
+    SolverOptions so = opt_.solver;
+    so.warm_start = so.warm_start || warm_start || round > 0;
+    std::vector<double> x;
+    sol.summary = ocp::solve(nlp, so, &x);
+    iterations += sol.summary.iterations;
+    time_s += sol.summary.time_s;
+    sol.spring_margin = margin;
+    if (x.size() != static_cast<size_t>(nlp.num_variables())) break;
+    // Layout of transcribe(): states, then controls, then T.
+    StanceTrajectory& tr = sol.trajectory;
+    tr.z.assign(N + 1, {});
+    tr.u.assign(N, {});
+    for (int k = 0; k <= N; ++k)
+      for (int i = 0; i < 6; ++i) tr.z[k][i] = x[k * 6 + i];
+    const int uoff = (N + 1) * 6;
+    for (int k = 0; k < N; ++k) tr.u[k] = {x[uoff + 2 * k], x[uoff + 2 * k + 1]};
+    tr.duration = x[uoff + 2 * N];
+    const auto a = apex_of(tr);
+    sol.apex = {a[0], a[1], a[2]};
+    sol.takeoff_vy = a[3];
+    if (!sol.summary.success()) break;
+    sol.verification = resimulate(p_, xdot_, y_, alpha_td_, opt_.limits, opt_.spring_limit, tr, sol.apex,
+                                  opt_.simulation);
+    const double dip = sol.verification.violation.spring;
+    if (!opt_.spring_limit || !sol.verification.ran || dip <= opt_.spring_tol || round >= opt_.spring_rounds)
+      break;
+    margin += dip + 0.5 * opt_.spring_tol;
+    start = tr;
+  }
+  sol.summary.iterations = iterations;
+  sol.summary.time_s = time_s;
+  return sol;
+}
+
+}  // namespace seahop::ocp

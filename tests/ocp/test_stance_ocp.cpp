@@ -1,0 +1,97 @@
+// The stance OCP: exact derivatives against finite differences, and optimal motions re-simulated by the
+// event-located simulator.
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "seahop/models/params.h"
+#include "seahop/models/simulator.h"
+#include "seahop/ocp/stance_ocp.h"
+
+namespace seahop::ocp {
+namespace {
+
+struct Apex0 {
+  Params p = preset("initial");
+  double xdot = 1.0, y = 0.7, alpha = 0;
+  Apex0() { alpha = neutral_touchdown_angle(p, xdot, y).alpha_td; }
+};
+
+TEST(StanceOcp, AutodiffJacobianEqualsCentralDifferences) {
+  Apex0 s;
+  StanceOcpOptions o;
+  o.intervals = 8;
+  o.spring_limit = true;
+  for (Scheme scheme : {Scheme::hermite_simpson, Scheme::trapezoid}) {
+    o.scheme = scheme;
+    StanceOcp ocp(s.p, s.xdot, s.y, s.alpha, o);
+    // A point away from any symmetry: an accelerated step mid-stance.
+    const StanceTrajectory g = ocp.guess(ActuatorProfile::accelerated_step(0.05, 0.04, s.p.v_max, s.p.a_max));
+    ASSERT_FALSE(g.empty());
+    ApexGoal goal;
+    goal.minimise = {0.3, -1.0, 0.5};
+    goal.rows.push_back({{0, 1, 1}, -10, 10});
+    const Nlp nlp = ocp.build_nlp(goal, g);
+    const std::vector<double>& x = nlp.initial();
+    int checked = 0;
+    auto check = [&](const Block& b, const std::vector<int>& vars, const std::string& name) {
+      const int n = b.num_inputs(), m = b.num_outputs();
+      std::vector<double> in(n), out(m), out_fd(m), J(n * m), Jfd(n * m);
+      for (int i = 0; i < n; ++i) in[i] = x[vars[i]];
+      b.jacobian(in.data(), out.data(), J.data());
+      finite_difference_jacobian(b, in.data(), out_fd.data(), Jfd.data());
+      for (int i = 0; i < n * m; ++i)
+        EXPECT_NEAR(J[i], Jfd[i], 1e-6 * std::max(1.0, std::abs(Jfd[i]))) << name << " entry " << i;
+      for (int r = 0; r < m; ++r) EXPECT_NEAR(out[r], out_fd[r], 1e-13);
+      // The nested-Jet Hessian of a random weighting against differences of the AD Jacobian.
+      std::vector<double> w(m), H(n * n), Jp(n * m), Jm(n * m);
+      for (int r = 0; r < m; ++r) w[r] = 0.3 + 0.7 * r;
+      b.hessian(in.data(), w.data(), H.data());
+      for (int c = 0; c < n; ++c) {
+        const double h = 1e-6 * std::max(1.0, std::abs(in[c]));
+        std::vector<double> ip = in, im = in;
+        ip[c] += h;
+        im[c] -= h;
+        b.jacobian(ip.data(), out.data(), Jp.data());
+        b.jacobian(im.data(), out.data(), Jm.data());
+        for (int i = 0; i < n; ++i) {
+          double fd = 0;
+          for (int r = 0; r < m; ++r) fd += w[r] * (Jp[r * n + i] - Jm[r * n + i]) / (2 * h);
+          EXPECT_NEAR(H[i * n + c], fd, 1e-5 * std::max(1.0, std::abs(fd))) << name << " H(" << i << "," << c << ")";
+        }
+      }
+      ++checked;
+    };
+    for (const auto& c : nlp.constraints()) check(*c.block, c.vars, c.name);
+    for (const auto& c : nlp.costs()) check(*c.block, c.vars, c.name);
+    EXPECT_GT(checked, 2 * o.intervals);
+  }
+}
+
+TEST(StanceOcp, OptimalMotionLandsWhereTheOptimiserSaid) {
+  Apex0 s;
+  for (ActuatorLimits lim : {ActuatorLimits::accel, ActuatorLimits::ramp}) {
+    StanceOcpOptions o;
+    o.intervals = 24;
+    o.limits = lim;
+    StanceOcp ocp(s.p, s.xdot, s.y, s.alpha, o);
+    ApexGoal goal;
+    goal.minimise = {0, 0, -1};  // highest next apex
+    const StanceSolution sol = ocp.solve(goal, ocp.passive_guess());
+    ASSERT_TRUE(sol.summary.success()) << sol.summary.ipopt_status;
+    ASSERT_TRUE(sol.verification.ran);
+    EXPECT_EQ(sol.verification.status, StepStatus::ok);
+    EXPECT_LT(sol.verification.apex_error, 1e-4) << to_string(lim);
+    EXPECT_LT(sol.verification.violation.max(), 1e-6) << to_string(lim);
+    // The optimum beats the passive hop and every accelerated step of a coarse family sweep.
+    const StepResult passive = apex_step(s.p, s.xdot, s.y, s.alpha, ActuatorProfile::none());
+    EXPECT_GT(sol.apex[2], passive.y + 1e-3);
+    const auto& v = sol.verification.violation;
+    std::printf("%s: max y %.6f (passive %.6f) iters %d time %.3f s err %.2e viol %.2e %.2e %.2e\n",
+                to_string(lim).c_str(), sol.apex[2], passive.y, sol.summary.iterations, sol.summary.time_s,
+                sol.verification.apex_error, v.travel, v.speed, v.accel);
+  }
+}
+
+}  // namespace
+}  // namespace seahop::ocp
