@@ -266,6 +266,7 @@ Summary solve(const Nlp& nlp, const SolverOptions& opt, std::vector<double>* x) 
     o->SetIntegerValue("max_iter", opt.max_iter);
     o->SetStringValue("nlp_scaling_method", opt.nlp_scaling);
     o->SetStringValue("honor_original_bounds", opt.honor_original_bounds ? "yes" : "no");
+    o->SetNumericValue("bound_relax_factor", opt.bound_relax_factor);
     o->SetNumericValue("max_cpu_time", opt.max_cpu_time_s);
     o->SetStringValue("hessian_approximation",
                       opt.hessian == HessianMode::exact ? "exact" : "limited-memory");

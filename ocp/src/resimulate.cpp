@@ -9,6 +9,31 @@ namespace seahop::ocp {
 
 ActuatorProfile actuator_profile(const StanceTrajectory& tr) {
   std::vector<double> t, La, dLa;
+  if (tr.limits == ActuatorLimits::unit) {
+    const int N = tr.intervals();
+    const double h = tr.duration / N;
+    for (int k = 0; k < N; ++k) {
+      const double slope = (tr.u[k][1] - tr.u[k][0]) / h;
+      if (k > 0) {  // end of the previous interval, then (after a jump or kink) the start of this one
+        const double prev = (tr.u[k - 1][1] - tr.u[k - 1][0]) / h;
+        t.push_back(tr.time(k));
+        La.push_back(tr.u[k - 1][1]);
+        dLa.push_back(prev);
+        if (tr.u[k][0] == tr.u[k - 1][1] && slope == prev) continue;
+        t.push_back(tr.time(k) + kJumpDuration);
+        La.push_back(tr.u[k][0] + slope * kJumpDuration);
+        dLa.push_back(slope);
+        continue;
+      }
+      t.push_back(0.0);
+      La.push_back(tr.u[0][0]);
+      dLa.push_back(slope);
+    }
+    t.push_back(tr.duration);
+    La.push_back(tr.u[N - 1][1]);
+    dLa.push_back((tr.u[N - 1][1] - tr.u[N - 1][0]) / h);
+    return ActuatorProfile::hermite(t, La, dLa);
+  }
   for (int k = 0; k <= tr.intervals(); ++k) {
     t.push_back(tr.time(k));
     La.push_back(tr.z[k][4]);

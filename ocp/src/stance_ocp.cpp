@@ -57,6 +57,37 @@ struct HopperStance {
   }
 };
 
+// Unit limits (travel only): L_a itself is the control, linear in each interval and free to jump at knots,
+// so a unit step is represented exactly; z = [L, L', alpha, alpha'].
+struct HopperStanceDirect {
+  static constexpr int kStates = 4, kControls = 1, kPath = 1;
+  Params p;
+  template <class T>
+  void rhs(const T* z, const T* u, T* zd) const {
+    const Vec4<T> s(z[0], z[1], z[2], z[3]);
+    const Vec4<T> d = stance_rhs<T>(s, u[0], p);
+    for (int i = 0; i < 4; ++i) zd[i] = d[i];
+  }
+  template <class T>
+  void path(const T* z, const T* u, T* out) const {
+    out[0] = spring_length<T>(z[0], u[0], p);
+  }
+};
+
+// Adapts a block on [L, L', alpha, alpha', L_a, L_a'] to the unit-limits layout: inputs z_N (4), the last
+// interval's L_a at its end and start, and T.
+template <class F>
+struct FromDirect {
+  F f;
+  int intervals;
+  template <class T>
+  void operator()(const T* in, T* out) const {
+    const T h = in[6] / double(intervals);
+    const std::array<T, 6> z{in[0], in[1], in[2], in[3], in[4], (in[4] - in[5]) / h};
+    f(z.data(), out);
+  }
+};
+
 // Inner Bernstein coefficients of the interval's cubic L_a and quadratic L_a' (inputs La_k, v_k, u0,
 // La_k+1, v_k+1, T): the whole curve lies in the hull of its coefficients.
 struct ActuatorHull {
@@ -169,7 +200,13 @@ StanceTrajectory StanceOcp::guess(const ActuatorProfile& La) const {
     if (v_bounded) v = std::clamp(v, -p_.v_max, p_.v_max);
     g.z.push_back({sk[0], sk[1], sk[2], sk[3], std::clamp(La.position(tk), p_.La_min, p_.La_max), v});
   }
+  g.limits = opt_.limits;
   for (int k = 0; k < N; ++k) {
+    if (opt_.limits == ActuatorLimits::unit) {  // the control is L_a itself
+      g.u.push_back({std::clamp(La.position(T * k / N), p_.La_min, p_.La_max),
+                     std::clamp(La.position(T * (k + 1) / N - 1e-12), p_.La_min, p_.La_max)});
+      continue;
+    }
     double u0 = La.acceleration(T * k / N), u1 = La.acceleration(T * (k + 1) / N - 1e-12);
     if (a_bounded) {
       u0 = std::clamp(u0, -p_.a_max, p_.a_max);
@@ -180,7 +217,55 @@ StanceTrajectory StanceOcp::guess(const ActuatorProfile& La) const {
   return g;
 }
 
+Nlp StanceOcp::build_nlp_unit(const ApexGoal& goal, const StanceTrajectory& guess, double margin) const {
+  const int N = opt_.intervals;
+  Nlp nlp;
+  TranscriptionOptions o;
+  o.scheme = opt_.scheme;
+  o.intervals = N;
+  o.duration_lo = opt_.min_duration;
+  o.duration_hi = p_.t_max;
+  o.duration_init = guess.empty() ? 0.2 : guess.duration;
+  o.state_lo = {0.05 * p_.L0, -kInf, 0.0, -kInf};
+  o.state_hi = {2.0 * p_.L0 + p_.La_max, kInf, M_PI, kInf};
+  o.control_lo = {p_.La_min};
+  o.control_hi = {p_.La_max};
+  o.path_lo = {opt_.spring_limit ? p_.Lk_min + margin : -kInf};
+  o.path_hi = {p_.Lk_max() - opt_.stop_margin};
+  o.path_first_knot = 1;
+  o.path_last_knot = N - 1;
+  o.path_both_sides = true;
+  const Mesh m = transcribe(nlp, HopperStanceDirect{p_}, o);
+  for (int i = 0; i < 4; ++i) nlp.set_bounds(m.state(0, i), td_.state[i], td_.state[i]);
+  nlp.set_bounds(m.control(0, 0, 0), 0.0, 0.0);  // L_a(0) = 0
+
+  std::vector<int> last;
+  for (int i = 0; i < 4; ++i) last.push_back(m.state(N, i));
+  last.push_back(m.control(N - 1, 1, 0));
+  last.push_back(m.control(N - 1, 0, 0));
+  last.push_back(m.duration);
+  nlp.add_constraint({"takeoff", make_autodiff_block<7, 3>(FromDirect<Takeoff>{Takeoff{p_}, N}), last,
+                      {0.0, 0.0, opt_.min_takeoff_vy}, {0.0, kInf, kInf}});
+  for (size_t r = 0; r < goal.rows.size(); ++r)
+    nlp.add_constraint({"apex_row[" + std::to_string(r) + "]",
+                        make_autodiff_block<7, 1>(FromDirect<ApexLinear>{ApexLinear{p_, goal.rows[r].a}, N}), last,
+                        {goal.rows[r].lo}, {goal.rows[r].hi}});
+  nlp.add_cost({"apex_objective", make_autodiff_block<7, 1>(FromDirect<ApexLinear>{ApexLinear{p_, goal.minimise}, N}),
+                last, 1.0});
+  if (!guess.empty()) {
+    const StanceTrajectory g = resample(guess, N);
+    for (int k = 0; k <= N; ++k)
+      for (int i = 0; i < 4; ++i) nlp.set_initial(m.state(k, i), g.z[k][i]);
+    for (int k = 0; k < N; ++k)
+      for (int s = 0; s < 2; ++s)
+        nlp.set_initial(m.control(k, s, 0), g.limits == ActuatorLimits::unit ? g.u[k][s] : g.z[k + s][4]);
+    nlp.set_initial(m.duration, g.duration);
+  }
+  return nlp;
+}
+
 Nlp StanceOcp::build_nlp(const ApexGoal& goal, const StanceTrajectory& guess, double margin) const {
+  if (opt_.limits == ActuatorLimits::unit) return build_nlp_unit(goal, guess, margin);
   const int N = opt_.intervals;
   const bool v_bounded = opt_.limits != ActuatorLimits::unit;
   const bool a_bounded = opt_.limits == ActuatorLimits::accel;
@@ -197,7 +282,7 @@ Nlp StanceOcp::build_nlp(const ApexGoal& goal, const StanceTrajectory& guess, do
   o.control_lo = {a_bounded ? -p_.a_max : -kInf};
   o.control_hi = {a_bounded ? p_.a_max : kInf};
   o.path_lo = {opt_.spring_limit ? p_.Lk_min + margin : -kInf};
-  o.path_hi = {p_.Lk_max()};
+  o.path_hi = {p_.Lk_max() - opt_.stop_margin};
   o.path_first_knot = 1;      // knot 0 is the fixed touchdown state
   o.path_last_knot = N - 1;   // knot N is take-off, constrained below
   o.defect_power = {0, 0, 0, 0, 2, 1};  // L_a defect in m/s^2, L_a' defect in m/s^2 (see collocation.h)
@@ -230,15 +315,19 @@ Nlp StanceOcp::build_nlp(const ApexGoal& goal, const StanceTrajectory& guess, do
     const StanceTrajectory g = resample(guess, N);
     for (int k = 0; k <= N; ++k)
       for (int i = 0; i < 6; ++i) nlp.set_initial(m.state(k, i), g.z[k][i]);
+    // A unit-limits trajectory carries L_a, not L_a'', in u: start from zero acceleration then.
     for (int k = 0; k < N; ++k)
-      for (int s = 0; s < 2; ++s) nlp.set_initial(m.control(k, s, 0), g.u[k][s]);
+      for (int s = 0; s < 2; ++s)
+        nlp.set_initial(m.control(k, s, 0), g.limits == ActuatorLimits::unit ? 0.0 : g.u[k][s]);
     nlp.set_initial(m.duration, g.duration);
   }
   return nlp;
 }
 
 std::array<double, 4> StanceOcp::apex_of(const StanceTrajectory& t) const {
-  const Vec4<double> a = apex_at(t.z.back().data(), p_);
+  std::array<double, 6> z = t.z.back();
+  if (t.limits == ActuatorLimits::unit) z[4] = t.u.back()[1];
+  const Vec4<double> a = apex_at(z.data(), p_);
   return {a[0], a[1], a[2], a[3]};
 }
 
@@ -271,13 +360,23 @@ StanceSolution StanceOcp::solve(const ApexGoal& goal, const StanceTrajectory& gu
     if (x.size() != static_cast<size_t>(nlp.num_variables())) break;
     // Layout of transcribe(): states, then controls, then T.
     StanceTrajectory& tr = sol.trajectory;
+    const bool unit = opt_.limits == ActuatorLimits::unit;
+    const int nx = unit ? 4 : 6;
+    tr.limits = opt_.limits;
     tr.z.assign(N + 1, {});
     tr.u.assign(N, {});
     for (int k = 0; k <= N; ++k)
-      for (int i = 0; i < 6; ++i) tr.z[k][i] = x[k * 6 + i];
-    const int uoff = (N + 1) * 6;
+      for (int i = 0; i < nx; ++i) tr.z[k][i] = x[k * nx + i];
+    const int uoff = (N + 1) * nx;
     for (int k = 0; k < N; ++k) tr.u[k] = {x[uoff + 2 * k], x[uoff + 2 * k + 1]};
     tr.duration = x[uoff + 2 * N];
+    if (unit)  // knot L_a and L_a' (right-hand values; the last knot: left-hand) for plots and guesses
+      for (int k = 0; k <= N; ++k) {
+        const int i = std::min(k, N - 1);
+        const double slope = (tr.u[i][1] - tr.u[i][0]) / (tr.duration / N);
+        tr.z[k][4] = k < N ? tr.u[k][0] : tr.u[N - 1][1];
+        tr.z[k][5] = slope;
+      }
     const auto a = apex_of(tr);
     sol.apex = {a[0], a[1], a[2]};
     sol.takeoff_vy = a[3];

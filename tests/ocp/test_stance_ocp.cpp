@@ -70,7 +70,7 @@ TEST(StanceOcp, AutodiffJacobianEqualsCentralDifferences) {
 
 TEST(StanceOcp, OptimalMotionLandsWhereTheOptimiserSaid) {
   Apex0 s;
-  for (ActuatorLimits lim : {ActuatorLimits::accel, ActuatorLimits::ramp}) {
+  for (ActuatorLimits lim : {ActuatorLimits::accel, ActuatorLimits::ramp, ActuatorLimits::unit}) {
     StanceOcpOptions o;
     o.intervals = 24;
     o.limits = lim;

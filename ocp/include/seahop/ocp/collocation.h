@@ -58,6 +58,8 @@ struct TranscriptionOptions {
   std::vector<double> control_lo, control_hi;  // per control component (empty: unbounded)
   std::vector<double> path_lo, path_hi;        // per path output (kPath entries)
   int path_first_knot = 0, path_last_knot = -1;  // knots with path constraints (-1: the last knot)
+  // The control may jump at a knot; when the path outputs depend on it, check both one-sided values.
+  bool path_both_sides = false;
   // Defect i is divided by h^defect_power[i] (empty: none). Ipopt's constr_viol_tol then bounds the error in
   // that unit: a chain L_a' = v, v' = u with powers 2 and 1 makes the replayed cubic's second derivative
   // (a second difference of knot values, which amplifies a defect by 1/h^2) equal u to that tolerance.
@@ -177,6 +179,10 @@ Mesh transcribe(Nlp& nlp, const Sys& sys, const TranscriptionOptions& o) {
       for (int i = 0; i < m.nx; ++i) vars.push_back(m.state(k, i));
       for (int j = 0; j < m.nu; ++j) vars.push_back(k < N ? m.control(k, 0, j) : m.control(N - 1, 1, j));
       nlp.add_constraint({"path[" + std::to_string(k) + "]", path, vars, o.path_lo, o.path_hi});
+      if (o.path_both_sides && k > 0 && k < N) {  // with the control's left limit at the knot as well
+        for (int j = 0; j < m.nu; ++j) vars[m.nx + j] = m.control(k - 1, 1, j);
+        nlp.add_constraint({"path_left[" + std::to_string(k) + "]", path, vars, o.path_lo, o.path_hi});
+      }
     }
   }
   return m;

@@ -34,6 +34,7 @@ struct SolverOptions {
   // clipped amount / h^2). We keep the point Ipopt converged at: bounds then hold to 1e-8 relative and
   // the constraints to constr_viol_tol.
   bool honor_original_bounds = false;
+  double bound_relax_factor = 1e-10;  // Ipopt's default 1e-8 would let a_max = 60 be exceeded by 6e-7
   bool warm_start = false;              // smaller initial barrier for an initial guess near the solution
   double mu_init = 1e-4;                // barrier when warm_start
 };

@@ -13,8 +13,10 @@
 //  - |L_a'| <= v_max (ramp, accel): at the knots and on the middle Bernstein coefficient of the quadratic
 //    L_a'(t) of each interval (convex-hull property: a sufficient, slightly conservative condition);
 //  - travel: at the knots and on the two inner Bernstein coefficients of the cubic L_a(t) of each interval;
-//  - unit limits (travel only): L_a' and L_a'' are free, so a jump is resolved within one interval.
-// Spring: Lk_min <= L_k <= L_kmax at every knot and Hermite-Simpson midpoint (L_k >= Lk_min only with
+//  - unit limits (travel only): no rate limit, so L_a itself is the control (states L, L', alpha, alpha'),
+//    linear per interval and free to jump at knots; a unit step is one such jump. The simulator replays a
+//    jump as a cubic over 1e-9 s (ActuatorProfile::hermite needs increasing times).
+// Spring: Lk_min <= L_k <= L_kmax - stop_margin at every knot and Hermite-Simpson midpoint (L_k >= Lk_min only with
 // spring_limit); take-off at the end: L_k(T) = L_kmax, L_k'(T) >= 0, COM vy at take-off > 0.
 #include <array>
 #include <string>
@@ -43,6 +45,10 @@ struct StanceOcpOptions {
   bool spring_limit = false;       // enforce L_k >= Lk_min
   double min_duration = 0.01;      // [s]; the upper bound is Params::t_max
   double min_takeoff_vy = 1e-4;    // [m/s] the COM must leave the ground upwards
+  // Before the end the spring must stay this far below its stop: MODEL.md takes off at the first instant
+  // L_k >= L_kmax, so a stance that rests on the stop (the actuator retracting as fast as the leg
+  // shortens) would take off in the simulator at once.
+  double stop_margin = 1e-4;       // [m]
   SolverOptions solver;
   // Re-simulation: the spring constraint holds at knots and midpoints; between them the simulated L_k may dip
   // lower by O(h^2). When it does by more than spring_tol, the bound is tightened by the observed dip and the
@@ -64,9 +70,12 @@ struct ApexGoal {
 
 // A stance motion on the collocation mesh.
 struct StanceTrajectory {
+  ActuatorLimits limits = ActuatorLimits::accel;  // which transcription it belongs to
   double duration = 0;                   // T [s]
   std::vector<std::array<double, 6>> z;  // knot states [L, L', alpha, alpha', L_a, L_a'], N+1 of them
-  std::vector<std::array<double, 2>> u;  // L_a'' at the start and end of each interval, N of them
+  // At the start and end of each interval (N of them): L_a'' (accel, ramp), or L_a itself (unit limits,
+  // where L_a is the control, linear per interval and free to jump at knots).
+  std::vector<std::array<double, 2>> u;
   bool empty() const { return z.empty(); }
   int intervals() const { return static_cast<int>(u.size()); }
   double time(int k) const { return duration * k / intervals(); }
@@ -132,13 +141,16 @@ class StanceOcp {
   std::array<double, 4> apex_of(const StanceTrajectory& t) const;
 
  private:
+  Nlp build_nlp_unit(const ApexGoal& goal, const StanceTrajectory& guess, double spring_margin) const;
   Params p_;
   double xdot_, y_, alpha_td_;
   StanceOcpOptions opt_;
   Touchdown td_;
 };
 
-// The motion the simulator replays: the cubic Hermite through the knots (t_k, L_a,k, L_a',k).
+// The motion the simulator replays: the cubic Hermite through the knots (t_k, L_a,k, L_a',k); for unit
+// limits the piecewise-linear control, each jump replayed over kJumpDuration.
+constexpr double kJumpDuration = 1e-9;  // [s]
 ActuatorProfile actuator_profile(const StanceTrajectory& t);
 // Limits of `limits` broken by a replayed motion over [0, t_end], found exactly per cubic piece.
 LimitViolation profile_violation(const ActuatorProfile& La, double t_end, const Params& p, ActuatorLimits limits);
