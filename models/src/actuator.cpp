@@ -42,18 +42,6 @@ size_t ActuatorProfile::piece_index(double t) const {
   return it == knots_.begin() ? 0 : static_cast<size_t>(it - knots_.begin()) - 1;
 }
 
-double ActuatorProfile::eval(size_t i, double t, int order) const {
-  const auto& c = coeffs_[i];
-  const double s = t - knots_[i];
-  switch (order) {
-    case 0: return c[0] + s * (c[1] + s * (c[2] + s * c[3]));
-    case 1: return c[1] + s * (2 * c[2] + s * 3 * c[3]);
-    case 2: return 2 * c[2] + 6 * c[3] * s;
-    case 3: return 6 * c[3];
-  }
-  return 0;
-}
-
 ActuatorProfile ActuatorProfile::none() {
   ActuatorProfile p;
   p.add_piece(0, {0, 0, 0, 0});

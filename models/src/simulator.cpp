@@ -11,8 +11,9 @@
 namespace seahop {
 namespace {
 
-// Stance state integrated by the simulator: eqs. (3)-(4) plus the actuator work W' = F(L_k) L_a'.
-using Vec5 = Eigen::Matrix<double, 5, 1>;
+// Stance state integrated by the simulator: eqs. (3)-(4) plus the actuator work W' = F(L_k) L_a', padded
+// with a constant sixth component so that Eigen vectorises the stage arithmetic in pairs.
+using Vec5 = Eigen::Matrix<double, 6, 1>;
 
 double spring_energy(double Lk, const Params& p) {
   const double c = p.L_k0 - Lk;
@@ -23,10 +24,11 @@ Vec4<double> head(const Vec5& y) { return y.head<4>(); }
 
 // The smooth motion on one piece of the actuator profile.
 struct Piece {
-  const ActuatorProfile& La;
-  size_t i;
-  double pos(double t) const { return La.eval(i, t, 0); }
-  double vel(double t) const { return La.eval(i, t, 1); }
+  Piece(const ActuatorProfile& La, size_t i) : c(La.coefficients(i)), t0(La.knot(i)) {}
+  std::array<double, 4> c;
+  double t0;
+  double pos(double t) const { return ActuatorProfile::eval_poly(c, t - t0, 0); }
+  double vel(double t) const { return ActuatorProfile::eval_poly(c, t - t0, 1); }
 };
 
 // Event functions (MODEL.md §1): take-off when the spring reaches its stop, the body on the ground, and the
@@ -36,6 +38,8 @@ struct Events {
   const Piece& piece;
   double to(double t, const Vec5& y) const { return spring_length(y[kL], piece.pos(t), p) - p.Lk_max(); }
   double ground(const Vec5& y) const { return y[kL] * std::sin(y[kAlpha]); }
+  // Cheap test for "ground(y) <= 0" (L > 0 in stance): the leg has rotated out of (0, pi).
+  bool below_ground(const Vec5& y) const { return y[kL] <= 0 || y[kAlpha] <= 0 || y[kAlpha] >= M_PI; }
   double dLk(double t, const Vec5& y) const { return y[kLdot] - piece.vel(t); }
 };
 
@@ -86,7 +90,7 @@ StepResult apex_step(const Params& p, double xdot, double y, double alpha_td, co
   r.lost_touchdown = td.energy_lost;
 
   Vec5 state;
-  state << td.state, 0.0;
+  state << td.state, 0.0, 0.0;
   double t = 0;
   double La_now = 0;  // L_a is 0 in flight
   r.min_spring_length = p.Lk_max();
@@ -100,6 +104,7 @@ StepResult apex_step(const Params& p, double xdot, double y, double alpha_td, co
   OdeOptions ode;
   ode.rtol = opt.rtol;
   ode.atol = opt.atol;
+  ode.error_dims = 4;     // the work integral follows the state's accuracy
   ode.h_initial = 1e-4;  // the first step sees L_k on its stop: keep it short
 
   for (size_t i = La.piece_index(0); i < La.piece_count() && stop == Stop::none && t < p.t_max; ++i) {
@@ -139,12 +144,14 @@ StepResult apex_step(const Params& p, double xdot, double y, double alpha_td, co
       const double la = piece.pos(tt);
       d.head<4>() = stance_rhs(head(yy), la, p);
       d[4] = spring_force(spring_length(yy[kL], la, p), p) * piece.vel(tt);
+      d[5] = 0;
       return d;
     };
     double stop_time = 0;
     Vec5 stop_state = state;
-    auto on_step = [&](const DenseStep<5>& dense, const Vec5& y_new) {
-      const Vec5 y_old = dense.r1;
+    auto on_step = [&](const DenseStep<6>& dense) {
+      const Vec5& y_old = dense.y0();
+      const Vec5& y_new = dense.y1();
       const double ta = dense.t0, tb = dense.t1();
       // Shortest spring inside the step.
       const double da = ev.dLk(ta, y_old), db = ev.dLk(tb, y_new);
@@ -170,10 +177,9 @@ StepResult apex_step(const Params& p, double xdot, double y, double alpha_td, co
           what = Stop::takeoff;
         }
       }
-      const double fb = ev.ground(y_new);
-      if (fb <= 0) {
-        const double tf =
-            brent_root([&](double s) { return ev.ground(dense(s)); }, ta, tb, ev.ground(y_old), fb, opt.event_tol);
+      if (ev.below_ground(y_new)) {
+        const double tf = brent_root([&](double s) { return ev.ground(dense(s)); }, ta, tb, ev.ground(y_old),
+                                     ev.ground(y_new), opt.event_tol);
         if (tf < t_hit) {
           t_hit = tf;
           what = Stop::fell;
@@ -190,10 +196,12 @@ StepResult apex_step(const Params& p, double xdot, double y, double alpha_td, co
       return false;
     };
     Vec5 end_state = state;
-    r.rhs_evaluations += dopri5<5>(rhs, t, state, t_end, ode, [&](const DenseStep<5>& d, const Vec5& yn) {
-      end_state = yn;
-      return on_step(d, yn);
+    const OdeRun run = dopri5<6>(rhs, t, state, t_end, ode, [&](const DenseStep<6>& d) {
+      end_state = d.y1();
+      return on_step(d);
     });
+    r.rhs_evaluations += run.evaluations;
+    ode.h_initial = run.h_next;  // carry the step size across the breakpoint
     if (stop != Stop::none) {
       t = stop_time;
       state = stop_state;
@@ -205,7 +213,6 @@ StepResult apex_step(const Params& p, double xdot, double y, double alpha_td, co
       state = end_state;
       La_now = piece.pos(t);
     }
-    ode.h_initial = 0;
   }
 
   r.stance_time = t;

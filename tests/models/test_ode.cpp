@@ -15,7 +15,8 @@ TEST(Dopri5, HarmonicOscillatorEndpointAndDenseOutput) {
   OdeOptions opt;
   double max_err = 0, max_dense = 0;
   V2 y_end;
-  dopri5<2>(f, 0.0, V2(1, 0), 1.0, opt, [&](const DenseStep<2>& d, const V2& y) {
+  dopri5<2>(f, 0.0, V2(1, 0), 1.0, opt, [&](const DenseStep<2>& d) {
+    const V2& y = d.y1();
     y_end = y;
     max_err = std::max(max_err, std::fabs(y[0] - std::cos(w * d.t1())));
     for (int k = 1; k < 10; ++k) {
@@ -38,7 +39,8 @@ TEST(Dopri5, GlobalErrorFollowsTheTolerance) {
     opt.rtol = tol;
     opt.atol = tol * 1e-2;
     V2 y_end;
-    dopri5<2>(f, 0.0, V2(1, 0), 10.0, opt, [&](const DenseStep<2>&, const V2& y) {
+    dopri5<2>(f, 0.0, V2(1, 0), 10.0, opt, [&](const DenseStep<2>& d) {
+      const V2& y = d.y1();
       y_end = y;
       return false;
     });

@@ -148,16 +148,17 @@ TEST(Simulator, UnitStepEqualsTwoSmoothSegmentsIntegratedSeparately) {
   const Touchdown td = touchdown(p, 1.0, 0.7, alpha);
   Vec4<double> s = td.state;
   dopri5<4>([&](double, const Vec4<double>& y) { return stance_rhs(y, 0.0, p); }, 0.0, td.state, t0, tight,
-            [&](const DenseStep<4>&, const Vec4<double>& y) {
-              s = y;
+            [&](const DenseStep<4>& d) {
+              s = d.y1();
               return false;
             });
   double t_to = 0;
   Vec4<double> s_to;
   dopri5<4>([&](double, const Vec4<double>& y) { return stance_rhs(y, A, p); }, t0, s, 1.0, tight,
-            [&](const DenseStep<4>& d, const Vec4<double>& y) {
+            [&](const DenseStep<4>& d) {
+              const Vec4<double>& y = d.y1();
               const auto g = [&](const Vec4<double>& z) { return spring_length(z[kL], A, p) - p.Lk_max(); };
-              if (g(y) < 0 || g(d.r1) >= 0) return false;
+              if (g(y) < 0 || g(d.y0()) >= 0) return false;
               double lo = d.t0, hi = d.t1();
               for (int i = 0; i < 100; ++i) {
                 const double mid = 0.5 * (lo + hi);

@@ -41,7 +41,19 @@ class ActuatorProfile {
   double knot(size_t i) const { return knots_[i]; }
   size_t piece_index(double t) const;
   // Derivative `order` (0-3) of piece i at time t (also used for one-sided limits at the knots).
-  double eval(size_t i, double t, int order) const;
+  double eval(size_t i, double t, int order) const { return eval_poly(coeffs_[i], t - knots_[i], order); }
+  const std::array<double, 4>& coefficients(size_t i) const { return coeffs_[i]; }
+
+  // Derivative `order` of a + b s + c s^2 + d s^3; inline because the simulator calls it in every stage.
+  static double eval_poly(const std::array<double, 4>& c, double s, int order) {
+    switch (order) {
+      case 0: return c[0] + s * (c[1] + s * (c[2] + s * c[3]));
+      case 1: return c[1] + s * (2 * c[2] + s * 3 * c[3]);
+      case 2: return 2 * c[2] + 6 * c[3] * s;
+      case 3: return 6 * c[3];
+    }
+    return 0;
+  }
 
   // Time after which L_a is constant, and that constant.
   double end_time() const { return knots_.back(); }

@@ -12,29 +12,60 @@ namespace seahop {
 struct OdeOptions {
   double rtol = 1e-10;
   double atol = 1e-12;
-  double h_initial = 0;  // 0: chosen from the tolerance and the time span
+  double h_initial = 0;  // 0: chosen from the tolerance
   double h_max = 0;      // 0: unbounded
+  // Only the first `error_dims` components control the step (-1: all). Quadratures appended to a state
+  // (e.g. work integrals that start at 0) would otherwise force tiny steps through the absolute tolerance.
+  int error_dims = -1;
 };
 
+// One accepted step [t0, t0 + h] and its continuous extension.
 template <int N>
-struct DenseStep {
+class DenseStep {
+ public:
   using Vec = Eigen::Matrix<double, N, 1>;
-  double t0 = 0, h = 0;
-  Vec r1, r2, r3, r4, r5;
-  // State at time t in [t0, t0 + h].
-  Vec operator()(double t) const {
-    const double s = (t - t0) / h, s1 = 1.0 - s;
-    return r1 + s * (r2 + s1 * (r3 + s * (r4 + s1 * r5)));
-  }
+  DenseStep(double t0, double h, const Vec& y0, const Vec& y1, const Vec& k1, const Vec& k3, const Vec& k4,
+            const Vec& k5, const Vec& k6, const Vec& k7)
+      : t0(t0), h(h), y0_(y0), y1_(y1), k1_(k1), k3_(k3), k4_(k4), k5_(k5), k6_(k6), k7_(k7) {}
+  const double t0, h;
   double t1() const { return t0 + h; }
+  const Vec& y0() const { return y0_; }
+  const Vec& y1() const { return y1_; }
+  // State at time t in [t0, t0 + h]. The coefficients are built on first use: most steps hold no event
+  // and never need them.
+  Vec operator()(double t) const {
+    if (!ready_) build();
+    const double s = (t - t0) / h, s1 = 1.0 - s;
+    return r1_ + s * (r2_ + s1 * (r3_ + s * (r4_ + s1 * r5_)));
+  }
+
+ private:
+  void build() const {
+    constexpr double d1 = -12715105075.0 / 11282082432.0, d3 = 87487479700.0 / 32700410799.0,
+                     d4 = -10690763975.0 / 1880347072.0, d5 = 701980252875.0 / 199316789632.0,
+                     d6 = -1453857185.0 / 822651844.0, d7 = 69997945.0 / 29380423.0;
+    r1_ = y0_;
+    r2_ = y1_ - y0_;
+    r3_ = h * k1_ - r2_;
+    r4_ = r2_ - h * k7_ - r3_;
+    r5_ = h * (d1 * k1_ + d3 * k3_ + d4 * k4_ + d5 * k5_ + d6 * k6_ + d7 * k7_);
+    ready_ = true;
+  }
+  const Vec &y0_, &y1_, &k1_, &k3_, &k4_, &k5_, &k6_, &k7_;
+  mutable bool ready_ = false;
+  mutable Vec r1_, r2_, r3_, r4_, r5_;
+};
+
+struct OdeRun {
+  int evaluations = 0;
+  double h_next = 0;  // the step it would take next: continue across a breakpoint without a restart
 };
 
 // Integrates y' = f(t, y) from (t0, y0) to t_end. After each accepted step calls
-// `on_step(const DenseStep<N>&, const Vec& y_new)`, which returns true to stop there.
-// Returns the number of right-hand-side evaluations.
+// `on_step(const DenseStep<N>&)`, which returns true to stop there.
 template <int N, class F, class OnStep>
-int dopri5(F&& f, double t0, const Eigen::Matrix<double, N, 1>& y0, double t_end, const OdeOptions& opt,
-           OnStep&& on_step) {
+OdeRun dopri5(F&& f, double t0, const Eigen::Matrix<double, N, 1>& y0, double t_end, const OdeOptions& opt,
+              OnStep&& on_step) {
   using Vec = Eigen::Matrix<double, N, 1>;
   constexpr double c2 = 1.0 / 5, c3 = 3.0 / 10, c4 = 4.0 / 5, c5 = 8.0 / 9;
   constexpr double a21 = 1.0 / 5;
@@ -47,22 +78,19 @@ int dopri5(F&& f, double t0, const Eigen::Matrix<double, N, 1>& y0, double t_end
                    a76 = 11.0 / 84;
   constexpr double e1 = 71.0 / 57600, e3 = -71.0 / 16695, e4 = 71.0 / 1920, e5 = -17253.0 / 339200,
                    e6 = 22.0 / 525, e7 = -1.0 / 40;
-  constexpr double d1 = -12715105075.0 / 11282082432.0, d3 = 87487479700.0 / 32700410799.0,
-                   d4 = -10690763975.0 / 1880347072.0, d5 = 701980252875.0 / 199316789632.0,
-                   d6 = -1453857185.0 / 822651844.0, d7 = 69997945.0 / 29380423.0;
 
   const double span = t_end - t0;
-  if (!(span > 0)) return 0;
+  if (!(span > 0)) return {0, opt.h_initial};
+  const int n_err = opt.error_dims > 0 && opt.error_dims < N ? opt.error_dims : N;
   double t = t0;
   Vec y = y0;
   Vec k1 = f(t, y);
   int evals = 1;
-  double h = opt.h_initial > 0 ? opt.h_initial : std::min(span, 0.01 * std::pow(opt.rtol, 0.2));
+  double h = opt.h_initial > 0 ? opt.h_initial : 0.01 * std::pow(opt.rtol, 0.2);
   const double h_max = opt.h_max > 0 ? opt.h_max : span;
-  DenseStep<N> dense;
   while (t < t_end) {
     bool last = false;
-    if (t + h >= t_end || t + 1.01 * h >= t_end) {  // land exactly on t_end, no sliver step
+    if (t + 1.01 * h >= t_end) {  // land exactly on t_end, no sliver step
       h = t_end - t;
       last = true;
     }
@@ -75,32 +103,33 @@ int dopri5(F&& f, double t0, const Eigen::Matrix<double, N, 1>& y0, double t_end
     const Vec k7 = f(t + h, y_new);
     evals += 6;
     const Vec err = h * (e1 * k1 + e3 * k3 + e4 * k4 + e5 * k5 + e6 * k6 + e7 * k7);
-    const Vec scale = (opt.atol + opt.rtol * y.cwiseAbs().cwiseMax(y_new.cwiseAbs()).array()).matrix();
-    const double e = std::sqrt((err.cwiseQuotient(scale)).squaredNorm() / N);
-    if (!std::isfinite(e)) {
+    // Error scale per component: atol + rtol * (|y| + h |y'|). The derivative term keeps the relative
+    // control meaningful where a component crosses zero (L' at mid-stance).
+    const Vec scale =
+        (opt.atol + opt.rtol * (y.cwiseAbs().cwiseMax(y_new.cwiseAbs()) + h * k1.cwiseAbs()).array()).matrix();
+    const double e2 = err.cwiseQuotient(scale).head(n_err).squaredNorm() / n_err;
+    if (!std::isfinite(e2)) {
       h *= 0.2;
       continue;
     }
-    // Elementary step-size control with safety factor 0.9 and growth limited to [0.2, 5].
-    const double fac = std::clamp(0.9 * std::pow(std::max(e, 1e-16), -0.2), 0.2, 5.0);
-    if (e <= 1.0) {
-      dense.t0 = t;
-      dense.h = h;
-      dense.r1 = y;
-      dense.r2 = y_new - y;
-      dense.r3 = h * k1 - dense.r2;
-      dense.r4 = dense.r2 - h * k7 - dense.r3;
-      dense.r5 = h * (d1 * k1 + d3 * k3 + d4 * k4 + d5 * k5 + d6 * k6 + d7 * k7);
-      t = last ? t_end : t + h;
+    // Elementary control, safety 0.9, growth limited to [0.2, 5]: h_new = h * 0.9 * e^(-1/5), with
+    // e^(-1/5) = (e^2)^(-1/10). A heuristic factor needs no double precision: single-precision pow is
+    // several times cheaper and still deterministic.
+    const double fac =
+        std::clamp(0.9 * static_cast<double>(std::pow(static_cast<float>(std::max(e2, 1e-30)), -0.1f)), 0.2, 5.0);
+    if (e2 <= 1.0) {
+      const DenseStep<N> dense(t, h, y, y_new, k1, k3, k4, k5, k6, k7);
+      const double h_taken = h;
+      h = std::min(h * fac, h_max);
+      if (on_step(dense)) return {evals, h_taken};
+      t = last ? t_end : t + h_taken;
       y = y_new;
       k1 = k7;  // first same as last
-      if (on_step(static_cast<const DenseStep<N>&>(dense), static_cast<const Vec&>(y))) break;
-      h = std::min(h * fac, h_max);
     } else {
       h *= std::min(fac, 1.0);
     }
   }
-  return evals;
+  return {evals, h};
 }
 
 }  // namespace seahop

@@ -1,0 +1,48 @@
+#pragma once
+// Current-step response of Hopper B standing on the ground (paper Fig. 14): a current step on top of the
+// current that holds the frame's weight, from static equilibrium, through the short airborne phase.
+#include <string>
+#include <vector>
+
+#include "seahop/models/hopper_b_dynamics.h"
+
+namespace seahop {
+
+struct HopperBStepOptions {
+  double current = 5.0;     // step height over the holding current [A]
+  double duration = 0.2;    // how long the step is applied [s]
+  double total_time = 0.5;  // simulated time [s]
+  double dt = 1e-5;         // RK4 step [s]; the step's end is a breakpoint the integrator stops at
+  double output_dt = 5e-4;  // sample spacing of the returned trajectory [s]
+  HopperBForm form = HopperBForm::lagrangian;
+};
+
+struct HopperBSample {
+  double t = 0;            // [s]
+  double La = 0, q = 0;    // ball-screw travel, nut height (= spring length in stance) [m]
+  double La_dot = 0, q_dot = 0;  // [m/s]
+  double body = 0;         // frame height relative to standing with La = 0 and the spring on its stop [m]
+  double foot = 0;         // foot height above the ground [m] (> 0 airborne)
+  double current = 0;      // delivered current after the voltage and drive limits [A]
+  double energy = 0;       // T + V [J]
+};
+
+enum class HopperBStepStatus { ok, bottomed_out, invalid_options };
+const char* to_string(HopperBStepStatus s);
+
+struct HopperBStepResult {
+  HopperBStepStatus status = HopperBStepStatus::ok;
+  double holding_current = 0;  // M_T g / (N_bs eta K_t) [A]
+  double airborne_time = 0;    // total time with the foot off the ground [s]
+  double peak_La_dot = 0;      // [m/s]
+  double max_foot = 0;         // highest foot clearance [m]
+  std::vector<HopperBSample> samples;
+};
+
+// Static standing equilibrium: L_a = 0, spring carrying M1 g (returns the state; q may be below L_kmin).
+HopperBState<double> hopper_b_standing(const HopperBParams& p);
+double hopper_b_holding_current(const HopperBParams& p);
+
+HopperBStepResult hopper_b_step(const HopperBParams& p, const HopperBStepOptions& opt);
+
+}  // namespace seahop

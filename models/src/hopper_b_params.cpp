@@ -1,0 +1,158 @@
+#include "seahop/models/hopper_b_params.h"
+
+#include <cmath>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+#include <yaml-cpp/yaml.h>
+
+#include "seahop/models/config.h"
+#include "seahop/models/errors.h"
+#include "seahop/models/hopper_b_limits.h"
+
+namespace seahop {
+namespace {
+
+struct Field {
+  const char* key;
+  double HopperBParams::*member;
+};
+
+// One table drives set/get/json/validation of finiteness.
+const Field kFields[] = {
+    {"M_m", &HopperBParams::M_m},       {"M_c", &HopperBParams::M_c},
+    {"M_Fr", &HopperBParams::M_Fr},     {"M_bs", &HopperBParams::M_bs},
+    {"M_n", &HopperBParams::M_n},       {"J_m", &HopperBParams::J_m},
+    {"J_c", &HopperBParams::J_c},       {"J_bs", &HopperBParams::J_bs},
+    {"pitch", &HopperBParams::pitch},   {"K_t", &HopperBParams::K_t},
+    {"R_m", &HopperBParams::R_m},       {"eta", &HopperBParams::eta},
+    {"V_s", &HopperBParams::V_s},       {"eta_mc", &HopperBParams::eta_mc},
+    {"i_max", &HopperBParams::i_max},   {"k", &HopperBParams::k},
+    {"L_k0", &HopperBParams::L_k0},     {"precompression", &HopperBParams::precompression},
+    {"travel", &HopperBParams::travel}, {"L0", &HopperBParams::L0},
+    {"c_k", &HopperBParams::c_k},       {"F_k", &HopperBParams::F_k},
+    {"c_a", &HopperBParams::c_a},       {"F_a", &HopperBParams::F_a},
+    {"added_mass", &HopperBParams::added_mass}, {"g", &HopperBParams::g},
+};
+
+std::string known_keys() {
+  std::string s;
+  for (const auto& f : kFields) s += std::string(s.empty() ? "" : ", ") + f.key;
+  return s;
+}
+
+}  // namespace
+
+double HopperBParams::N_bs() const { return 2.0 * M_PI / pitch; }
+double HopperBParams::M_T() const { return M_m + M_c + M_Fr + M_bs + added_mass; }
+double HopperBParams::J_reflected() const { return N_bs() * N_bs() * (J_m + J_c + J_bs); }
+double HopperBParams::M1() const { return M_T() + M_n; }
+double HopperBParams::M2() const { return M_T() + J_reflected(); }
+double HopperBParams::force_per_amp() const { return N_bs() * eta * K_t; }
+
+HopperBParams hopper_b_preset(double pitch_mm) {
+  if (!(pitch_mm == 2.0 || pitch_mm == 5.0))
+    throw InputError("hopper-b: ball-screw pitch " + std::to_string(pitch_mm) + " mm: expected 2 or 5 (Table IV)");
+  HopperBParams p;
+  p.pitch = pitch_mm * 1e-3;
+  return p;
+}
+
+const std::vector<std::string>& hopper_b_keys() {
+  static const std::vector<std::string> keys = [] {
+    std::vector<std::string> k;
+    for (const auto& f : kFields) k.emplace_back(f.key);
+    return k;
+  }();
+  return keys;
+}
+
+void set_hopper_b_param(HopperBParams& p, const std::string& key, double value) {
+  if (!std::isfinite(value)) throw InputError("hopper-b parameter '" + key + "': expected a finite number");
+  for (const auto& f : kFields)
+    if (key == f.key) {
+      p.*(f.member) = value;
+      return;
+    }
+  throw InputError("unknown hopper-b parameter '" + key + "' (expected one of: " + known_keys() + ")");
+}
+
+double get_hopper_b_param(const HopperBParams& p, const std::string& key) {
+  for (const auto& f : kFields)
+    if (key == f.key) return p.*(f.member);
+  throw InputError("unknown hopper-b parameter '" + key + "' (expected one of: " + known_keys() + ")");
+}
+
+HopperBParams load_hopper_b_config(const std::string& path, const HopperBParams& base) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path + ": cannot open config file");
+  YAML::Node root;
+  try {
+    root = YAML::Load(in);
+  } catch (const YAML::Exception& e) {
+    throw InputError(path + ":" + std::to_string(e.mark.line + 1) + ": malformed YAML: " + e.msg);
+  }
+  if (root.IsNull()) return base;
+  if (!root.IsMap()) throw InputError(path + ": expected a mapping of hopper-b parameter keys to numbers");
+  HopperBParams p = base;
+  for (const auto& kv : root) {
+    const std::string key = kv.first.as<std::string>();
+    const std::string where = path + ":" + std::to_string(kv.first.Mark().line + 1) + ": key '" + key + "'";
+    if (!kv.second.IsScalar()) throw InputError(where + ": expected a number");
+    try {
+      set_hopper_b_param(p, key, parse_number(kv.second.Scalar(), where));
+    } catch (const InputError& e) {
+      const std::string msg = e.what();
+      throw InputError(msg.rfind(path, 0) == 0 ? msg : where + ": " + msg);
+    }
+  }
+  return p;
+}
+
+void validate(const HopperBParams& p, const std::string& where) {
+  auto fail = [&](const std::string& key, const std::string& expected) {
+    throw InputError(where + ": parameter '" + key + "' = " + std::to_string(get_hopper_b_param(p, key)) +
+                     ": expected " + expected);
+  };
+  for (const auto& f : kFields)
+    if (!std::isfinite(p.*(f.member))) fail(f.key, "a finite number");
+  for (const char* key : {"M_m", "M_c", "M_Fr", "M_bs", "M_n", "J_m", "J_c", "J_bs", "added_mass", "c_k", "F_k",
+                          "c_a", "F_a"})
+    if (get_hopper_b_param(p, key) < 0) fail(key, "a non-negative value");
+  for (const char* key : {"pitch", "K_t", "R_m", "eta", "V_s", "eta_mc", "i_max", "k", "L_k0", "travel", "L0", "g"})
+    if (get_hopper_b_param(p, key) <= 0) fail(key, "a positive value");
+  if (p.M_T() <= 0) fail("M_Fr", "a positive frame mass (M_T > 0)");
+  if (p.eta > 1) fail("eta", "an efficiency in (0, 1]");
+  if (p.eta_mc > 1) fail("eta_mc", "an efficiency in (0, 1]");
+  if (p.precompression < 0 || p.precompression >= p.L_k0) fail("precompression", "0 <= precompression < L_k0");
+  if (p.travel >= p.Lk_max()) fail("travel", "travel < L_k0 - precompression (the spring cannot go below zero)");
+  if (p.L0 <= p.Lk_max()) fail("L0", "L0 > L_k0 - precompression (room for the fixed leg part)");
+}
+
+nlohmann::json to_json(const HopperBParams& p) {
+  nlohmann::json j;
+  for (const auto& f : kFields) j[f.key] = p.*(f.member);
+  j["N_bs"] = p.N_bs();
+  j["M_T"] = p.M_T();
+  j["M1"] = p.M1();
+  j["M2"] = p.M2();
+  return j;
+}
+
+Params hopper_b_slip_params(const HopperBParams& hb) {
+  Params p;
+  p.M = hb.M1();  // the sprung mass carried by the spring
+  p.m_f = 0.0;    // foot mass: TBD in Table IV
+  p.k = hb.k;
+  p.L0 = hb.L0;
+  p.L_f = hb.L0 - hb.Lk_max();
+  p.L_k0 = hb.L_k0;
+  p.g = hb.g;
+  p.Lk_min = hb.Lk_min();
+  const HopperBLimits lim = hopper_b_limits(hb);
+  p.v_max = lim.v_max;
+  p.a_max = lim.a_max;
+  return p;
+}
+
+}  // namespace seahop
