@@ -1,0 +1,130 @@
+// `seahop sysid simulate|fit`: synthetic drop-test logs and the joint Ceres fit (issue 5; docs/sysid.md).
+#include <iostream>
+#include <memory>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include "commands.h"
+#include "common.h"
+#include "seahop/models/errors.h"
+#include "seahop/models/io.h"
+#include "seahop/models/svg.h"
+#include "seahop/sysid/fit.h"
+#include "seahop/sysid/simulate.h"
+
+namespace seahop::cli {
+namespace {
+
+struct SimulateArgs {
+  std::string truth, added = "0,1.5", out = "drops";
+  sysid::SimulateOptions opt;
+  double duration = 3.0;  // mean log length [s]
+};
+
+struct FitArgs {
+  std::string manifest, out = ".";
+  bool json = false;
+  sysid::FitOptions opt;
+};
+
+void run_simulate(const SimulateArgs& a) {
+  sysid::DropTruth truth;
+  if (!a.truth.empty()) truth = sysid::load_drop_truth(a.truth);
+  sysid::SimulateOptions opt = a.opt;
+  opt.added_masses = parse_list(a.added, "--added-masses");
+  if (!(a.duration > 0.6)) throw InputError("--duration: expected a log length above 0.6 s");
+  opt.length_min = a.duration - 0.5;
+  opt.length_max = a.duration + 0.5;
+  const std::vector<sysid::SimulatedDrop> drops = sysid::simulate_drops(truth, opt);
+  ensure_directory(a.out);
+  std::vector<sysid::DropLog> logs;
+  SvgPlot plot("Synthetic drop tests (first log per added mass)", "t [s]", "leg compression [mm]");
+  const char* colors[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e"};
+  double last_mass = -1;
+  int series = 0;
+  nlohmann::json nuisance = nlohmann::json::array();
+  for (const auto& d : drops) {
+    write_text_file(a.out, d.log.file, sysid::drop_log_csv(d.log));
+    logs.push_back(d.log);
+    nuisance.push_back({{"file", d.log.file}, {"added_mass", d.log.added_mass}, {"t_release", d.t_release},
+                        {"height_offset", d.height_offset}});
+    if (d.log.added_mass != last_mass && series < 5) {
+      std::vector<Point2> pts;
+      for (size_t j = 0; j < d.log.size(); j += 2) pts.push_back({d.log.t[j], 1e3 * d.log.leg_compression[j]});
+      char label[64];
+      std::snprintf(label, sizeof label, "%s, +%.2f kg", d.log.file.c_str(), d.log.added_mass);
+      plot.line(pts, colors[series++], 1.0, label);
+      last_mass = d.log.added_mass;
+    }
+  }
+  nlohmann::json truth_json = {{"k", truth.k}, {"precompression", truth.precompression}, {"mass", truth.mass},
+                               {"damping", truth.damping}, {"friction", truth.friction}, {"g", truth.g},
+                               {"omega_n", std::sqrt(truth.k / truth.mass)},
+                               {"zeta", truth.damping / (2 * std::sqrt(truth.k * truth.mass))},
+                               {"seed", opt.seed}, {"logs", nuisance}};
+  write_text_file(a.out, "truth.json", dump_json(truth_json));
+  write_text_file(a.out, "drops.svg", svg_document({plot}));
+  // The manifest last: a folder with a manifest is complete.
+  write_text_file(a.out, "manifest.yaml", sysid::manifest_yaml(logs));
+  std::cerr << "wrote " << drops.size() << " logs and manifest.yaml to " << a.out << "\n";
+}
+
+void run_fit(const FitArgs& a) {
+  if (a.opt.noise < 0) throw InputError("--noise: expected a non-negative noise sigma [m]");
+  if (a.opt.huber < 0) throw InputError("--huber: expected a non-negative threshold [noise sigmas]");
+  if (a.opt.max_iterations < 1) throw InputError("--max-iterations: expected at least 1");
+  const std::vector<sysid::DropLog> logs = sysid::read_manifest(a.manifest);
+  const sysid::FitResult r = sysid::fit_drops(logs, a.opt);
+  const nlohmann::json j = sysid::to_json(r);
+  write_text_file(a.out, "fit.svg", sysid::fit_plot_svg(logs, r, a.opt.g));
+  write_json_result(j, a.out, "fit.json", a.json);
+  if (!a.json)
+    std::cerr << "fit " << to_string(r.status) << ", covariance " << to_string(r.covariance_status) << ": k = "
+              << r.k.value << " N/m, M = " << r.mass.value << " kg; wrote " << a.out << "/fit.json and fit.svg\n";
+}
+
+void add_sysid_commands(CLI::App& app) {
+  auto* sysid = app.add_subcommand("sysid", "System identification from Hopper B drop-test logs (Ceres)");
+  sysid->require_subcommand(1);
+
+  auto sa = std::make_shared<SimulateArgs>();
+  auto* sim = sysid->add_subcommand("simulate", "Write synthetic drop-test logs (CSV) and their manifest");
+  sim->add_option("--truth", sa->truth,
+                  "YAML truth: k [N/m], precompression [m], mass [kg], damping [N s/m] or zeta [-], friction [N], "
+                  "g [m/s^2] (default: Table V, zeta 0.13, friction 2 N)");
+  sim->add_option("--drops", sa->opt.drops_per_mass, "drops per added mass")->capture_default_str();
+  sim->add_option("--added-masses", sa->added, "comma-separated added masses [kg]")->capture_default_str();
+  sim->add_option("--rate", sa->opt.rate, "sample rate [Hz]")->capture_default_str();
+  sim->add_option("--quantization", sa->opt.quantization, "encoder resolution [m] (0: none)")->capture_default_str();
+  sim->add_option("--noise", sa->opt.noise, "Gaussian noise sigma per channel [m]")->capture_default_str();
+  sim->add_option("--spikes", sa->opt.spikes, "fraction of samples hit by an outlier spike of 0.5-5 mm [0-1)")
+      ->capture_default_str();
+  sim->add_option("--duration", sa->duration, "mean log length [s] (each log is +-0.5 s of it)")->capture_default_str();
+  sim->add_option("--seed", sa->opt.seed, "random seed (same seed, same logs)")->capture_default_str();
+  sim->add_option("--out", sa->out, "output folder (logs, manifest.yaml, truth.json, drops.svg)")->capture_default_str();
+  sim->callback([sa] { run_simulate(*sa); });
+
+  auto fa = std::make_shared<FitArgs>();
+  auto* fit = sysid->add_subcommand("fit", "Fit k, precompression, mass, damping, friction jointly over the logs");
+  fit->add_option("manifest", fa->manifest, "manifest YAML listing the logs and their added_mass [kg]")->required();
+  fit->add_flag("--json", fa->json, "also print the result JSON on stdout");
+  fit->add_option("--noise", fa->opt.noise,
+                  "measurement noise sigma [m]; 0: estimated, sigmas scaled by the residual variance")
+      ->capture_default_str();
+  fit->add_option("--huber", fa->opt.huber, "Huber threshold in noise sigmas, per sample (0: least squares; "
+                                            "e.g. 1.345 for logs with spikes)")
+      ->capture_default_str();
+  fit->add_option("--max-iterations", fa->opt.max_iterations, "Levenberg-Marquardt iteration limit")
+      ->capture_default_str();
+  fit->add_flag("--numeric-diff", fa->opt.numeric_diff, "central differences instead of autodiff (slower)");
+  fit->add_option("--nominal-mass", fa->opt.nominal_mass, "starting base mass [kg] when k and M are not separable")
+      ->capture_default_str();
+  fit->add_option("--out", fa->out, "output folder for fit.json and fit.svg")->capture_default_str();
+  fit->callback([fa] { run_fit(*fa); });
+}
+
+const bool registered = register_commands(&add_sysid_commands);
+
+}  // namespace
+}  // namespace seahop::cli

@@ -1,0 +1,35 @@
+#pragma once
+// Drop-test logs (paper Sec. V): one CSV per drop and a YAML manifest listing them with their added mass.
+//
+// CSV: a header line naming the columns; `t` [s], `body_height` [m] and `leg_compression` [m] are required
+// (any order), extra columns are ignored. Time must rise strictly; every value must be a finite number.
+// Manifest: `logs: [{file: drop_00.csv, added_mass: 0.0}, ...]` (flow or block style), paths relative to
+// the manifest, added_mass [kg] >= 0 over the base configuration.
+// Every reader throws seahop::InputError naming the file and line and what was expected: a fit never runs
+// on silently dropped data.
+#include <string>
+#include <vector>
+
+namespace seahop::sysid {
+
+// Fewer samples than this cannot pin a release time, an offset and a trajectory.
+constexpr size_t kMinLogSamples = 10;
+
+struct DropLog {
+  std::string file;       // as named in the manifest (or the path read)
+  double added_mass = 0;  // [kg]
+  std::vector<double> t;                // [s], strictly increasing
+  std::vector<double> body_height;      // [m], encoder frame (unknown offset per log)
+  std::vector<double> leg_compression;  // [m], spring compression from its stop
+  size_t size() const { return t.size(); }
+};
+
+DropLog read_drop_log(const std::string& path);
+// Reads the manifest and every log it lists.
+std::vector<DropLog> read_manifest(const std::string& path);
+
+// CSV text of a log (header t,body_height,leg_compression; %.9g) and a manifest's YAML text.
+std::string drop_log_csv(const DropLog& log);
+std::string manifest_yaml(const std::vector<DropLog>& logs);
+
+}  // namespace seahop::sysid

@@ -1,0 +1,86 @@
+#pragma once
+// Joint fit of the passive drop model (MODEL.md §6) to drop-test logs with Ceres: k, precompression, base
+// mass, viscous damping and Coulomb friction shared by all logs, plus per-log release time and body-height
+// offset. Residuals are model-minus-measured compression and body height at every sample, from the
+// templated exact piecewise-linear integrator (models/hopper_b_drop.h) differentiated by Ceres autodiff,
+// whitened by the measurement noise.
+//
+// Follows Ceres' own pattern: Options with documented defaults in, a Result that says what happened out;
+// numerical trouble (no convergence, rank-deficient covariance) is a status, never an exception or a NaN.
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <nlohmann/json_fwd.hpp>
+
+#include "seahop/sysid/drop_log.h"
+
+namespace seahop::sysid {
+
+struct FitOptions {
+  // Measurement noise sigma on each channel [m]. 0: estimated from the data (third differences), and the
+  // covariance is scaled by the fitted residual variance.
+  double noise = 0.0;
+  // Huber threshold in noise sigmas, applied per sample (0: plain least squares). 1.345 is the usual choice.
+  double huber = 0.0;
+  bool numeric_diff = false;  // central differences instead of autodiff (for the benchmark's comparison)
+  int max_iterations = 100;
+  bool compute_covariance = true;
+  int num_threads = 1;
+  double g = 9.81;            // [m/s^2]
+  double nominal_mass = 8.0;  // starting base mass [kg] when the added masses cannot separate k and M
+};
+
+struct Estimate {
+  double value = 0;
+  double sigma = 0;  // NaN when the covariance is unavailable (written as null)
+};
+
+enum class FitStatus { converged, no_convergence, failed };
+enum class CovarianceStatus { ok, rank_deficient, failed, not_computed };
+const char* to_string(FitStatus s);
+const char* to_string(CovarianceStatus s);
+
+struct LogFit {
+  std::string file;
+  double added_mass = 0;     // [kg]
+  double fit_percent = 0;    // 100 (1 - |model - data| / |data - mean(data)|), both channels
+  double rms = 0;            // RMS of model - data over both channels [m]
+  double t_release = 0;      // fitted release time [s]
+  double height_offset = 0;  // fitted body_height at full extension [m]
+};
+
+struct FitResult {
+  Estimate k, precompression, mass, damping, friction;  // [N/m], [m], [kg], [N s/m], [N]
+  Estimate omega_n, zeta;                                // sqrt(k/M) [rad/s], c / (2 sqrt(k M)) [-]
+  Eigen::Matrix<double, 5, 5> covariance;   // over (k, precompression, mass, damping, friction); NaN if none
+  Eigen::Matrix<double, 5, 5> correlation;
+  std::vector<LogFit> logs;
+  FitStatus status = FitStatus::failed;
+  CovarianceStatus covariance_status = CovarianceStatus::not_computed;
+  std::string message;        // Ceres' termination message / why the covariance is missing
+  int iterations = 0;
+  double time = 0;            // solver wall time [s]
+  double covariance_time = 0; // [s]
+  double noise = 0;           // whitening sigma used [m]
+  bool noise_given = false;
+  double residual_scale = 1;  // sigma of the whitened residuals (covariance scaled by its square)
+  double final_cost = 0;
+  int residuals = 0;
+};
+
+FitResult fit_drops(const std::vector<DropLog>& logs, const FitOptions& options = {});
+
+// Robust noise estimate over all logs and both channels: 1.4826 MAD(third difference) / sqrt(20) [m].
+double estimate_noise(const std::vector<DropLog>& logs);
+
+// Model compression for a log under a result (for plots and checks).
+std::vector<double> fitted_compression(const DropLog& log, const LogFit& lf, const FitResult& r, double g = 9.81);
+
+// JSON with the keys of issue 5 (k, precompression, mass, damping, friction, omega_n, zeta as {value, sigma};
+// correlation; logs; solver) plus units and the noise used.
+nlohmann::json to_json(const FitResult& r);
+// SVG: measured vs fitted compression for a few logs, and their residuals.
+std::string fit_plot_svg(const std::vector<DropLog>& logs, const FitResult& r, double g = 9.81);
+
+}  // namespace seahop::sysid

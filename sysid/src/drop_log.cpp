@@ -1,0 +1,169 @@
+#include "seahop/sysid/drop_log.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include <yaml-cpp/yaml.h>
+
+#include "seahop/models/config.h"
+#include "seahop/models/errors.h"
+
+namespace seahop::sysid {
+namespace {
+
+std::string trim(const std::string& s) {
+  const auto a = s.find_first_not_of(" \t\r");
+  if (a == std::string::npos) return "";
+  const auto b = s.find_last_not_of(" \t\r");
+  return s.substr(a, b - a + 1);
+}
+
+std::vector<std::string> split_csv(const std::string& line) {
+  std::vector<std::string> out;
+  std::stringstream ss(line);
+  std::string item;
+  while (std::getline(ss, item, ',')) out.push_back(trim(item));
+  if (!line.empty() && line.back() == ',') out.push_back("");
+  return out;
+}
+
+std::string fmt(double v) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.9g", v);
+  return buf;
+}
+
+}  // namespace
+
+DropLog read_drop_log(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path + ": cannot open drop log");
+  DropLog log;
+  log.file = path;
+  std::string line;
+  size_t lineno = 0;
+  // Header: the first non-empty line.
+  std::vector<std::string> header;
+  while (std::getline(in, line)) {
+    ++lineno;
+    if (!trim(line).empty()) {
+      header = split_csv(line);
+      break;
+    }
+  }
+  if (header.empty()) throw InputError(path + ": empty file: expected a header line 't,body_height,leg_compression'");
+  const char* required[3] = {"t", "body_height", "leg_compression"};
+  int col[3] = {-1, -1, -1};
+  for (int r = 0; r < 3; ++r)
+    for (size_t c = 0; c < header.size(); ++c)
+      if (header[c] == required[r]) {
+        if (col[r] >= 0)
+          throw InputError(path + ":" + std::to_string(lineno) + ": column '" + required[r] + "' appears twice");
+        col[r] = int(c);
+      }
+  for (int r = 0; r < 3; ++r)
+    if (col[r] < 0)
+      throw InputError(path + ":" + std::to_string(lineno) + ": missing column '" + required[r] +
+                       "' (expected a header with t, body_height, leg_compression)");
+  const size_t header_line = lineno;
+  while (std::getline(in, line)) {
+    ++lineno;
+    if (trim(line).empty()) continue;
+    const std::vector<std::string> f = split_csv(line);
+    const std::string where = path + ":" + std::to_string(lineno);
+    if (f.size() != header.size())
+      throw InputError(where + ": expected " + std::to_string(header.size()) + " comma-separated fields (as in the header), got " +
+                       std::to_string(f.size()));
+    double v[3];
+    for (int r = 0; r < 3; ++r) v[r] = parse_number(f[size_t(col[r])], where + ": column '" + required[r] + "'");
+    if (!log.t.empty()) {
+      if (v[0] == log.t.back())
+        throw InputError(where + ": duplicate time t = " + fmt(v[0]) + " s (expected strictly increasing time)");
+      if (v[0] < log.t.back())
+        throw InputError(where + ": time goes backwards, t = " + fmt(v[0]) + " s after " + fmt(log.t.back()) +
+                         " s (expected strictly increasing time)");
+    }
+    log.t.push_back(v[0]);
+    log.body_height.push_back(v[1]);
+    log.leg_compression.push_back(v[2]);
+  }
+  if (log.size() < kMinLogSamples)
+    throw InputError(path + ":" + std::to_string(header_line) + ": only " + std::to_string(log.size()) +
+                     " samples: expected at least " + std::to_string(kMinLogSamples));
+  return log;
+}
+
+std::vector<DropLog> read_manifest(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path + ": cannot open manifest");
+  YAML::Node root;
+  try {
+    root = YAML::Load(in);
+  } catch (const YAML::Exception& e) {
+    throw InputError(path + ":" + std::to_string(e.mark.line + 1) + ": malformed YAML: " + e.msg);
+  }
+  auto line_of = [](const YAML::Node& n) { return std::to_string(n.Mark().line + 1); };
+  if (!root.IsMap() || !root["logs"])
+    throw InputError(path + ": expected a mapping with key 'logs: [{file: NAME.csv, added_mass: KG}, ...]'");
+  for (const auto& kv : root)
+    if (kv.first.as<std::string>() != "logs")
+      throw InputError(path + ":" + line_of(kv.first) + ": unknown key '" + kv.first.as<std::string>() +
+                       "' (expected only 'logs')");
+  const YAML::Node list = root["logs"];
+  if (!list.IsSequence() || list.size() == 0)
+    throw InputError(path + ":" + line_of(list) + ": key 'logs': expected a non-empty list of {file, added_mass}");
+  const std::filesystem::path base = std::filesystem::path(path).parent_path();
+  std::vector<DropLog> logs;
+  std::set<std::string> seen;
+  for (const auto& entry : list) {
+    const std::string where = path + ":" + line_of(entry);
+    if (!entry.IsMap()) throw InputError(where + ": expected an entry {file: NAME.csv, added_mass: KG}");
+    std::string file;
+    double added = 0;
+    bool has_file = false, has_mass = false;
+    for (const auto& kv : entry) {
+      const std::string key = kv.first.as<std::string>();
+      const std::string kwhere = path + ":" + line_of(kv.first) + ": key '" + key + "'";
+      if (!kv.second.IsScalar()) throw InputError(kwhere + ": expected a scalar");
+      if (key == "file") {
+        file = kv.second.Scalar();
+        has_file = !file.empty();
+      } else if (key == "added_mass") {
+        added = parse_number(kv.second.Scalar(), kwhere + " [kg]");
+        if (added < 0) throw InputError(kwhere + ": added mass " + kv.second.Scalar() + " kg: expected >= 0");
+        has_mass = true;
+      } else {
+        throw InputError(kwhere + ": unknown key (expected 'file' and 'added_mass')");
+      }
+    }
+    if (!has_file) throw InputError(where + ": missing key 'file' (expected the log's CSV path)");
+    if (!has_mass) throw InputError(where + ": log '" + file + "': missing key 'added_mass' [kg]");
+    if (!seen.insert(file).second) throw InputError(where + ": log '" + file + "' is listed twice");
+    const std::filesystem::path full = std::filesystem::path(file).is_absolute() ? std::filesystem::path(file) : base / file;
+    if (!std::filesystem::is_regular_file(full))
+      throw InputError(where + ": log '" + file + "': no such file " + full.string());
+    DropLog log = read_drop_log(full.string());
+    log.file = file;  // as the manifest names it (results refer to it so)
+    log.added_mass = added;
+    logs.push_back(std::move(log));
+  }
+  return logs;
+}
+
+std::string drop_log_csv(const DropLog& log) {
+  std::string s = "t,body_height,leg_compression\n";
+  for (size_t j = 0; j < log.size(); ++j)
+    s += fmt(log.t[j]) + "," + fmt(log.body_height[j]) + "," + fmt(log.leg_compression[j]) + "\n";
+  return s;
+}
+
+std::string manifest_yaml(const std::vector<DropLog>& logs) {
+  std::string s = "# Drop-test manifest: paths relative to this file, added_mass in kg over the base.\nlogs:\n";
+  for (const auto& l : logs) s += "  - {file: " + l.file + ", added_mass: " + fmt(l.added_mass) + "}\n";
+  return s;
+}
+
+}  // namespace seahop::sysid

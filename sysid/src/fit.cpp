@@ -1,0 +1,250 @@
+#include "seahop/sysid/fit.h"
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <cstdio>
+#include <cstdlib>
+
+#include <ceres/ceres.h>
+
+#include "drop_residual.h"
+#include "fit_initial.h"
+#include "seahop/models/hopper_b_drop.h"
+
+namespace seahop::sysid {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// Ceres reports a rank-deficient Jacobian through glog at ERROR level; the result carries it as a status,
+// so the log line is held back while the covariance is computed.
+struct QuietGlog {
+  int saved = FLAGS_minloglevel;
+  QuietGlog() { FLAGS_minloglevel = 3; }
+  ~QuietGlog() { FLAGS_minloglevel = saved; }
+};
+
+ceres::CostFunction* make_cost(const DropResidual& f, int num_residuals, bool numeric) {
+  if (numeric)
+    return new ceres::NumericDiffCostFunction<DropResidual, ceres::CENTRAL, ceres::DYNAMIC, 5, 2>(
+        new DropResidual(f), ceres::TAKE_OWNERSHIP, num_residuals);
+  return new ceres::AutoDiffCostFunction<DropResidual, ceres::DYNAMIC, 5, 2>(new DropResidual(f), num_residuals);
+}
+
+DropParams<double> physical(const double* theta, double added, double g) {
+  return {theta[0] * kPhysScale[0], theta[1] * kPhysScale[1], theta[2] * kPhysScale[2] + added,
+          theta[3] * kPhysScale[3], theta[4] * kPhysScale[4], g};
+}
+
+}  // namespace
+
+const char* to_string(FitStatus s) {
+  switch (s) {
+    case FitStatus::converged: return "converged";
+    case FitStatus::no_convergence: return "no_convergence";
+    case FitStatus::failed: return "failed";
+  }
+  return "unknown";
+}
+
+const char* to_string(CovarianceStatus s) {
+  switch (s) {
+    case CovarianceStatus::ok: return "ok";
+    case CovarianceStatus::rank_deficient: return "rank_deficient";
+    case CovarianceStatus::failed: return "failed";
+    case CovarianceStatus::not_computed: return "not_computed";
+  }
+  return "unknown";
+}
+
+double estimate_noise(const std::vector<DropLog>& logs) {
+  // Third differences remove a smooth trajectory (their signal part is ~ x''' dt^3, < 1e-7 m here) and leave
+  // white noise with variance (1 + 9 + 9 + 1) sigma^2; the median makes it robust to spikes.
+  std::vector<double> d3;
+  for (const DropLog& log : logs)
+    for (const std::vector<double>* ch : {&log.leg_compression, &log.body_height}) {
+      const std::vector<double>& x = *ch;
+      for (size_t j = 3; j < x.size(); ++j) d3.push_back(std::abs(x[j] - 3 * x[j - 1] + 3 * x[j - 2] - x[j - 3]));
+    }
+  return 1.4826 * median(d3) / std::sqrt(20.0);
+}
+
+std::vector<double> fitted_compression(const DropLog& log, const LogFit& lf, const FitResult& r, double g) {
+  const double theta[5] = {r.k.value / kPhysScale[0], r.precompression.value / kPhysScale[1],
+                           r.mass.value / kPhysScale[2], r.damping.value / kPhysScale[3],
+                           r.friction.value / kPhysScale[4]};
+  return drop_compression(log.t, lf.t_release, physical(theta, log.added_mass, g));
+}
+
+FitResult fit_drops(const std::vector<DropLog>& logs, const FitOptions& opt) {
+  FitResult r;
+  r.covariance.setConstant(kNaN);
+  r.correlation.setConstant(kNaN);
+  r.k.sigma = r.precompression.sigma = r.mass.sigma = r.damping.sigma = r.friction.sigma = kNaN;
+  r.omega_n.sigma = r.zeta.sigma = kNaN;
+  if (logs.empty()) {
+    r.message = "no logs to fit";
+    return r;
+  }
+  r.noise_given = opt.noise > 0;
+  r.noise = r.noise_given ? opt.noise : estimate_noise(logs);
+  if (!(r.noise > 0)) r.noise = 1e-6;  // noise-free data (tests): any positive whitening scale will do
+  const InitialGuess ig = initial_guess(logs, r.noise, opt.g, opt.nominal_mass);
+  if (std::getenv("SEAHOP_SYSID_DEBUG")) {
+    std::fprintf(stderr, "init k %g p %g M %g c %g Fc %g\n", ig.k, ig.p, ig.M, ig.c, ig.F_c);
+    for (size_t i = 0; i < logs.size(); ++i) std::fprintf(stderr, "  %zu tr %g h %g\n", i, ig.t_release[i], ig.height_offset[i]);
+  }
+
+  double theta[5] = {ig.k / kPhysScale[0], ig.p / kPhysScale[1], ig.M / kPhysScale[2], ig.c / kPhysScale[3],
+                     ig.F_c / kPhysScale[4]};
+  std::vector<std::array<double, 2>> nuisance(logs.size());
+  ceres::Problem::Options po;
+  ceres::Problem problem(po);
+  int n_res = 0;
+  for (size_t i = 0; i < logs.size(); ++i) {
+    nuisance[i] = {ig.t_release[i], ig.height_offset[i]};
+    const DropResidual f{&logs[i], 1.0 / r.noise, opt.huber, opt.g};
+    const int nr = int(2 * logs[i].size());
+    n_res += nr;
+    problem.AddResidualBlock(make_cost(f, nr, opt.numeric_diff), nullptr, theta, nuisance[i].data());
+  }
+  r.residuals = n_res;
+  // Physical bounds: positive stiffness and mass, non-negative losses (keeps the model's "no return to the
+  // stop" property, see docs/sysid.md).
+  problem.SetParameterLowerBound(theta, 0, 1e-3);
+  problem.SetParameterLowerBound(theta, 2, 1e-3);
+  problem.SetParameterLowerBound(theta, 3, 0.0);
+  problem.SetParameterLowerBound(theta, 4, 0.0);
+
+  ceres::Solver::Options so;
+  so.minimizer_type = ceres::TRUST_REGION;
+  so.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
+  so.linear_solver_type = ceres::DENSE_SCHUR;  // eliminates the per-log blocks: a 5x5 reduced system
+  so.max_num_iterations = opt.max_iterations;
+  so.num_threads = opt.num_threads;
+  so.function_tolerance = 1e-12;
+  so.gradient_tolerance = 1e-12;
+  so.parameter_tolerance = 1e-12;
+  so.logging_type = ceres::SILENT;
+  so.minimizer_progress_to_stdout = false;
+  ceres::Solver::Summary summary;
+  const auto t0 = std::chrono::steady_clock::now();
+  ceres::Solve(so, &problem, &summary);
+  r.time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  r.iterations = int(summary.iterations.size()) - 1;
+  r.message = summary.message;
+  r.final_cost = summary.final_cost;
+  switch (summary.termination_type) {
+    case ceres::CONVERGENCE: r.status = FitStatus::converged; break;
+    case ceres::NO_CONVERGENCE: r.status = FitStatus::no_convergence; break;
+    default: r.status = FitStatus::failed; break;
+  }
+  bool finite = std::isfinite(summary.final_cost);
+  for (double v : theta) finite = finite && std::isfinite(v);
+  if (!finite) {
+    r.status = FitStatus::failed;
+    r.message = "non-finite parameters or cost: " + r.message;
+    return r;
+  }
+
+  r.k.value = theta[0] * kPhysScale[0];
+  r.precompression.value = theta[1] * kPhysScale[1];
+  r.mass.value = theta[2] * kPhysScale[2];
+  r.damping.value = theta[3] * kPhysScale[3];
+  r.friction.value = theta[4] * kPhysScale[4];
+  r.omega_n.value = std::sqrt(r.k.value / r.mass.value);
+  r.zeta.value = r.damping.value / (2.0 * std::sqrt(r.k.value * r.mass.value));
+
+  // Per-log quality, and the raw whitened residuals for the scale estimate.
+  std::vector<double> abs_white;
+  double sum_sq_white = 0;
+  for (size_t i = 0; i < logs.size(); ++i) {
+    const DropLog& log = logs[i];
+    const std::vector<double> x = drop_compression(log.t, nuisance[i][0], physical(theta, log.added_mass, opt.g));
+    double mc = 0, mb = 0;
+    for (size_t j = 0; j < log.size(); ++j) mc += log.leg_compression[j], mb += log.body_height[j];
+    mc /= log.size();
+    mb /= log.size();
+    double ss_res = 0, ss_tot = 0;
+    for (size_t j = 0; j < log.size(); ++j) {
+      const double rc = x[j] - log.leg_compression[j];
+      const double rb = nuisance[i][1] - x[j] - log.body_height[j];
+      ss_res += rc * rc + rb * rb;
+      ss_tot += std::pow(log.leg_compression[j] - mc, 2) + std::pow(log.body_height[j] - mb, 2);
+      abs_white.push_back(std::abs(rc) / r.noise);
+      abs_white.push_back(std::abs(rb) / r.noise);
+      sum_sq_white += (rc * rc + rb * rb) / (r.noise * r.noise);
+    }
+    LogFit lf;
+    lf.file = log.file;
+    lf.added_mass = log.added_mass;
+    lf.rms = std::sqrt(ss_res / (2.0 * log.size()));
+    lf.fit_percent = ss_tot > 0 ? 100.0 * (1.0 - std::sqrt(ss_res / ss_tot)) : 0.0;
+    lf.t_release = nuisance[i][0];
+    lf.height_offset = nuisance[i][1];
+    r.logs.push_back(lf);
+  }
+  const int dof = std::max(1, n_res - 5 - 2 * int(logs.size()));
+  // Residual variance: plain least squares uses the mean square; with Huber the robust MAD scale, so spikes
+  // do not inflate the sigmas of a fit that has already down-weighted them.
+  r.residual_scale = opt.huber > 0 ? 1.4826 * median(abs_white) : std::sqrt(sum_sq_white / dof);
+
+  if (!opt.compute_covariance) return r;
+  ceres::Covariance::Options co;
+  co.algorithm_type = ceres::SPARSE_QR;
+  co.sparse_linear_algebra_library_type = ceres::IsSparseLinearAlgebraLibraryTypeAvailable(ceres::SUITE_SPARSE)
+                                              ? ceres::SUITE_SPARSE
+                                              : ceres::EIGEN_SPARSE;
+  co.num_threads = opt.num_threads;
+  ceres::Covariance covariance(co);
+  const std::vector<std::pair<const double*, const double*>> blocks{{theta, theta}};
+  const auto c0 = std::chrono::steady_clock::now();
+  bool ok;
+  {
+    QuietGlog quiet;
+    ok = covariance.Compute(blocks, &problem);
+  }
+  double c[25];
+  if (ok) ok = covariance.GetCovarianceBlock(theta, theta, c);
+  r.covariance_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - c0).count();
+  if (!ok) {
+    r.covariance_status = CovarianceStatus::rank_deficient;
+    r.message += "; covariance: the Jacobian is rank deficient (with a single added mass k and M are not "
+                 "separable: only k/M, c/M, F_c/M and the precompression are)";
+    return r;
+  }
+  const double s2 = r.noise_given ? 1.0 : r.residual_scale * r.residual_scale;
+  Eigen::Matrix<double, 5, 5> C;
+  for (int a = 0; a < 5; ++a)
+    for (int b = 0; b < 5; ++b) C(a, b) = c[5 * a + b] * kPhysScale[a] * kPhysScale[b] * s2;
+  bool good = C.allFinite();
+  for (int a = 0; a < 5; ++a) good = good && C(a, a) > 0;
+  if (!good) {
+    r.covariance_status = CovarianceStatus::failed;
+    r.message += "; covariance: non-finite or non-positive variances";
+    return r;
+  }
+  r.covariance_status = CovarianceStatus::ok;
+  r.covariance = C;
+  for (int a = 0; a < 5; ++a)
+    for (int b = 0; b < 5; ++b) r.correlation(a, b) = C(a, b) / std::sqrt(C(a, a) * C(b, b));
+  r.k.sigma = std::sqrt(C(0, 0));
+  r.precompression.sigma = std::sqrt(C(1, 1));
+  r.mass.sigma = std::sqrt(C(2, 2));
+  r.damping.sigma = std::sqrt(C(3, 3));
+  r.friction.sigma = std::sqrt(C(4, 4));
+  // Delta method for the derived quantities (gradients over k, p, M, c, F_c).
+  const double k = r.k.value, M = r.mass.value;
+  Eigen::Matrix<double, 5, 1> gw, gz;
+  gw << 0.5 / std::sqrt(k * M), 0, -0.5 * std::sqrt(k) / std::pow(M, 1.5), 0, 0;
+  gz << -0.5 * r.zeta.value / k, 0, -0.5 * r.zeta.value / M, 0.5 / std::sqrt(k * M), 0;
+  r.omega_n.sigma = std::sqrt(gw.dot(C * gw));
+  r.zeta.sigma = std::sqrt(gz.dot(C * gz));
+  return r;
+}
+
+}  // namespace seahop::sysid

@@ -1,0 +1,122 @@
+#include "seahop/sysid/simulate.h"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+
+#include <yaml-cpp/yaml.h>
+
+#include "seahop/models/config.h"
+#include "seahop/models/errors.h"
+#include "seahop/models/hopper_b_drop.h"
+#include "seahop/sysid/random.h"
+
+namespace seahop::sysid {
+
+void validate(const DropTruth& t, const std::string& where) {
+  auto fail = [&](const std::string& key, double v, const std::string& expected) {
+    throw InputError(where + ": key '" + key + "' = " + std::to_string(v) + ": expected " + expected);
+  };
+  if (!(t.k > 0)) fail("k", t.k, "a positive stiffness [N/m]");
+  if (!(t.mass > 0)) fail("mass", t.mass, "a positive mass [kg]");
+  if (!(t.damping >= 0)) fail("damping", t.damping, "a non-negative damping [N s/m]");
+  if (!(t.friction >= 0)) fail("friction", t.friction, "a non-negative Coulomb friction [N]");
+  if (!(t.g > 0)) fail("g", t.g, "positive gravity [m/s^2]");
+  if (!std::isfinite(t.precompression)) fail("precompression", t.precompression, "a finite length [m]");
+}
+
+DropTruth load_drop_truth(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path + ": cannot open truth file");
+  YAML::Node root;
+  try {
+    root = YAML::Load(in);
+  } catch (const YAML::Exception& e) {
+    throw InputError(path + ":" + std::to_string(e.mark.line + 1) + ": malformed YAML: " + e.msg);
+  }
+  if (!root.IsMap())
+    throw InputError(path + ": expected a mapping of k, precompression, mass, damping|zeta, friction, g");
+  DropTruth t;
+  bool has_damping = false, has_zeta = false;
+  double zeta = 0;
+  for (const auto& kv : root) {
+    const std::string key = kv.first.as<std::string>();
+    const std::string where = path + ":" + std::to_string(kv.first.Mark().line + 1) + ": key '" + key + "'";
+    if (!kv.second.IsScalar()) throw InputError(where + ": expected a number");
+    const double v = parse_number(kv.second.Scalar(), where);
+    if (key == "k") t.k = v;
+    else if (key == "precompression") t.precompression = v;
+    else if (key == "mass") t.mass = v;
+    else if (key == "damping") { t.damping = v; has_damping = true; }
+    else if (key == "zeta") { zeta = v; has_zeta = true; }
+    else if (key == "friction") t.friction = v;
+    else if (key == "g") t.g = v;
+    else throw InputError(where + ": unknown key (expected k, precompression, mass, damping or zeta, friction, g)");
+    if (key == "mass" && v <= 0) throw InputError(where + ": mass " + kv.second.Scalar() + " kg: expected > 0");
+  }
+  if (has_damping && has_zeta) throw InputError(path + ": give either 'damping' or 'zeta', not both");
+  if (has_zeta) {
+    if (zeta < 0) throw InputError(path + ": key 'zeta': expected a non-negative damping ratio");
+    t.damping = 2.0 * zeta * std::sqrt(t.k * t.mass);
+  }
+  validate(t, path);
+  return t;
+}
+
+void validate(const SimulateOptions& o) {
+  auto fail = [](const std::string& what) { throw InputError(what); };
+  if (o.drops_per_mass < 1) fail("--drops " + std::to_string(o.drops_per_mass) + ": expected at least 1 drop per mass");
+  if (o.added_masses.empty()) fail("--added-masses: expected at least one added mass [kg]");
+  for (double m : o.added_masses)
+    if (!(m >= 0) || !std::isfinite(m)) fail("--added-masses: " + std::to_string(m) + " kg: expected >= 0");
+  if (!(o.rate > 0) || !std::isfinite(o.rate)) fail("--rate: expected a positive sample rate [Hz]");
+  if (!(o.quantization >= 0)) fail("--quantization: expected a non-negative resolution [m]");
+  if (!(o.noise >= 0)) fail("--noise: expected a non-negative noise sigma [m]");
+  if (!(o.spikes >= 0 && o.spikes < 1)) fail("--spikes: expected a fraction in [0, 1)");
+  if (!(o.hold_min > 0 && o.hold_max >= o.hold_min)) fail("hold time: expected 0 < min <= max [s]");
+  if (!(o.length_min > o.hold_max && o.length_max >= o.length_min))
+    fail("--duration: expected log lengths longer than the hold before release [s]");
+  if (o.length_max * o.rate > 1e7) fail("--duration/--rate: more than 1e7 samples per log");
+}
+
+std::vector<SimulatedDrop> simulate_drops(const DropTruth& truth, const SimulateOptions& opt) {
+  validate(truth, "truth");
+  validate(opt);
+  Rng rng(opt.seed);
+  std::vector<SimulatedDrop> out;
+  const double dt = 1.0 / opt.rate;
+  auto measure = [&](double v) {
+    v += opt.noise * rng.normal();
+    if (opt.spikes > 0 && rng.uniform() < opt.spikes)
+      v += (rng.uniform() < 0.5 ? -1.0 : 1.0) * rng.uniform(opt.spike_min, opt.spike_max);
+    return opt.quantization > 0 ? opt.quantization * std::round(v / opt.quantization) : v;
+  };
+  int index = 0;
+  for (double added : opt.added_masses) {
+    for (int d = 0; d < opt.drops_per_mass; ++d, ++index) {
+      SimulatedDrop s;
+      s.t_release = rng.uniform(opt.hold_min, opt.hold_max);
+      s.height_offset = rng.uniform(opt.height_min, opt.height_max);
+      const double length = rng.uniform(opt.length_min, opt.length_max);
+      const size_t n = size_t(std::floor(length / dt)) + 1;
+      s.log.t.resize(n);
+      for (size_t j = 0; j < n; ++j) s.log.t[j] = double(j) * dt;
+      DropParams<double> p{truth.k, truth.precompression, truth.mass + added, truth.damping, truth.friction, truth.g};
+      const std::vector<double> x = drop_compression(s.log.t, s.t_release, p);
+      s.log.body_height.resize(n);
+      s.log.leg_compression.resize(n);
+      for (size_t j = 0; j < n; ++j) {
+        s.log.body_height[j] = measure(s.height_offset - x[j]);
+        s.log.leg_compression[j] = measure(x[j]);
+      }
+      char name[32];
+      std::snprintf(name, sizeof name, "drop_%02d.csv", index);
+      s.log.file = name;
+      s.log.added_mass = added;
+      out.push_back(std::move(s));
+    }
+  }
+  return out;
+}
+
+}  // namespace seahop::sysid
