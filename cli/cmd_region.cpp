@@ -14,6 +14,7 @@ namespace {
 struct CompareOptions {
   std::string file_a, file_b;
   RegionSelector select;
+  std::string family_b, limit_b;  // empty: as for A
 };
 
 void add_region_commands(CLI::App& app) {
@@ -35,9 +36,16 @@ void add_region_commands(CLI::App& app) {
   cmp->add_option("--limit", opts->select.limit, "spring-limit setting taken from a region.json")
       ->check(CLI::IsMember({"no_limit", "limit"}))
       ->capture_default_str();
+  cmp->add_option("--family-b", opts->family_b, "family taken from B if it is a region.json (default: --family)")
+      ->check(CLI::IsMember({"unit", "ramp", "accel"}));
+  cmp->add_option("--limit-b", opts->limit_b, "spring-limit setting taken from B (default: --limit)")
+      ->check(CLI::IsMember({"no_limit", "limit"}));
   cmp->callback([opts] {
+    RegionSelector select_b = opts->select;
+    if (!opts->family_b.empty()) select_b.family = opts->family_b;
+    if (!opts->limit_b.empty()) select_b.limit = opts->limit_b;
     const Region a = read_region_file(opts->file_a, opts->select);
-    const Region b = read_region_file(opts->file_b, opts->select);
+    const Region b = read_region_file(opts->file_b, select_b);
     std::cout << dump_json(to_json(compare_regions(a, b)));
   });
 }

@@ -163,17 +163,33 @@ Region Region::concave_hull(const std::vector<Point2>& points, double alpha) {
     return single_piece(ring, alpha);
   }
 
-  // Automatic: the smallest spectrum alpha with one solid component holding every point, times the safety
-  // factor, then up the spectrum until the boundary is one simple ring. The largest spectrum value makes
-  // every Delaunay face interior, i.e. the convex hull, so the loop ends.
-  double a = smallest_connecting_alpha(as) * kAlphaSafetyFactor;
-  for (;;) {
+  // Automatic (docs/regions.md): a0 = the smallest alpha giving one solid component that holds every point,
+  // times the safety factor. If the boundary at a0 is not one simple ring (a hole, or two parts touching at
+  // a vertex), search the alpha spectrum above a0: gallop (indices i0, i0+1, i0+3, i0+7, ...) to the first
+  // value that works, then bisect back between it and the last value that failed. O(log n) shapes instead
+  // of a linear walk. The last spectrum value makes every Delaunay face interior (the convex hull), so a
+  // value that works always exists.
+  const auto works = [&](double a) {
     as.set_alpha(a);
-    if (chain_boundary(as, &ring) && simple()) return single_piece(ring, a);
-    auto up = as.alpha_upper_bound(a);
-    if (up == as.alpha_end()) return empty(RegionStatus::not_simple);
-    a = *up;
+    return chain_boundary(as, &ring) && simple();
+  };
+  const double a0 = smallest_connecting_alpha(as) * kAlphaSafetyFactor;
+  if (works(a0)) return single_piece(ring, a0);
+  const auto first = as.alpha_upper_bound(a0), end = as.alpha_end();  // spectrum values above a0
+  if (first == end) return empty(RegionStatus::not_simple);
+  const std::ptrdiff_t n = end - first;
+  std::ptrdiff_t lo = -1, hi = 0;  // index -1 stands for a0 (failed)
+  for (std::ptrdiff_t step = 1; !works(first[hi]); step *= 2) {
+    if (hi == n - 1) return empty(RegionStatus::not_simple);  // not even the convex hull: cannot happen
+    lo = hi;
+    hi = std::min(hi + step, n - 1);
   }
+  while (hi - lo > 1) {
+    const std::ptrdiff_t mid = lo + (hi - lo) / 2;
+    (works(first[mid]) ? hi : lo) = mid;
+  }
+  works(first[hi]);  // leave `ring` at the chosen alpha
+  return single_piece(ring, first[hi]);
 }
 
 bool Region::contains(double x, double y) const {

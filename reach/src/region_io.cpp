@@ -148,7 +148,7 @@ Region read_region_file(const std::string& path, const RegionSelector& sel) {
   json doc;
   try {
     doc = json::parse(text.str());
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // syntax errors, and numbers out of range such as 1e400
     throw InputError(path + ": not valid JSON: " + e.what());
   }
   return region_from_document(doc, path, sel);

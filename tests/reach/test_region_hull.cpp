@@ -108,6 +108,42 @@ TEST(RegionHull, ConcaveHullOfJitteredDiskApproachesTheDisk) {
   for (const auto& [x, y] : pts) EXPECT_TRUE(concave.contains(x, y));
 }
 
+TEST(RegionHull, ConcaveHullFillsHolesInsteadOfReturningThem) {
+  // Grid of the unit square with the points strictly inside [0.3, 0.7]^2 removed: at the connecting alpha the
+  // shape has a hole; the rule raises alpha until the boundary is one ring, which here is the whole square.
+  std::vector<Point2> pts;
+  for (int i = 0; i <= 20; ++i)
+    for (int j = 0; j <= 20; ++j) {
+      const double x = 0.05 * i, y = 0.05 * j;
+      const bool in_hole = x > 0.3 + 1e-9 && x < 0.7 - 1e-9 && y > 0.3 + 1e-9 && y < 0.7 - 1e-9;
+      if (!in_hole) pts.emplace_back(x, y);
+    }
+  const Region r = Region::concave_hull(pts);
+  ASSERT_EQ(r.status(), RegionStatus::ok);
+  EXPECT_NEAR(r.area(), 1.0, 1e-12);
+  EXPECT_TRUE(r.contains(0.5, 0.5));
+  ASSERT_TRUE(r.alpha().has_value());
+  EXPECT_GT(*r.alpha(), Region::kAlphaSafetyFactor * 0.05 * 0.05 / 2);  // raised above the start value
+  EXPECT_LE(*r.alpha(), 0.2 * 0.2 * 2 + 1e-12);  // a hole-spanning disc of radius <= 0.2 sqrt 2 suffices
+}
+
+TEST(RegionHull, ConcaveHullBridgesSeparateClusters) {
+  // Two grid blocks 0.3 apart (spacing 0.05): the automatic alpha must join them into one simple polygon.
+  std::vector<Point2> pts;
+  for (int i = 0; i <= 10; ++i)
+    for (int j = 0; j <= 10; ++j) {
+      pts.emplace_back(0.05 * i, 0.05 * j);
+      pts.emplace_back(0.8 + 0.05 * i, 0.05 * j);
+    }
+  const Region r = Region::concave_hull(pts);
+  ASSERT_EQ(r.status(), RegionStatus::ok);
+  EXPECT_EQ(r.pieces().size(), 1u);
+  EXPECT_TRUE(is_simple(r.boundary()));
+  for (const auto& [x, y] : pts) EXPECT_TRUE(r.contains(x, y));
+  EXPECT_GE(r.area(), 2 * 0.25 - 1e-12);
+  EXPECT_LE(r.area(), Region::convex_hull(pts).area() + 1e-12);
+}
+
 TEST(RegionHull, ExplicitAlphaIsUsedAsGiven) {
   const auto pts = l_shape_points(0.05);
   // Large alpha: the notch disc does not fit, the hull is convex.

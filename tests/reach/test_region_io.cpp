@@ -117,9 +117,12 @@ TEST(RegionFiles, MissingAndMalformedFiles) {
   EXPECT_EQ(input_error([&] { read_region_file(missing); }), missing + ": cannot open region file");
   const std::string bad = temp_file("bad.json", "{\"vertices\": [[0, 0], ");
   EXPECT_EQ(input_error([&] { read_region_file(bad); }).rfind(bad + ": not valid JSON", 0), 0u);
+  const std::string huge = temp_file("huge.json", R"({"vertices": [[0, 0], [1e400, 1], [1, 0]]})");
+  EXPECT_EQ(input_error([&] { read_region_file(huge); }).rfind(huge + ": not valid JSON", 0), 0u);
   const std::string good = temp_file("good.json", R"({"boundary": {"vertices": [[0,0],[3,0],[3,1]], "area": 1.5}})");
   EXPECT_EQ(read_region_file(good).area(), 1.5);
   std::remove(bad.c_str());
+  std::remove(huge.c_str());
   std::remove(good.c_str());
 }
 
