@@ -25,11 +25,30 @@ T huber_transform(const T& r, double d) {
   return value_of(r) > 0 ? s : T(-s);
 }
 
+// Rounding to a grid of step Q after Gaussian noise of sigma s leaves a bias that depends on where the true
+// value sits in its cell: E[Q(v + n)] = v + sum_k (Q / (pi k)) (-1)^k exp(-2 pi^2 k^2 s^2 / Q^2) sin(2 pi k v / Q).
+// It pulls readings towards grid points, most visibly where the signal starts on one (the release from the
+// stop) and dwells (turnarounds, rest). Three terms suffice for s >= Q / 4 (the next is below 1e-7 Q).
+constexpr double kMinDitherRatio = 0.25;
+template <class T>
+T dithered_mean(const T& v, double step, double sigma) {
+  using std::sin;
+  if (step <= 0.0) return v;
+  T out = v;
+  for (int k = 1; k <= 3; ++k) {
+    const double amp = (step / (M_PI * k)) * (k % 2 ? -1.0 : 1.0) * std::exp(-2.0 * M_PI * M_PI * k * k * sigma * sigma / (step * step));
+    out += amp * sin((2.0 * M_PI * k / step) * v);
+  }
+  return out;
+}
+
 struct DropResidual {
   const DropLog* log;
   double inv_sigma;  // whitening 1 / noise [1/m]
   double huber;      // threshold in whitened units (0: none)
   double g;
+  double q_step = 0;   // quantisation step [m] (0: readings taken as unrounded)
+  double q_sigma = 0;  // noise before the rounding [m]
 
   // theta: scaled (k, p, M_base, c, F_c); nuisance: (t_release [s], height_offset [m]).
   template <class T>
@@ -40,8 +59,8 @@ struct DropResidual {
     const std::vector<double>& comp = log->leg_compression;
     const std::vector<double>& body = log->body_height;
     drop_trajectory(log->t, nuisance[0], d, [&](size_t j, const T& x) {
-      residual[2 * j] = huber_transform(T((x - comp[j]) * inv_sigma), huber);
-      residual[2 * j + 1] = huber_transform(T((h - x - body[j]) * inv_sigma), huber);
+      residual[2 * j] = huber_transform(T((dithered_mean(x, q_step, q_sigma) - comp[j]) * inv_sigma), huber);
+      residual[2 * j + 1] = huber_transform(T((dithered_mean(T(h - x), q_step, q_sigma) - body[j]) * inv_sigma), huber);
     });
     return true;
   }

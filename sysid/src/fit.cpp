@@ -40,7 +40,46 @@ DropParams<double> physical(const double* theta, double added, double g) {
           theta[3] * kPhysScale[3], theta[4] * kPhysScale[4], g};
 }
 
+// The residual scale of a solution: RMS of the whitened residuals, or with Huber the MAD scale (robust to
+// the spikes the fit has down-weighted).
+double residual_scale(const std::vector<DropLog>& logs, const double* theta,
+                      const std::vector<std::array<double, 2>>& nuisance, double noise, const FitOptions& opt, int dof) {
+  std::vector<double> abs_white;
+  double sum_sq = 0;
+  for (size_t i = 0; i < logs.size(); ++i) {
+    const DropLog& log = logs[i];
+    const std::vector<double> x = drop_compression(log.t, nuisance[i][0], physical(theta, log.added_mass, opt.g));
+    for (size_t j = 0; j < log.size(); ++j) {
+      const double rc = (x[j] - log.leg_compression[j]) / noise;
+      const double rb = (nuisance[i][1] - x[j] - log.body_height[j]) / noise;
+      sum_sq += rc * rc + rb * rb;
+      abs_white.push_back(std::abs(rc));
+      abs_white.push_back(std::abs(rb));
+    }
+  }
+  return opt.huber > 0 ? 1.4826 * median(abs_white) : std::sqrt(sum_sq / dof);
+}
+
 }  // namespace
+
+double detect_quantization(const std::vector<DropLog>& logs) {
+  // The smallest non-zero step between consecutive compression readings, accepted only if every reading of
+  // both channels is an integer multiple of it (to 1e-6 of a step).
+  double step = 0;
+  for (const DropLog& log : logs)
+    for (size_t j = 1; j < log.size(); ++j) {
+      const double d = std::abs(log.leg_compression[j] - log.leg_compression[j - 1]);
+      if (d > 1e-12 && (step == 0 || d < step)) step = d;
+    }
+  if (!(step > 0)) return 0.0;
+  for (const DropLog& log : logs)
+    for (const std::vector<double>* ch : {&log.leg_compression, &log.body_height})
+      for (double v : *ch) {
+        const double m = v / step;
+        if (std::abs(m - std::round(m)) > 1e-6 * std::max(1.0, std::abs(m)) + 1e-6) return 0.0;
+      }
+  return step;
+}
 
 const char* to_string(FitStatus s) {
   switch (s) {
@@ -86,6 +125,7 @@ FitResult fit_drops(const std::vector<DropLog>& logs, const FitOptions& opt) {
   r.correlation.setConstant(kNaN);
   r.k.sigma = r.precompression.sigma = r.mass.sigma = r.damping.sigma = r.friction.sigma = kNaN;
   r.omega_n.sigma = r.zeta.sigma = kNaN;
+  for (Estimate& e : r.white_sigmas) e.value = e.sigma = kNaN;
   if (logs.empty()) {
     r.message = "no logs to fit";
     return r;
@@ -102,40 +142,64 @@ FitResult fit_drops(const std::vector<DropLog>& logs, const FitOptions& opt) {
   double theta[5] = {ig.k / kPhysScale[0], ig.p / kPhysScale[1], ig.M / kPhysScale[2], ig.c / kPhysScale[3],
                      ig.F_c / kPhysScale[4]};
   std::vector<std::array<double, 2>> nuisance(logs.size());
-  ceres::Problem::Options po;
-  ceres::Problem problem(po);
-  int n_res = 0;
-  for (size_t i = 0; i < logs.size(); ++i) {
-    nuisance[i] = {ig.t_release[i], ig.height_offset[i]};
-    const DropResidual f{&logs[i], 1.0 / r.noise, opt.huber, opt.g};
-    const int nr = int(2 * logs[i].size());
-    n_res += nr;
-    problem.AddResidualBlock(make_cost(f, nr, opt.numeric_diff), nullptr, theta, nuisance[i].data());
-  }
-  r.residuals = n_res;
-  // Physical bounds: positive stiffness and mass, non-negative losses (keeps the model's "no return to the
-  // stop" property, see docs/sysid.md).
-  problem.SetParameterLowerBound(theta, 0, 1e-3);
-  problem.SetParameterLowerBound(theta, 2, 1e-3);
-  problem.SetParameterLowerBound(theta, 3, 0.0);
-  problem.SetParameterLowerBound(theta, 4, 0.0);
+  for (size_t i = 0; i < logs.size(); ++i) nuisance[i] = {ig.t_release[i], ig.height_offset[i]};
+  r.quantization = opt.quantization < 0 ? detect_quantization(logs) : opt.quantization;
+  const int dof = std::max(1, 2 * int([&] { size_t n = 0; for (const auto& l : logs) n += l.size(); return n; }()) -
+                                  5 - 2 * int(logs.size()));
 
-  ceres::Solver::Options so;
-  so.minimizer_type = ceres::TRUST_REGION;
-  so.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
-  so.linear_solver_type = ceres::DENSE_SCHUR;  // eliminates the per-log blocks: a 5x5 reduced system
-  so.max_num_iterations = opt.max_iterations;
-  so.num_threads = opt.num_threads;
-  so.function_tolerance = 1e-12;
-  so.gradient_tolerance = 1e-12;
-  so.parameter_tolerance = 1e-12;
-  so.logging_type = ceres::SILENT;
-  so.minimizer_progress_to_stdout = false;
+  // Stage 1 fits the plain trajectory. With quantised logs, stage 2 refits from there predicting each sample
+  // as E[Q(x + n)] (dithered_mean), which removes the few-sigma bias that rounding otherwise leaves in the
+  // precompression; the pre-rounding noise it needs comes from stage 1's residuals (or --noise).
+  std::unique_ptr<ceres::Problem> problem;
   ceres::Solver::Summary summary;
-  const auto t0 = std::chrono::steady_clock::now();
-  ceres::Solve(so, &problem, &summary);
-  r.time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  r.iterations = int(summary.iterations.size()) - 1;
+  r.time = 0;
+  r.iterations = 0;
+  double whiten = r.noise, q_sigma = 0;
+  for (int stage = 0; stage < (r.quantization > 0 ? 2 : 1); ++stage) {
+    if (stage == 1) {
+      // Total residual sigma = sqrt(pre-rounding^2 + Q^2/12); the dither series needs the pre-rounding part.
+      const double total = r.noise_given ? std::sqrt(r.noise * r.noise + r.quantization * r.quantization / 12.0)
+                                         : r.noise * residual_scale(logs, theta, nuisance, r.noise, opt, dof);
+      q_sigma = r.noise_given ? r.noise
+                              : std::sqrt(std::max(total * total - r.quantization * r.quantization / 12.0,
+                                                   std::pow(kMinDitherRatio * r.quantization, 2)));
+      q_sigma = std::max(q_sigma, kMinDitherRatio * r.quantization);
+      whiten = total;
+    }
+    problem = std::make_unique<ceres::Problem>();
+    int n_res = 0;
+    for (size_t i = 0; i < logs.size(); ++i) {
+      const DropResidual f{&logs[i], 1.0 / whiten, opt.huber, opt.g, stage == 1 ? r.quantization : 0.0, q_sigma};
+      const int nr = int(2 * logs[i].size());
+      n_res += nr;
+      problem->AddResidualBlock(make_cost(f, nr, opt.numeric_diff), nullptr, theta, nuisance[i].data());
+    }
+    r.residuals = n_res;
+    // Physical bounds: positive stiffness and mass, non-negative losses (keeps the model's "no return to
+    // the stop" property, see docs/sysid.md).
+    problem->SetParameterLowerBound(theta, 0, 1e-3);
+    problem->SetParameterLowerBound(theta, 2, 1e-3);
+    problem->SetParameterLowerBound(theta, 3, 0.0);
+    problem->SetParameterLowerBound(theta, 4, 0.0);
+
+    ceres::Solver::Options so;
+    so.minimizer_type = ceres::TRUST_REGION;
+    so.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
+    so.linear_solver_type = ceres::DENSE_SCHUR;  // eliminates the per-log blocks: a 5x5 reduced system
+    so.max_num_iterations = opt.max_iterations;
+    so.num_threads = opt.num_threads;
+    so.function_tolerance = 1e-12;
+    so.gradient_tolerance = 1e-12;
+    so.parameter_tolerance = 1e-12;
+    so.logging_type = ceres::SILENT;
+    so.minimizer_progress_to_stdout = false;
+    const auto t0 = std::chrono::steady_clock::now();
+    ceres::Solve(so, problem.get(), &summary);
+    r.time += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    r.iterations += int(summary.iterations.size()) - 1;
+  }
+  r.noise = whiten;
+  r.quantization_sigma = q_sigma;
   r.message = summary.message;
   r.final_cost = summary.final_cost;
   switch (summary.termination_type) {
@@ -188,12 +252,12 @@ FitResult fit_drops(const std::vector<DropLog>& logs, const FitOptions& opt) {
     lf.height_offset = nuisance[i][1];
     r.logs.push_back(lf);
   }
-  const int dof = std::max(1, n_res - 5 - 2 * int(logs.size()));
   // Residual variance: plain least squares uses the mean square; with Huber the robust MAD scale, so spikes
   // do not inflate the sigmas of a fit that has already down-weighted them.
   r.residual_scale = opt.huber > 0 ? 1.4826 * median(abs_white) : std::sqrt(sum_sq_white / dof);
 
   if (!opt.compute_covariance) return r;
+  ceres::Problem& problem_ref = *problem;
   ceres::Covariance::Options co;
   co.algorithm_type = ceres::SPARSE_QR;
   co.sparse_linear_algebra_library_type = ceres::IsSparseLinearAlgebraLibraryTypeAvailable(ceres::SUITE_SPARSE)
@@ -206,7 +270,7 @@ FitResult fit_drops(const std::vector<DropLog>& logs, const FitOptions& opt) {
   bool ok;
   {
     QuietGlog quiet;
-    ok = covariance.Compute(blocks, &problem);
+    ok = covariance.Compute(blocks, &problem_ref);
   }
   double c[25];
   if (ok) ok = covariance.GetCovarianceBlock(theta, theta, c);
@@ -218,9 +282,41 @@ FitResult fit_drops(const std::vector<DropLog>& logs, const FitOptions& opt) {
     return r;
   }
   const double s2 = r.noise_given ? 1.0 : r.residual_scale * r.residual_scale;
-  Eigen::Matrix<double, 5, 5> C;
+  Eigen::Matrix<double, 5, 5> C0, C;  // C0: scaled parameters, whitened residuals
   for (int a = 0; a < 5; ++a)
-    for (int b = 0; b < 5; ++b) C(a, b) = c[5 * a + b] * kPhysScale[a] * kPhysScale[b] * s2;
+    for (int b = 0; b < 5; ++b) C0(a, b) = c[5 * a + b];
+  const Eigen::Matrix<double, 5, 1> scale(kPhysScale);
+  const Eigen::Matrix<double, 5, 5> S = scale.asDiagonal();
+  const Eigen::Matrix<double, 5, 5> C_white = S * C0 * S * s2;
+  for (int a = 0; a < 5; ++a) r.white_sigmas[a].sigma = C_white(a, a) > 0 ? std::sqrt(C_white(a, a)) : kNaN;
+  const bool robust = opt.covariance == FitOptions::Covariance::per_log_robust && logs.size() >= 10;
+  r.covariance_model = robust ? "per_log_robust" : "white";
+  if (robust) {
+    // Meat of the sandwich: each log's gradient of the cost over the physical block (its nuisance gradient
+    // is zero at the optimum), with the small-sample factor G / (G - 1).
+    Eigen::Matrix<double, 5, 5> B = Eigen::Matrix<double, 5, 5>::Zero();
+    std::vector<ceres::ResidualBlockId> ids;
+    problem_ref.GetResidualBlocks(&ids);
+    std::vector<double> res, jac;
+    for (size_t i = 0; i < ids.size(); ++i) {
+      const ceres::CostFunction* cf = problem_ref.GetCostFunctionForResidualBlock(ids[i]);
+      const int nr = cf->num_residuals();
+      res.resize(size_t(nr));
+      jac.resize(size_t(nr) * 5);
+      const double* params[2] = {theta, nuisance[i].data()};
+      double* jacs[2] = {jac.data(), nullptr};
+      if (!cf->Evaluate(params, res.data(), jacs)) continue;
+      Eigen::Matrix<double, 5, 1> gi = Eigen::Matrix<double, 5, 1>::Zero();
+      for (int row = 0; row < nr; ++row)
+        for (int a = 0; a < 5; ++a) gi[a] += jac[size_t(row) * 5 + size_t(a)] * res[size_t(row)];
+      B += gi * gi.transpose();
+    }
+    const double G = double(ids.size());
+    B *= G / (G - 1.0);
+    C = S * (C0 * B * C0) * S;
+  } else {
+    C = C_white;
+  }
   bool good = C.allFinite();
   for (int a = 0; a < 5; ++a) good = good && C(a, a) > 0;
   if (!good) {

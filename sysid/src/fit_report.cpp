@@ -52,11 +52,20 @@ nlohmann::json to_json(const FitResult& r) {
                  {"time", r.time},
                  {"covariance", to_string(r.covariance_status)},
                  {"covariance_time", r.covariance_time},
+                 {"covariance_model", r.covariance_model},
+                 {"white_noise_sigmas",
+                  {{"k", finite_or_null(r.white_sigmas[0].sigma)},
+                   {"precompression", finite_or_null(r.white_sigmas[1].sigma)},
+                   {"mass", finite_or_null(r.white_sigmas[2].sigma)},
+                   {"damping", finite_or_null(r.white_sigmas[3].sigma)},
+                   {"friction", finite_or_null(r.white_sigmas[4].sigma)}}},
                  {"final_cost", finite_or_null(r.final_cost)},
                  {"residuals", r.residuals},
                  {"message", r.message}};
   j["noise"] = {{"sigma", finite_or_null(r.noise)},
                 {"source", r.noise_given ? "given" : "estimated"},
+                {"quantization", r.quantization},
+                {"quantization_sigma", r.quantization_sigma},
                 {"residual_scale", finite_or_null(r.residual_scale)}};
   return j;
 }

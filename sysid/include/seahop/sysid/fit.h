@@ -23,9 +23,18 @@ struct FitOptions {
   double noise = 0.0;
   // Huber threshold in noise sigmas, applied per sample (0: plain least squares). 1.345 is the usual choice.
   double huber = 0.0;
+  // Encoder resolution [m]: -1 detects it (every reading a multiple of one step), 0 treats readings as
+  // unrounded. When known, the model predicts the mean of a rounded noisy reading (see docs/sysid.md).
+  double quantization = -1.0;
   bool numeric_diff = false;  // central differences instead of autodiff (for the benchmark's comparison)
   int max_iterations = 100;
   bool compute_covariance = true;
+  // How the sigmas treat the residuals. per_log_robust (default): a sandwich over logs, C0 (sum_i g_i g_i^T)
+  // C0 with C0 from ceres::Covariance and g_i each log's gradient, valid when errors are correlated within
+  // a log (quantisation at rest is the same for a whole rest phase) but independent across logs; needs at
+  // least 10 logs, else white is used. white: ceres::Covariance scaled by the residual variance (or as is
+  // when the noise is given), valid for white noise only.
+  enum class Covariance { per_log_robust, white } covariance = Covariance::per_log_robust;
   int num_threads = 1;
   double g = 9.81;            // [m/s^2]
   double nominal_mass = 8.0;  // starting base mass [kg] when the added masses cannot separate k and M
@@ -58,11 +67,15 @@ struct FitResult {
   std::vector<LogFit> logs;
   FitStatus status = FitStatus::failed;
   CovarianceStatus covariance_status = CovarianceStatus::not_computed;
+  std::string covariance_model;  // "per_log_robust" or "white" (what was used)
+  Estimate white_sigmas[5];      // the white-noise sigmas for comparison (value unused)
   std::string message;        // Ceres' termination message / why the covariance is missing
   int iterations = 0;
   double time = 0;            // solver wall time [s]
   double covariance_time = 0; // [s]
   double noise = 0;           // whitening sigma used [m]
+  double quantization = 0;    // rounding step used [m] (0: none)
+  double quantization_sigma = 0;  // noise before rounding used by the rounding model [m]
   bool noise_given = false;
   double residual_scale = 1;  // sigma of the whitened residuals (covariance scaled by its square)
   double final_cost = 0;
@@ -73,6 +86,9 @@ FitResult fit_drops(const std::vector<DropLog>& logs, const FitOptions& options 
 
 // Robust noise estimate over all logs and both channels: 1.4826 MAD(third difference) / sqrt(20) [m].
 double estimate_noise(const std::vector<DropLog>& logs);
+
+// The common rounding step of all readings [m], or 0 if they are not on one grid.
+double detect_quantization(const std::vector<DropLog>& logs);
 
 // Model compression for a log under a result (for plots and checks).
 std::vector<double> fitted_compression(const DropLog& log, const LogFit& lf, const FitResult& r, double g = 9.81);
