@@ -1,0 +1,90 @@
+#pragma once
+// The true boundary of the reachable next-apex set (xdot, y) under the limits of one motion class, traced by
+// optimal control (ocp/stance_ocp.h) instead of sampling a two-parameter family.
+//
+// Method: ray shooting. Four extreme solves (min/max xdot, min/max y) give the region's extent and an
+// interior centre; for each of `points` directions theta, the ray from the centre in the scaled plane
+// ((xdot - cx)/sx, (y - cy)/sy) is followed as far as any admissible motion reaches:
+//   maximise r  s.t.  apex on the ray, r = distance along it,
+// warm-started from the neighbouring ray. A ray whose solve fails or whose solution does not survive
+// re-simulation is retried from other initial guesses (nearest extreme, passive motion, family steps) and
+// reported with all its attempts, never silently dropped. The region is star-shaped from the centre only if
+// every ray's segment is reachable: optionally each ray is probed at half its radius (a feasibility solve),
+// and a failed probe or a non-simple boundary polygon is reported as a warning.
+#include <array>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json_fwd.hpp>
+
+#include "seahop/models/params.h"
+#include "seahop/ocp/stance_ocp.h"
+#include "seahop/reach/region.h"
+
+namespace seahop {
+
+struct BoundaryOptions {
+  ocp::StanceOcpOptions ocp;    // limits, spring limit, mesh, solver
+  int points = 64;              // rays
+  double xdot = 1.0, y = 0.7;   // apex in (MODEL.md §3)
+  double alpha_td = NAN;        // [rad]; NaN: the neutral touchdown angle
+  bool probe = true;            // feasibility probe at half radius on every ray (star-shapedness check)
+  int max_attempts = 5;         // initial guesses tried per solve
+};
+
+// One optimisation of the trace (an extreme, the centre check, a ray or a probe).
+struct BoundarySolve {
+  std::string role;        // "extreme", "center", "ray", "probe"
+  int index = 0;           // ray index (rays, probes) or extreme index
+  double angle = 0;        // ray angle in the scaled plane [rad]
+  bool ok = false;         // Ipopt converged and the re-simulation agrees
+  std::string status;      // Ipopt status of the accepted (or last) attempt
+  std::string guess;       // which initial guess produced it
+  int attempts = 0;        // solves tried (1 = first guess worked)
+  std::vector<std::string> failed_attempts;  // "guess: status" of every rejected attempt
+  int iterations = 0;      // over all attempts
+  double time_s = 0;       // over all attempts
+  std::array<double, 3> apex{NAN, NAN, NAN};  // optimised next apex [x, xdot, y]
+  double apex_error = NAN;       // vs re-simulation
+  double limit_violation = NAN;  // of the replayed motion
+  double constraint_violation = NAN;
+};
+
+struct BoundaryResult {
+  std::string status = "ok";  // "ok", "no_touchdown", "no_neutral_angle", "infeasible" (no admissible motion)
+  double alpha_td = 0;        // [rad]
+  Region region;              // the traced polygon (empty unless status ok and >= 3 rays)
+  std::vector<Point2> vertices;  // (xdot, y) per successful ray and per extreme, in angle order
+  double area = 0;
+  Point2 center{0, 0};
+  std::array<double, 2> scale{1, 1};
+  std::vector<BoundarySolve> solves;
+  std::vector<ocp::StanceTrajectory> ray_motions;  // optimal motion per vertex (same order as vertices)
+  std::vector<std::array<double, 3>> ray_apex;     // [x, xdot, y] per vertex
+  std::vector<std::string> warnings;               // non-star-shaped, failed rays, ...
+  int failed_rays = 0;
+  double max_apex_error = 0;       // over accepted solves
+  double max_limit_violation = 0;  // over accepted solves
+  double time_s = 0;
+  int iterations = 0;
+};
+
+BoundaryResult trace_boundary(const Params& p, const BoundaryOptions& o);
+
+// Step length at an interior apex (xdot, y): the min and max apex x over all admissible motions reaching it.
+struct StepLengthRange {
+  double xdot = 0, y = 0;
+  bool ok = false;
+  double x_min = NAN, x_max = NAN;  // [m] from the TD foothold
+  std::string status_min, status_max;
+  double apex_error = NAN;          // worst re-simulation error of the two
+};
+// Targets: the centre and halfway to four vertices of the traced boundary (or `targets` if non-empty).
+std::vector<StepLengthRange> step_length_ranges(const Params& p, const BoundaryOptions& o, const BoundaryResult& b,
+                                                std::vector<Point2> targets = {});
+
+nlohmann::json to_json(const BoundarySolve& s);
+nlohmann::json to_json(const StepLengthRange& s);
+
+}  // namespace seahop

@@ -1,0 +1,32 @@
+#pragma once
+// The traced OCP boundary against a sampled family (families.h) of the same start apex: which fraction of
+// the family's admitted apexes lie inside the boundary, how far the others are from it, and the area ratio.
+#include <string>
+
+#include <nlohmann/json_fwd.hpp>
+
+#include "seahop/reach/boundary.h"
+#include "seahop/reach/families.h"
+
+namespace seahop {
+
+struct FamilyComparison {
+  std::string family;            // unit | ramp | accel
+  int admitted = 0;              // family points with status ok (and not bottomed out, with the spring limit)
+  int inside = 0;                // of those, inside the OCP boundary (closed set)
+  double inclusion = 0;          // inside / admitted (1 when admitted == 0)
+  double max_outside_distance = 0;  // largest distance of an outside point to the boundary [apex units]
+  int outside_beyond_tol = 0;    // outside points farther than tol from the boundary
+  double tol = 1e-3;
+  double family_area = 0;        // concave-hull area of the admitted points
+  double area_ratio = 0;         // OCP area / family concave-hull area (NaN when the family area is 0)
+};
+
+// Samples `motion` on `grid` from the boundary's start apex (same alpha_td) with the boundary's spring-limit
+// setting, and compares.
+FamilyComparison compare_with_family(const Params& p, const BoundaryOptions& o, const BoundaryResult& b,
+                                     MotionClass motion, const FamilyGrid& grid, double tol = 1e-3);
+
+nlohmann::json to_json(const FamilyComparison& c);
+
+}  // namespace seahop

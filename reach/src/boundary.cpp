@@ -1,0 +1,423 @@
+// Ray-shooting trace of the true reachable-apex boundary (see boundary.h for the method).
+#include "seahop/reach/boundary.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <utility>
+
+#include <nlohmann/json.hpp>
+
+#include "seahop/models/io.h"
+#include "seahop/models/simulator.h"
+
+namespace seahop {
+
+using ocp::ApexGoal;
+using ocp::StanceOcp;
+using ocp::StanceSolution;
+using ocp::StanceTrajectory;
+
+namespace {
+
+struct Guess {
+  std::string name;
+  StanceTrajectory motion;
+  bool warm = false;  // close to the solution: start Ipopt with a small barrier
+};
+
+// A few motions of the class's own family, spread over start time and amplitude: initial guesses that are
+// far from the passive motion, for solves that fail from the nearer guesses.
+std::vector<Guess> family_guesses(const StanceOcp& ocp, const Params& p, ocp::ActuatorLimits lim) {
+  std::vector<Guess> g;
+  const StanceTrajectory passive = ocp.passive_guess();
+  const double Tp = passive.empty() ? 0.2 : passive.duration;
+  const MotionClass mc = ocp::motion_class(lim);
+  const double amp = 0.8 * std::min(p.La_max, -p.La_min);
+  for (auto [f, a] : {std::pair{0.35, 1.0}, std::pair{0.1, -1.0}, std::pair{0.5, 0.5}, std::pair{0.2, -0.5}}) {
+    StanceTrajectory t = ocp.guess(ActuatorProfile::step(mc, f * Tp, a * amp, p.v_max, p.a_max));
+    if (!t.empty()) g.push_back({"family(t0=" + std::to_string(f) + "T,A=" + std::to_string(a * amp) + ")", t});
+  }
+  return g;
+}
+
+struct Attempted {
+  BoundarySolve record;
+  StanceSolution solution;
+};
+
+// Tries the guesses in order until one solve converges and survives re-simulation.
+Attempted solve_with_retries(const StanceOcp& ocp, const ApexGoal& goal, const std::vector<Guess>& guesses,
+                             int max_attempts) {
+  Attempted a;
+  for (const Guess& g : guesses) {
+    if (a.record.attempts >= max_attempts) break;
+    if (g.motion.empty()) continue;
+    StanceSolution s = ocp.solve(goal, g.motion, g.warm);
+    ++a.record.attempts;
+    a.record.iterations += s.summary.iterations;
+    a.record.time_s += s.summary.time_s;
+    a.record.status = s.summary.ipopt_status;
+    a.record.guess = g.name;
+    const bool ok = s.ok();
+    if (!ok) {
+      std::string why = s.summary.ipopt_status;
+      if (s.summary.success()) {
+        why = "re-simulation: " + to_string(s.verification.status) + ", apex error " +
+              std::to_string(s.verification.apex_error) + ", limit violation " +
+              std::to_string(s.verification.violation.max());
+      }
+      a.record.failed_attempts.push_back(g.name + ": " + why);
+    }
+    if (ok || a.solution.trajectory.empty()) a.solution = std::move(s);
+    if (ok) {
+      a.record.ok = true;
+      break;
+    }
+  }
+  const StanceSolution& s = a.solution;
+  if (!s.trajectory.empty()) {
+    a.record.apex = s.apex;
+    a.record.constraint_violation = s.summary.constraint_violation;
+    if (s.verification.ran) {
+      a.record.apex_error = s.verification.apex_error;
+      a.record.limit_violation = s.verification.violation.max();
+    }
+  }
+  return a;
+}
+
+ApexGoal extreme_goal(int i) {
+  ApexGoal g;
+  // 0: max xdot, 1: max y, 2: min xdot, 3: min y.
+  const double w[4][3] = {{0, -1, 0}, {0, 0, -1}, {0, 1, 0}, {0, 0, 1}};
+  g.minimise = {w[i][0], w[i][1], w[i][2]};
+  return g;
+}
+
+ApexGoal point_goal(double xdot, double y) {
+  ApexGoal g;
+  g.rows.push_back({{0, 1, 0}, xdot, xdot});
+  g.rows.push_back({{0, 0, 1}, y, y});
+  return g;
+}
+
+// The ray from c at angle th in the scaled plane: on the ray, beyond c, as far as possible.
+ApexGoal ray_goal(Point2 c, std::array<double, 2> s, double th) {
+  const double ct = std::cos(th), st = std::sin(th);
+  ApexGoal g;
+  g.rows.push_back({{0, -st / s[0], ct / s[1]}, -st * c.first / s[0] + ct * c.second / s[1],
+                    -st * c.first / s[0] + ct * c.second / s[1]});
+  const double along0 = ct * c.first / s[0] + st * c.second / s[1];
+  g.rows.push_back({{0, ct / s[0], st / s[1]}, along0, ocp::kInf});
+  g.minimise = {0, -ct / s[0], -st / s[1]};
+  return g;
+}
+
+double scaled_angle(Point2 c, std::array<double, 2> s, double xdot, double y) {
+  return std::atan2((y - c.second) / s[1], (xdot - c.first) / s[0]);
+}
+
+// How far the boundary curve bulges beyond the chord b-c, in apex units (xdot, y): the chord length times
+// the angles it makes with the tangents at b and c (estimated by the secants a-c and b-d), over 8. Exact to
+// leading order for a circular arc, and it vanishes as the chord shrinks, so bisection converges.
+double sag_estimate(const std::array<double, 3>& a, const std::array<double, 3>& b, const std::array<double, 3>& c,
+                    const std::array<double, 3>& d) {
+  auto angle = [](double ux, double uy, double vx, double vy) {
+    return std::abs(std::atan2(ux * vy - uy * vx, ux * vx + uy * vy));
+  };
+  const double cx = c[1] - b[1], cy = c[2] - b[2];
+  const double len = std::hypot(cx, cy);
+  if (len == 0) return 0;
+  const double t1 = angle(cx, cy, c[1] - a[1], c[2] - a[2]);
+  const double t2 = angle(cx, cy, d[1] - b[1], d[2] - b[2]);
+  return len * (t1 + t2) / 8.0;
+}
+
+void account(BoundaryResult& r, const BoundarySolve& s) {
+  r.iterations += s.iterations;
+  if (s.ok) {
+    r.max_apex_error = std::max(r.max_apex_error, s.apex_error);
+    r.max_limit_violation = std::max(r.max_limit_violation, s.limit_violation);
+  }
+  r.solves.push_back(s);
+}
+
+}  // namespace
+
+BoundaryResult trace_boundary(const Params& p, const BoundaryOptions& o) {
+  const auto t_start = std::chrono::steady_clock::now();
+  BoundaryResult r;
+  r.alpha_td = o.alpha_td;
+  if (std::isnan(r.alpha_td)) {
+    const NeutralResult n = neutral_touchdown_angle(p, o.xdot, o.y);
+    if (!n.ok) {
+      r.status = "no_neutral_angle";
+      r.warnings.push_back("neutral touchdown angle: " + n.message);
+      return r;
+    }
+    r.alpha_td = n.alpha_td;
+  }
+  const StanceOcp ocp(p, o.xdot, o.y, r.alpha_td, o.ocp);
+  if (!ocp.has_touchdown()) {
+    r.status = "no_touchdown";
+    return r;
+  }
+  const Guess passive{"passive", ocp.passive_guess()};
+  const std::vector<Guess> family = family_guesses(ocp, p, o.ocp.limits);
+
+  // 1. Extremes: extent and centre.
+  std::vector<Attempted> extremes;
+  for (int i = 0; i < 4; ++i) {
+    std::vector<Guess> guesses{passive};
+    for (const auto& e : extremes)
+      if (e.record.ok) guesses.push_back({"extreme " + std::to_string(e.record.index), e.solution.trajectory});
+    guesses.insert(guesses.end(), family.begin(), family.end());
+    Attempted a = solve_with_retries(ocp, extreme_goal(i), guesses, o.max_attempts);
+    a.record.role = "extreme";
+    a.record.index = i;
+    account(r, a.record);
+    extremes.push_back(std::move(a));
+  }
+  std::vector<const Attempted*> good;
+  for (const auto& e : extremes)
+    if (e.record.ok) good.push_back(&e);
+  if (good.empty()) {
+    r.status = "infeasible";
+    r.warnings.push_back("no admissible motion found for any extreme (every guess failed): the reachable set is "
+                         "empty or was not found");
+    r.region = Region::empty(RegionStatus::empty_input);
+    r.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+    return r;
+  }
+  double lo_x = INFINITY, hi_x = -INFINITY, lo_y = INFINITY, hi_y = -INFINITY, cx = 0, cy = 0;
+  for (const Attempted* e : good) {
+    lo_x = std::min(lo_x, e->solution.apex[1]);
+    hi_x = std::max(hi_x, e->solution.apex[1]);
+    lo_y = std::min(lo_y, e->solution.apex[2]);
+    hi_y = std::max(hi_y, e->solution.apex[2]);
+    cx += e->solution.apex[1] / good.size();
+    cy += e->solution.apex[2] / good.size();
+  }
+  r.center = {cx, cy};
+  r.scale = {std::max(0.5 * (hi_x - lo_x), 1e-4), std::max(0.5 * (hi_y - lo_y), 1e-4)};
+  if (good.size() < 4) r.warnings.push_back("only " + std::to_string(good.size()) + " of 4 extremes solved");
+
+  // 2. Is the centre reachable? (The rays are only meaningful from an interior point.)
+  {
+    std::vector<Guess> guesses{passive};
+    for (const Attempted* e : good) guesses.push_back({"extreme " + std::to_string(e->record.index), e->solution.trajectory});
+    Attempted a = solve_with_retries(ocp, point_goal(cx, cy), guesses, o.max_attempts);
+    a.record.role = "center";
+    account(r, a.record);
+    if (!a.record.ok)
+      r.warnings.push_back("the centre (" + std::to_string(cx) + ", " + std::to_string(cy) +
+                           ") is not reachable: the region is not star-shaped from it (or not convex)");
+  }
+
+  // 3. Rays, starting towards the max-speed extreme so that the first ray is warm-started from it.
+  const Attempted* first = good.front();
+  const double th0 = scaled_angle(r.center, r.scale, first->solution.apex[1], first->solution.apex[2]);
+  const int P = std::max(3, o.points);
+  struct Vertex {
+    double angle;  // in [th0, th0 + 2 pi)
+    std::array<double, 3> apex;
+    StanceTrajectory motion;
+  };
+  std::vector<Vertex> found;
+  int ray_index = 0;
+  // One ray; warm-started from `near` (a neighbouring vertex's motion), then the other guesses.
+  auto shoot = [&](double th, const std::vector<const StanceTrajectory*>& near) -> bool {
+    std::vector<Guess> guesses;
+    for (const StanceTrajectory* n : near)
+      if (n && !n->empty()) guesses.push_back({"neighbour", *n, true});
+    const Attempted* nearest = nullptr;
+    double best = INFINITY;
+    for (const Attempted* e : good) {
+      const double d = std::abs(std::remainder(
+          scaled_angle(r.center, r.scale, e->solution.apex[1], e->solution.apex[2]) - th, 2.0 * M_PI));
+      if (d < best) best = d, nearest = e;
+    }
+    guesses.push_back({"extreme " + std::to_string(nearest->record.index), nearest->solution.trajectory});
+    guesses.push_back(passive);
+    guesses.insert(guesses.end(), family.begin(), family.end());
+    const int i = ray_index++;
+    Attempted a = solve_with_retries(ocp, ray_goal(r.center, r.scale, th), guesses, o.max_attempts);
+    a.record.role = "ray";
+    a.record.index = i;
+    a.record.angle = th;
+    account(r, a.record);
+    if (!a.record.ok) {
+      ++r.failed_rays;
+      r.warnings.push_back("ray " + std::to_string(i) + " failed after " + std::to_string(a.record.attempts) +
+                           " attempts; its vertex is left out");
+      return false;
+    }
+    // 4. Star-shapedness probe: the middle of the segment centre -> vertex must be reachable too.
+    if (o.probe) {
+      const double px = cx + 0.5 * (a.solution.apex[1] - cx), py = cy + 0.5 * (a.solution.apex[2] - cy);
+      Attempted pr = solve_with_retries(ocp, point_goal(px, py),
+                                        {{"ray solution", a.solution.trajectory, true}, passive}, 2);
+      pr.record.role = "probe";
+      pr.record.index = i;
+      pr.record.angle = th;
+      account(r, pr.record);
+      if (!pr.record.ok)
+        r.warnings.push_back("not star-shaped: ray " + std::to_string(i) + " leaves the region between the centre "
+                             "and its boundary point (probe at half radius: " + pr.record.status + ")");
+    }
+    found.push_back({th, a.solution.apex, std::move(a.solution.trajectory)});
+    return true;
+  };
+  auto by_angle = [&] {
+    std::stable_sort(found.begin(), found.end(), [](const Vertex& a, const Vertex& b) { return a.angle < b.angle; });
+  };
+
+  // Half the rays uniformly in angle, each warm-started from the previous one ...
+  const int P0 = std::min(P, std::max(8, P / 2));
+  for (int i = 0; i < P0; ++i)
+    shoot(th0 + 2.0 * M_PI * i / P0, {found.empty() ? &first->solution.trajectory : &found.back().motion});
+  // ... plus the four extremes, which are boundary points too (the region is pointed at its extreme heights,
+  // where uniform rays would cut the tip off) ...
+  for (const Attempted* e : good) {
+    double th = scaled_angle(r.center, r.scale, e->solution.apex[1], e->solution.apex[2]);
+    th = th0 + std::fmod(std::fmod(th - th0, 2.0 * M_PI) + 2.0 * M_PI, 2.0 * M_PI);
+    found.push_back({th, e->solution.apex, e->solution.trajectory});
+  }
+  by_angle();
+  // ... and the other half where the polygon is least accurate: the gap with the largest estimated sag.
+  std::vector<double> exhausted;  // mid-angles whose ray failed: not tried twice
+  for (int extra = P0; extra < P && found.size() >= 3; ++extra) {
+    const size_t n = found.size();
+    double worst = -1, th_mid = 0;
+    size_t gap = 0;
+    for (size_t i = 0; i < n; ++i) {
+      const Vertex &a = found[(i + n - 1) % n], &b = found[i], &c = found[(i + 1) % n], &d = found[(i + 2) % n];
+      const double sag = sag_estimate(a.apex, b.apex, c.apex, d.apex);
+      const double hi = i + 1 < n ? c.angle : c.angle + 2.0 * M_PI;
+      const double mid = 0.5 * (b.angle + hi);
+      bool tried = false;
+      for (double e : exhausted) tried = tried || std::abs(e - mid) < 1e-12;
+      if (!tried && sag > worst) worst = sag, th_mid = mid, gap = i;
+    }
+    if (worst < 0) break;
+    const Vertex& b = found[gap];
+    const Vertex& c = found[(gap + 1) % n];
+    const StanceTrajectory mb = b.motion, mc = c.motion;
+    const double th = th_mid >= th0 + 2.0 * M_PI ? th_mid - 2.0 * M_PI : th_mid;
+    if (!shoot(th, {&mb, &mc})) exhausted.push_back(th_mid);
+    by_angle();
+  }
+
+  // 5. The polygon, in angle order.
+  for (const Vertex& v : found) {
+    if (!r.vertices.empty() && std::hypot((v.apex[1] - r.vertices.back().first) / r.scale[0],
+                                          (v.apex[2] - r.vertices.back().second) / r.scale[1]) < 1e-9)
+      continue;  // an extreme that a ray hit exactly
+    r.vertices.emplace_back(v.apex[1], v.apex[2]);
+    r.ray_apex.push_back(v.apex);
+    r.ray_motions.push_back(v.motion);
+  }
+  if (r.vertices.size() > 1 && std::hypot((r.vertices.front().first - r.vertices.back().first) / r.scale[0],
+                                          (r.vertices.front().second - r.vertices.back().second) / r.scale[1]) < 1e-9) {
+    r.vertices.pop_back();
+    r.ray_apex.pop_back();
+    r.ray_motions.pop_back();
+  }
+  if (r.vertices.size() >= 3) {
+    r.region = Region::from_polygon(r.vertices);
+    if (r.region.status() != RegionStatus::ok) {
+      r.warnings.push_back(std::string("boundary polygon: ") + to_string(r.region.status()) +
+                           ": the region is not star-shaped from the centre, or a ray found a local optimum");
+      double a2 = 0;
+      for (size_t i = 0; i < r.vertices.size(); ++i) {
+        const auto& [x0, y0] = r.vertices[i];
+        const auto& [x1, y1] = r.vertices[(i + 1) % r.vertices.size()];
+        a2 += x0 * y1 - x1 * y0;
+      }
+      r.area = std::abs(a2) / 2;
+    } else {
+      r.area = r.region.area();
+    }
+  } else {
+    r.status = "infeasible";
+    r.warnings.push_back("fewer than 3 rays solved: no boundary polygon");
+  }
+  r.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+  return r;
+}
+
+std::vector<StepLengthRange> step_length_ranges(const Params& p, const BoundaryOptions& o, const BoundaryResult& b,
+                                                std::vector<Point2> targets) {
+  std::vector<StepLengthRange> out;
+  if (b.status != "ok" || b.vertices.empty()) return out;
+  const StanceOcp ocp(p, o.xdot, o.y, b.alpha_td, o.ocp);
+  if (targets.empty()) {
+    targets.push_back(b.center);
+    const size_t n = b.vertices.size();
+    for (size_t q = 0; q < 4; ++q) {
+      const Point2& v = b.vertices[q * n / 4];
+      targets.emplace_back(b.center.first + 0.5 * (v.first - b.center.first),
+                           b.center.second + 0.5 * (v.second - b.center.second));
+    }
+  }
+  for (const Point2& t : targets) {
+    StepLengthRange s;
+    s.xdot = t.first;
+    s.y = t.second;
+    // Warm start from the vertex nearest to the target.
+    size_t best = 0;
+    double dbest = INFINITY;
+    for (size_t i = 0; i < b.vertices.size(); ++i) {
+      const double d = std::hypot((b.vertices[i].first - t.first) / b.scale[0],
+                                  (b.vertices[i].second - t.second) / b.scale[1]);
+      if (d < dbest) dbest = d, best = i;
+    }
+    std::vector<Guess> guesses{{"nearest vertex", b.ray_motions[best]}, {"passive", ocp.passive_guess()}};
+    s.apex_error = 0;
+    bool ok = true;
+    for (int sign : {+1, -1}) {  // min x, then max x
+      ApexGoal g = point_goal(t.first, t.second);
+      g.minimise = {double(sign), 0, 0};
+      Attempted a = solve_with_retries(ocp, g, guesses, o.max_attempts);
+      (sign > 0 ? s.status_min : s.status_max) = a.record.ok ? "ok" : a.record.status;
+      ok = ok && a.record.ok;
+      if (a.record.ok) {
+        (sign > 0 ? s.x_min : s.x_max) = a.solution.apex[0];
+        s.apex_error = std::max(s.apex_error, a.record.apex_error);
+      }
+    }
+    s.ok = ok;
+    out.push_back(s);
+  }
+  return out;
+}
+
+nlohmann::json to_json(const BoundarySolve& s) {
+  nlohmann::json j;
+  j["role"] = s.role;
+  j["index"] = s.index;
+  j["angle_rad"] = finite_or_null(s.angle);
+  j["status"] = s.ok ? "ok" : "failed";
+  j["ipopt_status"] = s.status;
+  j["guess"] = s.guess;
+  j["attempts"] = s.attempts;
+  j["failed_attempts"] = s.failed_attempts;
+  j["iterations"] = s.iterations;
+  j["time_s"] = finite_or_null(s.time_s);
+  j["apex"] = {{"x", finite_or_null(s.apex[0])}, {"xdot", finite_or_null(s.apex[1])}, {"y", finite_or_null(s.apex[2])}};
+  j["apex_error"] = finite_or_null(s.apex_error);
+  j["limit_violation"] = finite_or_null(s.limit_violation);
+  j["constraint_violation"] = finite_or_null(s.constraint_violation);
+  return j;
+}
+
+nlohmann::json to_json(const StepLengthRange& s) {
+  return {{"xdot", finite_or_null(s.xdot)},     {"y", finite_or_null(s.y)},
+          {"status", s.ok ? "ok" : "failed"},   {"x_min", finite_or_null(s.x_min)},
+          {"x_max", finite_or_null(s.x_max)},   {"x_range", finite_or_null(s.x_max - s.x_min)},
+          {"status_min", s.status_min},         {"status_max", s.status_max},
+          {"apex_error", finite_or_null(s.apex_error)}};
+}
+
+}  // namespace seahop
