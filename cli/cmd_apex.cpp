@@ -22,19 +22,6 @@ struct ApexArgs {
   bool json = false;
 };
 
-// Resolves --alpha-td: degrees, or the neutral angle of the passive map.
-double touchdown_angle(const Params& p, double xdot, double y, const std::string& text) {
-  bool is_number = false;
-  const double deg = parse_angle_deg(text, "--alpha-td", &is_number);
-  if (is_number) {
-    if (!(deg > 0 && deg < 180)) throw InputError("--alpha-td " + text + ": expected degrees in (0, 180)");
-    return deg * M_PI / 180;
-  }
-  const NeutralResult n = neutral_touchdown_angle(p, xdot, y);
-  if (!n.ok) throw InputError("--alpha-td neutral: " + n.message);
-  return n.alpha_td;
-}
-
 void add_apex_command(CLI::App& app) {
   auto args = std::make_shared<ApexArgs>();
   auto* cmd = app.add_subcommand("apex", "one apex-to-apex step of the actuated lossy SLIP");
@@ -57,7 +44,7 @@ void add_apex_command(CLI::App& app) {
       throw InputError("--amp " + std::to_string(args->amp) + ": outside the actuator travel [La_min, La_max] = [" +
                        std::to_string(p.La_min) + ", " + std::to_string(p.La_max) + "] m");
     const MotionClass mc = parse_motion_class(args->motion);
-    const double alpha = touchdown_angle(p, a[0], a[1], args->alpha);
+    const double alpha = resolve_touchdown_angle(p, a[0], a[1], args->alpha);
     StepOptions opt;
     opt.rtol = args->rtol;
     opt.record_trajectory = !args->trajectory.empty();

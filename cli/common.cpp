@@ -7,6 +7,7 @@
 #include "seahop/models/config.h"
 #include "seahop/models/errors.h"
 #include "seahop/models/io.h"
+#include "seahop/models/simulator.h"
 
 namespace seahop::cli {
 
@@ -57,6 +58,32 @@ double parse_angle_deg(const std::string& text, const std::string& option, bool*
   *is_number = true;
   return parse_number(text, option + " (degrees or 'neutral')");
 }
+
+double resolve_touchdown_angle(const Params& p, double xdot, double y, const std::string& text) {
+  bool is_number = false;
+  const double deg = parse_angle_deg(text, "--alpha-td", &is_number);
+  if (is_number) {
+    if (!(deg > 0 && deg < 180)) throw InputError("--alpha-td " + text + ": expected degrees in (0, 180)");
+    return deg * M_PI / 180;
+  }
+  const NeutralResult n = neutral_touchdown_angle(p, xdot, y);
+  if (!n.ok) throw InputError("--alpha-td neutral: " + n.message);
+  return n.alpha_td;
+}
+
+namespace {
+std::vector<ReachMethod>& reach_registry() {
+  static std::vector<ReachMethod> methods;
+  return methods;
+}
+}  // namespace
+
+bool register_reach_method(const std::string& name, ReachOptionsAdder add_options, ReachRunner run) {
+  reach_registry().push_back({name, add_options, run});
+  return true;
+}
+
+const std::vector<ReachMethod>& reach_methods() { return reach_registry(); }
 
 void write_json_result(const nlohmann::json& j, const std::string& dir, const std::string& name,
                        bool also_stdout) {

@@ -1,0 +1,120 @@
+#include "seahop/reach/families.h"
+
+#include <cmath>
+#include <thread>
+
+#include <nlohmann/json.hpp>
+
+#include "seahop/models/errors.h"
+#include "seahop/models/io.h"
+#include "seahop/reach/region_io.h"
+
+namespace seahop {
+
+double passive_stance_time(const Params& p, const ApexStart& start) {
+  const StepResult r = apex_step(p, start.xdot, start.y, start.alpha_td, ActuatorProfile::none());
+  return r.status == StepStatus::ok ? r.stance_time : NAN;
+}
+
+std::vector<FamilyPoint> sample_family(const Params& p, const ApexStart& start, MotionClass motion,
+                                       const FamilyGrid& grid) {
+  if (grid.n_t0 < 1 || grid.n_A < 1) throw InputError("grid: expected at least 1x1 nodes");
+  double t0_max = grid.t0_max;
+  if (t0_max < 0) t0_max = passive_stance_time(p, start);
+  if (!std::isfinite(t0_max))
+    throw InputError("--t0-range: the passive step fails at this apex start, so there is no default range");
+  const int n = grid.n_t0 * grid.n_A;
+  std::vector<FamilyPoint> pts(n);
+  auto lin = [](double a, double b, int i, int m) { return m == 1 ? a : a + (b - a) * i / (m - 1); };
+  auto work = [&](int begin, int end) {
+    for (int k = begin; k < end; ++k) {
+      FamilyPoint& q = pts[k];
+      q.t0 = lin(grid.t0_min, t0_max, k / grid.n_A, grid.n_t0);
+      q.A = lin(grid.A_min, grid.A_max, k % grid.n_A, grid.n_A);
+      const StepResult r =
+          apex_step(p, start.xdot, start.y, start.alpha_td, ActuatorProfile::step(motion, q.t0, q.A, p.v_max, p.a_max));
+      q.status = r.status;
+      q.x = r.x;
+      q.xdot = r.xdot;
+      q.y = r.y;
+      q.min_spring_length = r.min_spring_length;
+      q.bottomed_out = r.bottomed_out;
+    }
+  };
+  const int threads = std::max(1, std::min(grid.threads, n));
+  if (threads == 1) {
+    work(0, n);
+  } else {
+    std::vector<std::thread> pool;
+    for (int i = 0; i < threads; ++i) pool.emplace_back(work, n * i / threads, n * (i + 1) / threads);
+    for (auto& t : pool) t.join();
+  }
+  return pts;
+}
+
+std::vector<Point2> admitted_apexes(const std::vector<FamilyPoint>& pts, bool spring_limit) {
+  std::vector<Point2> out;
+  for (const auto& q : pts)
+    if (q.status == StepStatus::ok && !(spring_limit && q.bottomed_out)) out.emplace_back(q.xdot, q.y);
+  return out;
+}
+
+FamilyRegions family_regions(const Params& p, const ApexStart& start, MotionClass motion, const FamilyGrid& grid) {
+  FamilyRegions f{motion, sample_family(p, start, motion, grid), {}, {}};
+  for (int lim = 0; lim < 2; ++lim) {
+    const auto apexes = admitted_apexes(f.points, lim == 1);
+    f.convex[lim] = Region::convex_hull(apexes);
+    f.concave[lim] = Region::concave_hull(apexes);
+  }
+  return f;
+}
+
+nlohmann::json to_json(const FamilyRegions& f, const Params& p, bool write_no_limit, bool write_limit) {
+  nlohmann::json out = nlohmann::json::object();
+  for (int lim = 0; lim < 2; ++lim) {
+    if (!(lim == 0 ? write_no_limit : write_limit)) continue;
+    nlohmann::json pts = nlohmann::json::array();
+    for (const auto& q : f.points) {
+      const bool ok = q.status == StepStatus::ok;
+      const bool excluded = lim == 1 && ok && q.bottomed_out;
+      pts.push_back({{"t0", q.t0},
+                     {"A", q.A},
+                     {"x", ok ? finite_or_null(q.x) : nlohmann::json()},
+                     {"xdot", ok ? finite_or_null(q.xdot) : nlohmann::json()},
+                     {"y", ok ? finite_or_null(q.y) : nlohmann::json()},
+                     {"min_spring_length", q.status == StepStatus::no_touchdown ? nlohmann::json()
+                                                                                  : finite_or_null(q.min_spring_length)},
+                     {"status", excluded ? std::string("bottomed_out") : to_string(q.status)}});
+    }
+    out[lim == 0 ? "no_limit" : "limit"] = {
+        {"points", pts}, {"convex_hull", to_json(f.convex[lim])}, {"concave_hull", to_json(f.concave[lim])},
+        {"spring_limit_Lk_min", lim == 1 ? nlohmann::json(p.Lk_min) : nlohmann::json()}};
+  }
+  return out;
+}
+
+double min_precompression_passive(const Params& base, double xdot, double y, double tol, double p_hi) {
+  // g(p) = min L_k - Lk_min of the passive neutral jump; more precompression, less spring travel.
+  auto margin = [&](double pc) -> double {
+    Params p = base;
+    set_param(p, "precompression", pc);
+    const NeutralResult n = neutral_touchdown_angle(p, xdot, y);
+    if (!n.ok) return NAN;
+    const StepResult r = apex_step(p, xdot, y, n.alpha_td, ActuatorProfile::none());
+    if (r.status != StepStatus::ok) return NAN;
+    return r.min_spring_length - p.Lk_min;
+  };
+  double lo = 0, hi = p_hi;
+  const double g_lo = margin(lo), g_hi = margin(hi);
+  if (!(g_hi >= 0)) return NAN;
+  if (g_lo >= 0) return 0.0;
+  while (hi - lo > tol) {
+    const double mid = 0.5 * (lo + hi);
+    const double g = margin(mid);
+    if (!std::isfinite(g)) return NAN;
+    (g >= 0 ? hi : lo) = mid;
+  }
+  return hi;
+}
+
+}  // namespace seahop
