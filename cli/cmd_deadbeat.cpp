@@ -1,0 +1,128 @@
+// `seahop deadbeat`: terrain tolerance of the deadbeat controller (largest unsensed drop and rise).
+#include <cmath>
+#include <iostream>
+
+#include "commands.h"
+#include "common.h"
+#include "seahop/models/errors.h"
+#include "seahop/models/io.h"
+#include "seahop/models/svg.h"
+#include "seahop/reach/deadbeat.h"
+
+namespace seahop::cli {
+namespace {
+
+struct DeadbeatArgs {
+  ParamOptions params;
+  std::string target = "1.0,0.7";
+  std::string motion = "accel";
+  std::string spring_limit = "on";
+  std::string dh_range = "-0.15,0.15";
+  int dh_count = 31;
+  double tol = 1e-9, bisect_tol = 1e-4, search_limit = 0.5;
+  std::string out;
+  bool json = false;
+};
+
+bool parse_on_off(const std::string& v, const std::string& option) {
+  if (v == "on") return true;
+  if (v == "off") return false;
+  throw InputError(option + " '" + v + "': expected on or off");
+}
+
+std::string tolerance_svg(const TerrainTolerance& t) {
+  std::vector<Point2> A, t0, fail;
+  for (const auto& e : t.grid) {
+    if (e.cmd.status == DeadbeatStatus::ok) {
+      A.emplace_back(e.dh, e.cmd.A);
+      t0.emplace_back(e.dh, e.cmd.t0);
+    } else {
+      fail.emplace_back(e.dh, 0.0);
+    }
+  }
+  SvgPlot a("Deadbeat command amplitude per unsensed height change", "dh [m] (positive = higher ground)", "A [m]");
+  SvgPlot b("Deadbeat command start time", "dh [m]", "t0 [s]");
+  a.line(A, "#d62728", 1.5, "A(dh)").points(fail, "#555555", 3, "no command");
+  b.line(t0, "#1f4fd8", 1.5, "t0(dh)").points(fail, "#555555", 3, "no command");
+  if (t.status == DeadbeatStatus::ok) {
+    double lo = 1e9, hi = -1e9;
+    for (const auto& p : A) lo = std::min(lo, p.second), hi = std::max(hi, p.second);
+    if (A.empty()) lo = hi = 0;
+    for (double d : {t.dh_min, t.dh_max}) a.line({{d, lo}, {d, hi}}, "#2ca02c", 1.0, d == t.dh_min ? "dh_min, dh_max" : "", true);
+  }
+  return svg_document({a, b});
+}
+
+void add_deadbeat_command(CLI::App& app) {
+  auto args = std::make_shared<DeadbeatArgs>();
+  args->params.preset = "new";
+  auto* cmd = app.add_subcommand(
+      "deadbeat",
+      "terrain tolerance of the deadbeat controller: after an unsensed ground change dh the stance command "
+      "(t0, A) is solved so that the next apex is the target; reports the largest drop dh_min and rise dh_max "
+      "(bisection) and a grid of dh");
+  args->params.add_to(cmd);
+  cmd->add_option("--target", args->target, "target apex XDOT_MPS,Y_M (above the new foothold)")->capture_default_str();
+  cmd->add_option("--motion", args->motion, "actuator step class: unit|ramp|accel (ocp: not available)")->capture_default_str();
+  cmd->add_option("--spring-limit", args->spring_limit, "on|off: commands must keep L_k >= Lk_min")->capture_default_str();
+  cmd->add_option("--dh-range", args->dh_range, "grid of dh LO,HI [m]")->capture_default_str();
+  cmd->add_option("--dh-count", args->dh_count, "grid nodes")->capture_default_str();
+  cmd->add_option("--tol", args->tol, "residual tolerance of the root solve [m/s, m]")->capture_default_str();
+  cmd->add_option("--bisect-tol", args->bisect_tol, "dh_min/dh_max bracket width [m]")->capture_default_str();
+  cmd->add_option("--search-limit", args->search_limit, "largest |dh| searched [m]")->capture_default_str();
+  cmd->add_option("--out", args->out, "also write DIR/deadbeat.json and DIR/deadbeat.svg");
+  cmd->add_flag("--json", args->json, "print the result as JSON");
+  cmd->callback([args] {
+    const Params p = args->params.resolve();
+    const auto target = parse_list(args->target, "--target", 2);
+    if (!(target[1] > 0)) throw InputError("--target '" + args->target + "': expected an apex height > 0");
+    DeadbeatOptions opt;
+    if (args->motion == "ocp")
+      throw InputError("--motion ocp: the true-limits deadbeat (stance OCP with the target apex as an end "
+                       "constraint) is not implemented yet; use unit, ramp or accel");
+    opt.motion = parse_motion_class(args->motion);
+    if (opt.motion == MotionClass::none) throw InputError("--motion none: the controller needs an actuator class");
+    opt.spring_limit = parse_on_off(args->spring_limit, "--spring-limit");
+    if (!(args->tol > 0 && args->tol < 1e-2)) throw InputError("--tol: expected a tolerance in (0, 1e-2)");
+    opt.tol = args->tol;
+    ToleranceOptions topt;
+    const auto r = parse_list(args->dh_range, "--dh-range", 2);
+    if (!(r[0] <= r[1])) throw InputError("--dh-range '" + args->dh_range + "': expected LO <= HI");
+    topt.grid_lo = r[0];
+    topt.grid_hi = r[1];
+    if (args->dh_count < 0 || args->dh_count > 2001) throw InputError("--dh-count: expected 0..2001");
+    topt.grid_count = args->dh_count;
+    if (!(args->bisect_tol > 0 && args->bisect_tol < 0.1)) throw InputError("--bisect-tol: expected (0, 0.1) m");
+    topt.bisect_tol = args->bisect_tol;
+    if (!(args->search_limit > 0 && args->search_limit <= 5)) throw InputError("--search-limit: expected (0, 5] m");
+    topt.search_limit = args->search_limit;
+    topt.search_step = std::min(topt.search_step, topt.search_limit);
+
+    const TerrainTolerance t = terrain_tolerance(p, target[0], target[1], opt, topt);
+    nlohmann::json j = to_json(t, opt, topt);
+    j["preset"] = args->params.preset;
+    j["params"] = to_json(p);
+    if (!args->out.empty()) {
+      write_text_file(args->out, "deadbeat.svg", tolerance_svg(t));
+      write_json_result(j, args->out, "deadbeat.json", false);
+    }
+    if (args->json) {
+      std::cout << dump_json(j);
+      return;
+    }
+    std::cout << "deadbeat controller, " << to_string(opt.motion) << " step, spring limit " << args->spring_limit
+              << ", target xdot = " << target[0] << " m/s, y = " << target[1] << " m\n";
+    if (t.status != DeadbeatStatus::ok) {
+      std::cout << "status: " << to_string(t.status) << " (the target is not held even on flat ground)\n";
+      return;
+    }
+    std::cout << "touchdown angle (neutral for the target): " << t.alpha_td * 180 / M_PI << " deg\n"
+              << "dh_min = " << t.dh_min << " m" << (t.dh_min_at_search_limit ? " (search limit)" : "")
+              << ", dh_max = " << t.dh_max << " m" << (t.dh_max_at_search_limit ? " (search limit)" : "") << "\n";
+  });
+}
+
+const bool registered = register_commands(&add_deadbeat_command);
+
+}  // namespace
+}  // namespace seahop::cli

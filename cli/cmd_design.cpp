@@ -1,0 +1,32 @@
+// `seahop design spring`: spring sizing from the hop energy (paper Sec. III, eq. 8).
+#include <iostream>
+
+#include "commands.h"
+#include "common.h"
+#include "seahop/models/io.h"
+#include "seahop/reach/design.h"
+
+namespace seahop::cli {
+namespace {
+
+void add_design_commands(CLI::App& app) {
+  auto* design = app.add_subcommand("design", "design sizing (paper Sec. III)");
+  design->require_subcommand(1);
+  auto in = std::make_shared<SpringSizing>();
+  auto* spring = design->add_subcommand(
+      "spring",
+      "spring rate from eq. (8), M_s g (hop + deflection) = 1/2 k deflection^2; give three of --sprung-mass, "
+      "--hop, --deflection, --rate and the fourth is solved for. Prints JSON.");
+  spring->add_option("--sprung-mass", in->sprung_mass, "sprung mass M_s [kg]");
+  spring->add_option("--hop", in->hop, "vertical hop height dX_hop [m]");
+  spring->add_option("--deflection", in->deflection, "maximum leg (spring) deflection dL_max [m]");
+  spring->add_option("--rate", in->rate, "spring rate k [N/m]");
+  spring->add_option("--g", in->g, "gravity [m/s^2]")->capture_default_str();
+  spring->add_flag("--json", "accepted for symmetry with other commands: the output is always JSON");
+  spring->callback([in] { std::cout << dump_json(to_json(size_spring(*in))); });
+}
+
+const bool registered = register_commands(&add_design_commands);
+
+}  // namespace
+}  // namespace seahop::cli

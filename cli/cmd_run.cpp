@@ -1,0 +1,98 @@
+// `seahop run`: a multi-hop run of the deadbeat controller over foothold heights.
+#include <cmath>
+#include <iostream>
+
+#include "commands.h"
+#include "common.h"
+#include "seahop/models/errors.h"
+#include "seahop/models/io.h"
+#include "seahop/reach/terrain.h"
+
+namespace seahop::cli {
+namespace {
+
+struct RunArgs {
+  ParamOptions params;
+  std::string target = "1.0,0.7";
+  std::string terrain;
+  double sigma = -1;
+  int steps = 30;
+  std::uint64_t seed = 1;
+  std::string motion = "accel";
+  std::string spring_limit = "on";
+  std::string out;
+  bool json = false;
+};
+
+void add_run_command(CLI::App& app) {
+  auto args = std::make_shared<RunArgs>();
+  args->params.preset = "new";
+  auto* cmd = app.add_subcommand("run",
+                                 "multi-hop run of the deadbeat controller over unsensed foothold heights: "
+                                 "writes DIR/run.csv (per hop), DIR/run.svg (COM path) and DIR/run.json");
+  args->params.add_to(cmd);
+  cmd->add_option("--target", args->target, "target apex XDOT_MPS,Y_M above each foothold")->capture_default_str();
+  auto* t = cmd->add_option("--terrain", args->terrain, "foothold heights CSV (one height_m per line)");
+  auto* r = cmd->add_option("--random-terrain", args->sigma, "random-walk foothold heights, step std. dev. SIGMA [m]");
+  t->excludes(r);
+  cmd->add_option("--steps", args->steps, "hops (at most the rows of --terrain)")->capture_default_str();
+  cmd->add_option("--seed", args->seed, "seed of --random-terrain")->capture_default_str();
+  cmd->add_option("--motion", args->motion, "actuator step class: unit|ramp|accel")->capture_default_str();
+  cmd->add_option("--spring-limit", args->spring_limit, "on|off")->capture_default_str();
+  cmd->add_option("--out", args->out, "output folder")->required();
+  cmd->add_flag("--json", args->json, "also print run.json");
+  cmd->callback([args] {
+    const Params p = args->params.resolve();
+    const auto target = parse_list(args->target, "--target", 2);
+    if (!(target[1] > 0)) throw InputError("--target '" + args->target + "': expected an apex height > 0");
+    if (args->steps < 1 || args->steps > 100000) throw InputError("--steps: expected 1..100000 hops");
+    DeadbeatOptions opt;
+    opt.motion = parse_motion_class(args->motion);
+    if (opt.motion == MotionClass::none) throw InputError("--motion none: the controller needs an actuator class");
+    if (args->spring_limit != "on" && args->spring_limit != "off")
+      throw InputError("--spring-limit '" + args->spring_limit + "': expected on or off");
+    opt.spring_limit = args->spring_limit == "on";
+    std::vector<double> heights;
+    nlohmann::json source;
+    if (!args->terrain.empty()) {
+      heights = read_terrain_csv(args->terrain);
+      if (static_cast<int>(heights.size()) > args->steps) heights.resize(args->steps);
+      source = {{"file", args->terrain}};
+    } else if (args->sigma >= 0) {
+      if (!std::isfinite(args->sigma) || args->sigma > 1)
+        throw InputError("--random-terrain: expected a step standard deviation in [0, 1] m");
+      heights = random_terrain(args->steps, args->sigma, args->seed);
+      source = {{"random_walk_sigma_m", args->sigma}, {"seed", args->seed}};
+    } else {
+      throw InputError("give --terrain FILE.csv or --random-terrain SIGMA");
+    }
+    const RunResult run = run_terrain(p, heights, target[0], target[1], opt);
+    nlohmann::json j;
+    j["status"] = run.status;
+    j["message"] = run.message;
+    j["hops_requested"] = heights.size();
+    j["hops_completed"] = run.hops_completed;
+    j["max_apex_error"] = finite_or_null(run.max_apex_error);
+    j["alpha_td_deg"] = run.status == "no_neutral_angle" ? nlohmann::json() : nlohmann::json(run.alpha_td * 180 / M_PI);
+    j["target"] = {{"xdot", target[0]}, {"y", target[1]}};
+    j["motion"] = args->motion;
+    j["spring_limit"] = opt.spring_limit;
+    j["terrain"] = source;
+    j["heights_m"] = heights;
+    j["preset"] = args->params.preset;
+    j["params"] = to_json(p);
+    write_text_file(args->out, "run.csv", run_csv(run));
+    write_text_file(args->out, "run.svg", run_svg(run));
+    write_json_result(j, args->out, "run.json", args->json);
+    if (!args->json)
+      std::cout << "status: " << run.status << (run.message.empty() ? "" : " (" + run.message + ")") << "\n"
+                << "hops completed: " << run.hops_completed << " of " << heights.size()
+                << ", max apex error " << run.max_apex_error << "\nwrote " << args->out
+                << "/run.csv, run.svg, run.json\n";
+  });
+}
+
+const bool registered = register_commands(&add_run_command);
+
+}  // namespace
+}  // namespace seahop::cli

@@ -1,0 +1,73 @@
+#include "seahop/reach/terrain.h"
+
+#include <cmath>
+#include <fstream>
+#include <random>
+#include <sstream>
+
+#include "seahop/models/errors.h"
+
+namespace seahop {
+namespace {
+
+std::string trim(const std::string& s) {
+  const auto a = s.find_first_not_of(" \t\r");
+  if (a == std::string::npos) return "";
+  const auto b = s.find_last_not_of(" \t\r");
+  return s.substr(a, b - a + 1);
+}
+
+}  // namespace
+
+std::vector<double> read_terrain_csv(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path + ": cannot open terrain file");
+  std::vector<double> h;
+  std::string line;
+  int n = 0;
+  bool header_allowed = true;
+  while (std::getline(in, line)) {
+    ++n;
+    const std::string s = trim(line);
+    if (s.empty() || s[0] == '#') continue;
+    const std::string where = path + ":" + std::to_string(n) + ": ";
+    if (header_allowed && s == "height_m") {
+      header_allowed = false;
+      continue;
+    }
+    header_allowed = false;
+    if (s.find(',') != std::string::npos)
+      throw InputError(where + "expected one foothold height per line (column height_m), got '" + s + "'");
+    size_t used = 0;
+    double v = 0;
+    try {
+      v = std::stod(s, &used);
+    } catch (...) {
+      used = 0;
+    }
+    if (used != s.size() || !std::isfinite(v))
+      throw InputError(where + "expected a finite foothold height [m], got '" + s + "'");
+    h.push_back(v);
+  }
+  if (h.empty()) throw InputError(path + ": no foothold heights (expected one number per line, header height_m)");
+  return h;
+}
+
+std::vector<double> random_terrain(int n, double sigma, std::uint64_t seed) {
+  std::mt19937_64 gen(seed);
+  auto uniform = [&] { return (static_cast<double>(gen() >> 11) + 0.5) * (1.0 / 9007199254740992.0); };
+  std::vector<double> h;
+  double z = 0;
+  while (static_cast<int>(h.size()) < n) {
+    const double u1 = uniform(), u2 = uniform();
+    const double r = std::sqrt(-2 * std::log(u1));
+    for (double g : {r * std::cos(2 * M_PI * u2), r * std::sin(2 * M_PI * u2)}) {
+      if (static_cast<int>(h.size()) >= n) break;
+      z += sigma * g;
+      h.push_back(z);
+    }
+  }
+  return h;
+}
+
+}  // namespace seahop
