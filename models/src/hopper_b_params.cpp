@@ -30,6 +30,7 @@ const Field kFields[] = {
     {"i_max", &HopperBParams::i_max},   {"k", &HopperBParams::k},
     {"L_k0", &HopperBParams::L_k0},     {"precompression", &HopperBParams::precompression},
     {"travel", &HopperBParams::travel}, {"L0", &HopperBParams::L0},
+    {"La_max", &HopperBParams::La_max},
     {"c_k", &HopperBParams::c_k},       {"F_k", &HopperBParams::F_k},
     {"c_a", &HopperBParams::c_a},       {"F_a", &HopperBParams::F_a},
     {"added_mass", &HopperBParams::added_mass}, {"g", &HopperBParams::g},
@@ -119,7 +120,7 @@ void validate(const HopperBParams& p, const std::string& where) {
   for (const char* key : {"M_m", "M_c", "M_Fr", "M_bs", "M_n", "J_m", "J_c", "J_bs", "added_mass", "c_k", "F_k",
                           "c_a", "F_a"})
     if (get_hopper_b_param(p, key) < 0) fail(key, "a non-negative value");
-  for (const char* key : {"pitch", "K_t", "R_m", "eta", "V_s", "eta_mc", "i_max", "k", "L_k0", "travel", "L0", "g"})
+  for (const char* key : {"pitch", "K_t", "R_m", "eta", "V_s", "eta_mc", "i_max", "k", "L_k0", "travel", "L0", "La_max", "g"})
     if (get_hopper_b_param(p, key) <= 0) fail(key, "a positive value");
   if (p.M_T() <= 0) fail("M_Fr", "a positive frame mass (M_T > 0)");
   if (p.eta > 1) fail("eta", "an efficiency in (0, 1]");

@@ -34,6 +34,7 @@ struct HopperBParams {
   double precompression = 0.025;// L_k0 - L_kmax [m]
   double travel = 0.16;         // largest leg displacement (spring travel from its stop) [m]
   double L0 = 0.46;             // leg length with L_a = 0 and the spring on its stop [m]
+  double La_max = 0.2;          // ball-screw travel, from its lower end stop L_a = 0 [m] (an assumption)
   // Friction: viscous + Coulomb on each coordinate. The spring values give Table V's zeta = 0.13; the
   // actuator values are assumptions (the paper gives none).
   double c_k = 23.9;   // spring viscous damping [N s/m]
