@@ -115,11 +115,11 @@ StepResult apex_step(const Params& p, double xdot, double y, double alpha_td, co
       const double Lk_before = spring_length(state[kL], La_now, p);
       const double Lk_after = spring_length(state[kL], La_next, p);
       if (Lk_after > p.Lk_max()) {
-        // The spring would pass its stop: take-off at once; the rest of the jump lifts the foot off the
-        // ground, against gravity, to L_f + L_a + L_kmax from the body.
-        const double leg = p.L_f + La_next + p.Lk_max();
-        const double foot_height = (state[kL] - leg) * std::sin(state[kAlpha]);
-        state[4] += spring_energy(p.Lk_max(), p) - spring_energy(Lk_before, p) + p.m_f * p.g * foot_height;
+        // The spring would pass its stop: take-off at once. The spring releases only down to its stop; the
+        // rest of the jump is internal motion of the free leg, which (like any instantaneous internal
+        // impulse) leaves the COM's position and momentum as they were, so the take-off state is the body's
+        // state at the jump. This is the limit of ever faster ramps.
+        state[4] += spring_energy(p.Lk_max(), p) - spring_energy(Lk_before, p);
         r.takeoff_by_jump = true;
         La_now = La_next;
         stop = Stop::takeoff;
@@ -228,8 +228,9 @@ StepResult apex_step(const Params& p, double xdot, double y, double alpha_td, co
     r.status = StepStatus::stance_timeout;
     return r;
   }
-  const double leg = p.L_f + La_now + p.Lk_max();
-  const Vec4<double> apex = takeoff_to_apex(r.to_state, leg, p);
+  // At a take-off through the stop the leg is L_f + L_a + L_kmax = L; after a jump the foot is picked up
+  // where it stood (see above): either way the foot is at the foothold, L from the body.
+  const Vec4<double> apex = takeoff_to_apex(r.to_state, r.to_state[kL], p);
   const double vb2 = body_velocity(r.to_state).squaredNorm();
   // Inelastic pick-up of the foot: momentum is kept, the relative kinetic energy is lost.
   r.lost_takeoff = 0.5 * p.M * p.m_f / p.total_mass() * vb2;
