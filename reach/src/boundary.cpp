@@ -412,6 +412,39 @@ nlohmann::json to_json(const BoundarySolve& s) {
   return j;
 }
 
+nlohmann::json to_json(const BoundaryResult& r) {
+  nlohmann::json j;
+  j["status"] = r.status;
+  nlohmann::json verts = nlohmann::json::array();
+  for (const auto& [x, y] : r.vertices) verts.push_back({finite_or_null(x), finite_or_null(y)});
+  j["boundary"] = {{"vertices", verts}, {"area", finite_or_null(r.area)},
+                   {"polygon_status", to_string(r.region.status())}, {"vertex_order", "xdot_mps, y_m by ray angle"}};
+  j["center"] = {{"xdot", finite_or_null(r.center.first)}, {"y", finite_or_null(r.center.second)}};
+  j["scale"] = {{"xdot", r.scale[0]}, {"y", r.scale[1]}};
+  nlohmann::json solves = nlohmann::json::array();
+  int failed = 0, retried = 0;
+  for (const auto& s : r.solves) {
+    solves.push_back(to_json(s));
+    failed += s.ok ? 0 : 1;
+    retried += s.attempts > 1 ? 1 : 0;
+  }
+  j["solves"] = solves;
+  const bool any = std::any_of(r.solves.begin(), r.solves.end(), [](const BoundarySolve& s) { return s.ok; });
+  j["verification"] = {{"max_apex_error", any ? finite_or_null(r.max_apex_error) : nlohmann::json(nullptr)},
+                       {"max_limit_violation", any ? finite_or_null(r.max_limit_violation) : nlohmann::json(nullptr)},
+                       {"accepted_solves", static_cast<int>(r.solves.size()) - failed},
+                       {"failed_solves", failed},
+                       {"retried_solves", retried},
+                       {"failed_rays", r.failed_rays}};
+  j["warnings"] = r.warnings;
+  j["star_shaped"] = std::none_of(r.warnings.begin(), r.warnings.end(), [](const std::string& w) {
+    return w.rfind("not star-shaped", 0) == 0 || w.rfind("boundary polygon", 0) == 0 || w.rfind("the centre", 0) == 0;
+  });
+  j["time_s"] = finite_or_null(r.time_s);
+  j["iterations"] = r.iterations;
+  return j;
+}
+
 nlohmann::json to_json(const StepLengthRange& s) {
   return {{"xdot", finite_or_null(s.xdot)},     {"y", finite_or_null(s.y)},
           {"status", s.ok ? "ok" : "failed"},   {"x_min", finite_or_null(s.x_min)},

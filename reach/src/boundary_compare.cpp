@@ -9,17 +9,13 @@
 
 namespace seahop {
 
-FamilyComparison compare_with_family(const Params& p, const BoundaryOptions& o, const BoundaryResult& b,
-                                     MotionClass motion, const FamilyGrid& grid, double tol) {
+FamilyComparison compare_with_family(const BoundaryResult& b, const std::vector<FamilyPoint>& pts,
+                                     bool spring_limit, const Region& family_hull, const std::string& family,
+                                     double tol) {
   FamilyComparison c;
-  c.family = to_string(motion);
+  c.family = family;
   c.tol = tol;
-  ApexStart start;
-  start.xdot = o.xdot;
-  start.y = o.y;
-  start.alpha_td = b.alpha_td;
-  const std::vector<FamilyPoint> pts = sample_family(p, start, motion, grid);
-  const std::vector<Point2> admitted = admitted_apexes(pts, o.ocp.spring_limit);
+  const std::vector<Point2> admitted = admitted_apexes(pts, spring_limit);
   c.admitted = static_cast<int>(admitted.size());
   for (const auto& [x, y] : admitted) {
     if (b.region.contains(x, y)) {
@@ -31,10 +27,20 @@ FamilyComparison compare_with_family(const Params& p, const BoundaryOptions& o, 
     if (!(d <= tol)) ++c.outside_beyond_tol;
   }
   c.inclusion = c.admitted > 0 ? double(c.inside) / c.admitted : 1.0;
-  const Region hull = Region::concave_hull(admitted);
-  c.family_area = hull.area();
+  c.family_area = family_hull.area();
   c.area_ratio = c.family_area > 0 ? b.area / c.family_area : NAN;
   return c;
+}
+
+FamilyComparison compare_with_family(const Params& p, const BoundaryOptions& o, const BoundaryResult& b,
+                                     MotionClass motion, const FamilyGrid& grid, double tol) {
+  ApexStart start;
+  start.xdot = o.xdot;
+  start.y = o.y;
+  start.alpha_td = b.alpha_td;
+  const std::vector<FamilyPoint> pts = sample_family(p, start, motion, grid);
+  const Region hull = Region::concave_hull(admitted_apexes(pts, o.ocp.spring_limit));
+  return compare_with_family(b, pts, o.ocp.spring_limit, hull, to_string(motion), tol);
 }
 
 nlohmann::json to_json(const FamilyComparison& c) {

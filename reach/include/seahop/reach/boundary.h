@@ -85,6 +85,9 @@ std::vector<StepLengthRange> step_length_ranges(const Params& p, const BoundaryO
                                                 std::vector<Point2> targets = {});
 
 nlohmann::json to_json(const BoundarySolve& s);
+// {status, boundary {vertices, area, polygon_status}, center, scale, solves, verification {max_apex_error,
+// max_limit_violation, accepted/failed/retried solves, failed_rays}, warnings, star_shaped, time_s, iterations}
+nlohmann::json to_json(const BoundaryResult& r);
 nlohmann::json to_json(const StepLengthRange& s);
 
 }  // namespace seahop

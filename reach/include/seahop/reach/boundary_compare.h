@@ -22,6 +22,11 @@ struct FamilyComparison {
   double area_ratio = 0;         // OCP area / family concave-hull area (NaN when the family area is 0)
 };
 
+// Compares with an already sampled family (sample_family / family_regions from the boundary's start apex and
+// alpha_td): the points admitted under `spring_limit`, and `family_hull` (their concave hull) for the area.
+FamilyComparison compare_with_family(const BoundaryResult& b, const std::vector<FamilyPoint>& points,
+                                     bool spring_limit, const Region& family_hull, const std::string& family,
+                                     double tol = 1e-3);
 // Samples `motion` on `grid` from the boundary's start apex (same alpha_td) with the boundary's spring-limit
 // setting, and compares.
 FamilyComparison compare_with_family(const Params& p, const BoundaryOptions& o, const BoundaryResult& b,

@@ -1,0 +1,147 @@
+// `seahop reach --method ocp` (see reach_ocp.h): boundary, verification, comparison with the sampled
+// families that satisfy the same limits, step-length ranges, and a picture.
+#include "reach_ocp.h"
+
+#include <cmath>
+#include <iostream>
+
+#include "common.h"
+#include "seahop/models/errors.h"
+#include "seahop/models/io.h"
+#include "seahop/reach/boundary.h"
+#include "seahop/reach/boundary_compare.h"
+#include "seahop/reach/families.h"
+#include "seahop/reach/plots.h"
+
+namespace seahop::cli {
+namespace {
+
+struct OcpArgs {
+  std::string limits = "accel";
+  int points = 64;
+  int intervals = 32;
+  std::string scheme = "hermite-simpson";
+  std::string hessian = "exact";
+  std::string probe = "on";
+  std::string compare_grid = "41x41";
+  std::string step_length = "on";
+};
+OcpArgs g_ocp;
+
+bool parse_on_off(const std::string& text, const std::string& option) {
+  if (text == "on") return true;
+  if (text == "off") return false;
+  throw InputError(option + " '" + text + "': expected on or off");
+}
+
+FamilyGrid parse_compare_grid(const std::string& text) {
+  const auto x = text.find('x');
+  if (x == std::string::npos) throw InputError("--compare-grid '" + text + "': expected N_T0xN_A, e.g. 41x41");
+  const auto n = parse_list(text.substr(0, x) + "," + text.substr(x + 1), "--compare-grid", 2);
+  if (n[0] < 1 || n[1] < 1 || n[0] != std::floor(n[0]) || n[1] != std::floor(n[1]) || n[0] * n[1] > 1e6)
+    throw InputError("--compare-grid '" + text + "': expected two positive integers N_T0xN_A (at most 1e6 nodes)");
+  FamilyGrid g;
+  g.n_t0 = static_cast<int>(n[0]);
+  g.n_A = static_cast<int>(n[1]);
+  return g;
+}
+
+// The sampled families whose motions satisfy the limits: accel steps satisfy all three limit sets, ramp
+// steps the ramp and unit limits, unit steps only the unit (travel) limits.
+std::vector<MotionClass> admissible_families(ocp::ActuatorLimits l) {
+  switch (l) {
+    case ocp::ActuatorLimits::accel: return {MotionClass::accel};
+    case ocp::ActuatorLimits::ramp: return {MotionClass::ramp, MotionClass::accel};
+    case ocp::ActuatorLimits::unit: return {MotionClass::unit, MotionClass::ramp, MotionClass::accel};
+  }
+  return {};
+}
+
+}  // namespace
+
+void add_reach_ocp_options(CLI::App* cmd) {
+  cmd->add_option("--limits", g_ocp.limits, "[ocp] limit set on L_a(t): accel|ramp|unit")->capture_default_str();
+  cmd->add_option("--points", g_ocp.points, "[ocp] boundary rays (plus the 4 extremes)")->capture_default_str();
+  cmd->add_option("--intervals", g_ocp.intervals, "[ocp] collocation intervals")->capture_default_str();
+  cmd->add_option("--scheme", g_ocp.scheme, "[ocp] hermite-simpson|trapezoid")->capture_default_str();
+  cmd->add_option("--hessian", g_ocp.hessian, "[ocp] exact|lbfgs")->capture_default_str();
+  cmd->add_option("--probe", g_ocp.probe, "[ocp] star-shapedness probe per ray: on|off")->capture_default_str();
+  cmd->add_option("--compare-grid", g_ocp.compare_grid, "[ocp] family grid N_T0xN_A for inclusion/area ratio")
+      ->capture_default_str();
+  cmd->add_option("--step-length", g_ocp.step_length, "[ocp] min/max apex x at interior points: on|off")
+      ->capture_default_str();
+}
+
+void run_reach_ocp(const ReachArgs& a) {
+  const Params p = a.params.resolve();
+  const auto apex = parse_list(a.apex, "--apex", 2);
+  BoundaryOptions o;
+  o.xdot = apex[0];
+  o.y = apex[1];
+  o.alpha_td = resolve_touchdown_angle(p, o.xdot, o.y, a.alpha);
+  o.ocp.limits = ocp::parse_limits(g_ocp.limits, "--limits");
+  o.ocp.spring_limit = parse_on_off(a.spring_limit.empty() ? "off" : a.spring_limit, "--spring-limit (ocp)");
+  if (g_ocp.points < 3 || g_ocp.points > 4096) throw InputError("--points: expected 3..4096");
+  if (g_ocp.intervals < 4 || g_ocp.intervals > 1000) throw InputError("--intervals: expected 4..1000");
+  o.points = g_ocp.points;
+  o.ocp.intervals = g_ocp.intervals;
+  o.ocp.scheme = ocp::parse_scheme(g_ocp.scheme, "--scheme");
+  if (g_ocp.hessian != "exact" && g_ocp.hessian != "lbfgs")
+    throw InputError("--hessian '" + g_ocp.hessian + "': expected exact or lbfgs");
+  o.ocp.solver.hessian = g_ocp.hessian == "exact" ? ocp::HessianMode::exact : ocp::HessianMode::lbfgs;
+  o.probe = parse_on_off(g_ocp.probe, "--probe");
+  const bool step_length = parse_on_off(g_ocp.step_length, "--step-length");
+  FamilyGrid grid = parse_compare_grid(g_ocp.compare_grid);
+  ensure_directory(a.out);
+
+  const BoundaryResult b = trace_boundary(p, o);
+  nlohmann::json j = to_json(b);
+  j["preset"] = a.params.preset;
+  j["parameters"] = to_json(p);
+  j["method"] = "ocp";
+  j["limits"] = ocp::to_string(o.ocp.limits);
+  j["spring_limit"] = o.ocp.spring_limit ? "on" : "off";
+  j["alpha_td_deg"] = o.alpha_td * 180 / M_PI;
+  j["apex_in"] = {{"xdot", o.xdot}, {"y", o.y}};
+  j["options"] = {{"points", o.points}, {"intervals", o.ocp.intervals}, {"scheme", ocp::to_string(o.ocp.scheme)},
+                  {"hessian", g_ocp.hessian}, {"probe", o.probe}, {"compare_grid", {grid.n_t0, grid.n_A}}};
+
+  // The sampled families with the same (or stricter) limits, from the same apex and touchdown angle.
+  const ApexStart start{o.xdot, o.y, o.alpha_td};
+  const int lim = o.ocp.spring_limit ? 1 : 0;
+  SvgPlot plot = apex_plot("True " + ocp::to_string(o.ocp.limits) + "-limits boundary (OCP) vs sampled families (" +
+                           a.params.preset + " set, spring limit " + (o.ocp.spring_limit ? "on" : "off") + ")");
+  j["inclusion"] = nlohmann::json::object();
+  j["area_ratio"] = nlohmann::json::object();
+  j["family_comparison"] = nlohmann::json::object();
+  for (MotionClass m : admissible_families(o.ocp.limits)) {
+    const FamilyRegions f = family_regions(p, start, m, grid);
+    const FamilyComparison c = compare_with_family(b, f.points, o.ocp.spring_limit, f.concave[lim], to_string(m));
+    j["inclusion"][c.family] = finite_or_null(c.inclusion);
+    j["area_ratio"][c.family] = finite_or_null(c.area_ratio);
+    j["family_comparison"][c.family] = to_json(c);
+    draw_family(plot, f, family_color(m), to_string(m) + " family", !o.ocp.spring_limit, o.ocp.spring_limit, true);
+  }
+  if (!b.vertices.empty()) {
+    std::vector<Point2> ring = b.vertices;
+    ring.push_back(ring.front());
+    plot.line(ring, "#000000", 2.0, "OCP boundary (" + ocp::to_string(o.ocp.limits) + " limits)");
+    plot.points(b.vertices, "#000000", 2.0);
+  }
+  nlohmann::json steps = nlohmann::json::array();
+  if (step_length)
+    for (const StepLengthRange& s : step_length_ranges(p, o, b)) steps.push_back(to_json(s));
+  j["step_length"] = steps;
+
+  write_text_file(a.out, "boundary.svg", plot.render(820, 620));
+  write_json_result(j, a.out, "boundary.json", a.json);
+  if (!a.json)
+    std::cerr << "wrote " << a.out << "/boundary.json and " << a.out << "/boundary.svg (status " << b.status
+              << ", area " << b.area << ", " << b.vertices.size() << " vertices)\n";
+}
+
+namespace {
+const bool registered = register_reach_method("ocp", &add_reach_ocp_options, &run_reach_ocp);
+}
+
+}  // namespace seahop::cli
