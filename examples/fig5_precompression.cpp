@@ -1,0 +1,52 @@
+// Paper Figs. 5 and 6 with the library API: how spring precompression trades reachable area against the
+// spring-travel limit (accelerated step), and the smallest precompression for a passive jump that does not
+// bottom out the spring.
+// Usage: example_fig5_precompression [OUT_DIR]   writes OUT_DIR/fig5.svg, OUT_DIR/fig6.svg, OUT_DIR/fig5_6.json
+#include <iostream>
+
+#include <nlohmann/json.hpp>
+
+#include "seahop/models/io.h"
+#include "seahop/reach/families.h"
+#include "seahop/reach/plots.h"
+
+int main(int argc, char** argv) {
+  using namespace seahop;
+  const std::string out = argc > 1 ? argv[1] : ".";
+  ensure_directory(out);
+  nlohmann::json result;
+  FamilyGrid grid;
+  grid.n_t0 = grid.n_A = 21;
+  grid.threads = 2;
+  // Fig. 5: the initial set at five precompressions.
+  SvgPlot fig5 = apex_plot("Fig. 5: precompression 0..8 cm, initial set (dashed: no limit; filled: limit)");
+  for (double pc : {0.0, 0.02, 0.04, 0.06, 0.08}) {
+    Params p = preset("initial");
+    set_param(p, "precompression", pc);
+    const NeutralResult n = neutral_touchdown_angle(p, 1.0, 0.7);
+    if (!n.ok) continue;
+    const FamilyRegions f = family_regions(p, {1.0, 0.7, n.alpha_td}, MotionClass::accel, grid);
+    draw_region(fig5, f.concave[0], "#d62728", 0.05, "", true);
+    draw_region(fig5, f.concave[1], "#2e9e44", 0.35, "", false);
+    result["fig5"].push_back({{"precompression", pc}, {"area_no_limit", f.concave[0].area()},
+                              {"area_limit", f.concave[1].area()}});
+  }
+  const double pc_min = min_precompression_passive(preset("initial"), 1.0, 0.7);
+  result["min_precompression_passive"] = finite_or_null(pc_min);
+  std::cout << "smallest precompression for a passive jump without bottoming out: " << pc_min << " m\n";
+  write_file_atomic(out + "/fig5.svg", fig5.render(820, 620));
+
+  // Fig. 6: the new set (faster actuator, 3.7 cm precompression).
+  const Params p = preset("new");
+  const NeutralResult n = neutral_touchdown_angle(p, 1.0, 0.7);
+  if (!n.ok) return 1;
+  const FamilyRegions f = family_regions(p, {1.0, 0.7, n.alpha_td}, MotionClass::accel, grid);
+  SvgPlot fig6 = apex_plot("Fig. 6: new set, accelerated step (dashed: no limit; filled: limit)");
+  fig6.points(admitted_apexes(f.points, false), "#d62728", 1.0);
+  draw_region(fig6, f.concave[0], "#d62728", 0.08, "no spring limit", true);
+  draw_region(fig6, f.concave[1], "#2e9e44", 0.35, "spring limit L_k >= 0", false);
+  result["fig6"] = {{"area_no_limit", f.concave[0].area()}, {"area_limit", f.concave[1].area()}};
+  write_file_atomic(out + "/fig6.svg", fig6.render(820, 620));
+  write_file_atomic(out + "/fig5_6.json", dump_json(result));
+  return 0;
+}
