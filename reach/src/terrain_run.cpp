@@ -39,6 +39,7 @@ RunResult run_terrain(const Params& p, const std::vector<double>& heights, doubl
     h.xdot_in = xdot;
     h.y_in = y - h.dh;
     const Touchdown td = touchdown(p, h.xdot_in, h.y_in, alpha);
+    h.foot_x = std::nan("");  // no foothold when the foot never reaches the ground
     if (td.ok) {
       flight(X, Y, xdot, td.flight_time, false);
       h.foot_x = X + td.x_com_from_apex - mu_b * p.L0 * std::cos(alpha);
@@ -49,6 +50,7 @@ RunResult run_terrain(const Params& p, const std::vector<double>& heights, doubl
       std::ostringstream m;
       m << "hop " << h.hop << ": dh = " << h.dh << " m: " << to_string(h.cmd.status);
       run.message = m.str();
+      run.fail_x = X;
       run.hops.push_back(h);
       return run;
     }
@@ -90,7 +92,8 @@ std::string run_csv(const RunResult& r) {
         << h.cmd.step.min_spring_length << ",";
     else
       o << ",,,,,";
-    o << h.foot_x << "\n";
+    if (std::isfinite(h.foot_x)) o << h.foot_x;
+    o << "\n";
   }
   return o.str();
 }
@@ -100,12 +103,13 @@ std::string run_svg(const RunResult& r) {
   double prev_foot = 0, level = 0;
   ground.emplace_back(-0.3, 0.0);
   for (const auto& h : r.hops) {
-    const double edge = 0.5 * (prev_foot + h.foot_x);
+    const double foot = std::isfinite(h.foot_x) ? h.foot_x : r.fail_x + 0.3;
+    const double edge = 0.5 * (prev_foot + foot);
     ground.emplace_back(edge, level);
     ground.emplace_back(edge, h.ground);
-    feet.emplace_back(h.foot_x, h.ground);
+    feet.emplace_back(foot, h.ground);
     level = h.ground;
-    prev_foot = h.foot_x;
+    prev_foot = foot;
   }
   ground.emplace_back(prev_foot + 0.3, level);
   std::ostringstream title;
@@ -116,7 +120,7 @@ std::string run_svg(const RunResult& r) {
   plot.points(feet, "#8c564b", 3.0, "footholds");
   plot.line(r.com_path, "#1f4fd8", 1.2, "COM path");
   if (!r.hops.empty() && r.hops.back().cmd.status != DeadbeatStatus::ok)
-    plot.points({{r.hops.back().foot_x, r.hops.back().ground}}, "#d62728", 5.0, "hop beyond the reachable set");
+    plot.points({feet.back()}, "#d62728", 5.0, "hop beyond the reachable set");
   return svg_document({plot}, 960, 420);
 }
 

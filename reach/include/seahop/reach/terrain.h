@@ -28,7 +28,7 @@ struct HopRecord {
   double ground = 0, dh = 0;   // foothold height and its change [m]
   double xdot_in = 0, y_in = 0;  // apex before the hop, height above the NEW ground [m/s], [m]
   DeadbeatCommand cmd;
-  double foot_x = 0;           // foothold position [m] (from the start apex)
+  double foot_x = 0;           // foothold position [m] (from the start apex); NaN without touchdown
 };
 
 struct RunResult {
@@ -40,6 +40,7 @@ struct RunResult {
   int hops_completed = 0;
   std::vector<Point2> com_path;      // COM [x, y] (world frame, ground 0 = start) through flight and stance
   double max_apex_error = 0;         // over the completed hops: max |apex - target| [m/s or m]
+  double fail_x = 0;                 // world x of the apex before the failed hop [m]
 };
 
 RunResult run_terrain(const Params& p, const std::vector<double>& heights, double xt, double yt,
