@@ -22,8 +22,11 @@ TEST(StanceOcp, AutodiffJacobianEqualsCentralDifferences) {
   StanceOcpOptions o;
   o.intervals = 8;
   o.spring_limit = true;
-  for (Scheme scheme : {Scheme::hermite_simpson, Scheme::trapezoid}) {
+  for (auto [scheme, lim] : {std::pair{Scheme::hermite_simpson, ActuatorLimits::accel},
+                              std::pair{Scheme::trapezoid, ActuatorLimits::accel},
+                              std::pair{Scheme::hermite_simpson, ActuatorLimits::unit}}) {
     o.scheme = scheme;
+    o.limits = lim;
     StanceOcp ocp(s.p, s.xdot, s.y, s.alpha, o);
     // A point away from any symmetry: an accelerated step mid-stance.
     const StanceTrajectory g = ocp.guess(ActuatorProfile::accelerated_step(0.05, 0.04, s.p.v_max, s.p.a_max));
