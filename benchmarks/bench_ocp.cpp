@@ -1,0 +1,143 @@
+// Stance-OCP timings: one warm-started boundary point and a whole 64-point boundary, each with the exact
+// AD Hessian and with L-BFGS, and a boundary point with finite-difference Jacobians instead of AD.
+// After the runs the ratios are printed (exact vs L-BFGS, AD vs FD), with the Ipopt iterations.
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <string>
+
+#include <benchmark/benchmark.h>
+
+#include "seahop/models/params.h"
+#include "seahop/models/simulator.h"
+#include "seahop/ocp/stance_ocp.h"
+#include "seahop/reach/boundary.h"
+#include "seahop/reach/families.h"
+
+namespace {
+
+using namespace seahop;
+using namespace seahop::ocp;
+
+struct Measured {
+  double seconds = 0;     // per solve / per boundary (mean over benchmark iterations)
+  double iterations = 0;  // Ipopt iterations per solve / per boundary
+  double accepted = 0;
+};
+std::map<std::string, Measured> g_results;
+
+// A ray of the accelerated-limits boundary of the initial set (max along a direction in (xdot, y)).
+ApexGoal direction_goal(double th) {
+  ApexGoal g;
+  g.minimise = {0, -std::cos(th), -std::sin(th)};
+  return g;
+}
+
+struct PointSetup {
+  Params p = preset("initial");
+  double alpha = neutral_touchdown_angle(p, 1.0, 0.7).alpha_td;
+  StanceOcpOptions o;
+  StanceTrajectory neighbour;
+  explicit PointSetup(HessianMode h, JacobianMode j) {
+    o.solver.hessian = h;
+    o.solver.jacobian = j;
+    StanceOcp ocp(p, 1.0, 0.7, alpha, o);
+    neighbour = ocp.solve(direction_goal(0.60), ocp.passive_guess()).trajectory;
+  }
+};
+
+// The neighbouring direction (2 pi / 64 away), warm-started from the neighbour's solution.
+void boundary_point(benchmark::State& state, HessianMode h, JacobianMode j, const std::string& name) {
+  const PointSetup s(h, j);
+  StanceOcp ocp(s.p, 1.0, 0.7, s.alpha, s.o);
+  double iters = 0, ok = 0, n = 0;
+  const auto t0 = std::chrono::steady_clock::now();
+  for (auto _ : state) {
+    const StanceSolution sol = ocp.solve(direction_goal(0.60 + 2 * M_PI / 64), s.neighbour, true);
+    iters += sol.summary.iterations;
+    ok += sol.ok() ? 1 : 0;
+    ++n;
+  }
+  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  state.counters["ipopt_iterations"] = iters / n;
+  state.counters["verified"] = ok / n;
+  g_results[name] = {secs / n, iters / n, ok / n};
+}
+
+void BM_BoundaryPoint_ExactHessian(benchmark::State& st) {
+  boundary_point(st, HessianMode::exact, JacobianMode::autodiff, "point_exact");
+}
+void BM_BoundaryPoint_Lbfgs(benchmark::State& st) {
+  boundary_point(st, HessianMode::lbfgs, JacobianMode::autodiff, "point_lbfgs");
+}
+void BM_BoundaryPoint_FdJacobian(benchmark::State& st) {
+  // L-BFGS on both sides of this comparison, so that only the Jacobian differs.
+  boundary_point(st, HessianMode::lbfgs, JacobianMode::finite_difference, "point_lbfgs_fd");
+}
+BENCHMARK(BM_BoundaryPoint_ExactHessian)->Unit(benchmark::kMillisecond)->MinTime(1.0);
+BENCHMARK(BM_BoundaryPoint_Lbfgs)->Unit(benchmark::kMillisecond)->MinTime(1.0);
+BENCHMARK(BM_BoundaryPoint_FdJacobian)->Unit(benchmark::kMillisecond)->MinTime(1.0);
+
+void boundary64(benchmark::State& state, HessianMode h, const std::string& name) {
+  const Params p = preset("initial");
+  BoundaryOptions o;
+  o.points = 64;
+  o.probe = false;
+  o.ocp.solver.hessian = h;
+  double iters = 0, solves = 0, n = 0, area = 0;
+  const auto t0 = std::chrono::steady_clock::now();
+  for (auto _ : state) {
+    const BoundaryResult b = trace_boundary(p, o);
+    iters += b.iterations;
+    solves += b.solves.size();
+    area = b.area;
+    ++n;
+  }
+  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  state.counters["ipopt_iterations"] = iters / n;
+  state.counters["solves"] = solves / n;
+  state.counters["area"] = area;
+  g_results[name] = {secs / n, iters / n, solves / n};
+}
+void BM_Boundary64_ExactHessian(benchmark::State& st) { boundary64(st, HessianMode::exact, "boundary_exact"); }
+void BM_Boundary64_Lbfgs(benchmark::State& st) { boundary64(st, HessianMode::lbfgs, "boundary_lbfgs"); }
+BENCHMARK(BM_Boundary64_ExactHessian)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK(BM_Boundary64_Lbfgs)->Unit(benchmark::kSecond)->Iterations(1);
+
+// The sampled accelerated family on the Fig. 4 grid, for "accuracy per second" against the OCP boundary.
+void BM_AccelFamily41x41(benchmark::State& state) {
+  const Params p = preset("initial");
+  const ApexStart start{1.0, 0.7, neutral_touchdown_angle(p, 1.0, 0.7).alpha_td};
+  FamilyGrid g;
+  double n = 0;
+  const auto t0 = std::chrono::steady_clock::now();
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(sample_family(p, start, MotionClass::accel, g));
+    ++n;
+  }
+  g_results["family_41x41"] = {std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() / n, 0, 0};
+}
+BENCHMARK(BM_AccelFamily41x41)->Unit(benchmark::kSecond)->Iterations(1);
+
+void print_ratio(const char* what, const std::string& a, const std::string& b) {
+  if (!g_results.count(a) || !g_results.count(b)) return;
+  const Measured &x = g_results[a], &y = g_results[b];
+  std::printf("%-44s time %8.4f s / %8.4f s = %6.2f   Ipopt iterations %7.1f / %7.1f\n", what, x.seconds,
+              y.seconds, x.seconds / y.seconds, x.iterations, y.iterations);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  std::printf("\nRatios (initial set, accelerated limits, 32 Hermite-Simpson intervals, one thread):\n");
+  print_ratio("boundary point: L-BFGS / exact Hessian", "point_lbfgs", "point_exact");
+  print_ratio("boundary point (L-BFGS): FD / AD Jacobian", "point_lbfgs_fd", "point_lbfgs");
+  print_ratio("64-point boundary: L-BFGS / exact Hessian", "boundary_lbfgs", "boundary_exact");
+  print_ratio("64-point boundary (exact) / 41x41 accel family", "boundary_exact", "family_41x41");
+  return 0;
+}

@@ -1,0 +1,48 @@
+// The true reachable next-apex set of the initial parameter set under the accelerated limits (MODEL.md §2),
+// traced by optimal control, against the sampled accelerated family of the paper's Fig. 4.
+// Usage: example_true_boundary [OUT_DIR]   writes OUT_DIR/true_boundary.json and OUT_DIR/true_boundary.svg
+#include <iostream>
+
+#include <nlohmann/json.hpp>
+
+#include "seahop/models/io.h"
+#include "seahop/reach/boundary.h"
+#include "seahop/reach/boundary_compare.h"
+#include "seahop/reach/families.h"
+#include "seahop/reach/plots.h"
+
+int main(int argc, char** argv) {
+  using namespace seahop;
+  const std::string out = argc > 1 ? argv[1] : ".";
+  const Params p = preset("initial");
+  BoundaryOptions o;  // apex in (1.0 m/s, 0.7 m), neutral touchdown angle, accelerated limits, no spring limit
+  o.points = 16;      // a coarse boundary: a few seconds
+  o.ocp.intervals = 24;
+  o.probe = false;
+  const BoundaryResult b = trace_boundary(p, o);
+  if (b.status != "ok") {
+    std::cerr << "boundary: " << b.status << "\n";
+    return 1;
+  }
+  const ApexStart start{o.xdot, o.y, b.alpha_td};
+  FamilyGrid grid;
+  grid.n_t0 = grid.n_A = 21;
+  const FamilyRegions f = family_regions(p, start, MotionClass::accel, grid);
+  const FamilyComparison c = compare_with_family(b, f.points, false, f.concave[0], "accel");
+
+  nlohmann::json j = to_json(b);
+  j["inclusion"] = {{"accel", finite_or_null(c.inclusion)}};
+  j["area_ratio"] = {{"accel", finite_or_null(c.area_ratio)}};
+  ensure_directory(out);
+  write_file_atomic(out + "/true_boundary.json", dump_json(j));
+  SvgPlot plot = apex_plot("True accelerated-limits boundary vs the accelerated family (initial set)");
+  draw_family(plot, f, family_color(MotionClass::accel), "accel family", true, false, true);
+  std::vector<Point2> ring = b.vertices;
+  ring.push_back(ring.front());
+  plot.line(ring, "#000000", 2.0, "OCP boundary");
+  write_file_atomic(out + "/true_boundary.svg", plot.render(820, 620));
+  std::cout << "true boundary: " << b.vertices.size() << " vertices, area " << b.area << " (family hull "
+            << c.family_area << ", ratio " << c.area_ratio << "), " << 100 * c.inclusion
+            << "% of the family inside, max apex error " << b.max_apex_error << ", " << b.time_s << " s\n";
+  return 0;
+}
