@@ -1,0 +1,185 @@
+// `seahop hopper-b step|bode|limits`: the vertical Hopper B model (paper Sec. III, V; docs/hopper_b.md).
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include "commands.h"
+#include "common.h"
+#include "seahop/models/config.h"
+#include "seahop/models/errors.h"
+#include "seahop/models/hopper_b_bode.h"
+#include "seahop/models/hopper_b_limits.h"
+#include "seahop/models/hopper_b_step.h"
+#include "seahop/models/io.h"
+#include "seahop/models/svg.h"
+
+namespace seahop::cli {
+namespace {
+
+struct HopperBOptions {
+  double pitch_mm = 2.0;
+  double added_mass = 0.0;
+  std::string config;
+  std::vector<std::string> overrides;
+  void add_to(CLI::App* cmd, double default_pitch) {
+    pitch_mm = default_pitch;
+    cmd->add_option("--pitch", pitch_mm, "ball-screw pitch [mm/rev]: 2 or 5 (Table IV)")->capture_default_str();
+    cmd->add_option("--added-mass", added_mass, "load on the frame over the base configuration [kg]")
+        ->capture_default_str();
+    cmd->add_option("--config", config, "YAML file of hopper-b parameter keys (SI units) over the preset");
+    std::string keys;
+    for (const auto& k : hopper_b_keys()) keys += (keys.empty() ? "" : " ") + k;
+    cmd->add_option("--set", overrides, "override KEY=VALUE (repeatable, SI units); keys: " + keys);
+  }
+  HopperBParams resolve() const {
+    HopperBParams p = hopper_b_preset(pitch_mm);
+    if (!config.empty()) p = load_hopper_b_config(config, p);
+    for (const auto& o : overrides) {
+      const auto eq = o.find('=');
+      if (eq == std::string::npos || eq == 0) throw InputError("--set '" + o + "': expected KEY=VALUE");
+      set_hopper_b_param(p, o.substr(0, eq), parse_number(o.substr(eq + 1), "--set " + o.substr(0, eq)));
+    }
+    if (!std::isfinite(added_mass) || added_mass < 0)
+      throw InputError("--added-mass " + std::to_string(added_mass) + ": expected a non-negative mass [kg]");
+    p.added_mass += added_mass;
+    validate(p, config.empty() ? "hopper-b parameters" : config);
+    return p;
+  }
+};
+
+std::string num(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.9g", v);
+  return b;
+}
+
+struct StepArgs {
+  HopperBOptions hb;
+  HopperBStepOptions opt;
+  std::string out = "hopper_b_step";
+};
+
+void run_step(const StepArgs& a) {
+  const HopperBParams p = a.hb.resolve();
+  if (!(a.opt.duration >= 0)) throw InputError("--duration: expected a non-negative time [s]");
+  if (!(a.opt.total_time > 0)) throw InputError("--total-time: expected a positive time [s]");
+  if (!std::isfinite(a.opt.current)) throw InputError("--current: expected a finite current [A]");
+  const HopperBStepResult r = hopper_b_step(p, a.opt);
+  std::string csv = "t_s,La_m,q_m,La_dot_m_per_s,q_dot_m_per_s,body_m,foot_m,current_A,energy_J\n";
+  std::vector<Point2> body, vel, foot;
+  for (const auto& s : r.samples) {
+    csv += num(s.t) + "," + num(s.La) + "," + num(s.q) + "," + num(s.La_dot) + "," + num(s.q_dot) + "," +
+           num(s.body) + "," + num(s.foot) + "," + num(s.current) + "," + num(s.energy) + "\n";
+    body.push_back({s.t, 1e3 * s.body});
+    foot.push_back({s.t, 1e3 * s.foot});
+    vel.push_back({s.t, s.La_dot});
+  }
+  char title[160];
+  std::snprintf(title, sizeof title, "Hopper B: %.3g A for %.3g s, pitch %.0f mm, added mass %.3g kg", a.opt.current,
+                a.opt.duration, p.pitch * 1e3, p.added_mass);
+  SvgPlot pb(std::string(title) + " - body position", "t [s]", "body y_M [mm] (0: spring on its stop, L_a = 0)");
+  pb.line(body, "#1f77b4", 1.5, "body (frame)").line(foot, "#d62728", 1.2, "foot clearance (airborne > 0)", true);
+  SvgPlot pv("Actuator velocity", "t [s]", "L_a' [m/s]");
+  pv.line(vel, "#2ca02c", 1.5, "actuator velocity");
+  write_text_file(a.out, "step.csv", csv);
+  write_text_file(a.out, "step.svg", svg_document({pb, pv}));
+  nlohmann::json j = {{"status", to_string(r.status)},
+                      {"airborne_time_s", r.airborne_time},
+                      {"max_foot_clearance_m", r.max_foot},
+                      {"peak_actuator_velocity_m_per_s", r.peak_La_dot},
+                      {"holding_current_A", r.holding_current},
+                      {"current_A", a.opt.current},
+                      {"duration_s", a.opt.duration},
+                      {"parameters", to_json(p)}};
+  write_json_result(j, a.out, "step.json", false);
+  std::cerr << "step: " << to_string(r.status) << ", airborne " << r.airborne_time << " s; wrote " << a.out
+            << "/step.csv, step.svg, step.json\n";
+}
+
+struct BodeArgs {
+  HopperBOptions hb;
+  double f_min = 0.1, f_max = 100.0;
+  int points = 200;
+  std::string out = "hopper_b_bode";
+};
+
+void run_bode(const BodeArgs& a) {
+  const HopperBParams p = a.hb.resolve();
+  if (!(a.f_min > 0 && a.f_max > a.f_min)) throw InputError("--f-min/--f-max: expected 0 < f_min < f_max [Hz]");
+  if (a.points < 2) throw InputError("--points: expected at least 2");
+  const auto pts = hopper_b_bode(p, a.f_min, a.f_max, a.points);
+  std::string csv = "f_Hz,actuator_m_per_A,body_m_per_A,actuator_dB,body_dB\n";
+  std::vector<Point2> act, body;
+  for (const auto& b : pts) {
+    const double da = 20 * std::log10(b.actuator), db = 20 * std::log10(b.body);
+    csv += num(b.f_hz) + "," + num(b.actuator) + "," + num(b.body) + "," + num(da) + "," + num(db) + "\n";
+    act.push_back({b.f_hz, da});
+    body.push_back({b.f_hz, db});
+  }
+  SvgPlot plot("Hopper B linearised standing model: magnitude", "frequency [Hz]", "|X / i| [dB re 1 m/A]");
+  plot.log_x().line(act, "#1f77b4", 1.5, "actuator position L_a / current").line(body, "#d62728", 1.5,
+                                                                                    "body position / current");
+  write_text_file(a.out, "bode.csv", csv);
+  write_text_file(a.out, "bode.svg", svg_document({plot}));
+  nlohmann::json j = {{"actuator_zero_rad_per_s", hopper_b_actuator_zero(p)},
+                      {"resonance_rad_per_s", hopper_b_resonance(p)},
+                      {"points", pts.size()},
+                      {"parameters", to_json(p)}};
+  write_json_result(j, a.out, "bode.json", false);
+  std::cerr << "bode: wrote " << a.out << "/bode.csv, bode.svg, bode.json\n";
+}
+
+struct LimitsArgs {
+  HopperBOptions hb;
+  std::string out;
+};
+
+void run_limits(const LimitsArgs& a) {
+  const HopperBParams p = a.hb.resolve();
+  nlohmann::json j = to_json(hopper_b_limits(p));
+  j["units"] = {{"v_max", "m/s"}, {"a_max", "m/s^2"}};
+  j["slip_params"] = to_json(hopper_b_slip_params(p));
+  j["parameters"] = to_json(p);
+  if (a.out.empty())
+    std::cout << dump_json(j);
+  else
+    write_json_result(j, a.out, "limits.json", true);
+}
+
+void add_hopper_b_commands(CLI::App& app) {
+  auto* hb = app.add_subcommand("hopper-b", "Hopper B vertical 1-D series-elastic model (paper Sec. III, V)");
+  hb->require_subcommand(1);
+
+  auto sa = std::make_shared<StepArgs>();
+  auto* step = hb->add_subcommand("step", "Current-step response from standing (Fig. 14): CSV, SVG and JSON");
+  sa->hb.add_to(step, 5.0);
+  step->add_option("--current", sa->opt.current, "step current [A]")->capture_default_str();
+  step->add_option("--duration", sa->opt.duration, "how long the current is applied [s]")->capture_default_str();
+  step->add_option("--total-time", sa->opt.total_time, "simulated time [s]")->capture_default_str();
+  step->add_option("--out", sa->out, "output folder")->capture_default_str();
+  step->callback([sa] { run_step(*sa); });
+
+  auto ba = std::make_shared<BodeArgs>();
+  auto* bode = hb->add_subcommand("bode", "Frequency-response magnitude of the linearised standing model (Fig. 13)");
+  ba->hb.add_to(bode, 2.0);
+  bode->add_option("--f-min", ba->f_min, "lowest frequency [Hz]")->capture_default_str();
+  bode->add_option("--f-max", ba->f_max, "highest frequency [Hz]")->capture_default_str();
+  bode->add_option("--points", ba->points, "log-spaced frequencies")->capture_default_str();
+  bode->add_option("--out", ba->out, "output folder")->capture_default_str();
+  bode->callback([ba] { run_bode(*ba); });
+
+  auto la = std::make_shared<LimitsArgs>();
+  auto* lim = hb->add_subcommand("limits", "SLIP actuator limits v_max [m/s] and worst-case a_max [m/s^2] from "
+                                           "motor, screw and supply (JSON on stdout)");
+  la->hb.add_to(lim, 2.0);
+  lim->add_option("--out", la->out, "also write DIR/limits.json");
+  lim->callback([la] { run_limits(*la); });
+}
+
+const bool registered = register_commands(&add_hopper_b_commands);
+
+}  // namespace
+}  // namespace seahop::cli
