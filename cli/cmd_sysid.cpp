@@ -25,6 +25,7 @@ struct SimulateArgs {
 struct FitArgs {
   std::string manifest, out = ".";
   bool json = false;
+  std::string covariance = "per-log";
   sysid::FitOptions opt;
 };
 
@@ -74,8 +75,14 @@ void run_fit(const FitArgs& a) {
   if (a.opt.noise < 0) throw InputError("--noise: expected a non-negative noise sigma [m]");
   if (a.opt.huber < 0) throw InputError("--huber: expected a non-negative threshold [noise sigmas]");
   if (a.opt.max_iterations < 1) throw InputError("--max-iterations: expected at least 1");
+  if (!(a.opt.quantization == -1.0 || a.opt.quantization >= 0))
+    throw InputError("--quantization: expected -1 (detect), 0 (none) or a resolution [m]");
+  sysid::FitOptions opt = a.opt;
+  if (a.covariance == "per-log") opt.covariance = sysid::FitOptions::Covariance::per_log_robust;
+  else if (a.covariance == "white") opt.covariance = sysid::FitOptions::Covariance::white;
+  else throw InputError("--covariance '" + a.covariance + "': expected per-log or white");
   const std::vector<sysid::DropLog> logs = sysid::read_manifest(a.manifest);
-  const sysid::FitResult r = sysid::fit_drops(logs, a.opt);
+  const sysid::FitResult r = sysid::fit_drops(logs, opt);
   const nlohmann::json j = sysid::to_json(r);
   write_text_file(a.out, "fit.svg", sysid::fit_plot_svg(logs, r, a.opt.g));
   write_json_result(j, a.out, "fit.json", a.json);
@@ -116,6 +123,12 @@ void add_sysid_commands(CLI::App& app) {
                                             "e.g. 1.345 for logs with spikes)")
       ->capture_default_str();
   fit->add_option("--max-iterations", fa->opt.max_iterations, "Levenberg-Marquardt iteration limit")
+      ->capture_default_str();
+  fit->add_option("--quantization", fa->opt.quantization,
+                  "encoder resolution [m]: -1 detects it from the readings, 0 treats them as unrounded")
+      ->capture_default_str();
+  fit->add_option("--covariance", fa->covariance,
+                  "sigma model: per-log (sandwich over logs, default) or white (ceres::Covariance x residual variance)")
       ->capture_default_str();
   fit->add_flag("--numeric-diff", fa->opt.numeric_diff, "central differences instead of autodiff (slower)");
   fit->add_option("--nominal-mass", fa->opt.nominal_mass, "starting base mass [kg] when k and M are not separable")

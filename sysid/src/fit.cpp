@@ -6,8 +6,6 @@
 #include <cmath>
 #include <limits>
 #include <memory>
-#include <cstdio>
-#include <cstdlib>
 
 #include <ceres/ceres.h>
 
@@ -134,10 +132,6 @@ FitResult fit_drops(const std::vector<DropLog>& logs, const FitOptions& opt) {
   r.noise = r.noise_given ? opt.noise : estimate_noise(logs);
   if (!(r.noise > 0)) r.noise = 1e-6;  // noise-free data (tests): any positive whitening scale will do
   const InitialGuess ig = initial_guess(logs, r.noise, opt.g, opt.nominal_mass);
-  if (std::getenv("SEAHOP_SYSID_DEBUG")) {
-    std::fprintf(stderr, "init k %g p %g M %g c %g Fc %g\n", ig.k, ig.p, ig.M, ig.c, ig.F_c);
-    for (size_t i = 0; i < logs.size(); ++i) std::fprintf(stderr, "  %zu tr %g h %g\n", i, ig.t_release[i], ig.height_offset[i]);
-  }
 
   double theta[5] = {ig.k / kPhysScale[0], ig.p / kPhysScale[1], ig.M / kPhysScale[2], ig.c / kPhysScale[3],
                      ig.F_c / kPhysScale[4]};
