@@ -8,6 +8,7 @@
 #include "seahop/models/io.h"
 #include "seahop/models/svg.h"
 #include "seahop/reach/deadbeat.h"
+#include "seahop/reach/deadbeat_ocp.h"
 
 namespace seahop::cli {
 namespace {
@@ -17,6 +18,8 @@ struct DeadbeatArgs {
   std::string target = "1.0,0.7";
   std::string motion = "accel";
   std::string spring_limit = "on";
+  std::string limits = "accel";
+  int intervals = 32;
   std::string dh_range = "-0.15,0.15";
   int dh_count = 31;
   double tol = 1e-9, bisect_tol = 1e-4, search_limit = 0.5;
@@ -63,7 +66,11 @@ void add_deadbeat_command(CLI::App& app) {
       "(bisection) and a grid of dh");
   args->params.add_to(cmd);
   cmd->add_option("--target", args->target, "target apex XDOT_MPS,Y_M (above the new foothold)")->capture_default_str();
-  cmd->add_option("--motion", args->motion, "actuator step class: unit|ramp|accel (ocp: not available)")->capture_default_str();
+  cmd->add_option("--motion", args->motion,
+                  "actuator step class unit|ramp|accel, or ocp: any L_a(t) within --limits (stance OCP with the "
+                  "target as end constraint)")->capture_default_str();
+  cmd->add_option("--limits", args->limits, "with --motion ocp: the limit set unit|ramp|accel (MODEL.md §2)")->capture_default_str();
+  cmd->add_option("--intervals", args->intervals, "with --motion ocp: collocation intervals")->capture_default_str();
   cmd->add_option("--spring-limit", args->spring_limit, "on|off: commands must keep L_k >= Lk_min")->capture_default_str();
   cmd->add_option("--dh-range", args->dh_range, "grid of dh LO,HI [m]")->capture_default_str();
   cmd->add_option("--dh-count", args->dh_count, "grid nodes")->capture_default_str();
@@ -77,10 +84,8 @@ void add_deadbeat_command(CLI::App& app) {
     const auto target = parse_list(args->target, "--target", 2);
     if (!(target[1] > 0)) throw InputError("--target '" + args->target + "': expected an apex height > 0");
     DeadbeatOptions opt;
-    if (args->motion == "ocp")
-      throw InputError("--motion ocp: the true-limits deadbeat (stance OCP with the target apex as an end "
-                       "constraint) is not implemented yet; use unit, ramp or accel");
-    opt.motion = parse_motion_class(args->motion);
+    const bool ocp_mode = args->motion == "ocp";
+    opt.motion = ocp_mode ? MotionClass::accel : parse_motion_class(args->motion);
     if (opt.motion == MotionClass::none) throw InputError("--motion none: the controller needs an actuator class");
     opt.spring_limit = parse_on_off(args->spring_limit, "--spring-limit");
     if (!(args->tol > 0 && args->tol < 1e-2)) throw InputError("--tol: expected a tolerance in (0, 1e-2)");
@@ -98,6 +103,25 @@ void add_deadbeat_command(CLI::App& app) {
     topt.search_limit = args->search_limit;
     topt.search_step = std::min(topt.search_step, topt.search_limit);
 
+    if (ocp_mode) {
+      DeadbeatOcpOptions oo;
+      oo.ocp.limits = ocp::parse_limits(args->limits, "--limits");
+      oo.ocp.spring_limit = opt.spring_limit;
+      if (args->intervals < 4 || args->intervals > 400) throw InputError("--intervals: expected 4..400");
+      oo.ocp.intervals = args->intervals;
+      topt.search_step = std::min(0.01, topt.search_limit);  // each step is an OCP solve
+      const OcpTolerance t = terrain_tolerance_ocp(p, target[0], target[1], oo, topt);
+      nlohmann::json j = to_json(t, oo, topt);
+      j["preset"] = args->params.preset;
+      j["params"] = to_json(p);
+      if (!args->out.empty()) write_json_result(j, args->out, "deadbeat.json", false);
+      if (args->json)
+        std::cout << dump_json(j);
+      else
+        std::cout << "deadbeat controller, true " << args->limits << " limits (OCP): status " << to_string(t.status)
+                  << ", dh_min = " << t.dh_min << " m, dh_max = " << t.dh_max << " m\n";
+      return;
+    }
     const TerrainTolerance t = terrain_tolerance(p, target[0], target[1], opt, topt);
     nlohmann::json j = to_json(t, opt, topt);
     j["preset"] = args->params.preset;

@@ -5,6 +5,7 @@
 
 #include "seahop/models/io.h"
 #include "seahop/reach/deadbeat.h"
+#include "seahop/reach/deadbeat_edge.h"
 
 namespace seahop {
 
@@ -16,56 +17,20 @@ DeadbeatCommand deadbeat_for_dh(const Params& p, double alpha_td, double xt, dou
 
 namespace {
 
-struct Edge {
-  double dh = 0, bracket = 0;
-  DeadbeatStatus beyond = DeadbeatStatus::ok;
-  bool at_limit = false;
-};
-
 using Hint = std::pair<double, double>;
 
-// Walks outward from dh = 0 (reachable) in `dir` by search_step until a dh fails, then bisects the last
-// bracket. Each solve starts from the command at the last reachable dh (continuation) besides its own scan.
-// Assumes the reachable dh form an interval around 0 on the scale of search_step (documented).
-Edge find_edge(const Params& p, double alpha, double xt, double yt, const DeadbeatOptions& opt,
-               const ToleranceOptions& topt, double dir, Hint flat, int* sims) {
-  Edge edge;
+// The edge in `dir`; each solve starts from the command at the last reachable dh (continuation) besides
+// its own scan.
+DhEdge find_edge(const Params& p, double alpha, double xt, double yt, const DeadbeatOptions& opt,
+                 const ToleranceOptions& topt, double dir, Hint flat, int* sims) {
   Hint last = flat;
   auto solve = [&](double dh) {
     const DeadbeatCommand c = deadbeat_for_dh(p, alpha, xt, yt, dh, opt, {last});
     *sims += c.simulations;
     if (c.status == DeadbeatStatus::ok) last = {c.t0, c.A};
-    return c;
+    return c.status;
   };
-  double lo = 0, hi = 0;
-  for (;;) {
-    hi = lo + dir * topt.search_step;
-    if (std::fabs(hi) >= topt.search_limit) hi = dir * topt.search_limit;
-    const DeadbeatCommand c = solve(hi);
-    if (c.status != DeadbeatStatus::ok) {
-      edge.beyond = c.status;
-      break;
-    }
-    lo = hi;
-    if (std::fabs(lo) >= topt.search_limit) {
-      edge.at_limit = true;
-      edge.dh = lo;
-      return edge;
-    }
-  }
-  while (std::fabs(hi - lo) > topt.bisect_tol) {
-    const double mid = 0.5 * (lo + hi);
-    const DeadbeatCommand c = solve(mid);
-    if (c.status == DeadbeatStatus::ok) {
-      lo = mid;
-    } else {
-      hi = mid;
-      edge.beyond = c.status;
-    }
-  }
-  edge.dh = lo;
-  edge.bracket = std::fabs(hi - lo);
-  return edge;
+  return find_dh_edge(solve, topt, dir);
 }
 
 nlohmann::json apex_json(const StepResult& s) {
@@ -90,8 +55,8 @@ TerrainTolerance terrain_tolerance(const Params& p, double xt, double yt, const 
   t.status = flat.status;
   if (flat.status == DeadbeatStatus::ok) {
     const Hint h{flat.t0, flat.A};
-    const Edge up = find_edge(p, t.alpha_td, xt, yt, opt, topt, +1.0, h, &t.simulations);
-    const Edge down = find_edge(p, t.alpha_td, xt, yt, opt, topt, -1.0, h, &t.simulations);
+    const DhEdge up = find_edge(p, t.alpha_td, xt, yt, opt, topt, +1.0, h, &t.simulations);
+    const DhEdge down = find_edge(p, t.alpha_td, xt, yt, opt, topt, -1.0, h, &t.simulations);
     t.dh_max = up.dh;
     t.dh_max_bracket = up.bracket;
     t.beyond_max = up.beyond;

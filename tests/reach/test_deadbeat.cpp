@@ -10,6 +10,7 @@
 
 #include "seahop/models/simulator.h"
 #include "seahop/reach/deadbeat.h"
+#include "seahop/reach/deadbeat_ocp.h"
 
 namespace seahop {
 namespace {
@@ -185,6 +186,33 @@ TEST(Deadbeat, UnreachableTargetIsNoSolution) {
   const DeadbeatCommand c = deadbeat_command(p, kXt, kYt, alpha, 2.0, kYt);
   EXPECT_EQ(c.status, DeadbeatStatus::no_solution);
   EXPECT_GT(c.residual, 0.1);
+}
+
+// True accelerated limits (OCP with the target as end constraint): the motion it returns, replayed by the
+// simulator from the TD after the height change, lands on the target; inside the accelerated step class's
+// gap near dh = -0.093 (no step command exists) an arbitrary motion within the same limits still works.
+TEST(DeadbeatOcp, TrueLimitsCommandReplaysOntoTheTarget) {
+  const Params p = preset("new");
+  const double alpha = neutral(p);
+  DeadbeatOcpOptions opt;
+  opt.ocp.limits = ocp::ActuatorLimits::accel;
+  opt.ocp.spring_limit = true;
+  DeadbeatOptions step;
+  step.motion = MotionClass::accel;
+  for (double dh : {0.1, -0.093}) {
+    const DeadbeatOcpResult r = deadbeat_ocp_for_dh(p, alpha, kXt, kYt, dh, opt);
+    ASSERT_EQ(r.status, DeadbeatStatus::ok) << dh << " " << r.solver_status;
+    const ActuatorProfile La = ocp::actuator_profile(r.trajectory);
+    EXPECT_EQ(La.position(0), 0.0);
+    const StepResult s = apex_step(p, kXt, kYt - dh, alpha, La);
+    ASSERT_EQ(s.status, StepStatus::ok);
+    EXPECT_NEAR(s.xdot, kXt, 1e-4);
+    EXPECT_NEAR(s.y, kYt, 1e-4);
+    EXPECT_FALSE(s.bottomed_out);
+    EXPECT_LE(ocp::profile_violation(La, s.stance_time, p, ocp::ActuatorLimits::accel).max(), 1e-6);
+  }
+  EXPECT_NE(deadbeat_for_dh(p, alpha, kXt, kYt, -0.093, step).status, DeadbeatStatus::ok);
+  EXPECT_EQ(deadbeat_ocp_for_dh(p, alpha, kXt, kYt, 0.3, opt).status, DeadbeatStatus::no_touchdown);
 }
 
 }  // namespace

@@ -1,0 +1,53 @@
+#pragma once
+// The dh edge search shared by the step-class and the true-limits (OCP) deadbeat tolerance.
+#include <cmath>
+
+#include "seahop/reach/deadbeat.h"
+
+namespace seahop {
+
+struct DhEdge {
+  double dh = 0, bracket = 0;
+  DeadbeatStatus beyond = DeadbeatStatus::ok;  // why the first dh beyond the edge fails
+  bool at_limit = false;                       // still reachable at the search limit
+};
+
+// Walks outward from dh = 0 (reachable) in `dir` by search_step until a dh fails, then bisects the last
+// bracket to bisect_tol. `solve(dh)` returns the status at dh (and may keep state for continuation).
+// Assumes the reachable dh form an interval around 0 on the scale of search_step: this finds the edge of
+// the interval that contains dh = 0 (docs/deadbeat.md shows a gap beyond it for some classes).
+template <class Solve>
+DhEdge find_dh_edge(Solve&& solve, const ToleranceOptions& topt, double dir) {
+  DhEdge edge;
+  double lo = 0, hi = 0;
+  for (;;) {
+    hi = lo + dir * topt.search_step;
+    if (std::fabs(hi) >= topt.search_limit) hi = dir * topt.search_limit;
+    const DeadbeatStatus s = solve(hi);
+    if (s != DeadbeatStatus::ok) {
+      edge.beyond = s;
+      break;
+    }
+    lo = hi;
+    if (std::fabs(lo) >= topt.search_limit) {
+      edge.at_limit = true;
+      edge.dh = lo;
+      return edge;
+    }
+  }
+  while (std::fabs(hi - lo) > topt.bisect_tol) {
+    const double mid = 0.5 * (lo + hi);
+    const DeadbeatStatus s = solve(mid);
+    if (s == DeadbeatStatus::ok) {
+      lo = mid;
+    } else {
+      hi = mid;
+      edge.beyond = s;
+    }
+  }
+  edge.dh = lo;
+  edge.bracket = std::fabs(hi - lo);
+  return edge;
+}
+
+}  // namespace seahop

@@ -1,0 +1,58 @@
+#pragma once
+// Deadbeat terrain tolerance for the "true" limits (MODEL.md §2): at each TD the stance OCP of ocp/ is
+// solved with the target apex as an end constraint (xdot = xdot*, y = y*; no objective), any L_a(t) within
+// the class's limits (travel; + speed; + acceleration), L_a(0) = L_a'(0) = 0 at TD. A command exists when
+// Ipopt converges and the re-simulated motion (ActuatorProfile::hermite through the knots) reaches the
+// apex the collocation predicted (ocp::Verification::ok: 1e-4) without breaking a limit.
+#include <string>
+#include <vector>
+
+#include <nlohmann/json_fwd.hpp>
+
+#include "seahop/ocp/stance_ocp.h"
+#include "seahop/reach/deadbeat.h"
+
+namespace seahop {
+
+struct DeadbeatOcpOptions {
+  ocp::StanceOcpOptions ocp;  // limits, mesh, spring limit, solver
+  int max_attempts = 4;       // guesses tried per dh
+};
+
+struct DeadbeatOcpResult {
+  DeadbeatStatus status = DeadbeatStatus::no_solution;
+  std::string solver_status;       // Ipopt's status of the last attempt (or why none ran)
+  double residual = 0;             // max |re-simulated apex - target| [m/s, m]
+  double duration = 0;             // stance time [s]
+  int attempts = 0, iterations = 0;
+  double time_s = 0;
+  ocp::StanceTrajectory trajectory;  // the solution (status ok)
+};
+
+// One decision after an unsensed change dh. `warm`: solutions at nearby dh, tried first (continuation).
+DeadbeatOcpResult deadbeat_ocp_for_dh(const Params& p, double alpha_td, double xt, double yt, double dh,
+                                      const DeadbeatOcpOptions& opt,
+                                      const std::vector<ocp::StanceTrajectory>& warm = {});
+
+struct OcpToleranceEntry {
+  double dh = 0;
+  DeadbeatOcpResult result;
+};
+
+struct OcpTolerance {
+  DeadbeatStatus status = DeadbeatStatus::ok;
+  double alpha_td = 0, xdot_target = 0, y_target = 0;
+  double dh_min = 0, dh_max = 0, dh_min_bracket = 0, dh_max_bracket = 0;
+  DeadbeatStatus beyond_min = DeadbeatStatus::ok, beyond_max = DeadbeatStatus::ok;
+  bool dh_min_at_search_limit = false, dh_max_at_search_limit = false;
+  std::vector<OcpToleranceEntry> grid;
+  int solves = 0;
+  double time_s = 0;
+};
+
+OcpTolerance terrain_tolerance_ocp(const Params& p, double xt, double yt, const DeadbeatOcpOptions& opt,
+                                   const ToleranceOptions& topt);
+
+nlohmann::json to_json(const OcpTolerance& t, const DeadbeatOcpOptions& opt, const ToleranceOptions& topt);
+
+}  // namespace seahop

@@ -1,0 +1,151 @@
+#include "seahop/reach/deadbeat_ocp.h"
+
+#include <chrono>
+#include <cmath>
+
+#include <nlohmann/json.hpp>
+
+#include "seahop/models/io.h"
+#include "seahop/reach/deadbeat_edge.h"
+
+namespace seahop {
+
+DeadbeatOcpResult deadbeat_ocp_for_dh(const Params& p, double alpha_td, double xt, double yt, double dh,
+                                      const DeadbeatOcpOptions& opt, const std::vector<ocp::StanceTrajectory>& warm) {
+  DeadbeatOcpResult res;
+  const double y = yt - dh;
+  const ocp::StanceOcp prob(p, xt, y, alpha_td, opt.ocp);
+  if (!prob.has_touchdown()) {
+    res.status = DeadbeatStatus::no_touchdown;
+    res.solver_status = "no_touchdown";
+    return res;
+  }
+  ocp::ApexGoal goal;  // the target apex as two equality rows; no objective
+  goal.rows.push_back({{0, 1, 0}, xt, xt});
+  goal.rows.push_back({{0, 0, 1}, yt, yt});
+
+  // Guesses: continuation first, then the step class's own deadbeat command, the passive stance and two
+  // spread-out steps of the class.
+  struct Guess {
+    ocp::StanceTrajectory t;
+    bool warm;
+  };
+  std::vector<Guess> guesses;
+  for (const auto& w : warm)
+    if (!w.empty()) guesses.push_back({w, true});
+  DeadbeatOptions step;
+  step.motion = ocp::motion_class(opt.ocp.limits);
+  step.spring_limit = opt.ocp.spring_limit;
+  const DeadbeatCommand c = deadbeat_for_dh(p, alpha_td, xt, yt, dh, step);
+  if (c.status == DeadbeatStatus::ok) guesses.push_back({prob.guess(deadbeat_profile(p, step, c.t0, c.A)), false});
+  guesses.push_back({prob.passive_guess(), false});
+  const double Tp = guesses.back().t.empty() ? 0.2 : guesses.back().t.duration;
+  for (double a : {0.6, -0.6})
+    guesses.push_back({prob.guess(deadbeat_profile(p, step, 0.3 * Tp, a * std::min(p.La_max, -p.La_min))), false});
+
+  for (const Guess& g : guesses) {
+    if (res.attempts >= opt.max_attempts) break;
+    if (g.t.empty()) continue;
+    const ocp::StanceSolution s = prob.solve(goal, g.t, g.warm);
+    ++res.attempts;
+    res.iterations += s.summary.iterations;
+    res.time_s += s.summary.time_s;
+    res.solver_status = s.summary.ipopt_status;
+    if (s.verification.ran && s.verification.status == StepStatus::ok)
+      res.residual = std::max(std::fabs(s.verification.apex[1] - xt), std::fabs(s.verification.apex[2] - yt));
+    if (s.ok()) {
+      res.status = DeadbeatStatus::ok;
+      res.duration = s.trajectory.duration;
+      res.trajectory = s.trajectory;
+      return res;
+    }
+  }
+  res.status = DeadbeatStatus::no_solution;
+  return res;
+}
+
+OcpTolerance terrain_tolerance_ocp(const Params& p, double xt, double yt, const DeadbeatOcpOptions& opt,
+                                   const ToleranceOptions& topt) {
+  const auto t_start = std::chrono::steady_clock::now();
+  OcpTolerance t;
+  t.xdot_target = xt;
+  t.y_target = yt;
+  const NeutralResult neutral = neutral_touchdown_angle(p, xt, yt);
+  if (!neutral.ok) {
+    t.status = DeadbeatStatus::no_neutral_angle;
+    return t;
+  }
+  t.alpha_td = neutral.alpha_td;
+  const DeadbeatOcpResult flat = deadbeat_ocp_for_dh(p, t.alpha_td, xt, yt, 0.0, opt);
+  ++t.solves;
+  t.status = flat.status;
+  if (flat.status == DeadbeatStatus::ok) {
+    for (double dir : {+1.0, -1.0}) {
+      ocp::StanceTrajectory last = flat.trajectory;
+      auto solve = [&](double dh) {
+        const DeadbeatOcpResult r = deadbeat_ocp_for_dh(p, t.alpha_td, xt, yt, dh, opt, {last});
+        ++t.solves;
+        if (r.status == DeadbeatStatus::ok) last = r.trajectory;
+        return r.status;
+      };
+      const DhEdge e = find_dh_edge(solve, topt, dir);
+      (dir > 0 ? t.dh_max : t.dh_min) = e.dh;
+      (dir > 0 ? t.dh_max_bracket : t.dh_min_bracket) = e.bracket;
+      (dir > 0 ? t.beyond_max : t.beyond_min) = e.beyond;
+      (dir > 0 ? t.dh_max_at_search_limit : t.dh_min_at_search_limit) = e.at_limit;
+    }
+  }
+  for (int i = 0; i < topt.grid_count; ++i) {
+    const double dh = topt.grid_count > 1 ? topt.grid_lo + (topt.grid_hi - topt.grid_lo) * i / (topt.grid_count - 1)
+                                          : topt.grid_lo;
+    std::vector<ocp::StanceTrajectory> warm;
+    if (flat.status == DeadbeatStatus::ok) warm.push_back(flat.trajectory);
+    t.grid.push_back({dh, deadbeat_ocp_for_dh(p, t.alpha_td, xt, yt, dh, opt, warm)});
+    ++t.solves;
+  }
+  t.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+  return t;
+}
+
+nlohmann::json to_json(const OcpTolerance& t, const DeadbeatOcpOptions& opt, const ToleranceOptions& topt) {
+  nlohmann::json j;
+  j["motion"] = "ocp";
+  j["limits"] = ocp::to_string(opt.ocp.limits);
+  j["spring_limit"] = opt.ocp.spring_limit;
+  j["intervals"] = opt.ocp.intervals;
+  j["target"] = {{"xdot", t.xdot_target}, {"y", t.y_target}};
+  j["alpha_td_deg"] = t.status == DeadbeatStatus::no_neutral_angle ? nlohmann::json() : nlohmann::json(t.alpha_td * 180 / M_PI);
+  j["alpha_td_rule"] = "neutral angle of the target apex on flat ground, committed before touchdown";
+  j["status"] = to_string(t.status);
+  const bool ok = t.status == DeadbeatStatus::ok;
+  j["dh_min"] = ok ? finite_or_null(t.dh_min) : nlohmann::json();
+  j["dh_max"] = ok ? finite_or_null(t.dh_max) : nlohmann::json();
+  j["dh_min_bracket_m"] = ok ? finite_or_null(t.dh_min_bracket) : nlohmann::json();
+  j["dh_max_bracket_m"] = ok ? finite_or_null(t.dh_max_bracket) : nlohmann::json();
+  j["beyond_dh_min"] = ok && !t.dh_min_at_search_limit ? nlohmann::json(to_string(t.beyond_min)) : nlohmann::json();
+  j["beyond_dh_max"] = ok && !t.dh_max_at_search_limit ? nlohmann::json(to_string(t.beyond_max)) : nlohmann::json();
+  j["dh_min_at_search_limit"] = t.dh_min_at_search_limit;
+  j["dh_max_at_search_limit"] = t.dh_max_at_search_limit;
+  j["bisect_tol_m"] = topt.bisect_tol;
+  j["search_step_m"] = topt.search_step;
+  j["search_limit_m"] = topt.search_limit;
+  j["residual_note"] = "re-simulated apex vs target; the collocation is verified to 1e-4 (ocp::Verification)";
+  nlohmann::json grid = nlohmann::json::array();
+  for (const auto& e : t.grid) {
+    const auto& r = e.result;
+    grid.push_back({{"dh_m", e.dh},
+                    {"status", to_string(r.status)},
+                    {"solver_status", r.solver_status},
+                    {"residual", finite_or_null(r.residual)},
+                    {"stance_time_s", r.status == DeadbeatStatus::ok ? finite_or_null(r.duration) : nlohmann::json()},
+                    {"attempts", r.attempts},
+                    {"iterations", r.iterations},
+                    {"time_s", finite_or_null(r.time_s)}});
+  }
+  j["grid"] = grid;
+  j["solves"] = t.solves;
+  j["time_s"] = finite_or_null(t.time_s);
+  return j;
+}
+
+}  // namespace seahop
