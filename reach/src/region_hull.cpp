@@ -89,7 +89,7 @@ bool chain_boundary(const AlphaShape& as, std::vector<P>* ring) {
 
 // The smallest alpha of the spectrum at which every point is on the boundary or inside the regularised shape
 // and the shape is one solid component. CGAL's find_optimal_alpha(1) returns the spectrum value one step
-// above it (a first grid-cell alpha of h^2/2 would come back as the next value, 5 h^2/2), so step back.
+// above it (on the L-shaped grid of the tests 5 h^2 / 2 instead of h^2 / 2), so step back one value.
 // Precondition: the points are not all collinear, so the spectrum is not empty.
 double smallest_connecting_alpha(AlphaShape& as) {
   auto it = as.find_optimal_alpha(1);
@@ -98,11 +98,10 @@ double smallest_connecting_alpha(AlphaShape& as) {
   return *it;
 }
 
-double ring_area(const std::vector<P>& ring) { return region_detail::signed_area(ring_of(ring)); }
-
 Region single_piece(const std::vector<P>& ring, std::optional<double> alpha = std::nullopt) {
   RegionPiece piece{ring_of(ring), {}};
-  return RegionBuilder::make({std::move(piece)}, ring_area(ring), alpha);
+  const double area = region_detail::signed_area(piece.outer);
+  return RegionBuilder::make({std::move(piece)}, area, alpha);
 }
 
 }  // namespace
@@ -117,13 +116,13 @@ RegionStatus normalise_ring(Ring& ring, bool ccw) {
   while (ring.size() > 1 && ring.front() == ring.back()) ring.pop_back();
   if (ring.size() < 3) return RegionStatus::too_few_points;
   const auto pts = to_cgal(ring);
-  const auto o = CGAL::orientation_2(pts.begin(), pts.end(), K());
   if (!CGAL::is_simple_2(pts.begin(), pts.end(), K())) {
     // Distinct points all on one line make a degenerate ring; report that rather than "not simple".
     bool collinear = true;
     for (const auto& c : pts) collinear = collinear && CGAL::collinear(pts[0], pts[1], c);
     return collinear ? RegionStatus::collinear : RegionStatus::not_simple;
   }
+  const auto o = CGAL::orientation_2(pts.begin(), pts.end(), K());  // precondition: simple
   if (o == CGAL::COLLINEAR) return RegionStatus::collinear;
   if ((o == CGAL::COUNTERCLOCKWISE) != ccw) std::reverse(ring.begin(), ring.end());
   return RegionStatus::ok;
