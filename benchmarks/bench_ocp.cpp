@@ -72,8 +72,8 @@ void BM_BoundaryPoint_Lbfgs(benchmark::State& st) {
   boundary_point(st, HessianMode::lbfgs, JacobianMode::autodiff, "point_lbfgs");
 }
 void BM_BoundaryPoint_FdJacobian(benchmark::State& st) {
-  // L-BFGS on both sides of this comparison, so that only the Jacobian differs.
-  boundary_point(st, HessianMode::lbfgs, JacobianMode::finite_difference, "point_lbfgs_fd");
+  // Exact (AD) Hessian on both sides of this comparison, so that only the Jacobian differs.
+  boundary_point(st, HessianMode::exact, JacobianMode::finite_difference, "point_exact_fd");
 }
 BENCHMARK(BM_BoundaryPoint_ExactHessian)->Unit(benchmark::kMillisecond)->MinTime(1.0);
 BENCHMARK(BM_BoundaryPoint_Lbfgs)->Unit(benchmark::kMillisecond)->MinTime(1.0);
@@ -85,6 +85,8 @@ void boundary64(benchmark::State& state, HessianMode h, const std::string& name)
   o.points = 64;
   o.probe = false;
   o.ocp.solver.hessian = h;
+  // L-BFGS rarely reaches tol 1e-10 within max_iter: one guess per solve keeps its run to minutes.
+  if (h == HessianMode::lbfgs) o.max_attempts = 1;
   double iters = 0, solves = 0, n = 0, area = 0;
   const auto t0 = std::chrono::steady_clock::now();
   for (auto _ : state) {
@@ -136,7 +138,7 @@ int main(int argc, char** argv) {
   benchmark::Shutdown();
   std::printf("\nRatios (initial set, accelerated limits, 32 Hermite-Simpson intervals, one thread):\n");
   print_ratio("boundary point: L-BFGS / exact Hessian", "point_lbfgs", "point_exact");
-  print_ratio("boundary point (L-BFGS): FD / AD Jacobian", "point_lbfgs_fd", "point_lbfgs");
+  print_ratio("boundary point: FD / AD Jacobian", "point_exact_fd", "point_exact");
   print_ratio("64-point boundary: L-BFGS / exact Hessian", "boundary_lbfgs", "boundary_exact");
   print_ratio("64-point boundary (exact) / 41x41 accel family", "boundary_exact", "family_41x41");
   return 0;

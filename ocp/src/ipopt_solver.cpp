@@ -37,9 +37,13 @@ bool all_finite(const double* v, size_t n) {
 
 class BlockTnlp : public Ipopt::TNLP {
  public:
-  BlockTnlp(const Nlp& nlp, const SolverOptions& opt) : nlp_(nlp), opt_(opt) { build_hessian_structure(); }
+  BlockTnlp(const Nlp& nlp, const SolverOptions& opt, const Multipliers* warm)
+      : nlp_(nlp), opt_(opt), warm_(warm) {
+    build_hessian_structure();
+  }
 
   std::vector<double> x_final;
+  Multipliers duals_final;
   double obj_final = NAN;
 
   bool get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag, IndexStyleEnum& style) override {
@@ -68,9 +72,19 @@ class BlockTnlp : public Ipopt::TNLP {
     return true;
   }
 
-  bool get_starting_point(Index n, bool, Number* x, bool, Number*, Number*, Index, bool, Number*) override {
-    // Start strictly inside the variable bounds: Ipopt would push it there anyway.
-    for (Index i = 0; i < n; ++i) x[i] = std::clamp(nlp_.initial()[i], nlp_.lower()[i], nlp_.upper()[i]);
+  bool get_starting_point(Index n, bool init_x, Number* x, bool init_z, Number* z_L, Number* z_U, Index m,
+                          bool init_lambda, Number* lambda) override {
+    // Start inside the variable bounds: Ipopt would push it there anyway.
+    if (init_x)
+      for (Index i = 0; i < n; ++i) x[i] = std::clamp(nlp_.initial()[i], nlp_.lower()[i], nlp_.upper()[i]);
+    if (init_z || init_lambda) {
+      if (!warm_) return false;
+      if (init_z) {
+        std::copy(warm_->z_lower.begin(), warm_->z_lower.end(), z_L);
+        std::copy(warm_->z_upper.begin(), warm_->z_upper.end(), z_U);
+      }
+      if (init_lambda) std::copy(warm_->lambda.begin(), warm_->lambda.begin() + m, lambda);
+    }
     return true;
   }
 
@@ -148,10 +162,13 @@ class BlockTnlp : public Ipopt::TNLP {
     return all_finite(values, nele);
   }
 
-  void finalize_solution(Ipopt::SolverReturn, Index n, const Number* x, const Number*, const Number*, Index,
-                         const Number*, const Number*, Number obj, const Ipopt::IpoptData*,
+  void finalize_solution(Ipopt::SolverReturn, Index n, const Number* x, const Number* z_L, const Number* z_U,
+                         Index m, const Number*, const Number* lambda, Number obj, const Ipopt::IpoptData*,
                          Ipopt::IpoptCalculatedQuantities*) override {
     x_final.assign(x, x + n);
+    duals_final.z_lower.assign(z_L, z_L + n);
+    duals_final.z_upper.assign(z_U, z_U + n);
+    duals_final.lambda.assign(lambda, lambda + m);
     obj_final = obj;
   }
 
@@ -205,6 +222,7 @@ class BlockTnlp : public Ipopt::TNLP {
 
   const Nlp& nlp_;
   SolverOptions opt_;
+  const Multipliers* warm_;
   std::vector<Index> h_rows_, h_cols_;
   std::vector<std::vector<int>> h_index_;  // per term (costs first, then constraints)
   std::vector<double> in_, out_, jac_buf_, hess_buf_;
@@ -249,11 +267,13 @@ SolveStatus map_status(Ipopt::ApplicationReturnStatus s) {
 
 }  // namespace
 
-Summary solve(const Nlp& nlp, const SolverOptions& opt, std::vector<double>* x) {
+Summary solve(const Nlp& nlp, const SolverOptions& opt, std::vector<double>* x, Multipliers* duals,
+              const Multipliers* warm) {
   Summary sum;
   const auto t0 = std::chrono::steady_clock::now();
+  if (warm && !warm->fits(nlp)) warm = nullptr;
   try {
-    Ipopt::SmartPtr<BlockTnlp> tnlp = new BlockTnlp(nlp, opt);
+    Ipopt::SmartPtr<BlockTnlp> tnlp = new BlockTnlp(nlp, opt, warm);
     Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
     app->RethrowNonIpoptException(false);
     auto o = app->Options();
@@ -270,10 +290,18 @@ Summary solve(const Nlp& nlp, const SolverOptions& opt, std::vector<double>* x) 
     o->SetNumericValue("max_cpu_time", opt.max_cpu_time_s);
     o->SetStringValue("hessian_approximation",
                       opt.hessian == HessianMode::exact ? "exact" : "limited-memory");
-    if (opt.warm_start) {
+    if (opt.warm_start || warm) {
       o->SetNumericValue("mu_init", opt.mu_init);
       o->SetNumericValue("bound_push", 1e-6);
       o->SetNumericValue("bound_frac", 1e-6);
+    }
+    if (warm) {  // primal-dual warm start from a neighbouring solution
+      o->SetStringValue("warm_start_init_point", "yes");
+      o->SetNumericValue("warm_start_bound_push", 1e-9);
+      o->SetNumericValue("warm_start_bound_frac", 1e-9);
+      o->SetNumericValue("warm_start_slack_bound_push", 1e-9);
+      o->SetNumericValue("warm_start_slack_bound_frac", 1e-9);
+      o->SetNumericValue("warm_start_mult_bound_push", 1e-9);
     }
     // Initialize("") reads no ipopt.opt from the working directory: results do not depend on where one runs.
     Ipopt::ApplicationReturnStatus st = app->Initialize("");
@@ -285,6 +313,7 @@ Summary solve(const Nlp& nlp, const SolverOptions& opt, std::vector<double>* x) 
       sum.objective = tnlp->obj_final;
       sum.constraint_violation = nlp.max_violation(tnlp->x_final.data());
       if (x) *x = tnlp->x_final;
+      if (duals) *duals = tnlp->duals_final;
     } else {
       sum.objective = NAN;
       sum.constraint_violation = NAN;

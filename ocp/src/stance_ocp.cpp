@@ -135,6 +135,7 @@ double lerp(double a, double b, double f) { return a + (b - a) * f; }
 StanceTrajectory resample(const StanceTrajectory& g, int N) {
   if (g.intervals() == N) return g;
   StanceTrajectory r;
+  r.limits = g.limits;
   r.duration = g.duration;
   const int M = g.intervals();
   for (int k = 0; k <= N; ++k) {
@@ -353,7 +354,10 @@ StanceSolution StanceOcp::solve(const ApexGoal& goal, const StanceTrajectory& gu
     SolverOptions so = opt_.solver;
     so.warm_start = so.warm_start || warm_start || round > 0;
     std::vector<double> x;
-    sol.summary = ocp::solve(nlp, so, &x);
+    Multipliers duals;
+    // Multipliers only with a warm start: far from the solution they mislead more than they help.
+    const Multipliers* warm_duals = so.warm_start && start.intervals() == N ? &start.duals : nullptr;
+    sol.summary = ocp::solve(nlp, so, &x, &duals, warm_duals);
     iterations += sol.summary.iterations;
     time_s += sol.summary.time_s;
     sol.spring_margin = margin;
@@ -370,6 +374,7 @@ StanceSolution StanceOcp::solve(const ApexGoal& goal, const StanceTrajectory& gu
     const int uoff = (N + 1) * nx;
     for (int k = 0; k < N; ++k) tr.u[k] = {x[uoff + 2 * k], x[uoff + 2 * k + 1]};
     tr.duration = x[uoff + 2 * N];
+    tr.duals = std::move(duals);
     if (unit)  // knot L_a and L_a' (right-hand values; the last knot: left-hand) for plots and guesses
       for (int k = 0; k <= N; ++k) {
         const int i = std::min(k, N - 1);

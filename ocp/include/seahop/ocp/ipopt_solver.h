@@ -59,7 +59,19 @@ struct Summary {
   bool success() const { return status == SolveStatus::solved || status == SolveStatus::acceptable; }
 };
 
-// Solves from nlp.initial(); *x receives the final iterate (also after a failure, if Ipopt returned one).
-Summary solve(const Nlp& nlp, const SolverOptions& options, std::vector<double>* x);
+// Bound and constraint multipliers of a solution, to warm-start a neighbouring problem of the same shape.
+struct Multipliers {
+  std::vector<double> z_lower, z_upper, lambda;
+  bool fits(const Nlp& nlp) const {
+    return static_cast<int>(z_lower.size()) == nlp.num_variables() &&
+           static_cast<int>(lambda.size()) == nlp.num_constraints();
+  }
+};
+
+// Solves from nlp.initial(); *x receives the final iterate (also after a failure, if Ipopt returned one),
+// *duals (if given) its multipliers. With `warm` multipliers that fit the problem, Ipopt starts from them
+// (warm_start_init_point): a neighbouring problem then needs a few iterations instead of tens.
+Summary solve(const Nlp& nlp, const SolverOptions& options, std::vector<double>* x, Multipliers* duals = nullptr,
+              const Multipliers* warm = nullptr);
 
 }  // namespace seahop::ocp

@@ -76,6 +76,8 @@ struct StanceTrajectory {
   // At the start and end of each interval (N of them): L_a'' (accel, ramp), or L_a itself (unit limits,
   // where L_a is the control, linear per interval and free to jump at knots).
   std::vector<std::array<double, 2>> u;
+  // Multipliers of the solve that produced it: a warm start for a neighbouring problem of the same shape.
+  Multipliers duals;
   bool empty() const { return z.empty(); }
   int intervals() const { return static_cast<int>(u.size()); }
   double time(int k) const { return duration * k / intervals(); }
