@@ -18,7 +18,7 @@ struct CompareOptions {
 };
 
 void add_region_commands(CLI::App& app) {
-  auto* region = app.add_subcommand("region", "Planar apex regions: compare region files");
+  auto* region = app.add_subcommand("region", "planar apex regions: compare region files (areas, overlap, Hausdorff distance)");
   region->require_subcommand(1);
 
   auto opts = std::make_shared<CompareOptions>();
