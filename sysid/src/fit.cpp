@@ -131,6 +131,17 @@ FitResult fit_drops(const std::vector<DropLog>& logs, const FitOptions& opt) {
   r.noise_given = opt.noise > 0;
   r.noise = r.noise_given ? opt.noise : estimate_noise(logs);
   if (!(r.noise > 0)) r.noise = 1e-6;  // noise-free data (tests): any positive whitening scale will do
+  // A log without a drop (the compression never clearly leaves the stop) carries no information on the
+  // oscillation and would let k run away: report it instead of fitting.
+  for (const DropLog& log : logs) {
+    const std::vector<double> xf = median_filter(log.leg_compression, 15);
+    const double rise = *std::max_element(xf.begin(), xf.end()) - xf.front();
+    if (!(rise > std::max(50.0 * r.noise, 1e-4))) {
+      r.message = "log '" + log.file + "' shows no drop (compression rises by " + std::to_string(rise) +
+                  " m only): expected a release from the stop";
+      return r;
+    }
+  }
   const InitialGuess ig = initial_guess(logs, r.noise, opt.g, opt.nominal_mass);
 
   double theta[5] = {ig.k / kPhysScale[0], ig.p / kPhysScale[1], ig.M / kPhysScale[2], ig.c / kPhysScale[3],

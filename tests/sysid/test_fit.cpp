@@ -120,6 +120,19 @@ TEST(Fit, SingleAddedMassIsReportedRankDeficient) {
   EXPECT_EQ(j.dump().find("NaN"), std::string::npos);
 }
 
+TEST(Fit, ALogWithoutADropIsAFailedStatusNotAResult) {
+  DropTruth truth;
+  SimulateOptions o;
+  o.drops_per_mass = 2;
+  auto logs = logs_of(simulate_drops(truth, o));
+  for (double& x : logs[1].leg_compression) x = 0.0;
+  logs[1].file = "flat.csv";
+  const FitResult r = fit_drops(logs);
+  EXPECT_EQ(r.status, FitStatus::failed);
+  EXPECT_NE(r.message.find("flat.csv"), std::string::npos) << r.message;
+  EXPECT_EQ(to_json(r).dump().find("NaN"), std::string::npos);
+}
+
 TEST(Fit, NumericDifferentiationAgreesWithAutodiff) {
   DropTruth truth;
   SimulateOptions o;
