@@ -63,6 +63,10 @@ FamilyRegions family_regions(const Params& p, const ApexStart& start, MotionClas
   FamilyRegions f{motion, sample_family(p, start, motion, grid), {}, {}};
   for (int lim = 0; lim < 2; ++lim) {
     const auto apexes = admitted_apexes(f.points, lim == 1);
+    if (apexes.empty() && !f.points.empty()) {  // sampled, but no step admitted: say so
+      f.convex[lim] = f.concave[lim] = Region::empty(RegionStatus::all_failed);
+      continue;
+    }
     f.convex[lim] = Region::convex_hull(apexes);
     f.concave[lim] = Region::concave_hull(apexes);
   }
