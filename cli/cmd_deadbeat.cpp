@@ -84,6 +84,8 @@ void add_deadbeat_command(CLI::App& app) {
     const auto target = parse_list(args->target, "--target", 2);
     if (!(target[1] > 0)) throw InputError("--target '" + args->target + "': expected an apex height > 0");
     DeadbeatOptions opt;
+    if (args->motion != "unit" && args->motion != "ramp" && args->motion != "accel" && args->motion != "ocp")
+      throw InputError("--motion '" + args->motion + "': expected unit, ramp, accel or ocp");
     const bool ocp_mode = args->motion == "ocp";
     opt.motion = ocp_mode ? MotionClass::accel : parse_motion_class(args->motion);
     if (opt.motion == MotionClass::none) throw InputError("--motion none: the controller needs an actuator class");

@@ -47,8 +47,9 @@ void add_run_command(CLI::App& app) {
     if (!(target[1] > 0)) throw InputError("--target '" + args->target + "': expected an apex height > 0");
     if (args->steps < 1 || args->steps > 100000) throw InputError("--steps: expected 1..100000 hops");
     DeadbeatOptions opt;
+    if (args->motion != "unit" && args->motion != "ramp" && args->motion != "accel")
+      throw InputError("--motion '" + args->motion + "': expected unit, ramp or accel");
     opt.motion = parse_motion_class(args->motion);
-    if (opt.motion == MotionClass::none) throw InputError("--motion none: the controller needs an actuator class");
     if (args->spring_limit != "on" && args->spring_limit != "off")
       throw InputError("--spring-limit '" + args->spring_limit + "': expected on or off");
     opt.spring_limit = args->spring_limit == "on";
