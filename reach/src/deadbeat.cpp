@@ -114,12 +114,41 @@ DeadbeatCommand deadbeat_command(const Params& p, double xdot, double y, double 
   TargetMap F{p, opt, xdot, y, alpha_td, xt, yt, t0_max};
   cmd.t0_max = t0_max;
 
-  // Seeds: the hints, then the best points of a scan of the box, kept apart by at least one scan cell so
-  // that the starts explore different branches.
+  // Seeds: the hints (tried first, before any scan: continuation usually converges in a few iterations),
+  // then the best points of a scan of the box, kept apart by at least one scan cell so that the starts
+  // explore different branches.
   struct Seed {
     Vec2 z;
     TargetMap::Eval e;
   };
+  bool found_bottomed = false;
+  double best = std::numeric_limits<double>::infinity();
+  auto try_seed = [&](const Seed& s) {
+    TargetMap::Eval e = newton(F, s.z, s.e, opt.max_iter, opt.tol, &cmd.iterations);
+    if (!e.valid) return false;
+    const double res = norm_inf(e.r);
+    const bool hit = res < opt.tol;
+    if (hit) found_bottomed = found_bottomed || !F.acceptable(e);
+    if ((hit && F.acceptable(e)) || res < best) {  // the command, or the best attempt so far
+      best = res;
+      cmd.t0 = e.z[0];
+      cmd.A = e.z[1];
+      cmd.residual = res;
+      cmd.step = e.step;
+    }
+    return hit && F.acceptable(e);
+  };
+  auto done = [&](DeadbeatStatus st) {
+    cmd.status = st;
+    cmd.simulations += F.sims;
+    return cmd;
+  };
+  for (const auto& h : hints) {
+    const Vec2 z = F.clamp(Vec2(h.first, h.second));
+    TargetMap::Eval e = F(z);
+    if (e.valid && try_seed({z, std::move(e)})) return done(DeadbeatStatus::ok);
+  }
+
   std::vector<Seed> scan;
   const int nt = std::max(opt.scan_t0, 2), na = std::max(opt.scan_A, 2);
   for (int i = 0; i < nt; ++i)
@@ -131,67 +160,33 @@ DeadbeatCommand deadbeat_command(const Params& p, double xdot, double y, double 
   // Order: acceptable points first, then by residual. Diversity: first the best point of each t0 column
   // (the map is often flat in A for late starts, where the best residuals of a coarse scan cluster without
   // a root nearby), then the rest, never two seeds in the same cell neighbourhood.
-  auto better = [&](const Seed& a, const Seed& b) {
+  std::stable_sort(scan.begin(), scan.end(), [&](const Seed& a, const Seed& b) {
     const bool aa = F.acceptable(a.e), ab = F.acceptable(b.e);
     if (aa != ab) return aa;
     return a.e.r.norm() < b.e.r.norm();
-  };
-  std::stable_sort(scan.begin(), scan.end(), better);
+  });
   std::vector<Seed> seeds;
-  for (const auto& h : hints) {
-    const Vec2 z = F.clamp(Vec2(h.first, h.second));
-    TargetMap::Eval e = F(z);
-    if (e.valid) seeds.push_back({z, std::move(e)});
-  }
-  const size_t n_hints = seeds.size();
   const Vec2 cell(t0_max / nt, (p.La_max - p.La_min) / na);
   auto near = [&](const Seed& s) {
-    for (size_t k = n_hints; k < seeds.size(); ++k)
-      if (std::fabs(seeds[k].z[0] - s.z[0]) < 1.01 * cell[0] && std::fabs(seeds[k].z[1] - s.z[1]) < 1.01 * cell[1])
-        return true;
+    for (const Seed& q : seeds)
+      if (std::fabs(q.z[0] - s.z[0]) < 1.01 * cell[0] && std::fabs(q.z[1] - s.z[1]) < 1.01 * cell[1]) return true;
     return false;
   };
   std::vector<bool> column_used(nt, false);
   for (const Seed& s : scan) {  // best of each column, best columns first
-    if (seeds.size() - n_hints >= static_cast<size_t>(opt.seeds)) break;
+    if (seeds.size() >= static_cast<size_t>(opt.seeds)) break;
     const int col = std::min(nt - 1, static_cast<int>(s.z[0] / cell[0]));
     if (column_used[col] || near(s)) continue;
     column_used[col] = true;
     seeds.push_back(s);
   }
   for (const Seed& s : scan) {
-    if (seeds.size() - n_hints >= static_cast<size_t>(2 * opt.seeds)) break;
+    if (seeds.size() >= static_cast<size_t>(2 * opt.seeds)) break;
     if (!near(s)) seeds.push_back(s);
   }
-
-  bool found_bottomed = false;
-  double best = std::numeric_limits<double>::infinity();
-  for (const Seed& s : seeds) {
-    TargetMap::Eval e = newton(F, s.z, s.e, opt.max_iter, opt.tol, &cmd.iterations);
-    if (!e.valid) continue;
-    const double res = norm_inf(e.r);
-    const bool hit = res < opt.tol;
-    if (hit && F.acceptable(e)) {
-      cmd.status = DeadbeatStatus::ok;
-      cmd.t0 = e.z[0];
-      cmd.A = e.z[1];
-      cmd.residual = res;
-      cmd.step = e.step;
-      cmd.simulations += F.sims;
-      return cmd;
-    }
-    if (hit) found_bottomed = true;
-    if (res < best) {  // the best attempt, reported with the failure status
-      best = res;
-      cmd.t0 = e.z[0];
-      cmd.A = e.z[1];
-      cmd.residual = res;
-      cmd.step = e.step;
-    }
-  }
-  cmd.status = found_bottomed ? DeadbeatStatus::only_bottomed_out : DeadbeatStatus::no_solution;
-  cmd.simulations += F.sims;
-  return cmd;
+  for (const Seed& s : seeds)
+    if (try_seed(s)) return done(DeadbeatStatus::ok);
+  return done(found_bottomed ? DeadbeatStatus::only_bottomed_out : DeadbeatStatus::no_solution);
 }
 
 }  // namespace seahop

@@ -51,8 +51,8 @@ struct DeadbeatCommand {
 
 // One deadbeat decision: TD from apex (xdot, y) [above the new foothold] at alpha_td, target (xt, yt).
 // Newton starts: the `hints` (t0, A) first (e.g. the previous hop's command, or the solution at a nearby
-// dh: continuation), then the best points of a scan of the command box (the best of each t0 column first,
-// then the rest; `seeds` of each kind).
+// dh: continuation; when one converges no scan is made), then the best points of a scan of the command box
+// (the best of each t0 column first, then the rest; `seeds` of each kind).
 DeadbeatCommand deadbeat_command(const Params& p, double xdot, double y, double alpha_td, double xt, double yt,
                                  const DeadbeatOptions& opt = {},
                                  const std::vector<std::pair<double, double>>& hints = {});
