@@ -36,7 +36,9 @@ void expect_command_hits_target(const Params& p, const DeadbeatOptions& opt, dou
   EXPECT_LE(c.t0, c.t0_max);
   EXPECT_GE(c.A, p.La_min);
   EXPECT_LE(c.A, p.La_max);
-  if (opt.spring_limit) EXPECT_FALSE(r.bottomed_out);
+  if (opt.spring_limit) {
+    EXPECT_FALSE(r.bottomed_out);
+  }
 }
 
 // The smallest residual max(|xdot - xdot*|, |y - y*|) any command of the box achieves, found by direct
