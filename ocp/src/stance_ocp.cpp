@@ -233,12 +233,14 @@ Nlp StanceOcp::build_nlp_unit(const ApexGoal& goal, const StanceTrajectory& gues
   o.control_hi = {p_.La_max};
   o.path_lo = {opt_.spring_limit ? p_.Lk_min + margin : -kInf};
   o.path_hi = {p_.Lk_max() - opt_.stop_margin};
-  o.path_first_knot = 1;
+  // A jump at the touchdown instant (a unit step at t0 = 0) is the limit of admissible motions: with
+  // release_unbounded_start L_a(0+) is free, and the spring must then leave its stop at once (knot 0's path).
+  o.path_first_knot = opt_.release_unbounded_start ? 0 : 1;
   o.path_last_knot = N - 1;
   o.path_both_sides = true;
   const Mesh m = transcribe(nlp, HopperStanceDirect{p_}, o);
   for (int i = 0; i < 4; ++i) nlp.set_bounds(m.state(0, i), td_.state[i], td_.state[i]);
-  nlp.set_bounds(m.control(0, 0, 0), 0.0, 0.0);  // L_a(0) = 0
+  if (!opt_.release_unbounded_start) nlp.set_bounds(m.control(0, 0, 0), 0.0, 0.0);  // L_a(0) = 0
 
   std::vector<int> last;
   for (int i = 0; i < 4; ++i) last.push_back(m.state(N, i));
@@ -289,9 +291,11 @@ Nlp StanceOcp::build_nlp(const ApexGoal& goal, const StanceTrajectory& guess, do
   o.defect_power = {0, 0, 0, 0, 2, 1};  // L_a defect in m/s^2, L_a' defect in m/s^2 (see collocation.h)
   const Mesh m = transcribe(nlp, HopperStance{p_}, o);
 
-  // Fixed touchdown state, L_a(0) = 0, L_a'(0) = 0.
+  // Fixed touchdown state, L_a(0) = 0, L_a'(0) = 0; with unbounded L_a'' (ramp limits) any L_a'(0+) within
+  // v_max is the limit of admissible motions (a ramp step at t0 = 0), so release_unbounded_start frees it.
   const std::array<double, 6> z0{td_.state[0], td_.state[1], td_.state[2], td_.state[3], 0.0, 0.0};
   for (int i = 0; i < 6; ++i) nlp.set_bounds(m.state(0, i), z0[i], z0[i]);
+  if (!a_bounded && opt_.release_unbounded_start) nlp.set_bounds(m.state(0, 5), -p_.v_max, p_.v_max);
 
   auto hull = make_autodiff_block<6, 3>(ActuatorHull{N});
   const double big = kInf;

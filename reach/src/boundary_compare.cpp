@@ -49,6 +49,8 @@ nlohmann::json to_json(const FamilyComparison& c) {
           {"inside", c.inside},
           {"inclusion", finite_or_null(c.inclusion)},
           {"max_outside_distance", finite_or_null(c.max_outside_distance)},
+          {"inside_or_within_tol",
+           finite_or_null(c.admitted > 0 ? double(c.admitted - c.outside_beyond_tol) / c.admitted : 1.0)},
           {"outside_beyond_tol", c.outside_beyond_tol},
           {"tol", c.tol},
           {"family_area", finite_or_null(c.family_area)},

@@ -49,6 +49,11 @@ struct StanceOcpOptions {
   // L_k >= L_kmax, so a stance that rests on the stop (the actuator retracting as fast as the leg
   // shortens) would take off in the simulator at once.
   double stop_margin = 1e-4;       // [m]
+  // MODEL.md §2 starts every true set at rest: L_a(0) = 0, L_a'(0) = 0. Where a limit is absent that start
+  // is no restriction in the limit (unit: a jump right after TD; ramp: L_a' at once at +-v_max), but the
+  // transcription would enforce it over the first interval. true: free L_a(0+) (unit) and L_a'(0+) (ramp),
+  // so that the sampled steps starting at t0 = 0 are representable; accel always starts at rest.
+  bool release_unbounded_start = true;
   SolverOptions solver;
   // Re-simulation: the spring constraint holds at knots and midpoints; between them the simulated L_k may dip
   // lower by O(h^2). When it does by more than spring_tol, the bound is tightened by the observed dip and the
