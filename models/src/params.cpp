@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "seahop/models/errors.h"
+#include "seahop/models/hopper_b_params.h"
 
 namespace seahop {
 namespace {
@@ -31,7 +32,7 @@ std::string known_keys() {
 }  // namespace
 
 const std::vector<std::string>& preset_names() {
-  static const std::vector<std::string> names{"initial", "new", "symmetry"};
+  static const std::vector<std::string> names{"initial", "new", "symmetry", "hopper-b"};
   return names;
 }
 
@@ -53,6 +54,7 @@ Params preset(const std::string& name) {
     p.a_max = 60.0;  // not used by the symmetry analysis; the new set's value
     return p;
   }
+  if (name == "hopper-b") return hopper_b_slip_params(hopper_b_preset(2.0));  // Tables IV-V, 2 mm pitch
   std::string known;
   for (const auto& n : preset_names()) known += (known.empty() ? "" : ", ") + n;
   throw InputError("unknown preset '" + name + "' (expected one of: " + known + ")");

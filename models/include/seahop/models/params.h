@@ -29,7 +29,7 @@ struct Params {
   double total_mass() const { return M + m_f; }
 };
 
-// Preset names: "initial", "new", "symmetry".
+// Preset names: "initial", "new", "symmetry", "hopper-b" (the SLIP view of Hopper B, Tables IV-V).
 const std::vector<std::string>& preset_names();
 // Throws InputError naming the preset and listing the known ones.
 Params preset(const std::string& name);
