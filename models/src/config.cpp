@@ -9,6 +9,13 @@
 
 namespace seahop {
 
+std::string trim(const std::string& s) {
+  const auto a = s.find_first_not_of(" \t\r");
+  if (a == std::string::npos) return "";
+  const auto b = s.find_last_not_of(" \t\r");
+  return s.substr(a, b - a + 1);
+}
+
 double parse_number(const std::string& text, const std::string& what) {
   size_t used = 0;
   double v = 0;
@@ -23,31 +30,43 @@ double parse_number(const std::string& text, const std::string& what) {
   return v;
 }
 
-Params load_config(const std::string& path, const Params& base) {
+std::vector<YamlEntry> read_yaml_mapping(const std::string& path, const std::string& what) {
   std::ifstream in(path);
-  if (!in) throw InputError(path + ": cannot open config file");
+  if (!in) throw InputError(path + ": cannot open file");
   YAML::Node root;
   try {
     root = YAML::Load(in);
   } catch (const YAML::Exception& e) {
     throw InputError(path + ":" + std::to_string(e.mark.line + 1) + ": malformed YAML: " + e.msg);
   }
-  if (root.IsNull()) return base;
-  if (!root.IsMap()) throw InputError(path + ": expected a mapping of parameter keys to numbers");
-  Params p = base;
-  if (root["preset"]) p = preset(root["preset"].as<std::string>());
+  std::vector<YamlEntry> entries;
+  if (root.IsNull()) return entries;
+  if (!root.IsMap()) throw InputError(path + ": expected a mapping of " + what);
   for (const auto& kv : root) {
     const std::string key = kv.first.as<std::string>();
-    if (key == "preset") continue;
     const std::string where = path + ":" + std::to_string(kv.first.Mark().line + 1) + ": key '" + key + "'";
     if (!kv.second.IsScalar()) throw InputError(where + ": expected a number");
-    try {
-      set_param(p, key, parse_number(kv.second.Scalar(), where));
-    } catch (const InputError& e) {
-      const std::string msg = e.what();
-      throw InputError(msg.rfind(path, 0) == 0 ? msg : where + ": " + msg);
-    }
+    entries.push_back({key, kv.second.Scalar(), where});
   }
+  return entries;
+}
+
+void apply_yaml_entry(const YamlEntry& e, const std::function<void()>& apply) {
+  try {
+    apply();
+  } catch (const InputError& err) {
+    const std::string msg = err.what();
+    throw InputError(msg.rfind(e.where, 0) == 0 ? msg : e.where + ": " + msg);
+  }
+}
+
+Params load_config(const std::string& path, const Params& base) {
+  const auto entries = read_yaml_mapping(path, "parameter keys to numbers");
+  Params p = base;
+  for (const auto& e : entries)  // the base preset first, wherever the key stands
+    if (e.key == "preset") apply_yaml_entry(e, [&] { p = preset(e.value); });
+  for (const auto& e : entries)
+    if (e.key != "preset") apply_yaml_entry(e, [&] { set_param(p, e.key, parse_number(e.value, e.where)); });
   return p;
 }
 

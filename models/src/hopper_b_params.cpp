@@ -1,10 +1,8 @@
 #include "seahop/models/hopper_b_params.h"
 
 #include <cmath>
-#include <fstream>
 
 #include <nlohmann/json.hpp>
-#include <yaml-cpp/yaml.h>
 
 #include "seahop/models/config.h"
 #include "seahop/models/errors.h"
@@ -85,28 +83,9 @@ double get_hopper_b_param(const HopperBParams& p, const std::string& key) {
 }
 
 HopperBParams load_hopper_b_config(const std::string& path, const HopperBParams& base) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": cannot open config file");
-  YAML::Node root;
-  try {
-    root = YAML::Load(in);
-  } catch (const YAML::Exception& e) {
-    throw InputError(path + ":" + std::to_string(e.mark.line + 1) + ": malformed YAML: " + e.msg);
-  }
-  if (root.IsNull()) return base;
-  if (!root.IsMap()) throw InputError(path + ": expected a mapping of hopper-b parameter keys to numbers");
   HopperBParams p = base;
-  for (const auto& kv : root) {
-    const std::string key = kv.first.as<std::string>();
-    const std::string where = path + ":" + std::to_string(kv.first.Mark().line + 1) + ": key '" + key + "'";
-    if (!kv.second.IsScalar()) throw InputError(where + ": expected a number");
-    try {
-      set_hopper_b_param(p, key, parse_number(kv.second.Scalar(), where));
-    } catch (const InputError& e) {
-      const std::string msg = e.what();
-      throw InputError(msg.rfind(path, 0) == 0 ? msg : where + ": " + msg);
-    }
-  }
+  for (const auto& e : read_yaml_mapping(path, "hopper-b parameter keys to numbers"))
+    apply_yaml_entry(e, [&] { set_hopper_b_param(p, e.key, parse_number(e.value, e.where)); });
   return p;
 }
 

@@ -113,22 +113,7 @@ nlohmann::json to_json(const OcpTolerance& t, const DeadbeatOcpOptions& opt, con
   j["limits"] = ocp::to_string(opt.ocp.limits);
   j["spring_limit"] = opt.ocp.spring_limit;
   j["intervals"] = opt.ocp.intervals;
-  j["target"] = {{"xdot", t.xdot_target}, {"y", t.y_target}};
-  j["alpha_td_deg"] = t.status == DeadbeatStatus::no_neutral_angle ? nlohmann::json() : nlohmann::json(t.alpha_td * 180 / M_PI);
-  j["alpha_td_rule"] = "neutral angle of the target apex on flat ground, committed before touchdown";
-  j["status"] = to_string(t.status);
-  const bool ok = t.status == DeadbeatStatus::ok;
-  j["dh_min"] = ok ? finite_or_null(t.dh_min) : nlohmann::json();
-  j["dh_max"] = ok ? finite_or_null(t.dh_max) : nlohmann::json();
-  j["dh_min_bracket_m"] = ok ? finite_or_null(t.dh_min_bracket) : nlohmann::json();
-  j["dh_max_bracket_m"] = ok ? finite_or_null(t.dh_max_bracket) : nlohmann::json();
-  j["beyond_dh_min"] = ok && !t.dh_min_at_search_limit ? nlohmann::json(to_string(t.beyond_min)) : nlohmann::json();
-  j["beyond_dh_max"] = ok && !t.dh_max_at_search_limit ? nlohmann::json(to_string(t.beyond_max)) : nlohmann::json();
-  j["dh_min_at_search_limit"] = t.dh_min_at_search_limit;
-  j["dh_max_at_search_limit"] = t.dh_max_at_search_limit;
-  j["bisect_tol_m"] = topt.bisect_tol;
-  j["search_step_m"] = topt.search_step;
-  j["search_limit_m"] = topt.search_limit;
+  j.update(edges_json(t, topt));
   j["residual_note"] = "re-simulated apex vs target; the collocation is verified to 1e-4 (ocp::Verification)";
   nlohmann::json grid = nlohmann::json::array();
   for (const auto& e : t.grid) {

@@ -105,10 +105,8 @@ nlohmann::json to_json(const DeadbeatCommand& c) {
   return j;
 }
 
-nlohmann::json to_json(const TerrainTolerance& t, const DeadbeatOptions& opt, const ToleranceOptions& topt) {
+nlohmann::json edges_json(const ToleranceEdges& t, const ToleranceOptions& topt) {
   nlohmann::json j;
-  j["motion"] = to_string(opt.motion);
-  j["spring_limit"] = opt.spring_limit;
   j["target"] = {{"xdot", t.xdot_target}, {"y", t.y_target}};
   j["alpha_td_deg"] = t.status == DeadbeatStatus::no_neutral_angle ? nlohmann::json() : nlohmann::json(t.alpha_td * 180 / M_PI);
   j["alpha_td_rule"] = "neutral angle of the target apex on flat ground, committed before touchdown";
@@ -123,7 +121,16 @@ nlohmann::json to_json(const TerrainTolerance& t, const DeadbeatOptions& opt, co
   j["dh_min_at_search_limit"] = t.dh_min_at_search_limit;
   j["dh_max_at_search_limit"] = t.dh_max_at_search_limit;
   j["bisect_tol_m"] = topt.bisect_tol;
+  j["search_step_m"] = topt.search_step;
   j["search_limit_m"] = topt.search_limit;
+  return j;
+}
+
+nlohmann::json to_json(const TerrainTolerance& t, const DeadbeatOptions& opt, const ToleranceOptions& topt) {
+  nlohmann::json j;
+  j["motion"] = to_string(opt.motion);
+  j["spring_limit"] = opt.spring_limit;
+  j.update(edges_json(t, topt));
   j["residual_tol"] = opt.tol;
   nlohmann::json grid = nlohmann::json::array();
   for (const auto& e : t.grid) {

@@ -5,20 +5,10 @@
 #include <random>
 #include <sstream>
 
+#include "seahop/models/config.h"
 #include "seahop/models/errors.h"
 
 namespace seahop {
-namespace {
-
-std::string trim(const std::string& s) {
-  const auto a = s.find_first_not_of(" \t\r");
-  if (a == std::string::npos) return "";
-  const auto b = s.find_last_not_of(" \t\r");
-  return s.substr(a, b - a + 1);
-}
-
-}  // namespace
-
 std::vector<double> read_terrain_csv(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw InputError(path + ": cannot open terrain file");

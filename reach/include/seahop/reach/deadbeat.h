@@ -73,7 +73,8 @@ struct ToleranceEntry {
   DeadbeatCommand cmd;
 };
 
-struct TerrainTolerance {
+// What every terrain-tolerance search reports, whatever chooses the commands (step classes or the OCP).
+struct ToleranceEdges {
   DeadbeatStatus status = DeadbeatStatus::ok;  // not ok: the target is not held on flat ground (dh = 0)
   double alpha_td = 0;        // the committed (neutral) touchdown angle [rad]
   double xdot_target = 0, y_target = 0;
@@ -84,6 +85,11 @@ struct TerrainTolerance {
   double dh_min_bracket = 0, dh_max_bracket = 0;
   DeadbeatStatus beyond_min = DeadbeatStatus::ok, beyond_max = DeadbeatStatus::ok;  // why just beyond fails
   bool dh_min_at_search_limit = false, dh_max_at_search_limit = false;
+};
+// The JSON keys of ToleranceEdges (dh_min, dh_max, brackets, statuses, search settings).
+nlohmann::json edges_json(const ToleranceEdges& t, const ToleranceOptions& topt);
+
+struct TerrainTolerance : ToleranceEdges {
   std::vector<ToleranceEntry> grid;
   int simulations = 0;
 };

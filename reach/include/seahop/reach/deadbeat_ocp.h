@@ -39,12 +39,7 @@ struct OcpToleranceEntry {
   DeadbeatOcpResult result;
 };
 
-struct OcpTolerance {
-  DeadbeatStatus status = DeadbeatStatus::ok;
-  double alpha_td = 0, xdot_target = 0, y_target = 0;
-  double dh_min = 0, dh_max = 0, dh_min_bracket = 0, dh_max_bracket = 0;
-  DeadbeatStatus beyond_min = DeadbeatStatus::ok, beyond_max = DeadbeatStatus::ok;
-  bool dh_min_at_search_limit = false, dh_max_at_search_limit = false;
+struct OcpTolerance : ToleranceEdges {
   std::vector<OcpToleranceEntry> grid;
   int solves = 0;
   double time_s = 0;
