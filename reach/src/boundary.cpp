@@ -121,6 +121,8 @@ double scaled_angle(Point2 c, std::array<double, 2> s, double xdot, double y) {
 // How far the boundary curve bulges beyond the chord b-c, in apex units (xdot, y): the chord length times
 // the angles it makes with the tangents at b and c (estimated by the secants a-c and b-d), over 8. Exact to
 // leading order for a circular arc, and it vanishes as the chord shrinks, so bisection converges.
+constexpr double kChordShare = 0.05;
+
 double sag_estimate(const std::array<double, 3>& a, const std::array<double, 3>& b, const std::array<double, 3>& c,
                     const std::array<double, 3>& d) {
   auto angle = [](double ux, double uy, double vx, double vy) {
@@ -293,7 +295,10 @@ BoundaryResult trace_boundary(const Params& p, const BoundaryOptions& o) {
     size_t gap = 0;
     for (size_t i = 0; i < n; ++i) {
       const Vertex &a = found[(i + n - 1) % n], &b = found[i], &c = found[(i + 1) % n], &d = found[(i + 2) % n];
-      const double sag = sag_estimate(a.apex, b.apex, c.apex, d.apex);
+      // The sag estimate misses bulges that the neighbours do not show; a small share of the chord length
+      // keeps long gaps from being starved.
+      const double chord = std::hypot(c.apex[1] - b.apex[1], c.apex[2] - b.apex[2]);
+      const double sag = std::max(sag_estimate(a.apex, b.apex, c.apex, d.apex), kChordShare * chord);
       const double hi = i + 1 < n ? c.angle : c.angle + 2.0 * M_PI;
       const double mid = 0.5 * (b.angle + hi);
       bool tried = false;
