@@ -54,12 +54,59 @@ TEST(Fit, NoiseFreeLogsGiveTheTruthBack) {
   }
 }
 
+// The generator and the fitted rounding model agree exactly: logs whose readings are the exact expectation
+// of a rounded noisy reading, E[Q(x + n)] = sum_m m Q P(m Q - Q/2 <= x + n < m Q + Q/2) (computed here from
+// the normal CDF, independently of the fit's Fourier series), are fitted back to the truth. Any systematic
+// mismatch between simulate_drops and the stage-2 model (damping from zeta, friction reversals, release,
+// stick, time grid, the rounding series) would show here as an offset, free of noise.
+TEST(Fit, ExpectedRoundedReadingsGiveTheTruthBack) {
+  DropTruth truth;
+  SimulateOptions o;
+  o.drops_per_mass = 6;
+  o.noise = 0;
+  o.quantization = 0;
+  const double Q = 15e-6, s = 5e-6;
+  auto expected_reading = [&](double v) {
+    const long m0 = std::lround(v / Q);
+    double e = 0;
+    for (long m = m0 - 8; m <= m0 + 8; ++m) {
+      const double lo = (double(m) - 0.5) * Q - v, hi = (double(m) + 0.5) * Q - v;
+      e += double(m) * Q * 0.5 * (std::erfc(lo / (s * std::sqrt(2.0))) - std::erfc(hi / (s * std::sqrt(2.0))));
+    }
+    return e;
+  };
+  auto logs = logs_of(simulate_drops(truth, o));
+  for (DropLog& log : logs)
+    for (size_t j = 0; j < log.size(); ++j) {
+      log.leg_compression[j] = expected_reading(log.leg_compression[j]);
+      log.body_height[j] = expected_reading(log.body_height[j]);
+    }
+  FitOptions fo;
+  fo.noise = s;
+  fo.quantization = Q;
+  fo.compute_covariance = false;
+  const FitResult r = fit_drops(logs, fo);
+  ASSERT_EQ(r.status, FitStatus::converged) << r.message;
+  EXPECT_NEAR(r.k.value / truth.k, 1.0, 1e-9);
+  EXPECT_NEAR(r.precompression.value / truth.precompression, 1.0, 1e-9);
+  EXPECT_NEAR(r.mass.value / truth.mass, 1.0, 1e-9);
+  EXPECT_NEAR(r.damping.value / truth.damping, 1.0, 1e-9);
+  EXPECT_NEAR(r.friction.value / truth.friction, 1.0, 1e-9);
+  // Without the rounding model the same readings leave offsets of a few 1e-6 (about one sigma of the
+  // acceptance data): the test above is sensitive to mismatches of that size.
+  fo.quantization = 0;
+  const FitResult plain = fit_drops(logs, fo);
+  ASSERT_EQ(plain.status, FitStatus::converged) << plain.message;
+  EXPECT_GT(std::abs(plain.precompression.value / truth.precompression - 1.0), 1e-6);
+}
+
 // Issue 5's acceptance configuration (Table V truth, 25 drops at 0 and 1.5 kg, 15 um rounding, 5 um noise)
 // over six seeds: sigma(k)/k < 1 %, omega_n within 0.1 rad/s of sqrt(k/M), and the sigmas calibrated: at
 // least 90 % of the 42 estimates within 2 sigma of the truth (a Gaussian gives 95.4 %), none beyond 4.
 TEST(Fit, AcceptanceConfigurationSigmasCoverTheTruth) {
   const DropTruth truth;
   int within = 0, total = 0;
+  double q_sigma_sum = 0;
   for (std::uint64_t seed = 1; seed <= 6; ++seed) {
     SimulateOptions o;
     o.seed = seed;
@@ -67,6 +114,7 @@ TEST(Fit, AcceptanceConfigurationSigmasCoverTheTruth) {
     ASSERT_EQ(r.status, FitStatus::converged) << r.message;
     ASSERT_EQ(r.covariance_status, CovarianceStatus::ok) << r.message;
     EXPECT_NEAR(r.quantization, 15e-6, 1e-9);
+    q_sigma_sum += r.quantization_sigma;
     EXPECT_LT(r.k.sigma / r.k.value, 0.01);
     EXPECT_LT(std::abs(r.omega_n.value - std::sqrt(truth.k / truth.mass)), 0.1);
     const Z z = z_scores(r, truth);
@@ -79,6 +127,9 @@ TEST(Fit, AcceptanceConfigurationSigmasCoverTheTruth) {
     }
   }
   EXPECT_GE(within, int(std::ceil(0.9 * total))) << within << " of " << total << " within 2 sigma";
+  // The noise before rounding, estimated for the rounding model (no --noise given): the true 5 um to 1 %
+  // on average (the uniform-cell estimate total^2 - Q^2/12 gave 5.13 um, see docs/sysid.md).
+  EXPECT_NEAR(q_sigma_sum / 6.0, 5e-6, 0.01 * 5e-6);
 }
 
 TEST(Fit, HuberKeepsSpikedLogsWithinTwoSigma) {
