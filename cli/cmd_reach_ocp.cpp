@@ -25,6 +25,8 @@ struct OcpArgs {
   std::string probe = "on";
   std::string compare_grid = "41x41";
   std::string step_length = "on";
+  std::string refine = "on";
+  int refine_budget = 64;
 };
 OcpArgs g_ocp;
 
@@ -70,6 +72,11 @@ void add_reach_ocp_options(CLI::App* cmd) {
       ->capture_default_str();
   cmd->add_option("--step-length", g_ocp.step_length, "[ocp] min/max apex x at interior points: on|off")
       ->capture_default_str();
+  cmd->add_option("--refine", g_ocp.refine,
+                  "[ocp] extra rays through compare-grid family points left outside the boundary: on|off")
+      ->capture_default_str();
+  cmd->add_option("--refine-budget", g_ocp.refine_budget, "[ocp] extra refinement rays at most")
+      ->capture_default_str();
 }
 
 void run_reach_ocp(const ReachArgs& a) {
@@ -91,8 +98,21 @@ void run_reach_ocp(const ReachArgs& a) {
   o.ocp.solver.hessian = g_ocp.hessian == "exact" ? ocp::HessianMode::exact : ocp::HessianMode::lbfgs;
   o.probe = parse_on_off(g_ocp.probe, "--probe");
   const bool step_length = parse_on_off(g_ocp.step_length, "--step-length");
+  const bool refine = parse_on_off(g_ocp.refine, "--refine");
+  if (g_ocp.refine_budget < 0 || g_ocp.refine_budget > 100000) throw InputError("--refine-budget: expected 0..100000");
   FamilyGrid grid = parse_compare_grid(g_ocp.compare_grid);
   ensure_directory(a.out);
+
+  // The sampled families with the same (or stricter) limits, from the same apex and touchdown angle: their
+  // admitted apexes are reachable, so the boundary is refined wherever it leaves one outside.
+  const ApexStart start{o.xdot, o.y, o.alpha_td};
+  const int lim = o.ocp.spring_limit ? 1 : 0;
+  std::vector<FamilyRegions> families;
+  for (MotionClass m : admissible_families(o.ocp.limits)) families.push_back(family_regions(p, start, m, grid));
+  if (refine)
+    for (const FamilyRegions& f : families)
+      for (const Point2& q : admitted_apexes(f.points, o.ocp.spring_limit)) o.refine_targets.push_back(q);
+  o.refine_budget = g_ocp.refine_budget;
 
   const BoundaryResult b = trace_boundary(p, o);
   nlohmann::json j = to_json(b);
@@ -104,18 +124,16 @@ void run_reach_ocp(const ReachArgs& a) {
   j["alpha_td_deg"] = o.alpha_td * 180 / M_PI;
   j["apex_in"] = {{"xdot", o.xdot}, {"y", o.y}};
   j["options"] = {{"points", o.points}, {"intervals", o.ocp.intervals}, {"scheme", ocp::to_string(o.ocp.scheme)},
-                  {"hessian", g_ocp.hessian}, {"probe", o.probe}, {"compare_grid", {grid.n_t0, grid.n_A}}};
+                  {"hessian", g_ocp.hessian}, {"probe", o.probe}, {"compare_grid", {grid.n_t0, grid.n_A}},
+                  {"refine", refine}, {"refine_budget", o.refine_budget}};
 
-  // The sampled families with the same (or stricter) limits, from the same apex and touchdown angle.
-  const ApexStart start{o.xdot, o.y, o.alpha_td};
-  const int lim = o.ocp.spring_limit ? 1 : 0;
   SvgPlot plot = apex_plot("True " + ocp::to_string(o.ocp.limits) + "-limits boundary (OCP) vs sampled families (" +
                            a.params.preset + " set, spring limit " + (o.ocp.spring_limit ? "on" : "off") + ")");
   j["inclusion"] = nlohmann::json::object();
   j["area_ratio"] = nlohmann::json::object();
   j["family_comparison"] = nlohmann::json::object();
-  for (MotionClass m : admissible_families(o.ocp.limits)) {
-    const FamilyRegions f = family_regions(p, start, m, grid);
+  for (const FamilyRegions& f : families) {
+    const MotionClass m = f.motion;
     const FamilyComparison c = compare_with_family(b, f.points, o.ocp.spring_limit, f.concave[lim], to_string(m));
     j["inclusion"][c.family] = finite_or_null(c.inclusion);
     j["area_ratio"][c.family] = finite_or_null(c.area_ratio);

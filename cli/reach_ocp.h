@@ -12,8 +12,8 @@ struct ReachArgs;
 
 // Adds the OCP options to the `reach` subcommand: --limits accel|ramp|unit, --points N, --intervals N,
 // --scheme hermite-simpson|trapezoid, --hessian exact|lbfgs, --probe on|off, --compare-grid N_T0xN_A,
-// --step-length on|off. (--spring-limit, --apex, --alpha-td, --out, --json and the parameter options are
-// the shared ones of `reach`.)
+// --step-length on|off, --refine on|off, --refine-budget N. (--spring-limit, --apex, --alpha-td, --out,
+// --json and the parameter options are the shared ones of `reach`.)
 void add_reach_ocp_options(CLI::App* reach_cmd);
 
 // Traces the boundary and writes DIR/boundary.json and DIR/boundary.svg. Bad options throw InputError

@@ -229,7 +229,13 @@ BoundaryResult trace_boundary(const Params& p, const BoundaryOptions& o) {
   std::vector<Vertex> found;
   int ray_index = 0;
   // One ray; warm-started from `near` (a neighbouring vertex's motion), then the other guesses.
-  auto shoot = [&](double th, const std::vector<const StanceTrajectory*>& near) -> bool {
+  // With a target (refinement), a vertex that stops short of the target by more than refine_tol is a local
+  // optimum strictly dominated along its ray by a reachable apex: it is reported, not inserted.
+  bool last_short = false;
+  Region current;  // the polygon before a refinement ray
+  auto shoot = [&](double th, const std::vector<const StanceTrajectory*>& near,
+                   const Point2* target = nullptr) -> bool {
+    last_short = false;
     std::vector<Guess> guesses;
     for (const StanceTrajectory* n : near)
       if (n && !n->empty()) guesses.push_back({"neighbour", *n, true});
@@ -245,15 +251,53 @@ BoundaryResult trace_boundary(const Params& p, const BoundaryOptions& o) {
     guesses.insert(guesses.end(), family.begin(), family.end());
     const int i = ray_index++;
     Attempted a = solve_with_retries(ocp, ray_goal(r.center, r.scale, th), guesses, o.max_attempts);
-    a.record.role = "ray";
+    a.record.role = target ? "refine" : "ray";
     a.record.index = i;
     a.record.angle = th;
     account(r, a.record);
     if (!a.record.ok) {
       ++r.failed_rays;
-      r.warnings.push_back("ray " + std::to_string(i) + " failed after " + std::to_string(a.record.attempts) +
-                           " attempts; its vertex is left out");
+      r.warnings.push_back(std::string(target ? "refinement ray " : "ray ") + std::to_string(i) + " failed after " +
+                           std::to_string(a.record.attempts) + " attempts; its vertex is left out");
       return false;
+    }
+    if (target) {
+      // The transcription's admissible set is a little smaller than the true one (L_a'' linear per interval
+      // cannot switch inside an interval; the rate and travel bounds are conservative Bernstein bounds), so a
+      // ray through a reachable target can stop short of it. Then the ray is re-solved on finer meshes
+      // (2x, 4x intervals), warm-started from the coarser solution; the farthest verified vertex is kept.
+      auto shortfall = [&](const std::array<double, 3>& apex) {
+        return std::hypot(target->first - cx, target->second - cy) - std::hypot(apex[1] - cx, apex[2] - cy);
+      };
+      for (int factor : {2, 4}) {
+        if (shortfall(a.solution.apex) <= o.refine_tol) break;
+        ocp::StanceOcpOptions fo = o.ocp;
+        fo.intervals = o.ocp.intervals * factor;
+        const StanceOcp fine(p, o.xdot, o.y, r.alpha_td, fo);
+        Attempted f = solve_with_retries(
+            fine, ray_goal(r.center, r.scale, th),
+            {{"coarser mesh solution", a.solution.trajectory, true},
+             {"passive", fine.passive_guess()}},
+            2);
+        f.record.role = "refine";
+        f.record.index = i;
+        f.record.angle = th;
+        f.record.guess = "intervals " + std::to_string(fo.intervals) + ": " + f.record.guess;
+        account(r, f.record);
+        if (!f.record.ok) break;
+        if (shortfall(f.solution.apex) < shortfall(a.solution.apex)) a = std::move(f);
+      }
+      const double short_by = shortfall(a.solution.apex);
+      if (short_by > o.refine_tol) {
+        last_short = true;
+        // Kept only where it extends the polygon (it is a verified reachable apex either way).
+        const bool extends = !current.contains(a.solution.apex[1], a.solution.apex[2]);
+        r.warnings.push_back("refinement ray " + std::to_string(i) + " stops " + std::to_string(short_by) +
+                             " short of its reachable target (" + std::to_string(target->first) + ", " +
+                             std::to_string(target->second) + ") on the finest mesh" +
+                             (extends ? "; its vertex still extends the boundary" : "; left out"));
+        if (!extends) return false;
+      }
     }
     // 4. Star-shapedness probe: the middle of the segment centre -> vertex must be reachable too.
     if (o.probe) {
@@ -314,7 +358,94 @@ BoundaryResult trace_boundary(const Params& p, const BoundaryOptions& o) {
     by_angle();
   }
 
-  // 5. The polygon, in angle order.
+  // 5. Targeted refinement: a ray through every reachable target that the polygon leaves outside.
+  BoundaryRefinement& rf = r.refinement;
+  rf.targets = static_cast<int>(o.refine_targets.size());
+  rf.tol = o.refine_tol;
+  auto polygon = [&] {
+    std::vector<Point2> ring;
+    for (const Vertex& v : found) {
+      if (!ring.empty() && std::hypot((v.apex[1] - ring.back().first) / r.scale[0],
+                                      (v.apex[2] - ring.back().second) / r.scale[1]) < 1e-9)
+        continue;
+      ring.emplace_back(v.apex[1], v.apex[2]);
+    }
+    if (ring.size() > 1 && std::hypot((ring.front().first - ring.back().first) / r.scale[0],
+                                      (ring.front().second - ring.back().second) / r.scale[1]) < 1e-9)
+      ring.pop_back();
+    return ring.size() >= 3 ? Region::from_polygon(ring) : Region::empty(RegionStatus::empty_input);
+  };
+  // Outside distance of a target (0 when inside the closed polygon).
+  auto outside = [](const Region& reg, const Point2& t) {
+    return reg.contains(t.first, t.second) ? 0.0 : reg.distance_to_boundary(t.first, t.second);
+  };
+  auto count_outside = [&](const Region& reg, int& n, double& worst) {
+    n = 0;
+    worst = 0;
+    for (const Point2& t : o.refine_targets) {
+      const double d = outside(reg, t);
+      worst = std::max(worst, d);
+      if (d > o.refine_tol) ++n;
+    }
+  };
+  if (!o.refine_targets.empty() && found.size() >= 3) {
+    Region reg = polygon();
+    count_outside(reg, rf.outside_before, rf.max_outside_before);
+    std::vector<double> tried;  // refinement ray angles (normalised to [th0, th0 + 2 pi))
+    const size_t solves_before = r.solves.size();
+    for (int round = 0; round < o.refine_rounds && reg.status() == RegionStatus::ok && !rf.budget_exhausted;
+         ++round) {
+      std::vector<std::pair<double, Point2>> out;
+      for (const Point2& t : o.refine_targets) {
+        const double d = outside(reg, t);
+        if (d > o.refine_tol) out.push_back({d, t});
+      }
+      if (out.empty()) break;
+      std::stable_sort(out.begin(), out.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+      bool shot = false;
+      for (const auto& [d0, t] : out) {
+        if (outside(reg, t) <= o.refine_tol) continue;  // covered by a vertex inserted this round
+        double th = scaled_angle(r.center, r.scale, t.first, t.second);
+        th = th0 + std::fmod(std::fmod(th - th0, 2.0 * M_PI) + 2.0 * M_PI, 2.0 * M_PI);
+        bool again = false;
+        for (double e : tried) again = again || std::abs(e - th) < 1e-9;
+        if (again) continue;
+        if (rf.rays >= o.refine_budget) {
+          rf.budget_exhausted = true;
+          break;
+        }
+        // Warm start from the two vertices bracketing the ray.
+        const size_t n = found.size();
+        size_t hi = 0;
+        while (hi < n && found[hi].angle < th) ++hi;
+        const StanceTrajectory mb = found[(hi + n - 1) % n].motion, mc = found[hi % n].motion;
+        tried.push_back(th);
+        ++rf.rays;
+        shot = true;
+        const double th_ray = th >= th0 + 2.0 * M_PI ? th - 2.0 * M_PI : th;
+        current = reg;
+        const bool added = shoot(th_ray, {&mb, &mc}, &t);
+        if (last_short) ++rf.short_rays;
+        if (added) {
+          by_angle();
+          reg = polygon();
+          if (reg.status() != RegionStatus::ok) break;
+        } else if (!last_short) {
+          ++rf.failed_rays;
+        }
+      }
+      ++rf.rounds;
+      if (!shot) break;
+    }
+    rf.extra_solves = static_cast<int>(r.solves.size() - solves_before);
+    count_outside(reg, rf.outside_after, rf.max_outside_after);
+    if (rf.outside_after > 0)
+      r.warnings.push_back("refinement: " + std::to_string(rf.outside_after) + " of " + std::to_string(rf.targets) +
+                           " reachable targets are still outside the boundary by more than " +
+                           std::to_string(o.refine_tol) + " (largest " + std::to_string(rf.max_outside_after) + ")");
+  }
+
+  // 6. The polygon, in angle order.
   for (const Vertex& v : found) {
     if (!r.vertices.empty() && std::hypot((v.apex[1] - r.vertices.back().first) / r.scale[0],
                                           (v.apex[2] - r.vertices.back().second) / r.scale[1]) < 1e-9)
@@ -441,6 +572,19 @@ nlohmann::json to_json(const BoundaryResult& r) {
                        {"failed_solves", failed},
                        {"retried_solves", retried},
                        {"failed_rays", r.failed_rays}};
+  const BoundaryRefinement& f = r.refinement;
+  j["refinement"] = {{"targets", f.targets},
+                     {"outside_before", f.outside_before},
+                     {"outside_after", f.outside_after},
+                     {"max_outside_before", finite_or_null(f.max_outside_before)},
+                     {"max_outside_after", finite_or_null(f.max_outside_after)},
+                     {"rays", f.rays},
+                     {"failed_rays", f.failed_rays},
+                     {"short_rays", f.short_rays},
+                     {"extra_solves", f.extra_solves},
+                     {"rounds", f.rounds},
+                     {"budget_exhausted", f.budget_exhausted},
+                     {"tol", f.tol}};
   j["warnings"] = r.warnings;
   j["star_shaped"] = std::none_of(r.warnings.begin(), r.warnings.end(), [](const std::string& w) {
     return w.rfind("not star-shaped", 0) == 0 || w.rfind("boundary polygon", 0) == 0 || w.rfind("the centre", 0) == 0;

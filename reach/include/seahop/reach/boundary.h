@@ -31,11 +31,36 @@ struct BoundaryOptions {
   double alpha_td = NAN;        // [rad]; NaN: the neutral touchdown angle
   bool probe = true;            // feasibility probe at half radius on every ray (star-shapedness check)
   int max_attempts = 5;         // initial guesses tried per solve
+  // Targeted refinement: apexes known to be reachable under the same limits (e.g. the admitted points of
+  // the sampled families of these limits). After the base trace, every target outside the polygon by more
+  // than refine_tol gets a ray of its own (from the centre through it, warm-started from the bracketing
+  // vertices); the new verified vertices are inserted and the check repeated, for at most refine_rounds
+  // rounds and refine_budget extra rays. A vertex so found is an optimum verified by re-simulation like any
+  // other: the polygon stays the OCP boundary, not a hull of the targets.
+  std::vector<Point2> refine_targets;
+  double refine_tol = 1e-7;     // [apex units] outside distance below which a target is not refined
+  int refine_budget = 64;       // extra rays at most (each also probed when `probe`)
+  int refine_rounds = 6;
+};
+
+// What the targeted refinement did.
+struct BoundaryRefinement {
+  int targets = 0;              // refine_targets given
+  int outside_before = 0;       // targets outside the base polygon by more than refine_tol
+  int outside_after = 0;        // ... and after refinement
+  double max_outside_before = 0, max_outside_after = 0;  // largest outside distance [apex units]
+  int rays = 0;                 // extra rays shot
+  int failed_rays = 0;          // of those, failed (their vertices left out)
+  int short_rays = 0;           // accepted rays whose vertex stops short of their target (target still outside)
+  int extra_solves = 0;         // solve records added (rays and their probes)
+  int rounds = 0;
+  bool budget_exhausted = false;
+  double tol = 0;               // refine_tol used
 };
 
 // One optimisation of the trace (an extreme, the centre check, a ray or a probe).
 struct BoundarySolve {
-  std::string role;        // "extreme", "center", "ray", "probe"
+  std::string role;        // "extreme", "center", "ray", "refine" (a targeted-refinement ray), "probe"
   int index = 0;           // ray index (rays, probes) or extreme index
   double angle = 0;        // ray angle in the scaled plane [rad]
   bool ok = false;         // Ipopt converged and the re-simulation agrees
@@ -64,6 +89,7 @@ struct BoundaryResult {
   std::vector<std::array<double, 3>> ray_apex;     // [x, xdot, y] per vertex
   std::vector<std::string> warnings;               // non-star-shaped, failed rays, ...
   int failed_rays = 0;
+  BoundaryRefinement refinement;
   double max_apex_error = 0;       // over accepted solves
   double max_limit_violation = 0;  // over accepted solves
   double time_s = 0;
@@ -86,7 +112,9 @@ std::vector<StepLengthRange> step_length_ranges(const Params& p, const BoundaryO
 
 nlohmann::json to_json(const BoundarySolve& s);
 // {status, boundary {vertices, area, polygon_status}, center, scale, solves, verification {max_apex_error,
-// max_limit_violation, accepted/failed/retried solves, failed_rays}, warnings, star_shaped, time_s, iterations}
+// max_limit_violation, accepted/failed/retried solves, failed_rays}, refinement {targets, outside_before,
+// outside_after, max_outside_before, max_outside_after, rays, failed_rays, short_rays, extra_solves, rounds,
+// budget_exhausted, tol}, warnings, star_shaped, time_s, iterations}
 nlohmann::json to_json(const BoundaryResult& r);
 nlohmann::json to_json(const StepLengthRange& s);
 
