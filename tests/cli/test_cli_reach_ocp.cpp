@@ -1,0 +1,69 @@
+// `seahop reach --method ocp`: the boundary.json layout (boundary, solves, verification, refinement,
+// inclusion, area ratio), the picture, and bad input (exit code 2, nothing written).
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "cli_run.h"
+
+namespace {
+std::string out_dir(const std::string& name) {
+  return ::testing::TempDir() + name + "_" + std::to_string(::getpid());
+}
+}  // namespace
+
+TEST(CliReachOcp, BoundaryJsonLayout) {
+  const std::string dir = out_dir("reach_ocp");
+  const CliResult r = run_seahop(
+      "reach --method ocp --points 8 --intervals 16 --limits accel --preset new --spring-limit off "
+      "--compare-grid 9x9 --step-length off --out " + dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(slurp(dir + "/boundary.json"));
+  EXPECT_EQ(j["method"], "ocp");
+  EXPECT_EQ(j["limits"], "accel");
+  EXPECT_EQ(j["spring_limit"], "off");
+  EXPECT_EQ(j["status"], "ok");
+  ASSERT_TRUE(j["boundary"]["vertices"].is_array());
+  EXPECT_GE(j["boundary"]["vertices"].size(), 8u);  // the rays plus the extremes they did not hit
+  EXPECT_EQ(j["boundary"]["vertices"][0].size(), 2u);
+  EXPECT_GT(j["boundary"]["area"].get<double>(), 0.0);
+  ASSERT_TRUE(j["solves"].is_array());
+  ASSERT_FALSE(j["solves"].empty());
+  for (const char* key : {"role", "status", "ipopt_status", "attempts", "apex", "apex_error"})
+    EXPECT_TRUE(j["solves"][0].contains(key)) << key;
+  const auto& v = j["verification"];
+  ASSERT_TRUE(v["max_apex_error"].is_number());
+  ASSERT_TRUE(v["max_limit_violation"].is_number());
+  EXPECT_LT(v["max_apex_error"].get<double>(), 1e-3);
+  EXPECT_LT(v["max_limit_violation"].get<double>(), 1e-6);
+  for (const char* key : {"extra_solves", "rounds", "rays", "outside_before", "outside_after"})
+    EXPECT_TRUE(j["refinement"][key].is_number()) << key;
+  // Accelerated limits: only the accelerated family is admissible.
+  ASSERT_TRUE(j["inclusion"]["accel"].is_number());
+  EXPECT_FALSE(j["inclusion"].contains("unit"));
+  const double inc = j["inclusion"]["accel"].get<double>();
+  EXPECT_GE(inc, 0.0);
+  EXPECT_LE(inc, 1.0);
+  ASSERT_TRUE(j["area_ratio"]["accel"].is_number());
+  EXPECT_GT(j["area_ratio"]["accel"].get<double>(), 0.0);
+  const std::string svg = slurp(dir + "/boundary.svg");
+  EXPECT_NE(svg.find("<svg"), std::string::npos);
+}
+
+TEST(CliReachOcp, BadInputExitsWithCode2) {
+  const std::string dir = out_dir("reach_ocp_bad");
+  const std::pair<std::string, std::string> cases[] = {
+      {"reach --method ocp --limits fast --out " + dir, "--limits"},
+      {"reach --method ocp --points 2 --out " + dir, "--points"},
+      {"reach --method ocp --compare-grid 41 --out " + dir, "--compare-grid"},
+      {"reach --method ocp --refine maybe --out " + dir, "--refine"},
+  };
+  for (const auto& [args, needle] : cases) {
+    const CliResult r = run_seahop(args);
+    EXPECT_EQ(r.code, 2) << args;
+    EXPECT_NE(r.err.find(needle), std::string::npos) << args << " -> " << r.err;
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir + "/boundary.json"));
+}
