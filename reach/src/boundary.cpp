@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <cmath>
 #include <utility>
 
@@ -19,6 +20,12 @@ using ocp::StanceSolution;
 using ocp::StanceTrajectory;
 
 namespace {
+
+std::string fmt(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3g", v);
+  return buf;
+}
 
 struct Guess {
   std::string name;
@@ -292,7 +299,7 @@ BoundaryResult trace_boundary(const Params& p, const BoundaryOptions& o) {
         last_short = true;
         // Kept only where it extends the polygon (it is a verified reachable apex either way).
         const bool extends = !current.contains(a.solution.apex[1], a.solution.apex[2]);
-        r.warnings.push_back("refinement ray " + std::to_string(i) + " stops " + std::to_string(short_by) +
+        r.warnings.push_back("refinement ray " + std::to_string(i) + " stops " + fmt(short_by) +
                              " short of its reachable target (" + std::to_string(target->first) + ", " +
                              std::to_string(target->second) + ") on the finest mesh" +
                              (extends ? "; its vertex still extends the boundary" : "; left out"));
@@ -442,7 +449,7 @@ BoundaryResult trace_boundary(const Params& p, const BoundaryOptions& o) {
     if (rf.outside_after > 0)
       r.warnings.push_back("refinement: " + std::to_string(rf.outside_after) + " of " + std::to_string(rf.targets) +
                            " reachable targets are still outside the boundary by more than " +
-                           std::to_string(o.refine_tol) + " (largest " + std::to_string(rf.max_outside_after) + ")");
+                           fmt(o.refine_tol) + " (largest " + fmt(rf.max_outside_after) + ")");
   }
 
   // 6. The polygon, in angle order.

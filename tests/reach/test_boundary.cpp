@@ -47,6 +47,49 @@ TEST(Boundary, AcceleratedFamilyLiesInsideTheAcceleratedLimitsBoundary) {
   EXPECT_GT(c.area_ratio, 1.0);
 }
 
+TEST(Boundary, RefinementRaysCoverTheReachableFamilyPoints) {
+  // Family points that the base polygon leaves outside get rays of their own; the new vertices are verified
+  // optima like the others, so afterwards no family point is outside and the verification still holds.
+  const Params p = preset("initial");
+  BoundaryOptions o = coarse(ocp::ActuatorLimits::accel, false);
+  o.points = 16;
+  o.ocp.intervals = 16;
+  ApexStart start;
+  start.xdot = o.xdot;
+  start.y = o.y;
+  start.alpha_td = neutral_touchdown_angle(p, o.xdot, o.y).alpha_td;
+  o.alpha_td = start.alpha_td;
+  FamilyGrid g;
+  g.n_t0 = 9;
+  g.n_A = 9;
+  const std::vector<FamilyPoint> pts = sample_family(p, start, MotionClass::accel, g);
+  o.refine_targets = admitted_apexes(pts, false);
+  const BoundaryResult b = trace_boundary(p, o);
+  ASSERT_EQ(b.status, "ok");
+  ASSERT_EQ(b.region.status(), RegionStatus::ok);
+  const BoundaryRefinement& f = b.refinement;
+  EXPECT_EQ(f.targets, static_cast<int>(o.refine_targets.size()));
+  EXPECT_GT(f.outside_before, 0);  // 16 rays on 16 intervals miss some
+  EXPECT_GT(f.rays, 0);
+  EXPECT_GE(f.extra_solves, f.rays);
+  EXPECT_LE(f.rays, o.refine_budget);
+  // What is left outside is a family point on the true boundary that even the 4x mesh stops short of (the
+  // transcription's set is slightly smaller than the true one): reported as a short ray, and within 1e-5.
+  EXPECT_LT(f.outside_after, f.outside_before);
+  EXPECT_LE(f.outside_after, f.short_rays + f.failed_rays);
+  EXPECT_LT(f.max_outside_after, 1e-5);
+  EXPECT_LT(b.max_apex_error, 1e-4);
+  EXPECT_LT(b.max_limit_violation, 1e-6);
+  int refine = 0;
+  for (const auto& s : b.solves) refine += s.role == "refine" ? 1 : 0;
+  EXPECT_GE(refine, f.rays);
+  const FamilyComparison c =
+      compare_with_family(b, pts, false, Region::concave_hull(o.refine_targets), "accel");
+  EXPECT_GE(c.inside, c.admitted - f.outside_after);
+  EXPECT_EQ(c.outside_beyond_tol, 0);
+  EXPECT_LT(c.max_outside_distance, 1e-5);
+}
+
 TEST(Boundary, StepLengthRangeIsVerifiedAndOrdered) {
   const Params p = preset("new");
   BoundaryOptions o = coarse(ocp::ActuatorLimits::accel, true);
