@@ -38,7 +38,7 @@ struct BoundaryOptions {
   // rounds and refine_budget extra rays. A vertex so found is an optimum verified by re-simulation like any
   // other: the polygon stays the OCP boundary, not a hull of the targets.
   std::vector<Point2> refine_targets;
-  double refine_tol = 1e-7;     // [apex units] outside distance below which a target is not refined
+  double refine_tol = 1e-9;     // [apex units] outside distance below which a target is not refined
   int refine_budget = 64;       // extra rays at most (each also probed when `probe`)
   int refine_rounds = 6;
 };
