@@ -157,6 +157,8 @@ void account(BoundaryResult& r, const BoundarySolve& s) {
 BoundaryResult trace_boundary(const Params& p, const BoundaryOptions& o) {
   const auto t_start = std::chrono::steady_clock::now();
   BoundaryResult r;
+  r.refinement.targets = static_cast<int>(o.refine_targets.size());
+  r.refinement.tol = o.refine_tol;
   r.alpha_td = o.alpha_td;
   if (std::isnan(r.alpha_td)) {
     const NeutralResult n = neutral_touchdown_angle(p, o.xdot, o.y);
