@@ -13,10 +13,9 @@ void fig4(int threads) {
   static const double alpha = seahop::neutral_touchdown_angle(p, 1.0, 0.7).alpha_td;
   seahop::FamilyGrid g;
   g.threads = threads;
-  for (auto m : {seahop::MotionClass::unit, seahop::MotionClass::ramp, seahop::MotionClass::accel}) {
-    const seahop::FamilyRegions f = seahop::family_regions(p, {1.0, 0.7, alpha}, m, g);
-    benchmark::DoNotOptimize(f.concave[0].area());
-  }
+  const auto families = seahop::family_regions(
+      p, {1.0, 0.7, alpha}, {seahop::MotionClass::unit, seahop::MotionClass::ramp, seahop::MotionClass::accel}, g);
+  benchmark::DoNotOptimize(families.back().concave[0].area());
 }
 
 void BM_fig4_1thread(benchmark::State& state) {

@@ -2,6 +2,7 @@
 // `seahop precompression` (Figs. 5-6).
 #include <cmath>
 #include <iostream>
+#include <thread>
 
 #include "commands.h"
 #include "common.h"
@@ -20,7 +21,7 @@ struct SampleArgs {
   std::string grid = "41x41";
   std::string amp_range = "-0.1,0.1";
   std::string t0_range;  // default: TD .. passive stance end
-  int threads = 1;
+  int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));  // results do not depend on it
 };
 SampleArgs g_sample;
 
@@ -94,10 +95,9 @@ void run_sample(const ReachArgs& a) {
   j["grid"] = {{"n_t0", grid.n_t0}, {"n_A", grid.n_A}, {"A_range", {grid.A_min, grid.A_max}},
                {"t0_range", {grid.t0_min, grid.t0_max < 0 ? passive_stance_time(p, start) : grid.t0_max}}};
   SvgPlot plot = apex_plot("Reachable next apex states (" + a.params.preset + " set, apex " + a.apex + ")");
-  for (MotionClass m : motions) {
-    const FamilyRegions f = family_regions(p, start, m, grid);
-    j["families"][to_string(m)] = to_json(f, p, no_limit, limit);
-    draw_family(plot, f, family_color(m), to_string(m), no_limit, limit, true);
+  for (const FamilyRegions& f : family_regions(p, start, motions, grid)) {
+    j["families"][to_string(f.motion)] = to_json(f, p, no_limit, limit);
+    draw_family(plot, f, family_color(f.motion), to_string(f.motion), no_limit, limit, true);
   }
   write_text_file(a.out, "region.svg", plot.render(820, 620));
   write_json_result(j, a.out, "region.json", a.json);

@@ -1,6 +1,8 @@
 #include "seahop/reach/families.h"
 
 #include <cmath>
+#include <algorithm>
+#include <atomic>
 #include <thread>
 
 #include <nlohmann/json.hpp>
@@ -26,8 +28,13 @@ std::vector<FamilyPoint> sample_family(const Params& p, const ApexStart& start, 
   const int n = grid.n_t0 * grid.n_A;
   std::vector<FamilyPoint> pts(n);
   auto lin = [](double a, double b, int i, int m) { return m == 1 ? a : a + (b - a) * i / (m - 1); };
-  auto work = [&](int begin, int end) {
-    for (int k = begin; k < end; ++k) {
+  // Nodes differ in cost (late starts end early, large steps take more steps): threads take chunks of
+  // nodes from a shared counter instead of fixed halves, so none idles while another still works.
+  std::atomic<int> next{0};
+  constexpr int kChunk = 8;
+  auto work = [&]() {
+    for (int begin; (begin = next.fetch_add(kChunk)) < n;) {
+      for (int k = begin; k < std::min(begin + kChunk, n); ++k) {
       FamilyPoint& q = pts[k];
       q.t0 = lin(grid.t0_min, t0_max, k / grid.n_A, grid.n_t0);
       q.A = lin(grid.A_min, grid.A_max, k % grid.n_A, grid.n_A);
@@ -39,16 +46,14 @@ std::vector<FamilyPoint> sample_family(const Params& p, const ApexStart& start, 
       q.y = r.y;
       q.min_spring_length = r.min_spring_length;
       q.bottomed_out = r.bottomed_out;
+      }
     }
   };
   const int threads = std::max(1, std::min(grid.threads, n));
-  if (threads == 1) {
-    work(0, n);
-  } else {
-    std::vector<std::thread> pool;
-    for (int i = 0; i < threads; ++i) pool.emplace_back(work, n * i / threads, n * (i + 1) / threads);
-    for (auto& t : pool) t.join();
-  }
+  std::vector<std::thread> pool;
+  for (int i = 1; i < threads; ++i) pool.emplace_back(work);
+  work();  // the calling thread works too
+  for (auto& t : pool) t.join();
   return pts;
 }
 
@@ -59,18 +64,40 @@ std::vector<Point2> admitted_apexes(const std::vector<FamilyPoint>& pts, bool sp
   return out;
 }
 
-FamilyRegions family_regions(const Params& p, const ApexStart& start, MotionClass motion, const FamilyGrid& grid) {
-  FamilyRegions f{motion, sample_family(p, start, motion, grid), {}, {}};
-  for (int lim = 0; lim < 2; ++lim) {
-    const auto apexes = admitted_apexes(f.points, lim == 1);
-    if (apexes.empty() && !f.points.empty()) {  // sampled, but no step admitted: say so
-      f.convex[lim] = f.concave[lim] = Region::empty(RegionStatus::all_failed);
-      continue;
-    }
-    f.convex[lim] = Region::convex_hull(apexes);
-    f.concave[lim] = Region::concave_hull(apexes);
+namespace {
+
+// Convex and concave hull of one limit setting of a sampled family.
+void build_hulls(FamilyRegions& f, int lim) {
+  const auto apexes = admitted_apexes(f.points, lim == 1);
+  if (apexes.empty() && !f.points.empty()) {  // sampled, but no step admitted: say so
+    f.convex[lim] = f.concave[lim] = Region::empty(RegionStatus::all_failed);
+    return;
   }
-  return f;
+  f.convex[lim] = Region::convex_hull(apexes);
+  f.concave[lim] = Region::concave_hull(apexes);
+}
+
+}  // namespace
+
+std::vector<FamilyRegions> family_regions(const Params& p, const ApexStart& start,
+                                          const std::vector<MotionClass>& motions, const FamilyGrid& grid) {
+  std::vector<FamilyRegions> out;
+  for (MotionClass m : motions) out.push_back({m, sample_family(p, start, m, grid), {}, {}});
+  // The hulls (two per class) are independent: spread them over the threads too.
+  const int tasks = 2 * static_cast<int>(out.size());
+  std::atomic<int> next{0};
+  auto work = [&] {
+    for (int k; (k = next.fetch_add(1)) < tasks;) build_hulls(out[k / 2], k % 2);
+  };
+  std::vector<std::thread> pool;
+  for (int i = 1; i < std::min(grid.threads, tasks); ++i) pool.emplace_back(work);
+  work();
+  for (auto& t : pool) t.join();
+  return out;
+}
+
+FamilyRegions family_regions(const Params& p, const ApexStart& start, MotionClass motion, const FamilyGrid& grid) {
+  return std::move(family_regions(p, start, std::vector<MotionClass>{motion}, grid).front());
 }
 
 nlohmann::json to_json(const FamilyRegions& f, const Params& p, bool write_no_limit, bool write_limit) {

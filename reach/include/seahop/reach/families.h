@@ -53,9 +53,12 @@ struct FamilyRegions {
 };
 
 FamilyRegions family_regions(const Params& p, const ApexStart& start, MotionClass motion, const FamilyGrid& grid);
+// Several classes at once (sampling and hulls spread over grid.threads), in the order given.
+std::vector<FamilyRegions> family_regions(const Params& p, const ApexStart& start,
+                                          const std::vector<MotionClass>& motions, const FamilyGrid& grid);
 
 // JSON of one family, the region.json layout: {no_limit|limit: {points, convex_hull, concave_hull}}; with the
-// limit, nodes that bottom out carry status "bottomed_out". `settings` selects which limit keys are written.
+// limit, nodes that bottom out carry status "bottomed_out". write_no_limit / write_limit select the keys.
 nlohmann::json to_json(const FamilyRegions& f, const Params& p, bool write_no_limit = true, bool write_limit = true);
 
 // Smallest precompression [m] for which the passive jump (L_a = 0, neutral TD angle) keeps L_k >= Lk_min,
