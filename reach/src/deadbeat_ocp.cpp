@@ -68,14 +68,7 @@ OcpTolerance terrain_tolerance_ocp(const Params& p, double xt, double yt, const 
                                    const ToleranceOptions& topt) {
   const auto t_start = std::chrono::steady_clock::now();
   OcpTolerance t;
-  t.xdot_target = xt;
-  t.y_target = yt;
-  const NeutralResult neutral = neutral_touchdown_angle(p, xt, yt);
-  if (!neutral.ok) {
-    t.status = DeadbeatStatus::no_neutral_angle;
-    return t;
-  }
-  t.alpha_td = neutral.alpha_td;
+  if (!init_edges(t, p, xt, yt)) return t;
   const DeadbeatOcpResult flat = deadbeat_ocp_for_dh(p, t.alpha_td, xt, yt, 0.0, opt);
   ++t.solves;
   t.status = flat.status;

@@ -39,17 +39,22 @@ nlohmann::json apex_json(const StepResult& s) {
 
 }  // namespace
 
-TerrainTolerance terrain_tolerance(const Params& p, double xt, double yt, const DeadbeatOptions& opt,
-                                   const ToleranceOptions& topt) {
-  TerrainTolerance t;
+bool init_edges(ToleranceEdges& t, const Params& p, double xt, double yt) {
   t.xdot_target = xt;
   t.y_target = yt;
   const NeutralResult neutral = neutral_touchdown_angle(p, xt, yt);
   if (!neutral.ok) {
     t.status = DeadbeatStatus::no_neutral_angle;
-    return t;
+    return false;
   }
   t.alpha_td = neutral.alpha_td;
+  return true;
+}
+
+TerrainTolerance terrain_tolerance(const Params& p, double xt, double yt, const DeadbeatOptions& opt,
+                                   const ToleranceOptions& topt) {
+  TerrainTolerance t;
+  if (!init_edges(t, p, xt, yt)) return t;
   const DeadbeatCommand flat = deadbeat_for_dh(p, t.alpha_td, xt, yt, 0.0, opt);
   t.simulations += flat.simulations;
   t.status = flat.status;

@@ -86,6 +86,9 @@ struct ToleranceEdges {
   DeadbeatStatus beyond_min = DeadbeatStatus::ok, beyond_max = DeadbeatStatus::ok;  // why just beyond fails
   bool dh_min_at_search_limit = false, dh_max_at_search_limit = false;
 };
+// Sets the target and the committed touchdown angle (the target's neutral angle); false, with status
+// no_neutral_angle, when there is none.
+bool init_edges(ToleranceEdges& t, const Params& p, double xt, double yt);
 // The JSON keys of ToleranceEdges (dh_min, dh_max, brackets, statuses, search settings).
 nlohmann::json edges_json(const ToleranceEdges& t, const ToleranceOptions& topt);
 
