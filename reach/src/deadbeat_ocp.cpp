@@ -81,11 +81,7 @@ OcpTolerance terrain_tolerance_ocp(const Params& p, double xt, double yt, const 
         if (r.status == DeadbeatStatus::ok) last = r.trajectory;
         return r.status;
       };
-      const DhEdge e = find_dh_edge(solve, topt, dir);
-      (dir > 0 ? t.dh_max : t.dh_min) = e.dh;
-      (dir > 0 ? t.dh_max_bracket : t.dh_min_bracket) = e.bracket;
-      (dir > 0 ? t.beyond_max : t.beyond_min) = e.beyond;
-      (dir > 0 ? t.dh_max_at_search_limit : t.dh_min_at_search_limit) = e.at_limit;
+      set_edge(t, find_dh_edge(solve, topt, dir), dir);
     }
   }
   for (int i = 0; i < topt.grid_count; ++i) {

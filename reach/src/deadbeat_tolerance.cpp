@@ -60,16 +60,7 @@ TerrainTolerance terrain_tolerance(const Params& p, double xt, double yt, const 
   t.status = flat.status;
   if (flat.status == DeadbeatStatus::ok) {
     const Hint h{flat.t0, flat.A};
-    const DhEdge up = find_edge(p, t.alpha_td, xt, yt, opt, topt, +1.0, h, &t.simulations);
-    const DhEdge down = find_edge(p, t.alpha_td, xt, yt, opt, topt, -1.0, h, &t.simulations);
-    t.dh_max = up.dh;
-    t.dh_max_bracket = up.bracket;
-    t.beyond_max = up.beyond;
-    t.dh_max_at_search_limit = up.at_limit;
-    t.dh_min = down.dh;
-    t.dh_min_bracket = down.bracket;
-    t.beyond_min = down.beyond;
-    t.dh_min_at_search_limit = down.at_limit;
+    for (double dir : {+1.0, -1.0}) set_edge(t, find_edge(p, t.alpha_td, xt, yt, opt, topt, dir, h, &t.simulations), dir);
   }
   // The grid is swept outward from the node nearest dh = 0 in both directions, continuing from the
   // neighbour's command (and the flat-ground command).

@@ -35,17 +35,17 @@ std::vector<FamilyPoint> sample_family(const Params& p, const ApexStart& start, 
   auto work = [&]() {
     for (int begin; (begin = next.fetch_add(kChunk)) < n;) {
       for (int k = begin; k < std::min(begin + kChunk, n); ++k) {
-      FamilyPoint& q = pts[k];
-      q.t0 = lin(grid.t0_min, t0_max, k / grid.n_A, grid.n_t0);
-      q.A = lin(grid.A_min, grid.A_max, k % grid.n_A, grid.n_A);
-      const StepResult r =
-          apex_step(p, start.xdot, start.y, start.alpha_td, ActuatorProfile::step(motion, q.t0, q.A, p.v_max, p.a_max));
-      q.status = r.status;
-      q.x = r.x;
-      q.xdot = r.xdot;
-      q.y = r.y;
-      q.min_spring_length = r.min_spring_length;
-      q.bottomed_out = r.bottomed_out;
+        FamilyPoint& q = pts[k];
+        q.t0 = lin(grid.t0_min, t0_max, k / grid.n_A, grid.n_t0);
+        q.A = lin(grid.A_min, grid.A_max, k % grid.n_A, grid.n_A);
+        const StepResult r =
+            apex_step(p, start.xdot, start.y, start.alpha_td, ActuatorProfile::step(motion, q.t0, q.A, p.v_max, p.a_max));
+        q.status = r.status;
+        q.x = r.x;
+        q.xdot = r.xdot;
+        q.y = r.y;
+        q.min_spring_length = r.min_spring_length;
+        q.bottomed_out = r.bottomed_out;
       }
     }
   };

@@ -12,6 +12,14 @@ struct DhEdge {
   bool at_limit = false;                       // still reachable at the search limit
 };
 
+// Stores an edge found in direction `dir` (> 0: rise, dh_max; < 0: drop, dh_min) into the result.
+inline void set_edge(ToleranceEdges& t, const DhEdge& e, double dir) {
+  (dir > 0 ? t.dh_max : t.dh_min) = e.dh;
+  (dir > 0 ? t.dh_max_bracket : t.dh_min_bracket) = e.bracket;
+  (dir > 0 ? t.beyond_max : t.beyond_min) = e.beyond;
+  (dir > 0 ? t.dh_max_at_search_limit : t.dh_min_at_search_limit) = e.at_limit;
+}
+
 // Walks outward from dh = 0 (reachable) in `dir` by search_step until a dh fails, then bisects the last
 // bracket to bisect_tol. `solve(dh)` returns the status at dh (and may keep state for continuation).
 // Assumes the reachable dh form an interval around 0 on the scale of search_step: this finds the edge of
