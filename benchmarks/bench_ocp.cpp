@@ -1,11 +1,14 @@
 // Stance-OCP timings: one warm-started boundary point and a whole 64-point boundary, each with the exact
-// AD Hessian and with L-BFGS, and a boundary point with finite-difference Jacobians instead of AD.
-// After the runs the ratios are printed (exact vs L-BFGS, AD vs FD), with the Ipopt iterations.
+// AD Hessian and with L-BFGS; a boundary point with finite-difference Jacobians instead of AD; the
+// 64-point boundary with the nested-Jet Hessian instead of the chain-rule one and with glibc's default
+// allocator settings; and accuracy per second of the OCP boundary against dense sampling of the family.
+// After the runs the ratios are printed, with the Ipopt iterations, and the accuracy table.
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <map>
 #include <string>
+#include <vector>
 
 #include <benchmark/benchmark.h>
 
@@ -47,6 +50,41 @@ struct PointSetup {
   }
 };
 
+// How the exact Hessian of the Hermite-Simpson defects is evaluated (hermite_simpson_block.h).
+enum class HessianEval { chain_rule, nested_jet };
+
+void boundary64(benchmark::State& state, HessianMode h, const std::string& name,
+                HessianEval eval = HessianEval::chain_rule) {
+  const Params p = preset("initial");
+  BoundaryOptions o;
+  o.points = 64;
+  o.probe = false;
+  o.ocp.solver.hessian = h;
+  o.ocp.chain_rule_hessian = eval == HessianEval::chain_rule;
+  // L-BFGS rarely reaches tol 1e-10 within max_iter: one guess per solve keeps its run to minutes.
+  if (h == HessianMode::lbfgs) o.max_attempts = 1;
+  double iters = 0, solves = 0, n = 0, area = 0;
+  const auto t0 = std::chrono::steady_clock::now();
+  for (auto _ : state) {
+    const BoundaryResult b = trace_boundary(p, o);
+    iters += b.iterations;
+    solves += b.solves.size();
+    area = b.area;
+    ++n;
+  }
+  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  state.counters["ipopt_iterations"] = iters / n;
+  state.counters["solves"] = solves / n;
+  state.counters["area"] = area;
+  g_results[name] = {secs / n, iters / n, solves / n};
+}
+// Run first, before retain_freed_heap_memory(): glibc's default allocator settings.
+void BM_Boundary64_DefaultAllocator(benchmark::State& st) {
+  boundary64(st, HessianMode::exact, "boundary_default_allocator");
+  seahop::ocp::retain_freed_heap_memory();  // what the CLI does at start-up; every later run has it
+}
+BENCHMARK(BM_Boundary64_DefaultAllocator)->Unit(benchmark::kSecond)->Iterations(1);
+
 // The neighbouring direction (2 pi / 64 away), warm-started from the neighbour's solution.
 void boundary_point(benchmark::State& state, HessianMode h, JacobianMode j, const std::string& name) {
   const PointSetup s(h, j);
@@ -79,48 +117,70 @@ BENCHMARK(BM_BoundaryPoint_ExactHessian)->Unit(benchmark::kMillisecond)->MinTime
 BENCHMARK(BM_BoundaryPoint_Lbfgs)->Unit(benchmark::kMillisecond)->MinTime(1.0);
 BENCHMARK(BM_BoundaryPoint_FdJacobian)->Unit(benchmark::kMillisecond)->MinTime(1.0);
 
-void boundary64(benchmark::State& state, HessianMode h, const std::string& name) {
-  const Params p = preset("initial");
-  BoundaryOptions o;
-  o.points = 64;
-  o.probe = false;
-  o.ocp.solver.hessian = h;
-  // L-BFGS rarely reaches tol 1e-10 within max_iter: one guess per solve keeps its run to minutes.
-  if (h == HessianMode::lbfgs) o.max_attempts = 1;
-  double iters = 0, solves = 0, n = 0, area = 0;
-  const auto t0 = std::chrono::steady_clock::now();
-  for (auto _ : state) {
-    const BoundaryResult b = trace_boundary(p, o);
-    iters += b.iterations;
-    solves += b.solves.size();
-    area = b.area;
-    ++n;
-  }
-  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  state.counters["ipopt_iterations"] = iters / n;
-  state.counters["solves"] = solves / n;
-  state.counters["area"] = area;
-  g_results[name] = {secs / n, iters / n, solves / n};
-}
 void BM_Boundary64_ExactHessian(benchmark::State& st) { boundary64(st, HessianMode::exact, "boundary_exact"); }
+void BM_Boundary64_NestedJetHessian(benchmark::State& st) {
+  boundary64(st, HessianMode::exact, "boundary_nested_jet", HessianEval::nested_jet);
+}
 void BM_Boundary64_Lbfgs(benchmark::State& st) { boundary64(st, HessianMode::lbfgs, "boundary_lbfgs"); }
 BENCHMARK(BM_Boundary64_ExactHessian)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK(BM_Boundary64_NestedJetHessian)->Unit(benchmark::kSecond)->Iterations(1);
 BENCHMARK(BM_Boundary64_Lbfgs)->Unit(benchmark::kSecond)->Iterations(1);
 
-// The sampled accelerated family on the Fig. 4 grid, for "accuracy per second" against the OCP boundary.
-void BM_AccelFamily41x41(benchmark::State& state) {
+// Accuracy per second. The truth is the accelerated-limits reachable region of the initial set; its reference
+// is the OCP boundary traced with 128 rays (every vertex verified by re-simulation). Each approximation is
+// timed, then compared with the reference: Hausdorff distance of the boundaries (apex units, m/s and m
+// mixed as in the (xdot, y) plane) and area ratio. Dense sampling approximates the accelerated *family*,
+// a strict subset of the reachable set, so its error stops falling however dense the grid.
+struct Accuracy {
+  std::string method;
+  double seconds = 0, hausdorff = 0, area_ratio = 0;
+};
+std::vector<Accuracy> g_accuracy;
+
+const Region& reference_region() {
+  static const Region r = [] {
+    BoundaryOptions o;
+    o.points = 128;
+    o.probe = false;
+    return trace_boundary(preset("initial"), o).region;
+  }();
+  return r;
+}
+
+void record_accuracy(benchmark::State& state, const std::string& method, double seconds, const Region& r) {
+  const Region& ref = reference_region();
+  Accuracy a{method, seconds, hausdorff_distance(r, ref), r.area() / ref.area()};
+  state.counters["hausdorff"] = a.hausdorff;
+  state.counters["area_ratio"] = a.area_ratio;
+  g_accuracy.push_back(a);
+}
+
+void BM_Accuracy_AccelFamily(benchmark::State& state) {
   const Params p = preset("initial");
   const ApexStart start{1.0, 0.7, neutral_touchdown_angle(p, 1.0, 0.7).alpha_td};
   FamilyGrid g;
-  double n = 0;
+  g.n_t0 = g.n_A = static_cast<int>(state.range(0));
+  Region hull;
   const auto t0 = std::chrono::steady_clock::now();
-  for (auto _ : state) {
-    benchmark::DoNotOptimize(sample_family(p, start, MotionClass::accel, g));
-    ++n;
-  }
-  g_results["family_41x41"] = {std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() / n, 0, 0};
+  for (auto _ : state) hull = family_regions(p, start, MotionClass::accel, g).concave[0];
+  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  record_accuracy(state, "accel family " + std::to_string(g.n_t0) + "x" + std::to_string(g.n_A) + " + hull", secs,
+                  hull);
+  g_results["family_" + std::to_string(g.n_t0)] = {secs, 0, 0};
 }
-BENCHMARK(BM_AccelFamily41x41)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK(BM_Accuracy_AccelFamily)->Arg(11)->Arg(21)->Arg(41)->Arg(81)->Arg(161)->Unit(benchmark::kSecond)->Iterations(1);
+
+void BM_Accuracy_OcpBoundary(benchmark::State& state) {
+  BoundaryOptions o;
+  o.points = static_cast<int>(state.range(0));
+  o.probe = false;
+  Region r;
+  const auto t0 = std::chrono::steady_clock::now();
+  for (auto _ : state) r = trace_boundary(preset("initial"), o).region;
+  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  record_accuracy(state, "OCP boundary, " + std::to_string(o.points) + " rays", secs, r);
+}
+BENCHMARK(BM_Accuracy_OcpBoundary)->Arg(8)->Arg(16)->Arg(32)->Arg(64)->Unit(benchmark::kSecond)->Iterations(1);
 
 void print_ratio(const char* what, const std::string& a, const std::string& b) {
   if (!g_results.count(a) || !g_results.count(b)) return;
@@ -140,6 +200,12 @@ int main(int argc, char** argv) {
   print_ratio("boundary point: L-BFGS / exact Hessian", "point_lbfgs", "point_exact");
   print_ratio("boundary point: FD / AD Jacobian", "point_exact_fd", "point_exact");
   print_ratio("64-point boundary: L-BFGS / exact Hessian", "boundary_lbfgs", "boundary_exact");
-  print_ratio("64-point boundary (exact) / 41x41 accel family", "boundary_exact", "family_41x41");
+  print_ratio("64-point boundary: nested-Jet / chain-rule Hessian", "boundary_nested_jet", "boundary_exact");
+  print_ratio("64-point boundary: default / retained heap", "boundary_default_allocator", "boundary_exact");
+  print_ratio("64-point boundary (exact) / 41x41 accel family", "boundary_exact", "family_41");
+  std::printf("\nAccuracy per second (reference: the 128-ray OCP boundary, area %.6f):\n", reference_region().area());
+  std::printf("%-34s %10s %12s %11s\n", "method", "time [s]", "Hausdorff", "area ratio");
+  for (const Accuracy& a : g_accuracy)
+    std::printf("%-34s %10.4f %12.3e %11.4f\n", a.method.c_str(), a.seconds, a.hausdorff, a.area_ratio);
   return 0;
 }

@@ -5,6 +5,7 @@
 
 #include "commands.h"
 #include "seahop/models/errors.h"
+#include "seahop/ocp/ipopt_solver.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"seahop: reachable apex sets, optimal actuator motions and system identification for "
@@ -12,6 +13,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_version_flag("--version", "seahop 0.1.0");
   seahop::cli::add_registered_commands(app);
+  seahop::ocp::retain_freed_heap_memory();  // Ipopt/MUMPS reallocate every iteration (ipopt_solver.h)
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

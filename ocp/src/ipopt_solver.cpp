@@ -6,6 +6,10 @@
 #include <cmath>
 #include <map>
 
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
+
 #include <IpIpoptApplication.hpp>
 #include <IpSolveStatistics.hpp>
 #include <IpTNLP.hpp>
@@ -266,6 +270,15 @@ SolveStatus map_status(Ipopt::ApplicationReturnStatus s) {
 }
 
 }  // namespace
+
+void retain_freed_heap_memory() {
+#if defined(__GLIBC__)
+  constexpr int kBytes = 256 << 20;
+  mallopt(M_MMAP_THRESHOLD, kBytes);
+  mallopt(M_TRIM_THRESHOLD, kBytes);
+  mallopt(M_TOP_PAD, 64 << 20);
+#endif
+}
 
 Summary solve(const Nlp& nlp, const SolverOptions& opt, std::vector<double>* x, Multipliers* duals,
               const Multipliers* warm) {

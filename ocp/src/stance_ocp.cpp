@@ -223,6 +223,7 @@ Nlp StanceOcp::build_nlp_unit(const ApexGoal& goal, const StanceTrajectory& gues
   Nlp nlp;
   TranscriptionOptions o;
   o.scheme = opt_.scheme;
+  o.chain_rule_hessian = opt_.chain_rule_hessian;
   o.intervals = N;
   o.duration_lo = opt_.min_duration;
   o.duration_hi = p_.t_max;
@@ -275,6 +276,7 @@ Nlp StanceOcp::build_nlp(const ApexGoal& goal, const StanceTrajectory& guess, do
   Nlp nlp;
   TranscriptionOptions o;
   o.scheme = opt_.scheme;
+  o.chain_rule_hessian = opt_.chain_rule_hessian;
   o.intervals = N;
   o.duration_lo = opt_.min_duration;
   o.duration_hi = p_.t_max;

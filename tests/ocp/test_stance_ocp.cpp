@@ -6,6 +6,7 @@
 
 #include "seahop/models/params.h"
 #include "seahop/models/simulator.h"
+#include "seahop/ocp/hermite_simpson_block.h"
 #include "seahop/ocp/stance_ocp.h"
 
 namespace seahop::ocp {
@@ -69,6 +70,41 @@ TEST(StanceOcp, AutodiffJacobianEqualsCentralDifferences) {
     for (const auto& c : nlp.costs()) check(*c.block, c.vars, c.name);
     EXPECT_GT(checked, 2 * o.intervals);
   }
+}
+
+// The chain-rule Hessian of every Hermite-Simpson defect block (accelerated limits with h-scaled defects,
+// unit limits with L_a as the control) equals the nested-Jet Hessian of the whole block, for weights of
+// both signs on every output and at inputs moved off the guess (so that no term vanishes by symmetry).
+TEST(StanceOcp, ChainRuleHessianEqualsNestedJetHessian) {
+  Apex0 s;
+  StanceOcpOptions o;
+  o.intervals = 6;
+  o.spring_limit = true;
+  int checked = 0;
+  for (auto lim : {ActuatorLimits::accel, ActuatorLimits::unit}) {
+    o.limits = lim;
+    StanceOcp ocp(s.p, s.xdot, s.y, s.alpha, o);
+    const StanceTrajectory g = ocp.guess(ActuatorProfile::accelerated_step(0.05, 0.04, s.p.v_max, s.p.a_max));
+    ASSERT_FALSE(g.empty());
+    const Nlp nlp = ocp.build_nlp(ApexGoal{}, g);
+    for (const auto& c : nlp.constraints()) {
+      const int n = c.block->num_inputs(), m = c.block->num_outputs();
+      std::vector<double> in(n), w(m), H(n * n), Href(n * n);
+      for (int i = 0; i < n; ++i) in[i] = nlp.initial()[c.vars[i]] * (1 + 0.01 * std::sin(3.0 * i + 1));
+      for (int r = 0; r < m; ++r) w[r] = std::cos(1.7 * r + 0.4) * (r + 1);
+      const auto* hs = dynamic_cast<const HermiteSimpsonBlockBase*>(c.block.get());
+      if (!hs) continue;  // the other blocks are plain AutoDiffBlocks
+      hs->hessian(in.data(), w.data(), H.data());
+      hs->reference_hessian(in.data(), w.data(), Href.data());
+      double scale = 0;
+      for (double v : Href) scale = std::max(scale, std::abs(v));
+      ASSERT_GT(scale, 0);
+      for (int i = 0; i < n * n; ++i)
+        EXPECT_NEAR(H[i], Href[i], 1e-12 * scale) << c.name << " entry (" << i / n << "," << i % n << ")";
+      ++checked;
+    }
+  }
+  EXPECT_EQ(checked, 2 * o.intervals);
 }
 
 TEST(StanceOcp, OptimalMotionLandsWhereTheOptimiserSaid) {

@@ -64,6 +64,9 @@ struct TranscriptionOptions {
   // that unit: a chain L_a' = v, v' = u with powers 2 and 1 makes the replayed cubic's second derivative
   // (a second difference of knot values, which amplifies a defect by 1/h^2) equal u to that tolerance.
   std::vector<int> defect_power;
+  // Hermite-Simpson Hessian by the chain rule through the rhs (hermite_simpson_block.h, several times
+  // faster); false: nested-Jet AD of the whole defect block (the reference, same values).
+  bool chain_rule_hessian = true;
 };
 
 template <class T>
@@ -133,6 +136,11 @@ struct PathAtKnot {
 };
 
 template <class Sys>
+class HermiteSimpsonBlock;  // hermite_simpson_block.h
+template <class Sys>
+std::shared_ptr<const Block> make_hermite_simpson_block(HermiteSimpsonDefect<Sys> d);
+
+template <class Sys>
 Mesh transcribe(Nlp& nlp, const Sys& sys, const TranscriptionOptions& o) {
   Mesh m;
   m.scheme = o.scheme;
@@ -158,7 +166,10 @@ Mesh transcribe(Nlp& nlp, const Sys& sys, const TranscriptionOptions& o) {
   for (size_t i = 0; i < o.defect_power.size() && i < power.size(); ++i) power[i] = o.defect_power[i];
   if (o.scheme == Scheme::hermite_simpson) {
     using D = HermiteSimpsonDefect<Sys>;
-    defect = make_autodiff_block<D::kIn, D::kOut>(D{sys, N, power});
+    if (o.chain_rule_hessian)
+      defect = make_hermite_simpson_block(D{sys, N, power});
+    else
+      defect = make_autodiff_block<D::kIn, D::kOut>(D{sys, N, power});
     if constexpr (Sys::kPath > 0) {
       lo.insert(lo.end(), o.path_lo.begin(), o.path_lo.end());
       hi.insert(hi.end(), o.path_hi.begin(), o.path_hi.end());
@@ -189,3 +200,5 @@ Mesh transcribe(Nlp& nlp, const Sys& sys, const TranscriptionOptions& o) {
 }
 
 }  // namespace seahop::ocp
+
+#include "seahop/ocp/hermite_simpson_block.h"

@@ -68,6 +68,14 @@ struct Multipliers {
   }
 };
 
+// Ipopt with MUMPS allocates and frees the factor workspace (a few MB) at every iteration; with glibc's
+// defaults each such block is mmap'ed and unmapped again, or trimmed off the heap top, so every iteration
+// pays page faults (measured: 23,000 minor faults and ~10 % of a 64-point boundary's time). This keeps freed
+// memory in the process instead (mmap and trim thresholds raised to 256 MiB). It changes a process-wide
+// allocator setting, so the library never calls it by itself: the seahop CLI and the benchmarks call it
+// once at start-up, and a program of one's own may. No-op without glibc.
+void retain_freed_heap_memory();
+
 // Solves from nlp.initial(); *x receives the final iterate (also after a failure, if Ipopt returned one),
 // *duals (if given) its multipliers. With `warm` multipliers that fit the problem, Ipopt starts from them
 // (warm_start_init_point): a neighbouring problem then needs a few iterations instead of tens.

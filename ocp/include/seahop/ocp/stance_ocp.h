@@ -54,6 +54,7 @@ struct StanceOcpOptions {
   // transcription would enforce it over the first interval. true: free L_a(0+) (unit) and L_a'(0+) (ramp),
   // so that the sampled steps starting at t0 = 0 are representable; accel always starts at rest.
   bool release_unbounded_start = true;
+  bool chain_rule_hessian = true;  // TranscriptionOptions::chain_rule_hessian (false: nested-Jet reference)
   SolverOptions solver;
   // Re-simulation: the spring constraint holds at knots and midpoints; between them the simulated L_k may dip
   // lower by O(h^2). When it does by more than spring_tol, the bound is tightened by the observed dip and the
