@@ -2,6 +2,7 @@
 // families that satisfy the same limits, step-length ranges, and a picture.
 #include "reach_ocp.h"
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 
@@ -18,6 +19,7 @@ namespace {
 
 struct OcpArgs {
   std::string limits = "accel";
+  std::string trace = "rays";
   int points = 64;
   int intervals = 32;
   std::string scheme = "hermite-simpson";
@@ -63,6 +65,10 @@ std::vector<MotionClass> admissible_families(ocp::ActuatorLimits l) {
 
 void add_reach_ocp_options(CLI::App* cmd) {
   cmd->add_option("--limits", g_ocp.limits, "[ocp] limit set on L_a(t): accel|ramp|unit")->capture_default_str();
+  cmd->add_option("--trace", g_ocp.trace,
+                  "[ocp] rays (ray shooting from an interior point), sweep (min and max apex height per apex "
+                  "speed, --points/2 speeds) or both (rays, with the sweep as a cross-check)")
+      ->capture_default_str();
   cmd->add_option("--points", g_ocp.points, "[ocp] boundary rays (plus the 4 extremes)")->capture_default_str();
   cmd->add_option("--intervals", g_ocp.intervals, "[ocp] collocation intervals")->capture_default_str();
   cmd->add_option("--scheme", g_ocp.scheme, "[ocp] hermite-simpson|trapezoid")->capture_default_str();
@@ -97,6 +103,8 @@ void run_reach_ocp(const ReachArgs& a) {
     throw InputError("--hessian '" + g_ocp.hessian + "': expected exact or lbfgs");
   o.ocp.solver.hessian = g_ocp.hessian == "exact" ? ocp::HessianMode::exact : ocp::HessianMode::lbfgs;
   o.probe = parse_on_off(g_ocp.probe, "--probe");
+  if (g_ocp.trace != "rays" && g_ocp.trace != "sweep" && g_ocp.trace != "both")
+    throw InputError("--trace '" + g_ocp.trace + "': expected rays, sweep or both");
   const bool step_length = parse_on_off(g_ocp.step_length, "--step-length");
   const bool refine = parse_on_off(g_ocp.refine, "--refine");
   if (g_ocp.refine_budget < 0 || g_ocp.refine_budget > 100000) throw InputError("--refine-budget: expected 0..100000");
@@ -114,8 +122,20 @@ void run_reach_ocp(const ReachArgs& a) {
       for (const Point2& q : admitted_apexes(f.points, o.ocp.spring_limit)) o.refine_targets.push_back(q);
   o.refine_budget = g_ocp.refine_budget;
 
-  const BoundaryResult b = trace_boundary(p, o);
+  const int sweep_lines = std::max(2, o.points / 2);  // two vertices per line: about --points in all
+  const BoundaryResult b = g_ocp.trace == "sweep" ? sweep_boundary(p, o, sweep_lines) : trace_boundary(p, o);
   nlohmann::json j = to_json(b);
+  BoundaryResult sweep;
+  if (g_ocp.trace == "both") {
+    sweep = sweep_boundary(p, o, sweep_lines);
+    j["sweep"] = to_json(sweep);
+    const RegionComparison c = compare_regions(b.region, sweep.region);
+    j["cross_check"] = {{"area_rays", finite_or_null(b.area)},
+                        {"area_sweep", finite_or_null(sweep.area)},
+                        {"rays_not_in_sweep_area", finite_or_null(c.a_not_in_b_area)},
+                        {"sweep_not_in_rays_area", finite_or_null(c.b_not_in_a_area)},
+                        {"hausdorff", finite_or_null(c.hausdorff_distance)}};
+  }
   j["preset"] = a.params.preset;
   j["parameters"] = to_json(p);
   j["method"] = "ocp";
@@ -123,7 +143,7 @@ void run_reach_ocp(const ReachArgs& a) {
   j["spring_limit"] = o.ocp.spring_limit ? "on" : "off";
   j["alpha_td_deg"] = o.alpha_td * 180 / M_PI;
   j["apex_in"] = {{"xdot", o.xdot}, {"y", o.y}};
-  j["options"] = {{"points", o.points}, {"intervals", o.ocp.intervals}, {"scheme", ocp::to_string(o.ocp.scheme)},
+  j["options"] = {{"trace", g_ocp.trace}, {"points", o.points}, {"intervals", o.ocp.intervals}, {"scheme", ocp::to_string(o.ocp.scheme)},
                   {"hessian", g_ocp.hessian}, {"probe", o.probe}, {"compare_grid", {grid.n_t0, grid.n_A}},
                   {"refine", refine}, {"refine_budget", o.refine_budget}};
 
@@ -145,6 +165,11 @@ void run_reach_ocp(const ReachArgs& a) {
     ring.push_back(ring.front());
     plot.line(ring, "#000000", 2.0, "OCP boundary (" + ocp::to_string(o.ocp.limits) + " limits)");
     plot.points(b.vertices, "#000000", 2.0);
+  }
+  if (!sweep.vertices.empty()) {
+    std::vector<Point2> ring = sweep.vertices;
+    ring.push_back(ring.front());
+    plot.line(ring, "#ff7f0e", 1.5, "sweep (cross-check)", true);
   }
   nlohmann::json steps = nlohmann::json::array();
   if (step_length)

@@ -10,7 +10,7 @@ namespace seahop::cli {
 
 struct ReachArgs;
 
-// Adds the OCP options to the `reach` subcommand: --limits accel|ramp|unit, --points N, --intervals N,
+// Adds the OCP options to the `reach` subcommand: --limits accel|ramp|unit, --trace rays|sweep|both, --points N, --intervals N,
 // --scheme hermite-simpson|trapezoid, --hessian exact|lbfgs, --probe on|off, --compare-grid N_T0xN_A,
 // --step-length on|off, --refine on|off, --refine-budget N. (--spring-limit, --apex, --alpha-td, --out,
 // --json and the parameter options are the shared ones of `reach`.)

@@ -32,6 +32,11 @@ ActuatorProfile actuator_profile(const StanceTrajectory& tr) {
     t.push_back(tr.duration);
     La.push_back(tr.u[N - 1][1]);
     dLa.push_back((tr.u[N - 1][1] - tr.u[N - 1][0]) / h);
+    if (std::isfinite(tr.takeoff_jump_to) && tr.takeoff_jump_to != tr.u[N - 1][1]) {  // the take-off jump
+      t.push_back(tr.duration + kJumpDuration);
+      La.push_back(tr.takeoff_jump_to);
+      dLa.push_back(0.0);
+    }
     return ActuatorProfile::hermite(t, La, dLa);
   }
   for (int k = 0; k <= tr.intervals(); ++k) {

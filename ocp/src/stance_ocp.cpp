@@ -74,20 +74,6 @@ struct HopperStanceDirect {
   }
 };
 
-// Adapts a block on [L, L', alpha, alpha', L_a, L_a'] to the unit-limits layout: inputs z_N (4), the last
-// interval's L_a at its end and start, and T.
-template <class F>
-struct FromDirect {
-  F f;
-  int intervals;
-  template <class T>
-  void operator()(const T* in, T* out) const {
-    const T h = in[6] / double(intervals);
-    const std::array<T, 6> z{in[0], in[1], in[2], in[3], in[4], (in[4] - in[5]) / h};
-    f(z.data(), out);
-  }
-};
-
 // Inner Bernstein coefficients of the interval's cubic L_a and quadratic L_a' (inputs La_k, v_k, u0,
 // La_k+1, v_k+1, T): the whole curve lies in the hull of its coefficients.
 struct ActuatorHull {
@@ -107,6 +93,35 @@ Vec4<T> apex_at(const T* z, const Params& p) {
   const T leg = p.L_f + z[4] + p.Lk_max();  // MODEL.md §1: leg length at take-off
   return takeoff_to_apex<T>(s, leg, p);
 }
+
+// Unit limits take off by a retraction jump at T (see build_nlp_unit): the foot is picked up where it
+// stands, so the leg at take-off is the body's distance L from it (as in the simulator's jump take-off).
+template <class T>
+Vec4<T> apex_after_jump(const T* z, const Params& p) {
+  const Vec4<T> s(z[0], z[1], z[2], z[3]);
+  return takeoff_to_apex<T>(s, z[0], p);
+}
+
+// Unit-limits take-off at the last knot (inputs z_N = [L, L', alpha, alpha']): a full retraction there
+// must carry the spring past its stop, and the COM must rise.
+struct TakeoffByJump {
+  Params p;
+  template <class T>
+  void operator()(const T* z, T* out) const {
+    out[0] = z[0] - (p.L_f + p.La_min + p.Lk_max());  // spring length after the jump, minus its stop
+    out[1] = apex_after_jump(z, p)[3];
+  }
+};
+
+struct ApexLinearAfterJump {
+  Params p;
+  std::array<double, 3> a;
+  template <class T>
+  void operator()(const T* z, T* out) const {
+    const Vec4<T> apex = apex_after_jump(z, p);
+    out[0] = a[0] * apex[0] + a[1] * apex[1] + a[2] * apex[2];
+  }
+};
 
 // Take-off at the last knot: spring on its stop, rising, and a flight.
 struct Takeoff {
@@ -237,7 +252,11 @@ Nlp StanceOcp::build_nlp_unit(const ApexGoal& goal, const StanceTrajectory& gues
   // A jump at the touchdown instant (a unit step at t0 = 0) is the limit of admissible motions: with
   // release_unbounded_start L_a(0+) is free, and the spring must then leave its stop at once (knot 0's path).
   o.path_first_knot = opt_.release_unbounded_start ? 0 : 1;
-  o.path_last_knot = N - 1;
+  // Take-off is a retraction jump to La_min at T (MODEL.md allows jumps under unit limits; the simulator
+  // takes off at once when a jump carries the spring past its stop). A take-off with the spring reaching
+  // its stop by itself is the limit of these, and the jump keeps the replay from grazing the stop: before
+  // T, up to and including T-, the spring stays below it.
+  o.path_last_knot = N;
   o.path_both_sides = true;
   const Mesh m = transcribe(nlp, HopperStanceDirect{p_}, o);
   for (int i = 0; i < 4; ++i) nlp.set_bounds(m.state(0, i), td_.state[i], td_.state[i]);
@@ -245,17 +264,13 @@ Nlp StanceOcp::build_nlp_unit(const ApexGoal& goal, const StanceTrajectory& gues
 
   std::vector<int> last;
   for (int i = 0; i < 4; ++i) last.push_back(m.state(N, i));
-  last.push_back(m.control(N - 1, 1, 0));
-  last.push_back(m.control(N - 1, 0, 0));
-  last.push_back(m.duration);
-  nlp.add_constraint({"takeoff", make_autodiff_block<7, 3>(FromDirect<Takeoff>{Takeoff{p_}, N}), last,
-                      {0.0, 0.0, opt_.min_takeoff_vy}, {0.0, kInf, kInf}});
+  nlp.add_constraint({"takeoff", make_autodiff_block<4, 2>(TakeoffByJump{p_}), last,
+                      {kJumpTakeoffMargin, opt_.min_takeoff_vy}, {kInf, kInf}});
   for (size_t r = 0; r < goal.rows.size(); ++r)
     nlp.add_constraint({"apex_row[" + std::to_string(r) + "]",
-                        make_autodiff_block<7, 1>(FromDirect<ApexLinear>{ApexLinear{p_, goal.rows[r].a}, N}), last,
-                        {goal.rows[r].lo}, {goal.rows[r].hi}});
-  nlp.add_cost({"apex_objective", make_autodiff_block<7, 1>(FromDirect<ApexLinear>{ApexLinear{p_, goal.minimise}, N}),
-                last, 1.0});
+                        make_autodiff_block<4, 1>(ApexLinearAfterJump{p_, goal.rows[r].a}), last, {goal.rows[r].lo},
+                        {goal.rows[r].hi}});
+  nlp.add_cost({"apex_objective", make_autodiff_block<4, 1>(ApexLinearAfterJump{p_, goal.minimise}), last, 1.0});
   if (!guess.empty()) {
     const StanceTrajectory g = resample(guess, N);
     for (int k = 0; k <= N; ++k)
@@ -332,9 +347,8 @@ Nlp StanceOcp::build_nlp(const ApexGoal& goal, const StanceTrajectory& guess, do
 }
 
 std::array<double, 4> StanceOcp::apex_of(const StanceTrajectory& t) const {
-  std::array<double, 6> z = t.z.back();
-  if (t.limits == ActuatorLimits::unit) z[4] = t.u.back()[1];
-  const Vec4<double> a = apex_at(z.data(), p_);
+  const std::array<double, 6>& z = t.z.back();
+  const Vec4<double> a = t.limits == ActuatorLimits::unit ? apex_after_jump(z.data(), p_) : apex_at(z.data(), p_);
   return {a[0], a[1], a[2], a[3]};
 }
 
@@ -380,6 +394,7 @@ StanceSolution StanceOcp::solve(const ApexGoal& goal, const StanceTrajectory& gu
     const int uoff = (N + 1) * nx;
     for (int k = 0; k < N; ++k) tr.u[k] = {x[uoff + 2 * k], x[uoff + 2 * k + 1]};
     tr.duration = x[uoff + 2 * N];
+    tr.takeoff_jump_to = unit ? p_.La_min : NAN;
     tr.duals = std::move(duals);
     if (unit)  // knot L_a and L_a' (right-hand values; the last knot: left-hand) for plots and guesses
       for (int k = 0; k <= N; ++k) {

@@ -11,103 +11,17 @@
 
 #include "seahop/models/io.h"
 #include "seahop/models/simulator.h"
+#include "boundary_solve.h"
 
 namespace seahop {
 
+using namespace boundary_detail;
 using ocp::ApexGoal;
 using ocp::StanceOcp;
 using ocp::StanceSolution;
 using ocp::StanceTrajectory;
 
 namespace {
-
-std::string fmt(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.3g", v);
-  return buf;
-}
-
-struct Guess {
-  std::string name;
-  StanceTrajectory motion;
-  bool warm = false;  // close to the solution: start Ipopt with a small barrier
-};
-
-// A few motions of the class's own family, spread over start time and amplitude: initial guesses that are
-// far from the passive motion, for solves that fail from the nearer guesses.
-std::vector<Guess> family_guesses(const StanceOcp& ocp, const Params& p, ocp::ActuatorLimits lim) {
-  std::vector<Guess> g;
-  const StanceTrajectory passive = ocp.passive_guess();
-  const double Tp = passive.empty() ? 0.2 : passive.duration;
-  const MotionClass mc = ocp::motion_class(lim);
-  const double amp = 0.8 * std::min(p.La_max, -p.La_min);
-  for (auto [f, a] : {std::pair{0.35, 1.0}, std::pair{0.1, -1.0}, std::pair{0.5, 0.5}, std::pair{0.2, -0.5}}) {
-    StanceTrajectory t = ocp.guess(ActuatorProfile::step(mc, f * Tp, a * amp, p.v_max, p.a_max));
-    if (!t.empty()) g.push_back({"family(t0=" + std::to_string(f) + "T,A=" + std::to_string(a * amp) + ")", t});
-  }
-  return g;
-}
-
-struct Attempted {
-  BoundarySolve record;
-  StanceSolution solution;
-};
-
-// Tries the guesses in order until one solve converges and survives re-simulation.
-Attempted solve_with_retries(const StanceOcp& ocp, const ApexGoal& goal, const std::vector<Guess>& guesses,
-                             int max_attempts) {
-  Attempted a;
-  for (const Guess& g : guesses) {
-    if (a.record.attempts >= max_attempts) break;
-    if (g.motion.empty()) continue;
-    StanceSolution s = ocp.solve(goal, g.motion, g.warm);
-    ++a.record.attempts;
-    a.record.iterations += s.summary.iterations;
-    a.record.time_s += s.summary.time_s;
-    a.record.status = s.summary.ipopt_status;
-    a.record.guess = g.name;
-    const bool ok = s.ok();
-    if (!ok) {
-      std::string why = s.summary.ipopt_status;
-      if (s.summary.success()) {
-        why = "re-simulation: " + to_string(s.verification.status) + ", apex error " +
-              std::to_string(s.verification.apex_error) + ", limit violation " +
-              std::to_string(s.verification.violation.max());
-      }
-      a.record.failed_attempts.push_back(g.name + ": " + why);
-    }
-    if (ok || a.solution.trajectory.empty()) a.solution = std::move(s);
-    if (ok) {
-      a.record.ok = true;
-      break;
-    }
-  }
-  const StanceSolution& s = a.solution;
-  if (!s.trajectory.empty()) {
-    a.record.apex = s.apex;
-    a.record.constraint_violation = s.summary.constraint_violation;
-    if (s.verification.ran) {
-      a.record.apex_error = s.verification.apex_error;
-      a.record.limit_violation = s.verification.violation.max();
-    }
-  }
-  return a;
-}
-
-ApexGoal extreme_goal(int i) {
-  ApexGoal g;
-  // 0: max xdot, 1: max y, 2: min xdot, 3: min y.
-  const double w[4][3] = {{0, -1, 0}, {0, 0, -1}, {0, 1, 0}, {0, 0, 1}};
-  g.minimise = {w[i][0], w[i][1], w[i][2]};
-  return g;
-}
-
-ApexGoal point_goal(double xdot, double y) {
-  ApexGoal g;
-  g.rows.push_back({{0, 1, 0}, xdot, xdot});
-  g.rows.push_back({{0, 0, 1}, y, y});
-  return g;
-}
 
 // The ray from c at angle th in the scaled plane: on the ray, beyond c, as far as possible.
 ApexGoal ray_goal(Point2 c, std::array<double, 2> s, double th) {
@@ -143,15 +57,6 @@ double sag_estimate(const std::array<double, 3>& a, const std::array<double, 3>&
   return len * (t1 + t2) / 8.0;
 }
 
-void account(BoundaryResult& r, const BoundarySolve& s) {
-  r.iterations += s.iterations;
-  if (s.ok) {
-    r.max_apex_error = std::max(r.max_apex_error, s.apex_error);
-    r.max_limit_violation = std::max(r.max_limit_violation, s.limit_violation);
-  }
-  r.solves.push_back(s);
-}
-
 }  // namespace
 
 BoundaryResult trace_boundary(const Params& p, const BoundaryOptions& o) {
@@ -159,16 +64,7 @@ BoundaryResult trace_boundary(const Params& p, const BoundaryOptions& o) {
   BoundaryResult r;
   r.refinement.targets = static_cast<int>(o.refine_targets.size());
   r.refinement.tol = o.refine_tol;
-  r.alpha_td = o.alpha_td;
-  if (std::isnan(r.alpha_td)) {
-    const NeutralResult n = neutral_touchdown_angle(p, o.xdot, o.y);
-    if (!n.ok) {
-      r.status = "no_neutral_angle";
-      r.warnings.push_back("neutral touchdown angle: " + n.message);
-      return r;
-    }
-    r.alpha_td = n.alpha_td;
-  }
+  if (!resolve_start(p, o, r)) return r;
   const StanceOcp ocp(p, o.xdot, o.y, r.alpha_td, o.ocp);
   if (!ocp.has_touchdown()) {
     r.status = "no_touchdown";
@@ -455,39 +351,13 @@ BoundaryResult trace_boundary(const Params& p, const BoundaryOptions& o) {
   }
 
   // 6. The polygon, in angle order.
-  for (const Vertex& v : found) {
-    if (!r.vertices.empty() && std::hypot((v.apex[1] - r.vertices.back().first) / r.scale[0],
-                                          (v.apex[2] - r.vertices.back().second) / r.scale[1]) < 1e-9)
-      continue;  // an extreme that a ray hit exactly
-    r.vertices.emplace_back(v.apex[1], v.apex[2]);
-    r.ray_apex.push_back(v.apex);
-    r.ray_motions.push_back(v.motion);
+  std::vector<std::array<double, 3>> apexes;
+  std::vector<StanceTrajectory> motions;
+  for (Vertex& v : found) {
+    apexes.push_back(v.apex);
+    motions.push_back(std::move(v.motion));
   }
-  if (r.vertices.size() > 1 && std::hypot((r.vertices.front().first - r.vertices.back().first) / r.scale[0],
-                                          (r.vertices.front().second - r.vertices.back().second) / r.scale[1]) < 1e-9) {
-    r.vertices.pop_back();
-    r.ray_apex.pop_back();
-    r.ray_motions.pop_back();
-  }
-  if (r.vertices.size() >= 3) {
-    r.region = Region::from_polygon(r.vertices);
-    if (r.region.status() != RegionStatus::ok) {
-      r.warnings.push_back(std::string("boundary polygon: ") + to_string(r.region.status()) +
-                           ": the region is not star-shaped from the centre, or a ray found a local optimum");
-      double a2 = 0;
-      for (size_t i = 0; i < r.vertices.size(); ++i) {
-        const auto& [x0, y0] = r.vertices[i];
-        const auto& [x1, y1] = r.vertices[(i + 1) % r.vertices.size()];
-        a2 += x0 * y1 - x1 * y0;
-      }
-      r.area = std::abs(a2) / 2;
-    } else {
-      r.area = r.region.area();
-    }
-  } else {
-    r.status = "infeasible";
-    r.warnings.push_back("fewer than 3 rays solved: no boundary polygon");
-  }
+  set_polygon(r, apexes, motions, "the region is not star-shaped from the centre, or a ray found a local optimum");
   r.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
   return r;
 }
@@ -559,6 +429,7 @@ nlohmann::json to_json(const BoundarySolve& s) {
 
 nlohmann::json to_json(const BoundaryResult& r) {
   nlohmann::json j;
+  j["trace"] = r.trace;
   j["status"] = r.status;
   nlohmann::json verts = nlohmann::json::array();
   for (const auto& [x, y] : r.vertices) verts.push_back({finite_or_null(x), finite_or_null(y)});
@@ -594,6 +465,18 @@ nlohmann::json to_json(const BoundaryResult& r) {
                      {"rounds", f.rounds},
                      {"budget_exhausted", f.budget_exhausted},
                      {"tol", f.tol}};
+  nlohmann::json lines = nlohmann::json::array();
+  for (const SweepLine& l : r.sweep_lines)
+    lines.push_back({{"xdot", l.xdot}, {"y_min", l.ok_min ? finite_or_null(l.y_min) : nlohmann::json(nullptr)},
+                     {"y_max", l.ok_max ? finite_or_null(l.y_max) : nlohmann::json(nullptr)},
+                     {"probed", l.probed}, {"cuts_twice", l.gap}});
+  if (r.trace == "sweep") j["sweep_lines"] = lines;
+  nlohmann::json cut = nlohmann::json::array();
+  for (double c : r.cut_twice_at) cut.push_back(c);
+  j["sweep_check"] = {{"polygon_lines_cutting_twice_at_xdot", cut},
+                      {"monotone_in_xdot", r.cut_twice_at.empty()},
+                      {"probed_lines_cutting_twice",
+                       std::count_if(r.sweep_lines.begin(), r.sweep_lines.end(), [](const SweepLine& l) { return l.gap; })}};
   j["warnings"] = r.warnings;
   j["star_shaped"] = std::none_of(r.warnings.begin(), r.warnings.end(), [](const std::string& w) {
     return w.rfind("not star-shaped", 0) == 0 || w.rfind("boundary polygon", 0) == 0 || w.rfind("the centre", 0) == 0;

@@ -1,5 +1,9 @@
 // The OCP boundary against independent truth: the simulator (every vertex re-simulated) and the sampled
 // accelerated family, whose motions all satisfy the accelerated limits and so must lie inside.
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
 #include <gtest/gtest.h>
 
 #include "seahop/models/params.h"
@@ -45,6 +49,92 @@ TEST(Boundary, AcceleratedFamilyLiesInsideTheAcceleratedLimitsBoundary) {
   EXPECT_EQ(c.outside_beyond_tol, 0);
   EXPECT_LT(c.max_outside_distance, 1e-3);
   EXPECT_GT(c.area_ratio, 1.0);
+}
+
+// Vertical extent [lo, hi] of a polygon on the line xdot = c (edge crossings).
+std::pair<double, double> extent_at(const std::vector<Point2>& ring, double c) {
+  double lo = INFINITY, hi = -INFINITY;
+  for (size_t i = 0; i < ring.size(); ++i) {
+    const Point2 &a = ring[i], &b = ring[(i + 1) % ring.size()];
+    if ((a.first < c) == (b.first < c)) continue;
+    const double y = a.second + (b.second - a.second) * (c - a.first) / (b.first - a.first);
+    lo = std::min(lo, y);
+    hi = std::max(hi, y);
+  }
+  return {lo, hi};
+}
+
+// The two tracers are independent methods on the same problem: the sweep maximises and minimises the apex
+// height at fixed speeds, the rays maximise the distance along directions. Each sweep optimum bounds the ray
+// polygon at its speed (the polygon is inscribed in the true set, so it cannot rise above the highest
+// reachable apex), and the ray polygon reaches it to within its chord sag.
+TEST(Boundary, SweepAndRaysAgree) {
+  const Params p = preset("initial");
+  BoundaryOptions o = coarse(ocp::ActuatorLimits::accel, false);
+  o.points = 32;
+  const BoundaryResult rays = trace_boundary(p, o);
+  const BoundaryResult sweep = sweep_boundary(p, o, 12);
+  ASSERT_EQ(rays.status, "ok");
+  ASSERT_EQ(sweep.status, "ok");
+  EXPECT_EQ(sweep.trace, "sweep");
+  ASSERT_EQ(sweep.region.status(), RegionStatus::ok);
+  EXPECT_EQ(sweep.failed_rays, 0);
+  EXPECT_LT(sweep.max_apex_error, 1e-4);
+  EXPECT_LT(sweep.max_limit_violation, 1e-6);
+  ASSERT_EQ(sweep.sweep_lines.size(), 12u);
+  double worst_above = -INFINITY, worst_below = -INFINITY;
+  const std::vector<Point2>& v = rays.vertices;
+  const size_t n = v.size();
+  auto turn = [&](size_t i) {  // exterior angle of the ray polygon at vertex i
+    const Point2 &a = v[(i + n - 1) % n], &b = v[i], &c = v[(i + 1) % n];
+    const double ux = b.first - a.first, uy = b.second - a.second, wx = c.first - b.first, wy = c.second - b.second;
+    return std::abs(std::atan2(ux * wy - uy * wx, ux * wx + uy * wy));
+  };
+  // The sag of a chord of length len over an arc turning by theta is len * theta / 8 for a circle; the
+  // bound uses the exterior angles at both ends of the nearest edge (theta each for a regular polygon on a
+  // circle), twice the circular sag.
+  auto sag_bound = [&](double x, double y) {
+    double best = INFINITY, bound = 0;
+    for (size_t i = 0; i < n; ++i) {
+      const Point2 &a = v[i], &b = v[(i + 1) % n];
+      const double ex = b.first - a.first, ey = b.second - a.second, len = std::hypot(ex, ey);
+      const double t = std::clamp(((x - a.first) * ex + (y - a.second) * ey) / (len * len), 0.0, 1.0);
+      const double d = std::hypot(x - a.first - t * ex, y - a.second - t * ey);
+      if (d < best) best = d, bound = len * (turn(i) + turn((i + 1) % n)) / 8;
+    }
+    return bound;
+  };
+  for (const SweepLine& l : sweep.sweep_lines) {
+    ASSERT_TRUE(l.ok_min && l.ok_max) << l.xdot;
+    EXPECT_LT(l.y_min, l.y_max);
+    const auto [lo, hi] = extent_at(rays.vertices, l.xdot);
+    worst_above = std::max({worst_above, hi - l.y_max, l.y_min - lo});  // polygon beyond an optimum
+    // An optimum outside the polygon is so by the sag of the polygon's chord there (a distance, not a
+    // vertical gap: near the steep min-speed end a small sag is a large vertical one).
+    for (double y : {l.y_min, l.y_max})
+      if (!rays.region.contains(l.xdot, y))
+        worst_below = std::max(worst_below, rays.region.distance_to_boundary(l.xdot, y) / sag_bound(l.xdot, y));
+  }
+  EXPECT_LT(worst_above, 1e-6);
+  EXPECT_LT(worst_below, 1.0);  // as a fraction of the chord-sag bound
+  const RegionComparison c = compare_regions(rays.region, sweep.region);
+  EXPECT_NEAR(c.area_a / c.area_b, 1.0, 0.02);
+  EXPECT_GT(c.intersection_area, 0.98 * std::max(c.area_a, c.area_b));
+  // Both polygons are monotone in speed: no sweep line cuts either twice.
+  EXPECT_TRUE(rays.cut_twice_at.empty());
+  EXPECT_TRUE(sweep.cut_twice_at.empty());
+}
+
+TEST(Boundary, SweepLinesCuttingTwiceAreFoundOnAnAnalyticPolygon) {
+  // A square: every vertical line cuts it once.
+  EXPECT_TRUE(sweep_lines_cutting_twice({{0, 0}, {1, 0}, {1, 1}, {0, 1}}).empty());
+  // A C open to the right: lines with 1 < x < 3 cross the two arms (four edges), lines with x < 1 the back.
+  const std::vector<double> c =
+      sweep_lines_cutting_twice({{0, 0}, {3, 0}, {3, 1}, {1, 1}, {1, 2}, {3, 2}, {3, 3}, {0, 3}});
+  ASSERT_EQ(c.size(), 1u);
+  EXPECT_DOUBLE_EQ(c[0], 2.0);
+  // A U open upwards is monotone in x (each vertical line meets it in one interval).
+  EXPECT_TRUE(sweep_lines_cutting_twice({{0, 0}, {3, 0}, {3, 3}, {2, 3}, {2, 1}, {1, 1}, {1, 3}, {0, 3}}).empty());
 }
 
 TEST(Boundary, RefinementRaysCoverTheReachableFamilyPoints) {

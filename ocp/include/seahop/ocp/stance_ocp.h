@@ -15,7 +15,9 @@
 //  - travel: at the knots and on the two inner Bernstein coefficients of the cubic L_a(t) of each interval;
 //  - unit limits (travel only): no rate limit, so L_a itself is the control (states L, L', alpha, alpha'),
 //    linear per interval and free to jump at knots; a unit step is one such jump. The simulator replays a
-//    jump as a cubic over 1e-9 s (ActuatorProfile::hermite needs increasing times).
+//    jump as a cubic over 1e-9 s (ActuatorProfile::hermite needs increasing times). Take-off is a
+//    retraction jump to La_min at T: L - L_f - La_min >= L_kmax + kJumpTakeoffMargin there, and the
+//    apex follows with the foot picked up where it stands (leg = L), as in the simulator's jump take-off.
 // Spring: Lk_min <= L_k <= L_kmax - stop_margin at every knot and Hermite-Simpson midpoint (L_k >= Lk_min only with
 // spring_limit); take-off at the end: L_k(T) = L_kmax, L_k'(T) >= 0, COM vy at take-off > 0.
 #include <array>
@@ -82,6 +84,8 @@ struct StanceTrajectory {
   // At the start and end of each interval (N of them): L_a'' (accel, ramp), or L_a itself (unit limits,
   // where L_a is the control, linear per interval and free to jump at knots).
   std::vector<std::array<double, 2>> u;
+  // Unit limits: at T the actuator jumps to this length (La_min), which takes off at once; NaN otherwise.
+  double takeoff_jump_to = NAN;
   // Multipliers of the solve that produced it: a warm start for a neighbouring problem of the same shape.
   Multipliers duals;
   bool empty() const { return z.empty(); }
@@ -159,6 +163,8 @@ class StanceOcp {
 // The motion the simulator replays: the cubic Hermite through the knots (t_k, L_a,k, L_a',k); for unit
 // limits the piecewise-linear control, each jump replayed over kJumpDuration.
 constexpr double kJumpDuration = 1e-9;  // [s]
+// The take-off jump must carry the spring past its stop by this much [m] (the simulator needs "past").
+constexpr double kJumpTakeoffMargin = 1e-7;
 ActuatorProfile actuator_profile(const StanceTrajectory& t);
 // Limits of `limits` broken by a replayed motion over [0, t_end], found exactly per cubic piece.
 LimitViolation profile_violation(const ActuatorProfile& La, double t_end, const Params& p, ActuatorLimits limits);

@@ -76,7 +76,17 @@ struct BoundarySolve {
   double constraint_violation = NAN;
 };
 
+// One apex speed of the epsilon-constraint sweep.
+struct SweepLine {
+  double xdot = 0;               // [m/s]
+  bool ok_min = false, ok_max = false;
+  double y_min = NAN, y_max = NAN;  // [m] lowest and highest apex reachable at this speed
+  bool probed = false;           // the middle of [y_min, y_max] was checked
+  bool gap = false;              // ... and is unreachable: the line cuts the region twice
+};
+
 struct BoundaryResult {
+  std::string trace = "rays";  // "rays" (trace_boundary) or "sweep" (sweep_boundary)
   std::string status = "ok";  // "ok", "no_touchdown", "no_neutral_angle", "infeasible" (no admissible motion)
   double alpha_td = 0;        // [rad]
   Region region;              // the traced polygon (empty unless status ok and >= 3 rays)
@@ -90,6 +100,9 @@ struct BoundaryResult {
   std::vector<std::string> warnings;               // non-star-shaped, failed rays, ...
   int failed_rays = 0;
   BoundaryRefinement refinement;
+  std::vector<SweepLine> sweep_lines;  // sweep_boundary only
+  // Apex speeds where a vertical line cuts the traced polygon in more than one interval (both tracers).
+  std::vector<double> cut_twice_at;
   double max_apex_error = 0;       // over accepted solves
   double max_limit_violation = 0;  // over accepted solves
   double time_s = 0;
@@ -97,6 +110,18 @@ struct BoundaryResult {
 };
 
 BoundaryResult trace_boundary(const Params& p, const BoundaryOptions& o);
+
+// The epsilon-constraint sweep, the second tracer: the min- and max-speed extremes bound the speeds; at
+// `lines` speeds between them (cosine-spaced, denser towards the pointed ends) the lowest and the highest
+// reachable apex, each warm-started from the same bound on the neighbouring line and retried like a ray.
+// Vertices: min-speed extreme, the highest apexes by rising speed, max-speed extreme, the lowest by falling
+// speed. With o.probe the middle of each line's [y_min, y_max] is checked: an unreachable middle means the
+// line cuts the region twice (reported as a gap and a warning). refine_targets are not used.
+BoundaryResult sweep_boundary(const Params& p, const BoundaryOptions& o, int lines);
+
+// Apex speeds c at which the vertical line xdot = c cuts a simple polygon in more than one interval (one c
+// per stretch between consecutive distinct vertex speeds); empty for a polygon monotone in xdot.
+std::vector<double> sweep_lines_cutting_twice(const std::vector<Point2>& ring);
 
 // Step length at an interior apex (xdot, y): the min and max apex x over all admissible motions reaching it.
 struct StepLengthRange {

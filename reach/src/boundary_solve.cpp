@@ -1,0 +1,182 @@
+// Helpers shared by the boundary tracers (boundary_solve.h).
+#include "boundary_solve.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <utility>
+
+#include "seahop/models/actuator.h"
+#include "seahop/models/simulator.h"
+
+namespace seahop::boundary_detail {
+
+using ocp::ApexGoal;
+using ocp::StanceOcp;
+using ocp::StanceSolution;
+using ocp::StanceTrajectory;
+
+std::string fmt(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3g", v);
+  return buf;
+}
+
+std::vector<Guess> family_guesses(const StanceOcp& ocp, const Params& p, ocp::ActuatorLimits lim) {
+  std::vector<Guess> g;
+  const StanceTrajectory passive = ocp.passive_guess();
+  const double Tp = passive.empty() ? 0.2 : passive.duration;
+  const MotionClass mc = ocp::motion_class(lim);
+  const double amp = 0.8 * std::min(p.La_max, -p.La_min);
+  for (auto [f, a] : {std::pair{0.35, 1.0}, std::pair{0.1, -1.0}, std::pair{0.5, 0.5}, std::pair{0.2, -0.5}}) {
+    StanceTrajectory t = ocp.guess(ActuatorProfile::step(mc, f * Tp, a * amp, p.v_max, p.a_max));
+    if (!t.empty()) g.push_back({"family(t0=" + std::to_string(f) + "T,A=" + std::to_string(a * amp) + ")", t});
+  }
+  return g;
+}
+
+Attempted solve_with_retries(const StanceOcp& ocp, const ApexGoal& goal, const std::vector<Guess>& guesses,
+                             int max_attempts) {
+  Attempted a;
+  for (const Guess& g : guesses) {
+    if (a.record.attempts >= max_attempts) break;
+    if (g.motion.empty()) continue;
+    StanceSolution s = ocp.solve(goal, g.motion, g.warm);
+    ++a.record.attempts;
+    a.record.iterations += s.summary.iterations;
+    a.record.time_s += s.summary.time_s;
+    a.record.status = s.summary.ipopt_status;
+    a.record.guess = g.name;
+    const bool ok = s.ok();
+    if (!ok) {
+      std::string why = s.summary.ipopt_status;
+      if (s.summary.success()) {
+        why = "re-simulation: " + to_string(s.verification.status) + ", apex error " +
+              std::to_string(s.verification.apex_error) + ", limit violation " +
+              std::to_string(s.verification.violation.max());
+      }
+      a.record.failed_attempts.push_back(g.name + ": " + why);
+    }
+    if (ok || a.solution.trajectory.empty()) a.solution = std::move(s);
+    if (ok) {
+      a.record.ok = true;
+      break;
+    }
+  }
+  const StanceSolution& s = a.solution;
+  if (!s.trajectory.empty()) {
+    a.record.apex = s.apex;
+    a.record.constraint_violation = s.summary.constraint_violation;
+    if (s.verification.ran) {
+      a.record.apex_error = s.verification.apex_error;
+      a.record.limit_violation = s.verification.violation.max();
+    }
+  }
+  return a;
+}
+
+ApexGoal extreme_goal(int i) {
+  ApexGoal g;
+  const double w[4][3] = {{0, -1, 0}, {0, 0, -1}, {0, 1, 0}, {0, 0, 1}};
+  g.minimise = {w[i][0], w[i][1], w[i][2]};
+  return g;
+}
+
+ApexGoal point_goal(double xdot, double y) {
+  ApexGoal g;
+  g.rows.push_back({{0, 1, 0}, xdot, xdot});
+  g.rows.push_back({{0, 0, 1}, y, y});
+  return g;
+}
+
+
+void account(BoundaryResult& r, const BoundarySolve& s) {
+  r.iterations += s.iterations;
+  if (s.ok) {
+    r.max_apex_error = std::max(r.max_apex_error, s.apex_error);
+    r.max_limit_violation = std::max(r.max_limit_violation, s.limit_violation);
+  }
+  r.solves.push_back(s);
+}
+
+bool resolve_start(const Params& p, const BoundaryOptions& o, BoundaryResult& r) {
+  r.alpha_td = o.alpha_td;
+  if (!std::isnan(r.alpha_td)) return true;
+  const NeutralResult n = neutral_touchdown_angle(p, o.xdot, o.y);
+  if (!n.ok) {
+    r.status = "no_neutral_angle";
+    r.warnings.push_back("neutral touchdown angle: " + n.message);
+    return false;
+  }
+  r.alpha_td = n.alpha_td;
+  return true;
+}
+
+void set_polygon(BoundaryResult& r, const std::vector<std::array<double, 3>>& apex,
+                 const std::vector<StanceTrajectory>& motions, const std::string& not_simple_why) {
+  auto same = [&](const Point2& a, double xdot, double y) {
+    return std::hypot((xdot - a.first) / r.scale[0], (y - a.second) / r.scale[1]) < 1e-9;
+  };
+  for (size_t i = 0; i < apex.size(); ++i) {
+    if (!r.vertices.empty() && same(r.vertices.back(), apex[i][1], apex[i][2])) continue;
+    r.vertices.emplace_back(apex[i][1], apex[i][2]);
+    r.ray_apex.push_back(apex[i]);
+    r.ray_motions.push_back(motions[i]);
+  }
+  if (r.vertices.size() > 1 && same(r.vertices.front(), r.vertices.back().first, r.vertices.back().second)) {
+    r.vertices.pop_back();
+    r.ray_apex.pop_back();
+    r.ray_motions.pop_back();
+  }
+  if (r.vertices.size() < 3) {
+    r.status = "infeasible";
+    r.warnings.push_back("fewer than 3 boundary points solved: no boundary polygon");
+    return;
+  }
+  r.region = Region::from_polygon(r.vertices);
+  if (r.region.status() != RegionStatus::ok) {
+    r.warnings.push_back(std::string("boundary polygon: ") + to_string(r.region.status()) + ": " + not_simple_why);
+    double a2 = 0;  // shoelace area of the ring as given
+    for (size_t i = 0; i < r.vertices.size(); ++i) {
+      const auto& [x0, y0] = r.vertices[i];
+      const auto& [x1, y1] = r.vertices[(i + 1) % r.vertices.size()];
+      a2 += x0 * y1 - x1 * y0;
+    }
+    r.area = std::abs(a2) / 2;
+  } else {
+    r.area = r.region.area();
+  }
+  r.cut_twice_at = sweep_lines_cutting_twice(r.vertices);
+  if (!r.cut_twice_at.empty())
+    r.warnings.push_back("sweep lines cut the boundary polygon twice at " + std::to_string(r.cut_twice_at.size()) +
+                         " apex speed(s), first at xdot = " + fmt(r.cut_twice_at.front()) +
+                         " m/s: the region is not monotone in apex speed, so a min/max-height sweep over the speed "
+                         "would miss a piece there");
+}
+
+}  // namespace seahop::boundary_detail
+
+namespace seahop {
+
+std::vector<double> sweep_lines_cutting_twice(const std::vector<Point2>& ring) {
+  std::vector<double> xs;
+  for (const Point2& v : ring) xs.push_back(v.first);
+  std::sort(xs.begin(), xs.end());
+  xs.erase(std::unique(xs.begin(), xs.end()), xs.end());
+  std::vector<double> out;
+  const size_t n = ring.size();
+  // Between consecutive distinct vertex speeds every vertical line meets the same edges, so one line per
+  // stretch decides it; a simple polygon met by more than two edges is cut into several intervals.
+  for (size_t k = 0; k + 1 < xs.size(); ++k) {
+    const double c = 0.5 * (xs[k] + xs[k + 1]);
+    int crossings = 0;
+    for (size_t i = 0; i < n; ++i) {
+      const double x0 = ring[i].first, x1 = ring[(i + 1) % n].first;
+      if ((x0 < c) != (x1 < c)) ++crossings;
+    }
+    if (crossings > 2) out.push_back(c);
+  }
+  return out;
+}
+
+}  // namespace seahop

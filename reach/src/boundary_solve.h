@@ -1,0 +1,52 @@
+#pragma once
+// Shared by the two boundary tracers (boundary.cpp: rays, boundary_sweep.cpp: epsilon-constraint sweep):
+// initial guesses, one optimisation with retries from other guesses, the apex goals and the bookkeeping.
+#include <array>
+#include <string>
+#include <vector>
+
+#include "seahop/ocp/stance_ocp.h"
+#include "seahop/reach/boundary.h"
+
+namespace seahop::boundary_detail {
+
+std::string fmt(double v);  // %.3g
+
+struct Guess {
+  std::string name;
+  ocp::StanceTrajectory motion;
+  bool warm = false;  // close to the solution: start Ipopt with a small barrier
+};
+
+// A few motions of the class's own family, spread over start time and amplitude: initial guesses that are
+// far from the passive motion, for solves that fail from the nearer guesses.
+std::vector<Guess> family_guesses(const ocp::StanceOcp& ocp, const Params& p, ocp::ActuatorLimits lim);
+
+struct Attempted {
+  BoundarySolve record;
+  ocp::StanceSolution solution;
+};
+
+// Tries the guesses in order until one solve converges and survives re-simulation; every rejected attempt
+// is recorded with its reason.
+Attempted solve_with_retries(const ocp::StanceOcp& ocp, const ocp::ApexGoal& goal, const std::vector<Guess>& guesses,
+                             int max_attempts);
+
+// 0: max xdot, 1: max y, 2: min xdot, 3: min y.
+ocp::ApexGoal extreme_goal(int i);
+// Feasibility: the apex (xdot, y) exactly.
+ocp::ApexGoal point_goal(double xdot, double y);
+
+// Sets r.alpha_td (o.alpha_td, or the neutral angle when NaN); false with r.status set when there is none.
+bool resolve_start(const Params& p, const BoundaryOptions& o, BoundaryResult& r);
+
+// The boundary polygon from verified vertices in boundary order: near-duplicates (an extreme that a ray or
+// sweep line hit exactly) dropped, r.vertices / ray_apex / ray_motions / region / area set, and the sweep-line
+// check run. `not_simple_why` says what a self-intersecting polygon means for this tracer.
+void set_polygon(BoundaryResult& r, const std::vector<std::array<double, 3>>& apex,
+                 const std::vector<ocp::StanceTrajectory>& motions, const std::string& not_simple_why);
+
+// Adds a solve record to the result (iterations, and the verification maxima of accepted solves).
+void account(BoundaryResult& r, const BoundarySolve& s);
+
+}  // namespace seahop::boundary_detail

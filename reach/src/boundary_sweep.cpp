@@ -1,0 +1,146 @@
+// Epsilon-constraint sweep of the true reachable-apex boundary (see boundary.h).
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "boundary_solve.h"
+#include "seahop/reach/boundary.h"
+
+namespace seahop {
+
+using namespace boundary_detail;
+using ocp::ApexGoal;
+using ocp::StanceOcp;
+using ocp::StanceTrajectory;
+
+namespace {
+
+// Lowest (sign +1) or highest (sign -1) apex at speed xdot.
+ApexGoal height_at_speed(double xdot, double sign) {
+  ApexGoal g;
+  g.rows.push_back({{0, 1, 0}, xdot, xdot});
+  g.minimise = {0, 0, sign};
+  return g;
+}
+
+}  // namespace
+
+BoundaryResult sweep_boundary(const Params& p, const BoundaryOptions& o, int lines) {
+  const auto t_start = std::chrono::steady_clock::now();
+  BoundaryResult r;
+  r.trace = "sweep";
+  auto finish = [&] {
+    r.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+    return r;
+  };
+  if (!resolve_start(p, o, r)) return finish();
+  const StanceOcp ocp(p, o.xdot, o.y, r.alpha_td, o.ocp);
+  if (!ocp.has_touchdown()) {
+    r.status = "no_touchdown";
+    return finish();
+  }
+  const Guess passive{"passive", ocp.passive_guess()};
+  const std::vector<Guess> family = family_guesses(ocp, p, o.ocp.limits);
+
+  // 1. The speed range: min- and max-speed extremes.
+  Attempted ends[2];  // 0: min xdot, 1: max xdot
+  for (int e = 0; e < 2; ++e) {
+    std::vector<Guess> guesses{passive};
+    if (e == 1 && ends[0].record.ok) guesses.push_back({"extreme 2", ends[0].solution.trajectory});
+    guesses.insert(guesses.end(), family.begin(), family.end());
+    ends[e] = solve_with_retries(ocp, extreme_goal(e == 0 ? 2 : 0), guesses, o.max_attempts);
+    ends[e].record.role = "extreme";
+    ends[e].record.index = e == 0 ? 2 : 0;
+    account(r, ends[e].record);
+  }
+  if (!ends[0].record.ok || !ends[1].record.ok) {
+    r.status = "infeasible";
+    r.warnings.push_back(std::string("the ") + (ends[0].record.ok ? "max" : "min") +
+                         "-speed extreme was not found (every guess failed): no speed range to sweep");
+    r.region = Region::empty(RegionStatus::empty_input);
+    return finish();
+  }
+  const double xlo = ends[0].solution.apex[1], xhi = ends[1].solution.apex[1];
+  const double ymid = 0.5 * (ends[0].solution.apex[2] + ends[1].solution.apex[2]);
+  r.center = {0.5 * (xlo + xhi), ymid};
+  r.scale = {std::max(0.5 * (xhi - xlo), 1e-4), std::max(std::abs(ymid), 1e-4)};
+
+  // 2. Per speed, the highest apex (rising speeds) and the lowest (same order), each chain warm-started
+  // along itself from the min-speed extreme.
+  const int M = std::max(1, lines);
+  r.sweep_lines.resize(M);
+  std::vector<Attempted> top(M), bottom(M);
+  for (int side = 0; side < 2; ++side) {
+    const double sign = side == 0 ? -1.0 : 1.0;
+    const StanceTrajectory* prev = &ends[0].solution.trajectory;
+    for (int j = 0; j < M; ++j) {
+      const double c = xlo + (xhi - xlo) * 0.5 * (1 - std::cos(M_PI * (j + 1) / (M + 1)));
+      SweepLine& line = r.sweep_lines[j];
+      line.xdot = c;
+      std::vector<Guess> guesses{{"neighbour", *prev, true}};
+      guesses.push_back({"extreme " + std::to_string(c < r.center.first ? 2 : 0),
+                         (c < r.center.first ? ends[0] : ends[1]).solution.trajectory});
+      if (side == 1 && top[j].record.ok) guesses.push_back({"highest at this speed", top[j].solution.trajectory});
+      guesses.push_back(passive);
+      guesses.insert(guesses.end(), family.begin(), family.end());
+      Attempted a = solve_with_retries(ocp, height_at_speed(c, sign), guesses, o.max_attempts);
+      a.record.role = side == 0 ? "sweep_max" : "sweep_min";
+      a.record.index = j;
+      account(r, a.record);
+      if (a.record.ok) {
+        (side == 0 ? line.y_max : line.y_min) = a.solution.apex[2];
+        (side == 0 ? line.ok_max : line.ok_min) = true;
+      } else {
+        ++r.failed_rays;
+        r.warnings.push_back(std::string("sweep line ") + std::to_string(j) + " (xdot = " + fmt(c) + " m/s): the " +
+                             (side == 0 ? "highest" : "lowest") + " apex failed after " +
+                             std::to_string(a.record.attempts) + " attempts; its vertex is left out");
+      }
+      (side == 0 ? top : bottom)[j] = std::move(a);
+      if ((side == 0 ? top : bottom)[j].record.ok) prev = &(side == 0 ? top : bottom)[j].solution.trajectory;
+    }
+  }
+
+  // 3. Does a line cut the region twice? Its middle height must be reachable.
+  if (o.probe)
+    for (int j = 0; j < M; ++j) {
+      SweepLine& line = r.sweep_lines[j];
+      if (!line.ok_min || !line.ok_max || line.y_max - line.y_min < 1e-9) continue;
+      const double ym = 0.5 * (line.y_min + line.y_max);
+      Attempted pr = solve_with_retries(ocp, point_goal(line.xdot, ym),
+                                        {{"highest at this speed", top[j].solution.trajectory, true},
+                                         {"lowest at this speed", bottom[j].solution.trajectory, true},
+                                         passive},
+                                        3);
+      pr.record.role = "sweep_probe";
+      pr.record.index = j;
+      account(r, pr.record);
+      line.probed = true;
+      line.gap = !pr.record.ok;
+      if (line.gap)
+        r.warnings.push_back("sweep line " + std::to_string(j) + " (xdot = " + fmt(line.xdot) +
+                             " m/s) cuts the region twice: the apex height " + fmt(ym) + " m between its lowest " +
+                             fmt(line.y_min) + " and highest " + fmt(line.y_max) + " is unreachable (" +
+                             pr.record.status + ")");
+    }
+
+  // 4. The polygon: min-speed extreme, tops by rising speed, max-speed extreme, bottoms by falling speed.
+  std::vector<std::array<double, 3>> apexes{ends[0].solution.apex};
+  std::vector<StanceTrajectory> motions{ends[0].solution.trajectory};
+  for (int j = 0; j < M; ++j)
+    if (top[j].record.ok) {
+      apexes.push_back(top[j].solution.apex);
+      motions.push_back(top[j].solution.trajectory);
+    }
+  apexes.push_back(ends[1].solution.apex);
+  motions.push_back(ends[1].solution.trajectory);
+  for (int j = M - 1; j >= 0; --j)
+    if (bottom[j].record.ok) {
+      apexes.push_back(bottom[j].solution.apex);
+      motions.push_back(bottom[j].solution.trajectory);
+    }
+  set_polygon(r, apexes, motions, "a sweep line found a local optimum, or the region is not monotone in speed");
+  return finish();
+}
+
+}  // namespace seahop
