@@ -123,11 +123,20 @@ void run_reach_ocp(const ReachArgs& a) {
   o.refine_budget = g_ocp.refine_budget;
 
   const int sweep_lines = std::max(2, o.points / 2);  // two vertices per line: about --points in all
-  const BoundaryResult b = g_ocp.trace == "sweep" ? sweep_boundary(p, o, sweep_lines) : trace_boundary(p, o);
-  nlohmann::json j = to_json(b);
+  // With both, the sweep runs first and its verified vertices join the refinement targets of the rays: a
+  // ray that stopped in a local optimum short of a sweep vertex gets a refinement ray through it.
   BoundaryResult sweep;
   if (g_ocp.trace == "both") {
     sweep = sweep_boundary(p, o, sweep_lines);
+    if (refine) {
+      o.refine_motions.resize(o.refine_targets.size());  // none for the family points
+      o.refine_targets.insert(o.refine_targets.end(), sweep.vertices.begin(), sweep.vertices.end());
+      o.refine_motions.insert(o.refine_motions.end(), sweep.ray_motions.begin(), sweep.ray_motions.end());
+    }
+  }
+  const BoundaryResult b = g_ocp.trace == "sweep" ? sweep_boundary(p, o, sweep_lines) : trace_boundary(p, o);
+  nlohmann::json j = to_json(b);
+  if (g_ocp.trace == "both") {
     j["sweep"] = to_json(sweep);
     const RegionComparison c = compare_regions(b.region, sweep.region);
     j["cross_check"] = {{"area_rays", finite_or_null(b.area)},

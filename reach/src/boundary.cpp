@@ -74,18 +74,9 @@ BoundaryResult trace_boundary(const Params& p, const BoundaryOptions& o) {
   const std::vector<Guess> family = family_guesses(ocp, p, o.ocp.limits);
 
   // 1. Extremes: extent and centre.
-  std::vector<Attempted> extremes;
-  for (int i = 0; i < 4; ++i) {
-    std::vector<Guess> guesses{passive};
-    for (const auto& e : extremes)
-      if (e.record.ok) guesses.push_back({"extreme " + std::to_string(e.record.index), e.solution.trajectory});
-    guesses.insert(guesses.end(), family.begin(), family.end());
-    Attempted a = solve_with_retries(ocp, extreme_goal(i), guesses, o.max_attempts);
-    a.record.role = "extreme";
-    a.record.index = i;
-    account(r, a.record);
-    extremes.push_back(std::move(a));
-  }
+  std::vector<BoundarySolve> records;
+  const std::vector<Attempted> extremes = solve_extremes(ocp, passive, family, o.max_attempts, &records);
+  for (const BoundarySolve& rec : records) account(r, rec);
   std::vector<const Attempted*> good;
   for (const auto& e : extremes)
     if (e.record.ok) good.push_back(&e);
@@ -300,15 +291,16 @@ BoundaryResult trace_boundary(const Params& p, const BoundaryOptions& o) {
     const size_t solves_before = r.solves.size();
     for (int round = 0; round < o.refine_rounds && reg.status() == RegionStatus::ok && !rf.budget_exhausted;
          ++round) {
-      std::vector<std::pair<double, Point2>> out;
-      for (const Point2& t : o.refine_targets) {
-        const double d = outside(reg, t);
-        if (d > o.refine_tol) out.push_back({d, t});
+      std::vector<std::pair<double, size_t>> out;  // (outside distance, target index)
+      for (size_t q = 0; q < o.refine_targets.size(); ++q) {
+        const double d = outside(reg, o.refine_targets[q]);
+        if (d > o.refine_tol) out.push_back({d, q});
       }
       if (out.empty()) break;
       std::stable_sort(out.begin(), out.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
       bool shot = false;
-      for (const auto& [d0, t] : out) {
+      for (const auto& [d0, q] : out) {
+        const Point2& t = o.refine_targets[q];
         if (outside(reg, t) <= o.refine_tol) continue;  // covered by a vertex inserted this round
         double th = scaled_angle(r.center, r.scale, t.first, t.second);
         th = th0 + std::fmod(std::fmod(th - th0, 2.0 * M_PI) + 2.0 * M_PI, 2.0 * M_PI);
@@ -329,7 +321,8 @@ BoundaryResult trace_boundary(const Params& p, const BoundaryOptions& o) {
         shot = true;
         const double th_ray = th >= th0 + 2.0 * M_PI ? th - 2.0 * M_PI : th;
         current = reg;
-        const bool added = shoot(th_ray, {&mb, &mc}, &t);
+        const StanceTrajectory* own = q < o.refine_motions.size() ? &o.refine_motions[q] : nullptr;
+        const bool added = own && !own->empty() ? shoot(th_ray, {own, &mb, &mc}, &t) : shoot(th_ray, {&mb, &mc}, &t);
         if (last_short) ++rf.short_rays;
         if (added) {
           by_angle();

@@ -154,6 +154,40 @@ void set_polygon(BoundaryResult& r, const std::vector<std::array<double, 3>>& ap
                          "would miss a piece there");
 }
 
+std::vector<Attempted> solve_extremes(const StanceOcp& ocp, const Guess& passive, const std::vector<Guess>& family,
+                                      int max_attempts, std::vector<BoundarySolve>* records) {
+  std::vector<Attempted> ex;
+  for (int i = 0; i < 4; ++i) {
+    std::vector<Guess> guesses{passive};
+    for (const auto& e : ex)
+      if (e.record.ok) guesses.push_back({"extreme " + std::to_string(e.record.index), e.solution.trajectory});
+    guesses.insert(guesses.end(), family.begin(), family.end());
+    ex.push_back(solve_with_retries(ocp, extreme_goal(i), guesses, max_attempts));
+    ex.back().record.role = "extreme";
+    ex.back().record.index = i;
+    records->push_back(ex.back().record);
+  }
+  // An extreme must do at least as well as every other verified apex: where another extreme's apex beats
+  // it (a local optimum, e.g. the max-speed solve stuck far inside a region whose min-height corner is
+  // faster), it is re-solved from that motion.
+  for (int i = 0; i < 4; ++i) {
+    const ApexGoal g = extreme_goal(i);
+    auto value = [&](const std::array<double, 3>& a) {
+      return g.minimise[0] * a[0] + g.minimise[1] * a[1] + g.minimise[2] * a[2];
+    };
+    for (int j = 0; j < 4; ++j) {
+      if (j == i || !ex[j].record.ok) continue;
+      if (ex[i].record.ok && value(ex[j].solution.apex) >= value(ex[i].solution.apex) - 1e-9) continue;
+      Attempted a = solve_with_retries(ocp, g, {{"extreme " + std::to_string(j), ex[j].solution.trajectory, true}}, 1);
+      a.record.role = "extreme";
+      a.record.index = i;
+      records->push_back(a.record);
+      if (a.record.ok && (!ex[i].record.ok || value(a.solution.apex) < value(ex[i].solution.apex))) ex[i] = std::move(a);
+    }
+  }
+  return ex;
+}
+
 }  // namespace seahop::boundary_detail
 
 namespace seahop {

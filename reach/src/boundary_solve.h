@@ -37,6 +37,12 @@ ocp::ApexGoal extreme_goal(int i);
 // Feasibility: the apex (xdot, y) exactly.
 ocp::ApexGoal point_goal(double xdot, double y);
 
+// The four extremes (extreme_goal order), each retried over passive, the extremes solved before it and the
+// family guesses; then every extreme that another extreme's apex beats is re-solved from that motion. Every
+// solve is appended to *records (in the order made).
+std::vector<Attempted> solve_extremes(const ocp::StanceOcp& ocp, const Guess& passive, const std::vector<Guess>& family,
+                                      int max_attempts, std::vector<BoundarySolve>* records);
+
 // Sets r.alpha_td (o.alpha_td, or the neutral angle when NaN); false with r.status set when there is none.
 bool resolve_start(const Params& p, const BoundaryOptions& o, BoundaryResult& r);
 

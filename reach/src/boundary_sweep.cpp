@@ -42,17 +42,12 @@ BoundaryResult sweep_boundary(const Params& p, const BoundaryOptions& o, int lin
   const Guess passive{"passive", ocp.passive_guess()};
   const std::vector<Guess> family = family_guesses(ocp, p, o.ocp.limits);
 
-  // 1. The speed range: min- and max-speed extremes.
-  Attempted ends[2];  // 0: min xdot, 1: max xdot
-  for (int e = 0; e < 2; ++e) {
-    std::vector<Guess> guesses{passive};
-    if (e == 1 && ends[0].record.ok) guesses.push_back({"extreme 2", ends[0].solution.trajectory});
-    guesses.insert(guesses.end(), family.begin(), family.end());
-    ends[e] = solve_with_retries(ocp, extreme_goal(e == 0 ? 2 : 0), guesses, o.max_attempts);
-    ends[e].record.role = "extreme";
-    ends[e].record.index = e == 0 ? 2 : 0;
-    account(r, ends[e].record);
-  }
+  // 1. The speed range: the min- and max-speed extremes (all four are solved, so that a speed extreme
+  // stuck in a local optimum is caught by the height extremes' apexes).
+  std::vector<BoundarySolve> records;
+  std::vector<Attempted> extremes = solve_extremes(ocp, passive, family, o.max_attempts, &records);
+  for (const BoundarySolve& rec : records) account(r, rec);
+  Attempted ends[2] = {std::move(extremes[2]), std::move(extremes[0])};  // 0: min xdot, 1: max xdot
   if (!ends[0].record.ok || !ends[1].record.ok) {
     r.status = "infeasible";
     r.warnings.push_back(std::string("the ") + (ends[0].record.ok ? "max" : "min") +

@@ -52,6 +52,27 @@ TEST(CliReachOcp, BoundaryJsonLayout) {
   EXPECT_NE(svg.find("<svg"), std::string::npos);
 }
 
+// --trace both: the sweep runs too, its polygon is written beside the rays' with a cross-check, and the
+// two areas agree.
+TEST(CliReachOcp, TraceBothWritesTheSweepAndACrossCheck) {
+  const std::string dir = out_dir("reach_ocp_both");
+  const CliResult r = run_seahop(
+      "reach --method ocp --trace both --points 12 --intervals 16 --limits accel --preset initial "
+      "--spring-limit off --compare-grid 9x9 --step-length off --probe off --out " + dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(slurp(dir + "/boundary.json"));
+  EXPECT_EQ(j["trace"], "rays");
+  ASSERT_TRUE(j.contains("sweep"));
+  EXPECT_EQ(j["sweep"]["trace"], "sweep");
+  EXPECT_EQ(j["sweep"]["status"], "ok");
+  EXPECT_EQ(j["sweep"]["sweep_lines"].size(), 6u);  // --points / 2
+  for (const char* key : {"area_rays", "area_sweep", "hausdorff", "rays_not_in_sweep_area", "sweep_not_in_rays_area"})
+    EXPECT_TRUE(j["cross_check"][key].is_number()) << key;
+  const double ar = j["cross_check"]["area_rays"], as = j["cross_check"]["area_sweep"];
+  EXPECT_NEAR(ar / as, 1.0, 0.05);
+  EXPECT_TRUE(j["sweep_check"]["monotone_in_xdot"].get<bool>());
+}
+
 TEST(CliReachOcp, BadInputExitsWithCode2) {
   const std::string dir = out_dir("reach_ocp_bad");
   const std::pair<std::string, std::string> cases[] = {
@@ -59,6 +80,7 @@ TEST(CliReachOcp, BadInputExitsWithCode2) {
       {"reach --method ocp --points 2 --out " + dir, "--points"},
       {"reach --method ocp --compare-grid 41 --out " + dir, "--compare-grid"},
       {"reach --method ocp --refine maybe --out " + dir, "--refine"},
+      {"reach --method ocp --trace spiral --out " + dir, "--trace"},
   };
   for (const auto& [args, needle] : cases) {
     const CliResult r = run_seahop(args);

@@ -132,5 +132,29 @@ TEST(StanceOcp, OptimalMotionLandsWhereTheOptimiserSaid) {
   }
 }
 
+// Unit limits, new set, lowest next apex: the optimum takes off by a retraction jump at the lowest leg
+// length from which a full retraction still frees the foot, with the COM barely rising. The replay (the
+// piecewise-linear L_a with its final jump) must take off at T and land where the optimiser said.
+TEST(StanceOcp, UnitLimitsTakeOffByJumpAndReplayExactly) {
+  const Params p = preset("new");
+  const double alpha = neutral_touchdown_angle(p, 1.0, 0.7).alpha_td;
+  StanceOcpOptions o;
+  o.limits = ActuatorLimits::unit;
+  StanceOcp ocp(p, 1.0, 0.7, alpha, o);
+  ApexGoal goal;
+  goal.minimise = {0, 0, 1};
+  const StanceSolution sol = ocp.solve(goal, ocp.passive_guess());
+  ASSERT_TRUE(sol.summary.success()) << sol.summary.ipopt_status;
+  EXPECT_EQ(sol.trajectory.takeoff_jump_to, p.La_min);
+  ASSERT_TRUE(sol.verification.ran);
+  EXPECT_EQ(sol.verification.status, StepStatus::ok);
+  EXPECT_LT(sol.verification.apex_error, 1e-4);
+  EXPECT_LT(sol.verification.violation.max(), 1e-6);
+  EXPECT_NEAR(sol.verification.stance_time, sol.trajectory.duration, 1e-6);
+  // The take-off leg length is on its lower bound L_f + La_min + L_kmax (+ the jump margin).
+  EXPECT_NEAR(sol.trajectory.z.back()[0], p.L_f + p.La_min + p.Lk_max() + kJumpTakeoffMargin, 1e-6);
+  EXPECT_NEAR(sol.takeoff_vy, o.min_takeoff_vy, 1e-6);
+}
+
 }  // namespace
 }  // namespace seahop::ocp

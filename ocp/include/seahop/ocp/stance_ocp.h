@@ -62,7 +62,7 @@ struct StanceOcpOptions {
   // lower by O(h^2). When it does by more than spring_tol, the bound is tightened by the observed dip and the
   // problem re-solved from its solution (at most spring_rounds times).
   double spring_tol = 2e-7;  // [m]
-  int spring_rounds = 3;
+  int spring_rounds = 8;
   StepOptions simulation;    // for the re-simulation
 };
 

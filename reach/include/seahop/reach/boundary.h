@@ -38,6 +38,9 @@ struct BoundaryOptions {
   // rounds and refine_budget extra rays. A vertex so found is an optimum verified by re-simulation like any
   // other: the polygon stays the OCP boundary, not a hull of the targets.
   std::vector<Point2> refine_targets;
+  // Optional, parallel to refine_targets: a motion that reaches each target (e.g. the sweep's vertex
+  // motions); a refinement ray is then first warm-started from it. Missing or empty entries: none.
+  std::vector<ocp::StanceTrajectory> refine_motions;
   double refine_tol = 1e-9;     // [apex units] outside distance below which a target is not refined
   int refine_budget = 64;       // extra rays at most (each also probed when `probe`)
   int refine_rounds = 6;
