@@ -113,15 +113,6 @@ struct TakeoffByJump {
   }
 };
 
-struct ApexLinearAfterJump {
-  Params p;
-  std::array<double, 3> a;
-  template <class T>
-  void operator()(const T* z, T* out) const {
-    const Vec4<T> apex = apex_after_jump(z, p);
-    out[0] = a[0] * apex[0] + a[1] * apex[1] + a[2] * apex[2];
-  }
-};
 
 // Take-off at the last knot: spring on its stop, rising, and a flight.
 struct Takeoff {
@@ -134,12 +125,19 @@ struct Takeoff {
   }
 };
 
+// a . [x, xdot, y] of the next apex from the last knot: z = [L, L', alpha, alpha', L_a, L_a'], or for the
+// unit limits' jump take-off (AfterJump) z = [L, L', alpha, alpha'].
+template <bool AfterJump = false>
 struct ApexLinear {
   Params p;
   std::array<double, 3> a;
   template <class T>
   void operator()(const T* z, T* out) const {
-    const Vec4<T> apex = apex_at(z, p);
+    Vec4<T> apex;
+    if constexpr (AfterJump)
+      apex = apex_after_jump(z, p);
+    else
+      apex = apex_at(z, p);
     out[0] = a[0] * apex[0] + a[1] * apex[1] + a[2] * apex[2];
   }
 };
@@ -268,9 +266,9 @@ Nlp StanceOcp::build_nlp_unit(const ApexGoal& goal, const StanceTrajectory& gues
                       {kJumpTakeoffMargin, opt_.min_takeoff_vy}, {kInf, kInf}});
   for (size_t r = 0; r < goal.rows.size(); ++r)
     nlp.add_constraint({"apex_row[" + std::to_string(r) + "]",
-                        make_autodiff_block<4, 1>(ApexLinearAfterJump{p_, goal.rows[r].a}), last, {goal.rows[r].lo},
+                        make_autodiff_block<4, 1>(ApexLinear<true>{p_, goal.rows[r].a}), last, {goal.rows[r].lo},
                         {goal.rows[r].hi}});
-  nlp.add_cost({"apex_objective", make_autodiff_block<4, 1>(ApexLinearAfterJump{p_, goal.minimise}), last, 1.0});
+  nlp.add_cost({"apex_objective", make_autodiff_block<4, 1>(ApexLinear<true>{p_, goal.minimise}), last, 1.0});
   if (!guess.empty()) {
     const StanceTrajectory g = resample(guess, N);
     for (int k = 0; k <= N; ++k)
@@ -329,9 +327,9 @@ Nlp StanceOcp::build_nlp(const ApexGoal& goal, const StanceTrajectory& guess, do
                       {0.0, kInf, kInf}});
   for (size_t r = 0; r < goal.rows.size(); ++r)
     nlp.add_constraint({"apex_row[" + std::to_string(r) + "]",
-                        make_autodiff_block<6, 1>(ApexLinear{p_, goal.rows[r].a}), last, {goal.rows[r].lo},
+                        make_autodiff_block<6, 1>(ApexLinear<>{p_, goal.rows[r].a}), last, {goal.rows[r].lo},
                         {goal.rows[r].hi}});
-  nlp.add_cost({"apex_objective", make_autodiff_block<6, 1>(ApexLinear{p_, goal.minimise}), last, 1.0});
+  nlp.add_cost({"apex_objective", make_autodiff_block<6, 1>(ApexLinear<>{p_, goal.minimise}), last, 1.0});
 
   if (!guess.empty()) {
     const StanceTrajectory g = resample(guess, N);

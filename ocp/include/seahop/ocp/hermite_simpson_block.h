@@ -29,41 +29,6 @@
 
 namespace seahop::ocp {
 
-// Value, Jacobian and every output's Hessian of a small templated map R^M -> R^R at one point (nested Jets).
-template <int R, int M>
-struct SecondOrder {
-  std::array<double, R> value{};
-  Eigen::Matrix<double, R, M> jac = Eigen::Matrix<double, R, M>::Zero();
-  std::array<Eigen::Matrix<double, M, M>, R> hess{};
-
-  template <class F>
-  SecondOrder(const F& f, const double* pt) {
-    using J1 = ceres::Jet<double, M>;
-    using J2 = ceres::Jet<J1, M>;
-    std::array<J2, M> x;
-    for (int i = 0; i < M; ++i) {
-      x[i].a = J1(pt[i], i);
-      x[i].v.setConstant(J1(0.0));
-      x[i].v[i] = J1(1.0);
-    }
-    std::array<J2, R> y;
-    f(x.data(), y.data());
-    for (int r = 0; r < R; ++r) {
-      value[r] = y[r].a.a;
-      for (int i = 0; i < M; ++i) {
-        jac(r, i) = y[r].a.v[i];
-        for (int j = 0; j < M; ++j) hess[r](i, j) = y[r].v[j].v[i];
-      }
-    }
-  }
-  // sum_r w[r] * Hessian of output r.
-  Eigen::Matrix<double, M, M> weighted(const Eigen::Matrix<double, R, 1>& w) const {
-    Eigen::Matrix<double, M, M> H = Eigen::Matrix<double, M, M>::Zero();
-    for (int r = 0; r < R; ++r) H += w[r] * hess[r];
-    return H;
-  }
-};
-
 class HermiteSimpsonBlockBase : public Block {
  public:
   using Block::Block;
