@@ -1,5 +1,6 @@
 // The true reachable next-apex set of the initial parameter set under the accelerated limits (MODEL.md §2),
-// traced by optimal control, against the sampled accelerated family of the paper's Fig. 4.
+// traced by optimal control (ray shooting, cross-checked by the epsilon-constraint sweep), against the sampled
+// accelerated family of the paper's Fig. 4.
 // Usage: example_true_boundary [OUT_DIR]   writes OUT_DIR/true_boundary.json and OUT_DIR/true_boundary.svg
 #include <iostream>
 
@@ -24,6 +25,9 @@ int main(int argc, char** argv) {
     std::cerr << "boundary: " << b.status << "\n";
     return 1;
   }
+  // The second tracer: the lowest and highest apex at 8 speeds; the two polygons must agree.
+  const BoundaryResult sweep = sweep_boundary(p, o, 8);
+  const RegionComparison agree = compare_regions(b.region, sweep.region);
   const ApexStart start{o.xdot, o.y, b.alpha_td};
   FamilyGrid grid;
   grid.n_t0 = grid.n_A = 21;
@@ -33,16 +37,22 @@ int main(int argc, char** argv) {
   nlohmann::json j = to_json(b);
   j["inclusion"] = {{"accel", finite_or_null(c.inclusion)}};
   j["area_ratio"] = {{"accel", finite_or_null(c.area_ratio)}};
+  j["sweep"] = to_json(sweep);
+  j["cross_check"] = {{"area_sweep", finite_or_null(sweep.area)}, {"hausdorff", finite_or_null(agree.hausdorff_distance)}};
   ensure_directory(out);
   write_file_atomic(out + "/true_boundary.json", dump_json(j));
   SvgPlot plot = apex_plot("True accelerated-limits boundary vs the accelerated family (initial set)");
   draw_family(plot, f, family_color(MotionClass::accel), "accel family", true, false, true);
   std::vector<Point2> ring = b.vertices;
   ring.push_back(ring.front());
-  plot.line(ring, "#000000", 2.0, "OCP boundary");
+  plot.line(ring, "#000000", 2.0, "OCP boundary (rays)");
+  std::vector<Point2> sring = sweep.vertices;
+  if (!sring.empty()) sring.push_back(sring.front());
+  plot.line(sring, "#ff7f0e", 1.5, "OCP boundary (sweep)", true);
   write_file_atomic(out + "/true_boundary.svg", plot.render(820, 620));
   std::cout << "true boundary: " << b.vertices.size() << " vertices, area " << b.area << " (family hull "
             << c.family_area << ", ratio " << c.area_ratio << "), " << 100 * c.inclusion
-            << "% of the family inside, max apex error " << b.max_apex_error << ", " << b.time_s << " s\n";
+            << "% of the family inside, max apex error " << b.max_apex_error << ", " << b.time_s << " s; sweep area "
+            << sweep.area << ", Hausdorff distance to it " << agree.hausdorff_distance << "\n";
   return 0;
 }
