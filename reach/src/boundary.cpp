@@ -284,6 +284,36 @@ BoundaryResult trace_boundary(const Params& p, const BoundaryOptions& o) {
       if (d > o.refine_tol) ++n;
     }
   };
+  // Branch propagation: a refinement vertex may lie on a better branch of local optima than its neighbours
+  // (their rays, warm-started along the base trace, stopped on another one: the saw-tooth between sweep
+  // vertices on the new set's unit limits). Each neighbour's ray is re-solved from the new vertex's motion
+  // and replaced where it reaches farther, moving outward while that improves.
+  auto radius = [&](const std::array<double, 3>& a) {
+    return std::hypot((a[1] - cx) / r.scale[0], (a[2] - cy) / r.scale[1]);
+  };
+  auto propagate = [&](double th_new) {
+    size_t idx = 0;
+    while (idx < found.size() && found[idx].angle != th_new) ++idx;
+    const size_t n = found.size();
+    if (idx == n) return;
+    for (int dir : {-1, +1}) {
+      size_t from = idx;
+      for (size_t step = 1; step + 1 < n; ++step) {
+        const size_t j = (from + n + dir) % n;
+        Attempted a = solve_with_retries(ocp, ray_goal(r.center, r.scale, found[j].angle),
+                                         {{"propagated neighbour", found[from].motion, true}}, 1);
+        a.record.role = "propagate";
+        a.record.index = static_cast<int>(j);
+        a.record.angle = found[j].angle;
+        account(r, a.record);
+        if (!a.record.ok || radius(a.solution.apex) <= radius(found[j].apex) + 1e-6) break;
+        found[j].apex = a.solution.apex;
+        found[j].motion = std::move(a.solution.trajectory);
+        ++r.refinement.propagated;
+        from = j;
+      }
+    }
+  };
   if (!o.refine_targets.empty() && found.size() >= 3) {
     Region reg = polygon();
     count_outside(reg, rf.outside_before, rf.max_outside_before);
@@ -326,6 +356,7 @@ BoundaryResult trace_boundary(const Params& p, const BoundaryOptions& o) {
         if (last_short) ++rf.short_rays;
         if (added) {
           by_angle();
+          propagate(th_ray);
           reg = polygon();
           if (reg.status() != RegionStatus::ok) break;
         } else if (!last_short) {
@@ -454,6 +485,7 @@ nlohmann::json to_json(const BoundaryResult& r) {
                      {"rays", f.rays},
                      {"failed_rays", f.failed_rays},
                      {"short_rays", f.short_rays},
+                     {"propagated", f.propagated},
                      {"extra_solves", f.extra_solves},
                      {"rounds", f.rounds},
                      {"budget_exhausted", f.budget_exhausted},

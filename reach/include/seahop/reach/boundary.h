@@ -55,6 +55,7 @@ struct BoundaryRefinement {
   int rays = 0;                 // extra rays shot
   int failed_rays = 0;          // of those, failed (their vertices left out)
   int short_rays = 0;           // accepted rays whose vertex stops short of their target (target still outside)
+  int propagated = 0;           // neighbouring vertices moved outward by re-solving from a refinement vertex
   int extra_solves = 0;         // solve records added (rays and their probes)
   int rounds = 0;
   bool budget_exhausted = false;
@@ -63,7 +64,9 @@ struct BoundaryRefinement {
 
 // One optimisation of the trace (an extreme, the centre check, a ray or a probe).
 struct BoundarySolve {
-  std::string role;        // "extreme", "center", "ray", "refine" (a targeted-refinement ray), "probe"
+  std::string role;        // "extreme", "center", "ray", "refine" (a targeted-refinement ray), "propagate"
+                           // (a neighbour re-solved from a refinement vertex), "probe", "sweep_max",
+                           // "sweep_min", "sweep_probe"
   int index = 0;           // ray index (rays, probes) or extreme index
   double angle = 0;        // ray angle in the scaled plane [rad]
   bool ok = false;         // Ipopt converged and the re-simulation agrees
