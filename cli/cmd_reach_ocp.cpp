@@ -19,7 +19,7 @@ namespace {
 
 struct OcpArgs {
   std::string limits = "accel";
-  std::string trace = "rays";
+  std::string trace = "both";
   int points = 64;
   int intervals = 32;
   std::string scheme = "hermite-simpson";
@@ -67,7 +67,8 @@ void add_reach_ocp_options(CLI::App* cmd) {
   cmd->add_option("--limits", g_ocp.limits, "[ocp] limit set on L_a(t): accel|ramp|unit")->capture_default_str();
   cmd->add_option("--trace", g_ocp.trace,
                   "[ocp] rays (ray shooting from an interior point), sweep (min and max apex height per apex "
-                  "speed, --points/2 speeds) or both (rays, with the sweep as a cross-check)")
+                  "speed, --points/2 speeds) or both (the sweep first, then the rays refined through its "
+                  "vertices; boundary.json gets both and a cross-check)")
       ->capture_default_str();
   cmd->add_option("--points", g_ocp.points, "[ocp] boundary rays (plus the 4 extremes)")->capture_default_str();
   cmd->add_option("--intervals", g_ocp.intervals, "[ocp] collocation intervals")->capture_default_str();

@@ -125,6 +125,35 @@ TEST(Boundary, SweepAndRaysAgree) {
   EXPECT_TRUE(sweep.cut_twice_at.empty());
 }
 
+// New set, unit limits: the landscape has several branches of local optima, and the sweep finds a lower one
+// than the rays. Refinement rays through the sweep's vertices (warm from the sweep's motions) reach them, and
+// branch propagation moves their neighbours out too: the refined polygon covers every sweep vertex and is
+// larger than the unrefined rays' polygon, with every vertex still verified by re-simulation.
+TEST(Boundary, SweepVerticesAndBranchPropagationExtendTheRays) {
+  const Params p = preset("new");
+  BoundaryOptions o = coarse(ocp::ActuatorLimits::unit, false);
+  o.points = 16;
+  o.ocp.intervals = 16;
+  const BoundaryResult sweep = sweep_boundary(p, o, 8);
+  const BoundaryResult rays = trace_boundary(p, o);
+  ASSERT_EQ(sweep.status, "ok");
+  ASSERT_EQ(rays.status, "ok");
+  o.refine_targets = sweep.vertices;
+  o.refine_motions = sweep.ray_motions;
+  const BoundaryResult refined = trace_boundary(p, o);
+  ASSERT_EQ(refined.status, "ok");
+  EXPECT_GT(refined.refinement.outside_before, 0);
+  EXPECT_EQ(refined.refinement.outside_after, 0);
+  EXPECT_GT(refined.refinement.propagated, 0);
+  EXPECT_GT(refined.area, rays.area);
+  EXPECT_LT(refined.max_apex_error, 1e-4);
+  EXPECT_LT(refined.max_limit_violation, 1e-6);
+  for (const Point2& v : sweep.vertices)  // inside, or on the boundary to refine_tol (a vertex reached by a ray)
+    EXPECT_TRUE(refined.region.contains(v.first, v.second) ||
+                refined.region.distance_to_boundary(v.first, v.second) <= o.refine_tol)
+        << v.first << ", " << v.second << ": " << refined.region.distance_to_boundary(v.first, v.second);
+}
+
 TEST(Boundary, SweepLinesCuttingTwiceAreFoundOnAnAnalyticPolygon) {
   // A square: every vertical line cuts it once.
   EXPECT_TRUE(sweep_lines_cutting_twice({{0, 0}, {1, 0}, {1, 1}, {0, 1}}).empty());
