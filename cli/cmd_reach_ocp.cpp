@@ -124,8 +124,9 @@ void run_reach_ocp(const ReachArgs& a) {
   o.refine_budget = g_ocp.refine_budget;
 
   const int sweep_lines = std::max(2, o.points / 2);  // two vertices per line: about --points in all
-  // With both, the sweep runs first and its verified vertices join the refinement targets of the rays: a
-  // ray that stopped in a local optimum short of a sweep vertex gets a refinement ray through it.
+  // With both, the sweep runs first and (with --refine on) its verified vertices join the refinement targets
+  // of the rays: a ray that stopped in a local optimum short of a sweep vertex gets a refinement ray through
+  // it, warm-started from the sweep's motion.
   BoundaryResult sweep;
   if (g_ocp.trace == "both") {
     sweep = sweep_boundary(p, o, sweep_lines);

@@ -259,16 +259,10 @@ BoundaryResult trace_boundary(const Params& p, const BoundaryOptions& o) {
   rf.targets = static_cast<int>(o.refine_targets.size());
   rf.tol = o.refine_tol;
   auto polygon = [&] {
+    std::vector<std::array<double, 3>> apexes;
+    for (const Vertex& v : found) apexes.push_back(v.apex);
     std::vector<Point2> ring;
-    for (const Vertex& v : found) {
-      if (!ring.empty() && std::hypot((v.apex[1] - ring.back().first) / r.scale[0],
-                                      (v.apex[2] - ring.back().second) / r.scale[1]) < 1e-9)
-        continue;
-      ring.emplace_back(v.apex[1], v.apex[2]);
-    }
-    if (ring.size() > 1 && std::hypot((ring.front().first - ring.back().first) / r.scale[0],
-                                      (ring.front().second - ring.back().second) / r.scale[1]) < 1e-9)
-      ring.pop_back();
+    for (size_t i : distinct_vertices(apexes, r.scale)) ring.emplace_back(apexes[i][1], apexes[i][2]);
     return ring.size() >= 3 ? Region::from_polygon(ring) : Region::empty(RegionStatus::empty_input);
   };
   // Outside distance of a target (0 when inside the closed polygon).
@@ -298,7 +292,7 @@ BoundaryResult trace_boundary(const Params& p, const BoundaryOptions& o) {
     if (idx == n) return;
     for (int dir : {-1, +1}) {
       size_t from = idx;
-      for (size_t step = 1; step + 1 < n; ++step) {
+      for (int step = 0; step < o.propagate_steps && step + 2 < static_cast<int>(n); ++step) {
         const size_t j = (from + n + dir) % n;
         Attempted a = solve_with_retries(ocp, ray_goal(r.center, r.scale, found[j].angle),
                                          {{"propagated neighbour", found[from].motion, true}}, 1);
@@ -381,7 +375,8 @@ BoundaryResult trace_boundary(const Params& p, const BoundaryOptions& o) {
     apexes.push_back(v.apex);
     motions.push_back(std::move(v.motion));
   }
-  set_polygon(r, apexes, motions, "the region is not star-shaped from the centre, or a ray found a local optimum");
+  set_polygon(r, apexes, std::move(motions),
+              "the region is not star-shaped from the centre, or a ray found a local optimum");
   r.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
   return r;
 }
@@ -458,7 +453,10 @@ nlohmann::json to_json(const BoundaryResult& r) {
   nlohmann::json verts = nlohmann::json::array();
   for (const auto& [x, y] : r.vertices) verts.push_back({finite_or_null(x), finite_or_null(y)});
   j["boundary"] = {{"vertices", verts}, {"area", finite_or_null(r.area)},
-                   {"polygon_status", to_string(r.region.status())}, {"vertex_order", "xdot_mps, y_m by ray angle"}};
+                   {"polygon_status", to_string(r.region.status())},
+                   {"vertex_order", r.trace == "sweep" ? "xdot_mps, y_m: min-speed extreme, highest apexes by rising "
+                                                         "speed, max-speed extreme, lowest by falling speed"
+                                                       : "xdot_mps, y_m by ray angle"}};
   j["center"] = {{"xdot", finite_or_null(r.center.first)}, {"y", finite_or_null(r.center.second)}};
   j["scale"] = {{"xdot", r.scale[0]}, {"y", r.scale[1]}};
   nlohmann::json solves = nlohmann::json::array();

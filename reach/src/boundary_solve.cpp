@@ -112,21 +112,23 @@ bool resolve_start(const Params& p, const BoundaryOptions& o, BoundaryResult& r)
   return true;
 }
 
-void set_polygon(BoundaryResult& r, const std::vector<std::array<double, 3>>& apex,
-                 const std::vector<StanceTrajectory>& motions, const std::string& not_simple_why) {
-  auto same = [&](const Point2& a, double xdot, double y) {
-    return std::hypot((xdot - a.first) / r.scale[0], (y - a.second) / r.scale[1]) < 1e-9;
+std::vector<size_t> distinct_vertices(const std::vector<std::array<double, 3>>& apex, std::array<double, 2> scale) {
+  auto same = [&](size_t a, size_t b) {
+    return std::hypot((apex[a][1] - apex[b][1]) / scale[0], (apex[a][2] - apex[b][2]) / scale[1]) < 1e-9;
   };
-  for (size_t i = 0; i < apex.size(); ++i) {
-    if (!r.vertices.empty() && same(r.vertices.back(), apex[i][1], apex[i][2])) continue;
+  std::vector<size_t> kept;
+  for (size_t i = 0; i < apex.size(); ++i)
+    if (kept.empty() || !same(kept.back(), i)) kept.push_back(i);
+  if (kept.size() > 1 && same(kept.front(), kept.back())) kept.pop_back();
+  return kept;
+}
+
+void set_polygon(BoundaryResult& r, const std::vector<std::array<double, 3>>& apex,
+                 std::vector<StanceTrajectory> motions, const std::string& not_simple_why) {
+  for (size_t i : distinct_vertices(apex, r.scale)) {
     r.vertices.emplace_back(apex[i][1], apex[i][2]);
     r.ray_apex.push_back(apex[i]);
-    r.ray_motions.push_back(motions[i]);
-  }
-  if (r.vertices.size() > 1 && same(r.vertices.front(), r.vertices.back().first, r.vertices.back().second)) {
-    r.vertices.pop_back();
-    r.ray_apex.pop_back();
-    r.ray_motions.pop_back();
+    r.ray_motions.push_back(std::move(motions[i]));
   }
   if (r.vertices.size() < 3) {
     r.status = "infeasible";
@@ -169,21 +171,31 @@ std::vector<Attempted> solve_extremes(const StanceOcp& ocp, const Guess& passive
   }
   // An extreme must do at least as well as every other verified apex: where another extreme's apex beats
   // it (a local optimum, e.g. the max-speed solve stuck far inside a region whose min-height corner is
-  // faster), it is re-solved from that motion.
-  for (int i = 0; i < 4; ++i) {
-    const ApexGoal g = extreme_goal(i);
-    auto value = [&](const std::array<double, 3>& a) {
-      return g.minimise[0] * a[0] + g.minimise[1] * a[1] + g.minimise[2] * a[2];
-    };
-    for (int j = 0; j < 4; ++j) {
-      if (j == i || !ex[j].record.ok) continue;
-      if (ex[i].record.ok && value(ex[j].solution.apex) >= value(ex[i].solution.apex) - 1e-9) continue;
-      Attempted a = solve_with_retries(ocp, g, {{"extreme " + std::to_string(j), ex[j].solution.trajectory, true}}, 1);
-      a.record.role = "extreme";
-      a.record.index = i;
-      records->push_back(a.record);
-      if (a.record.ok && (!ex[i].record.ok || value(a.solution.apex) < value(ex[i].solution.apex))) ex[i] = std::move(a);
+  // faster), it is re-solved from that motion, with a small barrier but without that problem's multipliers
+  // (another objective). Repeated while a replacement changes something (at most 3 passes).
+  for (int pass = 0; pass < 3; ++pass) {
+    bool replaced = false;
+    for (int i = 0; i < 4; ++i) {
+      const ApexGoal g = extreme_goal(i);
+      auto value = [&](const std::array<double, 3>& a) {
+        return g.minimise[0] * a[0] + g.minimise[1] * a[1] + g.minimise[2] * a[2];
+      };
+      for (int j = 0; j < 4; ++j) {
+        if (j == i || !ex[j].record.ok) continue;
+        if (ex[i].record.ok && value(ex[j].solution.apex) >= value(ex[i].solution.apex) - 1e-9) continue;
+        StanceTrajectory start = ex[j].solution.trajectory;
+        start.duals = {};
+        Attempted a = solve_with_retries(ocp, g, {{"extreme " + std::to_string(j), std::move(start), true}}, 1);
+        a.record.role = "extreme";
+        a.record.index = i;
+        records->push_back(a.record);
+        if (a.record.ok && (!ex[i].record.ok || value(a.solution.apex) < value(ex[i].solution.apex))) {
+          ex[i] = std::move(a);
+          replaced = true;
+        }
+      }
     }
+    if (!replaced) break;
   }
   return ex;
 }

@@ -50,7 +50,10 @@ bool resolve_start(const Params& p, const BoundaryOptions& o, BoundaryResult& r)
 // sweep line hit exactly) dropped, r.vertices / ray_apex / ray_motions / region / area set, and the sweep-line
 // check run. `not_simple_why` says what a self-intersecting polygon means for this tracer.
 void set_polygon(BoundaryResult& r, const std::vector<std::array<double, 3>>& apex,
-                 const std::vector<ocp::StanceTrajectory>& motions, const std::string& not_simple_why);
+                 std::vector<ocp::StanceTrajectory> motions, const std::string& not_simple_why);
+// Indices of the vertices kept in boundary order: a vertex within 1e-9 (in the plane scaled by `scale`) of
+// the one kept before it is dropped, and so is a last vertex on top of the first.
+std::vector<size_t> distinct_vertices(const std::vector<std::array<double, 3>>& apex, std::array<double, 2> scale);
 
 // Adds a solve record to the result (iterations, and the verification maxima of accepted solves).
 void account(BoundaryResult& r, const BoundarySolve& s);

@@ -29,15 +29,16 @@ BoundaryResult sweep_boundary(const Params& p, const BoundaryOptions& o, int lin
   const auto t_start = std::chrono::steady_clock::now();
   BoundaryResult r;
   r.trace = "sweep";
-  auto finish = [&] {
-    r.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+  auto stamp = [&] { r.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count(); };
+  if (!resolve_start(p, o, r)) {
+    stamp();
     return r;
-  };
-  if (!resolve_start(p, o, r)) return finish();
+  }
   const StanceOcp ocp(p, o.xdot, o.y, r.alpha_td, o.ocp);
   if (!ocp.has_touchdown()) {
     r.status = "no_touchdown";
-    return finish();
+    stamp();
+    return r;
   }
   const Guess passive{"passive", ocp.passive_guess()};
   const std::vector<Guess> family = family_guesses(ocp, p, o.ocp.limits);
@@ -45,18 +46,26 @@ BoundaryResult sweep_boundary(const Params& p, const BoundaryOptions& o, int lin
   // 1. The speed range: the min- and max-speed extremes (all four are solved, so that a speed extreme
   // stuck in a local optimum is caught by the height extremes' apexes).
   std::vector<BoundarySolve> records;
-  std::vector<Attempted> extremes = solve_extremes(ocp, passive, family, o.max_attempts, &records);
+  const std::vector<Attempted> extremes = solve_extremes(ocp, passive, family, o.max_attempts, &records);
   for (const BoundarySolve& rec : records) account(r, rec);
-  Attempted ends[2] = {std::move(extremes[2]), std::move(extremes[0])};  // 0: min xdot, 1: max xdot
-  if (!ends[0].record.ok || !ends[1].record.ok) {
+  const Attempted* ends[2] = {&extremes[2], &extremes[0]};  // min xdot, max xdot
+  if (!ends[0]->record.ok || !ends[1]->record.ok) {
     r.status = "infeasible";
-    r.warnings.push_back(std::string("the ") + (ends[0].record.ok ? "max" : "min") +
+    r.warnings.push_back(std::string("the ") + (ends[0]->record.ok ? "max" : "min") +
                          "-speed extreme was not found (every guess failed): no speed range to sweep");
     r.region = Region::empty(RegionStatus::empty_input);
-    return finish();
+    stamp();
+    return r;
   }
-  const double xlo = ends[0].solution.apex[1], xhi = ends[1].solution.apex[1];
-  const double ymid = 0.5 * (ends[0].solution.apex[2] + ends[1].solution.apex[2]);
+  const double xlo = ends[0]->solution.apex[1], xhi = ends[1]->solution.apex[1];
+  if (!(xhi - xlo > 1e-9)) {
+    r.status = "infeasible";
+    r.warnings.push_back("the speed extremes coincide (" + fmt(xlo) + " m/s): no speed range to sweep");
+    r.region = Region::empty(RegionStatus::collinear);
+    stamp();
+    return r;
+  }
+  const double ymid = 0.5 * (ends[0]->solution.apex[2] + ends[1]->solution.apex[2]);
   r.center = {0.5 * (xlo + xhi), ymid};
   r.scale = {std::max(0.5 * (xhi - xlo), 1e-4), std::max(std::abs(ymid), 1e-4)};
 
@@ -67,14 +76,14 @@ BoundaryResult sweep_boundary(const Params& p, const BoundaryOptions& o, int lin
   std::vector<Attempted> top(M), bottom(M);
   for (int side = 0; side < 2; ++side) {
     const double sign = side == 0 ? -1.0 : 1.0;
-    const StanceTrajectory* prev = &ends[0].solution.trajectory;
+    const StanceTrajectory* prev = &ends[0]->solution.trajectory;
     for (int j = 0; j < M; ++j) {
       const double c = xlo + (xhi - xlo) * 0.5 * (1 - std::cos(M_PI * (j + 1) / (M + 1)));
       SweepLine& line = r.sweep_lines[j];
       line.xdot = c;
       std::vector<Guess> guesses{{"neighbour", *prev, true}};
       guesses.push_back({"extreme " + std::to_string(c < r.center.first ? 2 : 0),
-                         (c < r.center.first ? ends[0] : ends[1]).solution.trajectory});
+                         (c < r.center.first ? ends[0] : ends[1])->solution.trajectory});
       if (side == 1 && top[j].record.ok) guesses.push_back({"highest at this speed", top[j].solution.trajectory});
       guesses.push_back(passive);
       guesses.insert(guesses.end(), family.begin(), family.end());
@@ -120,22 +129,37 @@ BoundaryResult sweep_boundary(const Params& p, const BoundaryOptions& o, int lin
     }
 
   // 4. The polygon: min-speed extreme, tops by rising speed, max-speed extreme, bottoms by falling speed.
-  std::vector<std::array<double, 3>> apexes{ends[0].solution.apex};
-  std::vector<StanceTrajectory> motions{ends[0].solution.trajectory};
-  for (int j = 0; j < M; ++j)
-    if (top[j].record.ok) {
-      apexes.push_back(top[j].solution.apex);
-      motions.push_back(top[j].solution.trajectory);
-    }
-  apexes.push_back(ends[1].solution.apex);
-  motions.push_back(ends[1].solution.trajectory);
-  for (int j = M - 1; j >= 0; --j)
-    if (bottom[j].record.ok) {
-      apexes.push_back(bottom[j].solution.apex);
-      motions.push_back(bottom[j].solution.trajectory);
-    }
-  set_polygon(r, apexes, motions, "a sweep line found a local optimum, or the region is not monotone in speed");
-  return finish();
+  // The height extremes join their chains at their own speeds (the region is pointed there, between lines).
+  struct Node {
+    std::array<double, 3> apex;
+    const StanceTrajectory* motion;
+  };
+  std::vector<Node> tops, bottoms;
+  for (int j = 0; j < M; ++j) {
+    if (top[j].record.ok) tops.push_back({top[j].solution.apex, &top[j].solution.trajectory});
+    if (bottom[j].record.ok) bottoms.push_back({bottom[j].solution.apex, &bottom[j].solution.trajectory});
+  }
+  if (extremes[1].record.ok) tops.push_back({extremes[1].solution.apex, &extremes[1].solution.trajectory});
+  if (extremes[3].record.ok) bottoms.push_back({extremes[3].solution.apex, &extremes[3].solution.trajectory});
+  auto by_speed = [](const Node& a, const Node& b) { return a.apex[1] < b.apex[1]; };
+  std::stable_sort(tops.begin(), tops.end(), by_speed);
+  std::stable_sort(bottoms.begin(), bottoms.end(), by_speed);
+  std::vector<std::array<double, 3>> apexes{ends[0]->solution.apex};
+  std::vector<StanceTrajectory> motions{ends[0]->solution.trajectory};
+  for (const Node& v : tops) {
+    apexes.push_back(v.apex);
+    motions.push_back(*v.motion);
+  }
+  apexes.push_back(ends[1]->solution.apex);
+  motions.push_back(ends[1]->solution.trajectory);
+  for (auto it = bottoms.rbegin(); it != bottoms.rend(); ++it) {
+    apexes.push_back(it->apex);
+    motions.push_back(*it->motion);
+  }
+  set_polygon(r, apexes, std::move(motions),
+              "a sweep line found a local optimum, or the region is not monotone in speed");
+  stamp();
+  return r;
 }
 
 }  // namespace seahop

@@ -17,6 +17,7 @@
 // Trapezoid (2nd order): z_k+1 - z_k - h/2 (f(z_k, u0) + f(z_k+1, u1)) = 0.
 #include <array>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -60,7 +61,7 @@ struct TranscriptionOptions {
   int path_first_knot = 0, path_last_knot = -1;  // knots with path constraints (-1: the last knot)
   // The control may jump at a knot; when the path outputs depend on it, check both one-sided values.
   bool path_both_sides = false;
-  // Defect i is divided by h^defect_power[i] (empty: none). Ipopt's constr_viol_tol then bounds the error in
+  // Defect i is divided by h^defect_power[i] >= 0 (empty: none). Ipopt's constr_viol_tol then bounds the error in
   // that unit: a chain L_a' = v, v' = u with powers 2 and 1 makes the replayed cubic's second derivative
   // (a second difference of knot values, which amplifies a defect by 1/h^2) equal u to that tolerance.
   std::vector<int> defect_power;
@@ -135,8 +136,7 @@ struct PathAtKnot {
   }
 };
 
-template <class Sys>
-class HermiteSimpsonBlock;  // hermite_simpson_block.h
+// hermite_simpson_block.h
 template <class Sys>
 std::shared_ptr<const Block> make_hermite_simpson_block(HermiteSimpsonDefect<Sys> d);
 
@@ -163,7 +163,10 @@ Mesh transcribe(Nlp& nlp, const Sys& sys, const TranscriptionOptions& o) {
   std::shared_ptr<const Block> defect;
   std::vector<double> lo = zero, hi = zero;
   std::array<int, Sys::kStates> power{};
-  for (size_t i = 0; i < o.defect_power.size() && i < power.size(); ++i) power[i] = o.defect_power[i];
+  for (size_t i = 0; i < o.defect_power.size() && i < power.size(); ++i) {
+    if (o.defect_power[i] < 0) throw std::invalid_argument("transcribe: defect_power must be >= 0");
+    power[i] = o.defect_power[i];
+  }
   if (o.scheme == Scheme::hermite_simpson) {
     using D = HermiteSimpsonDefect<Sys>;
     if (o.chain_rule_hessian)

@@ -44,6 +44,9 @@ struct BoundaryOptions {
   double refine_tol = 1e-9;     // [apex units] outside distance below which a target is not refined
   int refine_budget = 64;       // extra rays at most (each also probed when `probe`)
   int refine_rounds = 6;
+  // Branch propagation after each refinement vertex: neighbours re-solved from its motion, at most this
+  // many per side (each an extra solve).
+  int propagate_steps = 8;
 };
 
 // What the targeted refinement did.
@@ -56,7 +59,7 @@ struct BoundaryRefinement {
   int failed_rays = 0;          // of those, failed (their vertices left out)
   int short_rays = 0;           // accepted rays whose vertex stops short of their target (target still outside)
   int propagated = 0;           // neighbouring vertices moved outward by re-solving from a refinement vertex
-  int extra_solves = 0;         // solve records added (rays and their probes)
+  int extra_solves = 0;         // solve records added (rays, finer-mesh re-solves, propagation, probes)
   int rounds = 0;
   bool budget_exhausted = false;
   double tol = 0;               // refine_tol used
