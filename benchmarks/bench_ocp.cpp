@@ -1,7 +1,7 @@
 // Stance-OCP timings: one warm-started boundary point and a whole 64-point boundary, each with the exact
 // AD Hessian and with L-BFGS; a boundary point with finite-difference Jacobians instead of AD; the
-// 64-point boundary with the nested-Jet Hessian instead of the chain-rule one and with glibc's default
-// allocator settings; and accuracy per second of the OCP boundary against dense sampling of the family.
+// 64-point boundary with the nested-Jet Hessian instead of the chain-rule one, with glibc's default
+// allocator settings and with MUMPS' automatic ordering instead of QAMD; and accuracy per second of the OCP boundary against dense sampling of the family.
 // After the runs the ratios are printed, with the Ipopt iterations, and the accuracy table.
 #include <chrono>
 #include <cmath>
@@ -54,13 +54,14 @@ struct PointSetup {
 enum class HessianEval { chain_rule, nested_jet };
 
 void boundary64(benchmark::State& state, HessianMode h, const std::string& name,
-                HessianEval eval = HessianEval::chain_rule) {
+                HessianEval eval = HessianEval::chain_rule, int mumps_pivot_order = SolverOptions{}.mumps_pivot_order) {
   const Params p = preset("initial");
   BoundaryOptions o;
   o.points = 64;
   o.probe = false;
   o.ocp.solver.hessian = h;
   o.ocp.chain_rule_hessian = eval == HessianEval::chain_rule;
+  o.ocp.solver.mumps_pivot_order = mumps_pivot_order;
   // L-BFGS rarely reaches tol 1e-10 within max_iter: one guess per solve keeps its run to minutes.
   if (h == HessianMode::lbfgs) o.max_attempts = 1;
   double iters = 0, solves = 0, n = 0, area = 0;
@@ -121,9 +122,13 @@ void BM_Boundary64_ExactHessian(benchmark::State& st) { boundary64(st, HessianMo
 void BM_Boundary64_NestedJetHessian(benchmark::State& st) {
   boundary64(st, HessianMode::exact, "boundary_nested_jet", HessianEval::nested_jet);
 }
+void BM_Boundary64_AutomaticOrdering(benchmark::State& st) {  // MUMPS' own choice instead of QAMD
+  boundary64(st, HessianMode::exact, "boundary_auto_ordering", HessianEval::chain_rule, 7);
+}
 void BM_Boundary64_Lbfgs(benchmark::State& st) { boundary64(st, HessianMode::lbfgs, "boundary_lbfgs"); }
 BENCHMARK(BM_Boundary64_ExactHessian)->Unit(benchmark::kSecond)->Iterations(1);
 BENCHMARK(BM_Boundary64_NestedJetHessian)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK(BM_Boundary64_AutomaticOrdering)->Unit(benchmark::kSecond)->Iterations(1);
 BENCHMARK(BM_Boundary64_Lbfgs)->Unit(benchmark::kSecond)->Iterations(1);
 
 // Accuracy per second. The truth is the accelerated-limits reachable region of the initial set; its reference
@@ -202,6 +207,7 @@ int main(int argc, char** argv) {
   print_ratio("64-point boundary: L-BFGS / exact Hessian", "boundary_lbfgs", "boundary_exact");
   print_ratio("64-point boundary: nested-Jet / chain-rule Hessian", "boundary_nested_jet", "boundary_exact");
   print_ratio("64-point boundary: default / retained heap", "boundary_default_allocator", "boundary_exact");
+  print_ratio("64-point boundary: automatic / QAMD ordering", "boundary_auto_ordering", "boundary_exact");
   print_ratio("64-point boundary (exact) / 41x41 accel family", "boundary_exact", "family_41");
   std::printf("\nAccuracy per second (reference: the 128-ray OCP boundary, area %.6f):\n", reference_region().area());
   std::printf("%-34s %10s %12s %11s\n", "method", "time [s]", "Hausdorff", "area ratio");

@@ -27,6 +27,11 @@ struct SolverOptions {
   int max_iter = 300;
   double max_cpu_time_s = 30;
   std::string linear_solver = "mumps";  // set explicitly; Debian's Ipopt 3.11 ships MUMPS
+  // MUMPS fill-reducing ordering (Ipopt mumps_pivot_order): 6 = QAMD, made for matrices with quasi-dense
+  // rows. The free stance duration T enters every collocation interval, so its row and column of the KKT
+  // matrix are dense; QAMD needs 14 % fewer instructions per boundary than MUMPS' automatic choice (7)
+  // with the same iterates (callgrind, 16-ray boundary).
+  int mumps_pivot_order = 6;
   int print_level = 0;                  // 0: silent (the banner is suppressed too)
   std::string nlp_scaling = "gradient-based";  // Ipopt nlp_scaling_method
   // Ipopt relaxes variable bounds by bound_relax_factor (1e-8 relative) while iterating and, by default,
