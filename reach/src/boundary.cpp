@@ -64,19 +64,13 @@ BoundaryResult trace_boundary(const Params& p, const BoundaryOptions& o) {
   BoundaryResult r;
   r.refinement.targets = static_cast<int>(o.refine_targets.size());
   r.refinement.tol = o.refine_tol;
-  if (!resolve_start(p, o, r)) return r;
-  const StanceOcp ocp(p, o.xdot, o.y, r.alpha_td, o.ocp);
-  if (!ocp.has_touchdown()) {
-    r.status = "no_touchdown";
-    return r;
-  }
-  const Guess passive{"passive", ocp.passive_guess()};
-  const std::vector<Guess> family = family_guesses(ocp, p, o.ocp.limits);
-
   // 1. Extremes: extent and centre.
-  std::vector<BoundarySolve> records;
-  const std::vector<Attempted> extremes = solve_extremes(ocp, passive, family, o.max_attempts, &records);
-  for (const BoundarySolve& rec : records) account(r, rec);
+  const TraceStart start(p, o, r);
+  if (!start.ok) return r;
+  const StanceOcp& ocp = *start.ocp;
+  const Guess& passive = start.passive;
+  const std::vector<Guess>& family = start.family;
+  const std::vector<Attempted>& extremes = start.extremes;
   std::vector<const Attempted*> good;
   for (const auto& e : extremes)
     if (e.record.ok) good.push_back(&e);

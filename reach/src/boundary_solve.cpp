@@ -99,17 +99,28 @@ void account(BoundaryResult& r, const BoundarySolve& s) {
   r.solves.push_back(s);
 }
 
-bool resolve_start(const Params& p, const BoundaryOptions& o, BoundaryResult& r) {
+TraceStart::TraceStart(const Params& p, const BoundaryOptions& o, BoundaryResult& r) {
   r.alpha_td = o.alpha_td;
-  if (!std::isnan(r.alpha_td)) return true;
-  const NeutralResult n = neutral_touchdown_angle(p, o.xdot, o.y);
-  if (!n.ok) {
-    r.status = "no_neutral_angle";
-    r.warnings.push_back("neutral touchdown angle: " + n.message);
-    return false;
+  if (std::isnan(r.alpha_td)) {
+    const NeutralResult n = neutral_touchdown_angle(p, o.xdot, o.y);
+    if (!n.ok) {
+      r.status = "no_neutral_angle";
+      r.warnings.push_back("neutral touchdown angle: " + n.message);
+      return;
+    }
+    r.alpha_td = n.alpha_td;
   }
-  r.alpha_td = n.alpha_td;
-  return true;
+  ocp = std::make_unique<StanceOcp>(p, o.xdot, o.y, r.alpha_td, o.ocp);
+  if (!ocp->has_touchdown()) {
+    r.status = "no_touchdown";
+    return;
+  }
+  passive = {"passive", ocp->passive_guess()};
+  family = family_guesses(*ocp, p, o.ocp.limits);
+  std::vector<BoundarySolve> records;
+  extremes = solve_extremes(*ocp, passive, family, o.max_attempts, &records);
+  for (const BoundarySolve& rec : records) account(r, rec);
+  ok = true;
 }
 
 std::vector<size_t> distinct_vertices(const std::vector<std::array<double, 3>>& apex, std::array<double, 2> scale) {

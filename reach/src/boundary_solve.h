@@ -2,6 +2,7 @@
 // Shared by the two boundary tracers (boundary.cpp: rays, boundary_sweep.cpp: epsilon-constraint sweep):
 // initial guesses, one optimisation with retries from other guesses, the apex goals and the bookkeeping.
 #include <array>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -43,8 +44,17 @@ ocp::ApexGoal point_goal(double xdot, double y);
 std::vector<Attempted> solve_extremes(const ocp::StanceOcp& ocp, const Guess& passive, const std::vector<Guess>& family,
                                       int max_attempts, std::vector<BoundarySolve>* records);
 
-// Sets r.alpha_td (o.alpha_td, or the neutral angle when NaN); false with r.status set when there is none.
-bool resolve_start(const Params& p, const BoundaryOptions& o, BoundaryResult& r);
+// The common start of both tracers: r.alpha_td (o.alpha_td, or the neutral angle when NaN), the stance OCP,
+// the initial guesses and the four extremes (their solves accounted in r). `ok` is false, with r.status set,
+// when there is no neutral angle or no touchdown.
+struct TraceStart {
+  TraceStart(const Params& p, const BoundaryOptions& o, BoundaryResult& r);
+  bool ok = false;
+  std::unique_ptr<ocp::StanceOcp> ocp;
+  Guess passive;
+  std::vector<Guess> family;
+  std::vector<Attempted> extremes;  // extreme_goal order
+};
 
 // The boundary polygon from verified vertices in boundary order: near-duplicates (an extreme that a ray or
 // sweep line hit exactly) dropped, r.vertices / ray_apex / ray_motions / region / area set, and the sweep-line

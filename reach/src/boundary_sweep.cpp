@@ -30,24 +30,17 @@ BoundaryResult sweep_boundary(const Params& p, const BoundaryOptions& o, int lin
   BoundaryResult r;
   r.trace = "sweep";
   auto stamp = [&] { r.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count(); };
-  if (!resolve_start(p, o, r)) {
-    stamp();
-    return r;
-  }
-  const StanceOcp ocp(p, o.xdot, o.y, r.alpha_td, o.ocp);
-  if (!ocp.has_touchdown()) {
-    r.status = "no_touchdown";
-    stamp();
-    return r;
-  }
-  const Guess passive{"passive", ocp.passive_guess()};
-  const std::vector<Guess> family = family_guesses(ocp, p, o.ocp.limits);
-
   // 1. The speed range: the min- and max-speed extremes (all four are solved, so that a speed extreme
   // stuck in a local optimum is caught by the height extremes' apexes).
-  std::vector<BoundarySolve> records;
-  const std::vector<Attempted> extremes = solve_extremes(ocp, passive, family, o.max_attempts, &records);
-  for (const BoundarySolve& rec : records) account(r, rec);
+  const TraceStart start(p, o, r);
+  if (!start.ok) {
+    stamp();
+    return r;
+  }
+  const StanceOcp& ocp = *start.ocp;
+  const Guess& passive = start.passive;
+  const std::vector<Guess>& family = start.family;
+  const std::vector<Attempted>& extremes = start.extremes;
   const Attempted* ends[2] = {&extremes[2], &extremes[0]};  // min xdot, max xdot
   if (!ends[0]->record.ok || !ends[1]->record.ok) {
     r.status = "infeasible";
