@@ -11,6 +11,9 @@
 // reported with all its attempts, never silently dropped. The region is star-shaped from the centre only if
 // every ray's segment is reachable: optionally each ray is probed at half its radius (a feasibility solve),
 // and a failed probe or a non-simple boundary polygon is reported as a warning.
+//
+// Second method (sweep_boundary below): the epsilon-constraint sweep, min and max apex height per apex speed.
+// docs/ocp.md explains both, the targeted refinement, branch propagation and the cross-check.
 #include <array>
 #include <cmath>
 #include <string>
@@ -145,10 +148,12 @@ std::vector<StepLengthRange> step_length_ranges(const Params& p, const BoundaryO
                                                 std::vector<Point2> targets = {});
 
 nlohmann::json to_json(const BoundarySolve& s);
-// {status, boundary {vertices, area, polygon_status}, center, scale, solves, verification {max_apex_error,
-// max_limit_violation, accepted/failed/retried solves, failed_rays}, refinement {targets, outside_before,
-// outside_after, max_outside_before, max_outside_after, rays, failed_rays, short_rays, extra_solves, rounds,
-// budget_exhausted, tol}, warnings, star_shaped, time_s, iterations}
+// {trace, status, boundary {vertices, area, polygon_status, vertex_order}, center, scale, solves, verification
+// {max_apex_error, max_limit_violation, accepted/failed/retried solves, failed_rays}, refinement {targets,
+// outside_before, outside_after, max_outside_before, max_outside_after, rays, failed_rays, short_rays,
+// propagated, extra_solves, rounds, budget_exhausted, tol}, sweep_lines (sweep only), sweep_check
+// {polygon_lines_cutting_twice_at_xdot, monotone_in_xdot, probed_lines_cutting_twice}, warnings, star_shaped,
+// time_s, iterations}
 nlohmann::json to_json(const BoundaryResult& r);
 nlohmann::json to_json(const StepLengthRange& s);
 
