@@ -39,15 +39,20 @@ double LimitViolation::max() const { return std::max({travel, speed, accel, spri
 
 namespace {
 
+// The body rows d/dt [L, L', alpha, alpha'] of both stance systems, for actuator length La (eqs. 3-4).
+template <class T>
+void body_rhs(const T* z, const T& La, const Params& p, T* zd) {
+  const Vec4<T> d = stance_rhs<T>(Vec4<T>(z[0], z[1], z[2], z[3]), La, p);
+  for (int i = 0; i < 4; ++i) zd[i] = d[i];
+}
+
 // z = [L, L', alpha, alpha', L_a, L_a'], u = L_a''; path output: the spring length.
 struct HopperStance {
   static constexpr int kStates = 6, kControls = 1, kPath = 1;
   Params p;
   template <class T>
   void rhs(const T* z, const T* u, T* zd) const {
-    const Vec4<T> s(z[0], z[1], z[2], z[3]);
-    const Vec4<T> d = stance_rhs<T>(s, z[4], p);
-    for (int i = 0; i < 4; ++i) zd[i] = d[i];
+    body_rhs(z, z[4], p, zd);
     zd[4] = z[5];
     zd[5] = u[0];
   }
@@ -64,9 +69,7 @@ struct HopperStanceDirect {
   Params p;
   template <class T>
   void rhs(const T* z, const T* u, T* zd) const {
-    const Vec4<T> s(z[0], z[1], z[2], z[3]);
-    const Vec4<T> d = stance_rhs<T>(s, u[0], p);
-    for (int i = 0; i < 4; ++i) zd[i] = d[i];
+    body_rhs(z, u[0], p, zd);
   }
   template <class T>
   void path(const T* z, const T* u, T* out) const {

@@ -77,6 +77,15 @@ T scaled(const T& defect, const T& h, int power) {
   return d;
 }
 
+// A defect block's inputs in Mesh::interval_inputs order: z_k, u0, z_k+1, u1, T; h = T / N.
+template <class T, int nx, int nu>
+struct IntervalInputs {
+  const T *zk, *u0, *z1, *u1;
+  T h;
+  IntervalInputs(const T* in, int intervals)
+      : zk(in), u0(in + nx), z1(in + nx + nu), u1(in + 2 * nx + nu), h(in[2 * nx + 2 * nu] / double(intervals)) {}
+};
+
 template <class Sys>
 struct HermiteSimpsonDefect {
   static constexpr int nx = Sys::kStates, nu = Sys::kControls, np = Sys::kPath;
@@ -86,11 +95,9 @@ struct HermiteSimpsonDefect {
   std::array<int, nx> power{};
   template <class T>
   void operator()(const T* in, T* out) const {
-    const T* zk = in;
-    const T* u0 = in + nx;
-    const T* z1 = in + nx + nu;
-    const T* u1 = in + 2 * nx + nu;
-    const T h = in[2 * nx + 2 * nu] / double(intervals);
+    const IntervalInputs<T, nx, nu> x(in, intervals);
+    const T *zk = x.zk, *u0 = x.u0, *z1 = x.z1, *u1 = x.u1;
+    const T h = x.h;
     std::array<T, nx> fk, f1, zc, fc;
     std::array<T, nu> uc;
     sys.rhs(zk, u0, fk.data());
@@ -112,11 +119,9 @@ struct TrapezoidDefect {
   std::array<int, nx> power{};
   template <class T>
   void operator()(const T* in, T* out) const {
-    const T* zk = in;
-    const T* u0 = in + nx;
-    const T* z1 = in + nx + nu;
-    const T* u1 = in + 2 * nx + nu;
-    const T h = in[2 * nx + 2 * nu] / double(intervals);
+    const IntervalInputs<T, nx, nu> x(in, intervals);
+    const T *zk = x.zk, *u0 = x.u0, *z1 = x.z1, *u1 = x.u1;
+    const T h = x.h;
     std::array<T, nx> fk, f1;
     sys.rhs(zk, u0, fk.data());
     sys.rhs(z1, u1, f1.data());
