@@ -29,6 +29,17 @@ foreach(module ocp reach sysid)
     add_subdirectory(${module})
   endif()
 endforeach()
+# Design sweeps (reach/src/sweep*.cpp) read YAML specs and record the version in sweep.json. The MPI engine
+# of `seahop sweep` lives in the command only (cli/CMakeLists.txt), so no library, test or example links MPI.
+if(TARGET seahop_reach)
+  target_link_libraries(seahop_reach PRIVATE yaml-cpp)
+  target_compile_definitions(seahop_reach PRIVATE SEAHOP_VERSION="${PROJECT_VERSION}")
+endif()
+option(SEAHOP_WITH_MPI "Build the MPI engine of 'seahop sweep' when MPI (Open MPI) is found" ON)
+if(SEAHOP_WITH_MPI)
+  set(MPI_CXX_SKIP_MPICXX ON)  # the C API only (no deprecated C++ bindings)
+  find_package(MPI COMPONENTS CXX)
+endif()
 add_subdirectory(cli)
 
 if(SEAHOP_BUILD_EXAMPLES)

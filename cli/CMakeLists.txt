@@ -8,3 +8,9 @@ foreach(lib ocp reach sysid)
     target_link_libraries(seahop PRIVATE seahop_${lib})
   endif()
 endforeach()
+# The MPI engine of `seahop sweep` (cmd_sweep_mpi.cpp): libmpi (C API) in the command only, so no library,
+# test or example carries it, and nothing but the sweep under mpirun/srun initialises MPI.
+if(MPI_CXX_FOUND)
+  target_link_libraries(seahop PRIVATE MPI::MPI_CXX)
+  target_compile_definitions(seahop PRIVATE SEAHOP_HAVE_MPI)
+endif()

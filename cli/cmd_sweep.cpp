@@ -1,0 +1,118 @@
+// `seahop sweep SPEC.yaml --out DIR`: a design sweep over the parameter space on all cores of one machine
+// (threads) or a cluster (mpirun/srun), resumable from its journal.
+#include <unistd.h>
+
+#include <csignal>
+#include <iostream>
+#include <thread>
+
+#include "commands.h"
+#include "common.h"
+#include "seahop/models/errors.h"
+#include "seahop/models/io.h"
+#include "seahop/reach/sweep.h"
+#include "sweep_mpi.h"
+
+namespace seahop::cli {
+namespace {
+
+volatile std::sig_atomic_t g_signal = 0;
+extern "C" void on_signal(int sig) { g_signal = sig; }
+
+bool interrupted() { return g_signal != 0; }
+
+void install_signal_handlers() {
+  struct sigaction sa {};
+  sa.sa_handler = on_signal;
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+}
+
+// Rank 0 or the only process: journal, run, files. `remote` is null for the threads engine.
+int coordinate(const SweepCommandOptions& o, const SweepSpec& spec, const std::vector<SweepDesign>& designs,
+               RemoteWorkers* remote, int threads) {
+  ensure_directory(o.out);
+  SweepJournal journal(o.out, spec, static_cast<int>(designs.size()), o.resume);
+  const int n = static_cast<int>(designs.size());
+  const int already = static_cast<int>(journal.done().size());
+  if (already > 0) std::cerr << "resuming: " << already << " of " << n << " designs in " << journal.path() << "\n";
+  // Tests: SEAHOP_SWEEP_TEST_SIGNAL_AFTER=K sends this process SIGTERM after K designs of this run.
+  int signal_after = -1;
+  if (const char* t = std::getenv("SEAHOP_SWEEP_TEST_SIGNAL_AFTER")) signal_after = std::atoi(t);
+  const bool tty = ::isatty(2);
+  SweepRunOptions run;
+  run.threads = threads;
+  run.interrupted = interrupted;
+  run.on_result = [&](int done, int total, const SweepResult&) {
+    if (tty) std::cerr << "\rdesigns done: " << done << " / " << total << std::flush;
+    if (signal_after >= 0 && done - already == signal_after) std::raise(SIGTERM);
+  };
+  const std::vector<SweepResult> results = run_sweep(spec, designs, journal, run, remote);
+  if (tty) std::cerr << "\n";
+  if (interrupted()) {
+    int done = 0;
+    for (const auto& r : results) done += r.index >= 0;
+    std::cerr << "seahop sweep: interrupted (signal " << g_signal << "): " << done << " of " << n
+              << " designs are in " << journal.path() << "; run again with --resume for the rest\n";
+    std::_Exit(128 + g_signal);  // designs in flight are abandoned, not waited for
+  }
+  // Pictures and sweep.json first, sweep.csv last: a folder with sweep.csv is complete.
+  for (const auto& [name, svg] : sweep_pictures(spec, designs, results)) write_text_file(o.out, name, svg);
+  write_text_file(o.out, "sweep.json", dump_json(sweep_json(spec, designs, results)));
+  write_text_file(o.out, "sweep.csv", sweep_csv(spec, designs, results, o.time_column));
+  int failed = 0;
+  for (const auto& r : results) failed += r.status != "ok";
+  std::cerr << "wrote " << o.out << "/sweep.csv, sweep.json and the pictures: " << n << " designs, " << failed
+            << " with a failed metric (see status)\n";
+  return 0;
+}
+
+void add_sweep_command(CLI::App& app) {
+  auto o = std::make_shared<SweepCommandOptions>();
+  auto* cmd = app.add_subcommand(
+      "sweep",
+      "design sweep: the figures of the analysis commands (neutral angle, passive precompression, family and "
+      "true-boundary areas, deadbeat terrain tolerance, enforced-symmetry feasibility, passive bottoming-out) over a "
+      "grid of parameters, on all cores or under mpirun/srun; resumable. Writes DIR/sweep.csv, sweep.json, "
+      "journal.jsonl and sweep_METRIC.svg (docs/sweep.md)");
+  cmd->add_option("spec", o->spec, "sweep spec (YAML): preset/config/set, apex, alpha_td, vary, combine, metrics, options")
+      ->required();
+  cmd->add_option("--out", o->out, "output folder")->required();
+  cmd->add_option("--threads", o->threads,
+                  "worker threads per process (default: all cores; under MPI the cores of a node shared among its ranks)");
+  cmd->add_flag("--resume", o->resume, "continue the sweep whose journal is in DIR: compute only the missing designs");
+  cmd->add_flag("--no-time{false}", o->time_column,
+                "leave the time_s column out of sweep.csv (then the file is byte-for-byte reproducible across runs and engines)");
+  cmd->add_option("--engine", o->engine, "auto (MPI when started by mpirun/srun, else threads), threads or mpi")
+      ->capture_default_str();
+  cmd->add_option("--worker-timeout", o->worker_timeout_s,
+                  "[mpi] seconds without a heartbeat after which a worker's designs are handed out again")
+      ->capture_default_str();
+  cmd->callback([o] {
+    if (o->engine != "auto" && o->engine != "threads" && o->engine != "mpi")
+      throw InputError("--engine '" + o->engine + "': expected auto, threads or mpi");
+    if (o->threads < 0 || o->threads > 1024) throw InputError("--threads: expected 1..1024");
+    if (!(o->worker_timeout_s > 0)) throw InputError("--worker-timeout: expected seconds > 0");
+    const bool mpi = o->engine == "mpi" || (o->engine == "auto" && launched_by_mpi() && mpi_engine_available());
+    // The spec and every design are checked before MPI starts or anything is written.
+    const SweepSpec spec = load_sweep_spec(o->spec);
+    const std::vector<SweepDesign> designs = sweep_designs(spec);
+    install_signal_handlers();
+    int code = 0;
+    if (mpi) {
+      code = run_sweep_mpi(*o, spec, designs,
+                           [&](RemoteWorkers* remote, int threads) { return coordinate(*o, spec, designs, remote, threads); },
+                           interrupted);
+    } else {
+      const int threads = o->threads > 0 ? o->threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+      code = coordinate(*o, spec, designs, nullptr, threads);
+    }
+    if (code != 0) std::exit(code);
+  });
+}
+
+const bool registered = register_commands(&add_sweep_command);
+
+}  // namespace
+}  // namespace seahop::cli

@@ -1,0 +1,255 @@
+// The MPI engine of `seahop sweep`: rank 0 hands designs out one at a time as workers free up (a design's cost
+// varies by 100x), collects the results and writes every file; each worker computes on its own threads.
+// A worker that stops sending heartbeats (it died, or its node did) loses its designs to the queue.
+#include "sweep_mpi.h"
+
+#include <cstdlib>
+#include <thread>
+
+#ifdef SEAHOP_HAVE_MPI
+#include <dlfcn.h>
+#include <mpi.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <deque>
+#include <map>
+#include <set>
+#endif
+
+#include "seahop/models/errors.h"
+
+namespace seahop::cli {
+
+bool launched_by_mpi() {
+  for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMIX_RANK", "PMI_RANK", "PMI_SIZE"})
+    if (std::getenv(v)) return true;
+  return false;
+}
+
+#ifndef SEAHOP_HAVE_MPI
+
+bool mpi_engine_available() { return false; }
+int run_sweep_mpi(const SweepCommandOptions&, const SweepSpec&, const std::vector<SweepDesign>&,
+                  const std::function<int(RemoteWorkers*, int)>&, const std::function<bool()>&) {
+  throw InputError("--engine mpi: this seahop was built without MPI (install libopenmpi-dev and rebuild)");
+}
+
+#else
+
+bool mpi_engine_available() { return true; }
+
+namespace {
+
+enum Tag { kReady = 1, kAssign = 2, kResult = 3, kHeartbeat = 4, kStop = 5 };
+using Clock = std::chrono::steady_clock;
+
+// Ipopt's sequential MUMPS carries its own MPI stubs: the Fortran mpi_*_ it calls, and C MPI_Init,
+// MPI_Comm_rank, MPI_Finalize, MPI_Wtime that nothing calls. Open MPI's libmpi defines only C names, so MUMPS
+// keeps its stubs; this checks it before MPI starts (a build that also loaded Open MPI's Fortran library would
+// send MUMPS's calls to the real MPI). The sweep calls the PMPI_ names of the four C symbols both define.
+void check_mumps_stubs() {
+  void* ipopt = dlopen("libipopt.so.1", RTLD_NOW | RTLD_NOLOAD);
+  if (!ipopt) return;
+  void* own = dlsym(ipopt, "mpi_comm_rank_");
+  void* global = dlsym(RTLD_DEFAULT, "mpi_comm_rank_");
+  if (own && global && own != global)
+    throw std::runtime_error("this seahop sends MUMPS's sequential MPI stubs (mpi_comm_rank_) to the MPI library: "
+                             "do not link Open MPI's Fortran bindings");
+}
+
+int comm_rank() {
+  int r = 0;
+  PMPI_Comm_rank(MPI_COMM_WORLD, &r);
+  return r;
+}
+
+// Rank 0's view of the other ranks.
+class MpiWorkers : public RemoteWorkers {
+ public:
+  MpiWorkers(int size, double timeout_s) : timeout_s_(timeout_s) {
+    for (int w = 1; w < size; ++w) workers_[w] = Worker{true, Clock::now(), {}};
+  }
+  Event poll() override {
+    if (events_.empty()) receive();
+    if (events_.empty()) check_timeouts();
+    if (events_.empty()) return {};
+    Event e = std::move(events_.front());
+    events_.pop_front();
+    return e;
+  }
+  void assign(int w, int index) override {
+    Worker& k = workers_.at(w);
+    if (!k.alive) {
+      lost(index, w);
+      return;
+    }
+    k.held.insert(index);
+    if (k.held.size() == 1) k.heard = Clock::now();  // the timeout counts from the first design held
+    MPI_Send(&index, 1, MPI_INT, w, kAssign, MPI_COMM_WORLD);
+  }
+  void finish() override {
+    if (finished_) return;
+    finished_ = true;
+    // Every worker, also those declared lost (a slow one is still waiting); non-blocking, since a dead one
+    // never receives.
+    static int zero = 0;
+    for (auto& [w, k] : workers_) {
+      MPI_Request req;
+      MPI_Isend(&zero, 1, MPI_INT, w, kStop, MPI_COMM_WORLD, &req);
+      MPI_Request_free(&req);
+    }
+  }
+  bool any_alive() const override {
+    for (const auto& [w, k] : workers_)
+      if (k.alive) return true;
+    return false;
+  }
+
+ private:
+  struct Worker {
+    bool alive = true;
+    Clock::time_point heard;
+    std::set<int> held;
+  };
+  void lost(int index, int w) {
+    Event e;
+    e.kind = Event::lost;
+    e.worker = w;
+    e.lost_index = index;
+    events_.push_back(std::move(e));
+  }
+  void receive() {
+    for (;;) {
+      int flag = 0;
+      MPI_Status st;
+      MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &st);
+      if (!flag) return;
+      int count = 0;
+      MPI_Get_count(&st, MPI_CHAR, &count);
+      std::string buf(static_cast<size_t>(count), '\0');
+      MPI_Recv(buf.data(), count, MPI_CHAR, st.MPI_SOURCE, st.MPI_TAG, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+      auto it = workers_.find(st.MPI_SOURCE);
+      if (it == workers_.end() || !it->second.alive) continue;  // declared lost: its designs run elsewhere
+      Worker& k = it->second;
+      k.heard = Clock::now();
+      if (st.MPI_TAG == kReady) {
+        int slots = 1;
+        std::memcpy(&slots, buf.data(), std::min<size_t>(sizeof slots, buf.size()));
+        for (int i = 0; i < slots; ++i) events_.push_back(free_slot(st.MPI_SOURCE));
+      } else if (st.MPI_TAG == kResult) {
+        Event e;
+        e.kind = Event::finished;
+        e.worker = st.MPI_SOURCE;
+        e.result = sweep_result_from_json(nlohmann::json::parse(buf));
+        k.held.erase(e.result.index);
+        events_.push_back(std::move(e));
+        events_.push_back(free_slot(st.MPI_SOURCE));
+      }
+      if (!events_.empty()) return;
+    }
+  }
+  Event free_slot(int w) {
+    Event e;
+    e.kind = Event::free_slot;
+    e.worker = w;
+    return e;
+  }
+  void check_timeouts() {
+    const auto now = Clock::now();
+    for (auto& [w, k] : workers_)
+      if (k.alive && !k.held.empty() && std::chrono::duration<double>(now - k.heard).count() > timeout_s_) {
+        k.alive = false;
+        std::fprintf(stderr, "seahop sweep: worker rank %d silent for %.0f s: its %zu design(s) go back to the queue\n",
+                     w, timeout_s_, k.held.size());
+        for (int index : k.held) lost(index, w);
+        k.held.clear();
+      }
+  }
+  double timeout_s_;
+  bool finished_ = false;
+  std::map<int, Worker> workers_;
+  std::deque<Event> events_;
+};
+
+// A worker rank: designs in, results out, a heartbeat every second while it holds designs.
+int work(const SweepSpec& spec, const std::vector<SweepDesign>& designs, int threads, int rank,
+         const std::function<bool()>& interrupted) {
+  SweepWorkerPool pool(spec, designs, threads);
+  // Tests: SEAHOP_SWEEP_TEST_WORKER_EXIT=RANK:INDEX makes that rank die in the middle of that design.
+  if (const char* t = std::getenv("SEAHOP_SWEEP_TEST_WORKER_EXIT")) {
+    int r = -1, i = -1;
+    if (std::sscanf(t, "%d:%d", &r, &i) == 2 && r == rank)
+      pool.on_start([i](int index) {
+        if (index != i) return;
+        std::this_thread::sleep_for(std::chrono::milliseconds(200));
+        std::_Exit(3);
+      });
+  }
+  MPI_Send(&threads, 1, MPI_INT, 0, kReady, MPI_COMM_WORLD);
+  auto beat = Clock::now();
+  for (;;) {
+    if (interrupted()) std::_Exit(128 + 15);
+    int flag = 0;
+    MPI_Status st;
+    MPI_Iprobe(0, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &st);
+    if (flag) {
+      int index = 0;
+      MPI_Recv(&index, 1, MPI_INT, 0, st.MPI_TAG, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+      if (st.MPI_TAG == kStop) break;
+      pool.give(index);
+      continue;
+    }
+    SweepResult r;
+    if (pool.take(&r)) {
+      const std::string line = to_json(r).dump();
+      MPI_Send(line.data(), static_cast<int>(line.size()), MPI_CHAR, 0, kResult, MPI_COMM_WORLD);
+      continue;
+    }
+    if (pool.busy() > 0 && Clock::now() - beat > std::chrono::seconds(1)) {
+      MPI_Send(nullptr, 0, MPI_CHAR, 0, kHeartbeat, MPI_COMM_WORLD);
+      beat = Clock::now();
+    }
+    pool.wait(0.002);  // sleeps: Open MPI's blocking receive would spin a core
+  }
+  return 0;
+}
+
+}  // namespace
+
+int run_sweep_mpi(const SweepCommandOptions& o, const SweepSpec& spec, const std::vector<SweepDesign>& designs,
+                  const std::function<int(RemoteWorkers*, int)>& coordinate, const std::function<bool()>& interrupted) {
+  check_mumps_stubs();
+  int provided = 0;
+  MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided);  // only this thread calls MPI
+  int size = 1;
+  MPI_Comm_size(MPI_COMM_WORLD, &size);
+  const int rank = comm_rank();
+  int threads = o.threads;
+  if (threads <= 0) {  // the node's cores shared among the ranks on it
+    int local = 1;
+    if (const char* l = std::getenv("OMPI_COMM_WORLD_LOCAL_SIZE")) local = std::max(1, std::atoi(l));
+    threads = std::max(1, static_cast<int>(std::thread::hardware_concurrency()) / local);
+  }
+  int code = 0;
+  if (rank != 0) {
+    code = work(spec, designs, threads, rank, interrupted);
+  } else {
+    MpiWorkers remote(size, o.worker_timeout_s);
+    try {
+      code = coordinate(&remote, threads);
+    } catch (...) {
+      remote.finish();  // the workers must not wait for designs that never come
+      PMPI_Finalize();
+      throw;
+    }
+  }
+  PMPI_Finalize();
+  return code;
+}
+
+#endif
+
+}  // namespace seahop::cli

@@ -1,0 +1,34 @@
+#pragma once
+// The MPI engine of `seahop sweep` (cmd_sweep_mpi.cpp, built when MPI is found). MPI is initialised only
+// here, and only when the process was started by an MPI launcher (mpirun, srun), so every other command and
+// a plain `seahop sweep` never touch MPI.
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "seahop/reach/sweep.h"
+
+namespace seahop::cli {
+
+struct SweepCommandOptions {
+  std::string spec, out;
+  int threads = 0;            // 0: all cores (shared by the ranks on one node)
+  bool resume = false;
+  bool time_column = true;
+  std::string engine = "auto";
+  double worker_timeout_s = 30;
+};
+
+// Started by mpirun/srun (Open MPI, PMIx or PMI environment variables)?
+bool launched_by_mpi();
+// Is the MPI engine built in?
+bool mpi_engine_available();
+
+// Runs the sweep on MPI: rank 0 coordinates (and computes on `threads` threads of its own) through
+// `coordinate(remote, threads)` (the threads engine's code with the other ranks as remote workers); the other
+// ranks are workers of `threads` threads each. Returns the process exit code.
+int run_sweep_mpi(const SweepCommandOptions& o, const SweepSpec& spec, const std::vector<SweepDesign>& designs,
+                  const std::function<int(RemoteWorkers* remote, int threads)>& coordinate,
+                  const std::function<bool()>& interrupted);
+
+}  // namespace seahop::cli
