@@ -43,6 +43,7 @@ int coordinate(const SweepCommandOptions& o, const SweepSpec& spec, const std::v
   const bool tty = ::isatty(2);
   SweepRunOptions run;
   run.threads = threads;
+  run.on_start = test_worker_exit(0);
   run.interrupted = interrupted;
   run.on_result = [&](int done, int total, const SweepResult&) {
     if (tty) std::cerr << "\rdesigns done: " << done << " / " << total << std::flush;

@@ -3,7 +3,11 @@
 // A worker that stops sending heartbeats (it died, or its node did) loses its designs to the queue.
 #include "sweep_mpi.h"
 
+#include <atomic>
+#include <chrono>
+#include <cstdio>
 #include <cstdlib>
+#include <memory>
 #include <thread>
 
 #ifdef SEAHOP_HAVE_MPI
@@ -27,6 +31,18 @@ bool launched_by_mpi() {
   for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMIX_RANK", "PMI_RANK", "PMI_SIZE"})
     if (std::getenv(v)) return true;
   return false;
+}
+
+std::function<void(int, int)> test_worker_exit(int rank) {
+  const char* t = std::getenv("SEAHOP_SWEEP_TEST_WORKER_EXIT");
+  int r = -1, i = -1;
+  if (!t || std::sscanf(t, "%d:%d", &r, &i) != 2 || r != rank) return {};
+  auto first = std::make_shared<std::atomic<bool>>(true);
+  return [i, first](int index, int attempt) {
+    if ((i >= 0 && index != i) || (i < 0 && !first->exchange(false)) || attempt > 0) return;
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));  // mid-design
+    std::_Exit(3);
+  };
 }
 
 #ifndef SEAHOP_HAVE_MPI
@@ -178,16 +194,7 @@ class MpiWorkers : public RemoteWorkers {
 int work(const SweepSpec& spec, const std::vector<SweepDesign>& designs, int threads, int rank,
          const std::function<bool()>& interrupted) {
   SweepWorkerPool pool(spec, designs, threads);
-  // Tests: SEAHOP_SWEEP_TEST_WORKER_EXIT=RANK:INDEX makes that rank die in the middle of that design.
-  if (const char* t = std::getenv("SEAHOP_SWEEP_TEST_WORKER_EXIT")) {
-    int r = -1, i = -1;
-    if (std::sscanf(t, "%d:%d", &r, &i) == 2 && r == rank)
-      pool.on_start([i](int index) {
-        if (index != i) return;
-        std::this_thread::sleep_for(std::chrono::milliseconds(200));
-        std::_Exit(3);
-      });
-  }
+  pool.on_start(test_worker_exit(rank));
   MPI_Send(&threads, 1, MPI_INT, 0, kReady, MPI_COMM_WORLD);
   auto beat = Clock::now();
   for (;;) {

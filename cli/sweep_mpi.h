@@ -19,6 +19,10 @@ struct SweepCommandOptions {
   double worker_timeout_s = 30;
 };
 
+// Tests: SEAHOP_SWEEP_TEST_WORKER_EXIT=RANK:INDEX makes a worker of that rank (0: the local workers of the
+// threads engine or of rank 0) die in the middle of that design (-1: of its first design), the first time it is tried. Empty otherwise.
+std::function<void(int index, int attempt)> test_worker_exit(int rank);
+
 // Started by mpirun/srun (Open MPI, PMIx or PMI environment variables)?
 bool launched_by_mpi();
 // Is the MPI engine built in?

@@ -298,6 +298,7 @@ class OcpAreaMetric : public MetricBase {
     if (trace_ == "both") set(r, 1, sweep.area);
     return r;
   }
+  bool thread_safe() const override { return false; }
 
  private:
   // The sampled classes whose motions satisfy the limits (as the command's inclusion check).
@@ -359,6 +360,7 @@ class DeadbeatMetric : public MetricBase {
     set(r, 1, t.dh_max);
     return r;
   }
+  bool thread_safe() const override { return motion_ != "ocp"; }
 
  private:
   std::string motion_;

@@ -1,8 +1,15 @@
 // Running a sweep: the journal (one fsynced JSON line per finished design), the worker threads, and the
 // coordinator that hands designs out one at a time to whichever worker is free, local or remote.
 #include <fcntl.h>
+#include <poll.h>
+#include <sys/prctl.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
 #include <unistd.h>
+
+#include <algorithm>
+#include <csignal>
+#include <map>
 
 #include <atomic>
 #include <charconv>
@@ -131,20 +138,38 @@ void SweepJournal::append(const SweepResult& r) {
     throw std::runtime_error(path_ + ": cannot append to the journal");
 }
 
+// The workers of one process: threads, or (when a metric calls code that is not thread-safe: Ipopt's
+// sequential MUMPS keeps its load-balancing state in globals) child processes, one design at a time each,
+// fed by pipes. The children are forked at the first design, so they inherit the spec and the designs.
 struct SweepWorkerPool::Impl {
   const SweepSpec& spec;
   const std::vector<SweepDesign>& designs;
-  std::mutex mu;
+  const int workers;
+  const bool processes;
+  std::function<void(int, int)> on_start;
+  // Threads.
+  mutable std::mutex mu;
   std::condition_variable work_cv, done_cv;
   std::deque<int> todo;
   std::deque<SweepResult> finished;
   int busy = 0;
   bool stop = false;
   std::vector<std::thread> threads;
-  std::function<void(int)> on_start;
+  // Processes.
+  struct Child {
+    pid_t pid = -1;
+    int to = -1, from = -1;  // pipe ends: indices to the child, result lines from it
+    int index = -1;          // the design it holds, -1 when idle
+    std::string buf;
+  };
+  std::vector<Child> children;
+  std::map<int, int> deaths_of;  // design -> workers it killed
 
-  Impl(const SweepSpec& s, const std::vector<SweepDesign>& d) : spec(s), designs(d) {}
-  void loop() {
+  Impl(const SweepSpec& s, const std::vector<SweepDesign>& d, int n)
+      : spec(s), designs(d), workers(n), processes(std::any_of(s.metrics.begin(), s.metrics.end(),
+                                                               [](const auto& m) { return !m->thread_safe(); })) {}
+
+  void thread_loop() {
     for (;;) {
       int index;
       {
@@ -154,7 +179,7 @@ struct SweepWorkerPool::Impl {
         index = todo.front();
         todo.pop_front();
       }
-      if (on_start) on_start(index);
+      if (on_start) on_start(index, 0);
       SweepResult r = evaluate_design(spec, designs[index]);
       {
         std::lock_guard<std::mutex> lock(mu);
@@ -163,15 +188,138 @@ struct SweepWorkerPool::Impl {
       done_cv.notify_all();
     }
   }
+
+  [[noreturn]] void child_loop(int in, int out) {
+    std::signal(SIGINT, SIG_DFL);
+    std::signal(SIGTERM, SIG_DFL);
+    ::prctl(PR_SET_PDEATHSIG, SIGKILL);  // never outlive the coordinator
+    for (;;) {
+      int index = -1;
+      if (::read(in, &index, sizeof index) != static_cast<ssize_t>(sizeof index)) std::_Exit(0);
+      if (on_start) on_start(index, deaths_of.count(index) ? deaths_of.at(index) : 0);
+      const std::string line = to_json(evaluate_design(spec, designs[index])).dump() + "\n";
+      size_t off = 0;
+      while (off < line.size()) {
+        const ssize_t w = ::write(out, line.data() + off, line.size() - off);
+        if (w <= 0) std::_Exit(1);
+        off += static_cast<size_t>(w);
+      }
+    }
+  }
+
+  void spawn(Child& c) {
+    int to[2], from[2];
+    if (::pipe(to) != 0 || ::pipe(from) != 0) throw std::runtime_error("sweep: cannot create worker pipes");
+    const pid_t pid = ::fork();
+    if (pid < 0) throw std::runtime_error("sweep: cannot fork a worker process");
+    if (pid == 0) {
+      ::close(to[1]);
+      ::close(from[0]);
+      for (const Child& o : children)
+        if (&o != &c && o.pid > 0) ::close(o.to), ::close(o.from);
+      child_loop(to[0], from[1]);
+    }
+    ::close(to[0]);
+    ::close(from[1]);
+    c.pid = pid;
+    c.to = to[1];
+    c.from = from[0];
+    c.index = -1;
+    c.buf.clear();
+  }
+
+  // Reads what the children wrote (waiting at most `seconds`); a child that died is replaced and its design
+  // handed to the replacement (or, after two deaths, given a status).
+  void pump(double seconds) {
+    std::vector<pollfd> fds;
+    for (const Child& c : children)
+      if (c.index >= 0) fds.push_back({c.from, POLLIN, 0});
+    if (fds.empty()) {
+      if (seconds > 0) std::this_thread::sleep_for(std::chrono::duration<double>(seconds));
+      return;
+    }
+    if (::poll(fds.data(), fds.size(), static_cast<int>(seconds * 1000)) <= 0) return;
+    for (Child& c : children) {
+      if (c.index < 0) continue;
+      const auto it = std::find_if(fds.begin(), fds.end(), [&](const pollfd& f) { return f.fd == c.from; });
+      if (it == fds.end() || !(it->revents & (POLLIN | POLLHUP | POLLERR))) continue;
+      char chunk[65536];
+      const ssize_t n = ::read(c.from, chunk, sizeof chunk);
+      if (n > 0) {
+        c.buf.append(chunk, static_cast<size_t>(n));
+        const size_t nl = c.buf.find('\n');
+        if (nl != std::string::npos) {
+          finished.push_back(sweep_result_from_json(nlohmann::json::parse(c.buf.substr(0, nl))));
+          c.buf.erase(0, nl + 1);
+          c.index = -1;
+        }
+        continue;
+      }
+      // EOF: the worker died in the middle of a design.
+      const int index = c.index;
+      ::close(c.to);
+      ::close(c.from);
+      int status = 0;
+      ::waitpid(c.pid, &status, 0);
+      std::fprintf(stderr, "seahop sweep: worker process %d died during design %d; %s\n", static_cast<int>(c.pid),
+                   index, deaths_of.count(index) ? "giving it up" : "running it again");
+      const int deaths = ++deaths_of[index];  // before the fork: the new child sees it (attempt number)
+      spawn(c);
+      if (deaths >= 2) {
+        finished.push_back(died(index));
+      } else {
+        c.index = index;
+        send(c, index);
+      }
+    }
+  }
+
+  SweepResult died(int index) const {
+    SweepResult r;
+    r.index = index;
+    for (const auto& m : spec.metrics) {
+      MetricResult x{m->name(), "worker_died", m->columns(), nlohmann::json::array()};
+      for (size_t i = 0; i < x.columns.size(); ++i) x.values.push_back(nullptr);
+      r.metrics.push_back(std::move(x));
+      r.status += (r.status.empty() ? "" : ";") + m->name() + ":worker_died";
+    }
+    return r;
+  }
+
+  void send(Child& c, int index) {
+    if (::write(c.to, &index, sizeof index) != static_cast<ssize_t>(sizeof index))
+      throw std::runtime_error("sweep: cannot reach a worker process");
+  }
+
+  void give_process(int index) {
+    if (children.empty()) {
+      children.resize(workers);
+      for (Child& c : children) spawn(c);
+    }
+    for (Child& c : children)
+      if (c.index < 0) {
+        c.index = index;
+        send(c, index);
+        return;
+      }
+    throw std::logic_error("sweep: more designs given than workers");
+  }
 };
 
 SweepWorkerPool::SweepWorkerPool(const SweepSpec& spec, const std::vector<SweepDesign>& designs, int threads)
-    : impl_(new Impl(spec, designs)) {
+    : impl_(new Impl(spec, designs, threads)) {
+  if (impl_->processes) return;
   Impl* im = impl_.get();  // not `this`: abandoned threads outlive the pool object
-  for (int i = 0; i < threads; ++i) impl_->threads.emplace_back([im] { im->loop(); });
+  for (int i = 0; i < threads; ++i) impl_->threads.emplace_back([im] { im->thread_loop(); });
 }
 
 SweepWorkerPool::~SweepWorkerPool() {
+  for (auto& c : impl_->children) {
+    ::close(c.to);  // EOF: an idle child exits
+    ::close(c.from);
+    if (abandon_ || c.index >= 0) ::kill(c.pid, SIGKILL);
+    ::waitpid(c.pid, nullptr, 0);
+  }
   {
     std::lock_guard<std::mutex> lock(impl_->mu);
     impl_->stop = true;
@@ -185,7 +333,14 @@ SweepWorkerPool::~SweepWorkerPool() {
   if (abandon_) impl_.release();  // the detached threads may still use it until the process exits
 }
 
+bool SweepWorkerPool::uses_processes() const { return impl_->processes; }
+
 void SweepWorkerPool::give(int index) {
+  if (impl_->processes) {
+    impl_->give_process(index);
+    ++impl_->busy;
+    return;
+  }
   {
     std::lock_guard<std::mutex> lock(impl_->mu);
     impl_->todo.push_back(index);
@@ -195,6 +350,7 @@ void SweepWorkerPool::give(int index) {
 }
 
 bool SweepWorkerPool::take(SweepResult* r) {
+  if (impl_->processes) impl_->pump(0);
   std::lock_guard<std::mutex> lock(impl_->mu);
   if (impl_->finished.empty()) return false;
   *r = std::move(impl_->finished.front());
@@ -209,11 +365,15 @@ int SweepWorkerPool::busy() const {
 }
 
 void SweepWorkerPool::wait(double seconds) {
+  if (impl_->processes) {
+    if (impl_->finished.empty()) impl_->pump(seconds);
+    return;
+  }
   std::unique_lock<std::mutex> lock(impl_->mu);
   impl_->done_cv.wait_for(lock, std::chrono::duration<double>(seconds), [&] { return !impl_->finished.empty(); });
 }
 
-void SweepWorkerPool::on_start(std::function<void(int)> f) { impl_->on_start = std::move(f); }
+void SweepWorkerPool::on_start(std::function<void(int, int)> f) { impl_->on_start = std::move(f); }
 
 std::vector<SweepResult> run_sweep(const SweepSpec& spec, const std::vector<SweepDesign>& designs,
                                    SweepJournal& journal, const SweepRunOptions& opt, RemoteWorkers* remote) {
@@ -229,6 +389,7 @@ std::vector<SweepResult> run_sweep(const SweepSpec& spec, const std::vector<Swee
     if (results[i].index < 0) pending.push_back(i);
 
   SweepWorkerPool local(spec, designs, opt.threads);
+  if (opt.on_start) local.on_start(opt.on_start);
   std::deque<int> free_remote;  // one entry per free remote slot (worker id)
   auto record = [&](SweepResult&& r) {
     if (r.index < 0 || r.index >= n || results[r.index].index >= 0) return;  // a late duplicate of a re-run design

@@ -84,6 +84,9 @@ class SweepMetric {
   // Rejects a design the options do not fit (InputError naming the option's line), before any work.
   virtual void check(const SweepDesign& d) const;
   virtual MetricResult evaluate(const SweepDesign& d) const = 0;
+  // False for metrics that solve OCPs: Ipopt's sequential MUMPS keeps global state, so designs of a sweep
+  // with such a metric run in worker processes instead of threads.
+  virtual bool thread_safe() const { return true; }
 };
 
 // The metric names, and one metric from its name and options (a YAML mapping read into JSON, with the spec
@@ -159,6 +162,7 @@ struct SweepRunOptions {
   int threads = 1;                    // local worker threads
   std::function<bool()> interrupted;  // polled; true: stop handing out, return (journal kept)
   std::function<void(int done, int total, const SweepResult&)> on_result;  // after each journal line
+  std::function<void(int index, int attempt)> on_start;  // SweepWorkerPool::on_start of the local workers
 };
 
 // Runs every design not yet in the journal; returns the results in design order (entries of designs not run,
@@ -167,8 +171,10 @@ std::vector<SweepResult> run_sweep(const SweepSpec& spec, const std::vector<Swee
                                    SweepJournal& journal, const SweepRunOptions& opt,
                                    RemoteWorkers* remote = nullptr);
 
-// The compute side of a remote worker: evaluates designs on `threads` threads as they are given
-// (give(index)), and hands back finished results (take(), non-blocking).
+// The workers of one process: evaluates designs on `threads` threads (or, when a metric is not thread-safe,
+// as many child processes) as they are given (give(index)), and hands back finished results (take(),
+// non-blocking). A child process that dies mid-design is replaced and the design run again; a design that
+// kills two workers gets the status worker_died.
 class SweepWorkerPool {
  public:
   SweepWorkerPool(const SweepSpec& spec, const std::vector<SweepDesign>& designs, int threads);
@@ -177,11 +183,13 @@ class SweepWorkerPool {
   bool take(SweepResult* r);  // false if none is ready
   int busy() const;           // designs given and not yet taken
   void wait(double seconds);  // until a result is ready, at most this long
-  // Called on the worker thread as a design starts (the tests' hook for a worker dying mid-design).
-  void on_start(std::function<void(int)> f);
+  // Called on the worker as a design starts, with the number of workers that died on it before (the tests'
+  // hook for a worker dying mid-design). Set it before the first give().
+  void on_start(std::function<void(int index, int attempt)> f);
   // Interrupted: the destructor leaves designs in flight running (detached) instead of waiting for them;
   // the process is about to exit.
   void abandon() { abandon_ = true; }
+  bool uses_processes() const;
 
  private:
   struct Impl;
