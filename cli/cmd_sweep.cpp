@@ -95,7 +95,10 @@ void add_sweep_command(CLI::App& app) {
       throw InputError("--engine '" + o->engine + "': expected auto, threads or mpi");
     if (o->threads < 0 || o->threads > 1024) throw InputError("--threads: expected 1..1024");
     if (!(o->worker_timeout_s > 0)) throw InputError("--worker-timeout: expected seconds > 0");
-    const bool mpi = o->engine == "mpi" || (o->engine == "auto" && launched_by_mpi() && mpi_engine_available());
+    if (o->engine != "threads" && launched_by_mpi() && !mpi_engine_available())
+      throw InputError("started by an MPI launcher, but this seahop was built without MPI (install libopenmpi-dev and "
+                       "rebuild, or pass --engine threads)");
+    const bool mpi = o->engine == "mpi" || (o->engine == "auto" && launched_by_mpi());
     // The spec and every design are checked before MPI starts or anything is written.
     const SweepSpec spec = load_sweep_spec(o->spec);
     const std::vector<SweepDesign> designs = sweep_designs(spec);

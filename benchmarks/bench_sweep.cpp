@@ -1,0 +1,88 @@
+// Design sweeps: designs per second of `seahop sweep` on 1 and 2 threads and on `mpirun -n 2`, for a
+// sampled-metric sweep (sampled families, neutral angle, passive precompression) and an OCP-metric sweep (true
+// boundaries: worker processes, since MUMPS is not thread-safe). Every engine runs the same seahop binary as a
+// child process, so start-up costs are alike. Goal: 2 workers at least 1.8x one, MPI within 10 % of threads.
+// Ratios at the end: threads1 / threads2 is the speed-up on two workers (efficiency = speed-up / 2), mpi2 /
+// threads2 the cost of MPI against threads on one machine.
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <fstream>
+#include <string>
+
+#include "ratio_reporter.h"
+
+namespace {
+
+std::string seahop_binary() {
+  if (const char* b = std::getenv("SEAHOP_BIN")) return b;
+  char buf[4096];
+  const ssize_t n = ::readlink("/proc/self/exe", buf, sizeof buf - 1);
+  std::string self(buf, n > 0 ? static_cast<size_t>(n) : 0);
+  return self.substr(0, self.rfind('/')) + "/../cli/seahop";  // build/benchmarks -> build/cli
+}
+
+const char* const kSampled = R"(preset: initial
+vary:
+  k: [1500, 1833, 2167, 2500]
+  precompression: {from: 0.0, to: 0.06, steps: 4}
+metrics: [neutral_alpha_td, min_precompression_passive, family_area]
+options:
+  family_area: {grid: 15x15}
+)";
+
+// Six designs whose boundaries cost different amounts (the actuator speed changes the region's size).
+const char* const kOcp = R"(preset: initial
+vary:
+  v_max: {from: 0.3, to: 1.2, steps: 6, scale: log}
+metrics: [ocp_area]
+options:
+  ocp_area: {points: 8, intervals: 12, trace: rays, refine: off, probe: off}
+)";
+
+int designs_of(const std::string& name) { return name == "sampled" ? 16 : 6; }
+
+void sweep(benchmark::State& state, const std::string& name, const std::string& launcher, int threads) {
+  const std::string dir = "/tmp/seahop_bench_sweep_" + std::to_string(::getpid()) + "_" + name;
+  std::system(("mkdir -p " + dir).c_str());
+  std::ofstream(dir + "/spec.yaml") << (name == "sampled" ? kSampled : kOcp);
+  const std::string cmd = launcher + seahop_binary() + " sweep " + dir + "/spec.yaml --out " + dir + "/out --threads " +
+                          std::to_string(threads) + " >" + dir + "/log 2>&1";
+  for (auto _ : state) {
+    std::system(("rm -rf " + dir + "/out").c_str());
+    const auto t0 = std::chrono::steady_clock::now();
+    const int rc = std::system(cmd.c_str());
+    state.SetIterationTime(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    if (rc != 0) state.SkipWithError(("failed: " + cmd).c_str());
+  }
+  state.counters["designs_per_s"] = benchmark::Counter(designs_of(name), benchmark::Counter::kIsIterationInvariantRate);
+}
+
+const std::string kMpirun = [] {
+  setenv("OMPI_ALLOW_RUN_AS_ROOT", "1", 1);  // containers often run as root
+  setenv("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1", 1);
+  return std::string("mpirun -n 2 --oversubscribe ");
+}();
+
+void BM_sweep_sampled_threads1(benchmark::State& s) { sweep(s, "sampled", "", 1); }
+void BM_sweep_sampled_threads2(benchmark::State& s) { sweep(s, "sampled", "", 2); }
+void BM_sweep_sampled_mpi2(benchmark::State& s) { sweep(s, "sampled", kMpirun, 1); }
+void BM_sweep_ocp_threads1(benchmark::State& s) { sweep(s, "ocp", "", 1); }
+void BM_sweep_ocp_threads2(benchmark::State& s) { sweep(s, "ocp", "", 2); }
+void BM_sweep_ocp_mpi2(benchmark::State& s) { sweep(s, "ocp", kMpirun, 1); }
+
+#define SWEEP_BENCH(fn) BENCHMARK(fn)->Unit(benchmark::kSecond)->UseManualTime()->Iterations(2)
+SWEEP_BENCH(BM_sweep_sampled_threads1);
+SWEEP_BENCH(BM_sweep_sampled_threads2);
+SWEEP_BENCH(BM_sweep_sampled_mpi2);
+SWEEP_BENCH(BM_sweep_ocp_threads1);
+SWEEP_BENCH(BM_sweep_ocp_threads2);
+SWEEP_BENCH(BM_sweep_ocp_mpi2);
+
+}  // namespace
+
+SEAHOP_BENCHMARK_MAIN_WITH_RATIOS({{"BM_sweep_sampled_threads1/iterations:2/manual_time", "BM_sweep_sampled_threads2/iterations:2/manual_time"},
+                                   {"BM_sweep_sampled_mpi2/iterations:2/manual_time", "BM_sweep_sampled_threads2/iterations:2/manual_time"},
+                                   {"BM_sweep_ocp_threads1/iterations:2/manual_time", "BM_sweep_ocp_threads2/iterations:2/manual_time"},
+                                   {"BM_sweep_ocp_mpi2/iterations:2/manual_time", "BM_sweep_ocp_threads2/iterations:2/manual_time"}})
