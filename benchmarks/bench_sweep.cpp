@@ -25,23 +25,23 @@ std::string seahop_binary() {
 
 const char* const kSampled = R"(preset: initial
 vary:
-  k: [1500, 1833, 2167, 2500]
-  precompression: {from: 0.0, to: 0.06, steps: 4}
+  k: {from: 1500, to: 2500, steps: 6}
+  precompression: {from: 0.0, to: 0.06, steps: 6}
 metrics: [neutral_alpha_td, min_precompression_passive, family_area]
 options:
   family_area: {grid: 15x15}
 )";
 
-// Six designs whose boundaries cost different amounts (the actuator speed changes the region's size).
+// Eight designs whose boundaries cost different amounts (the actuator speed changes the region's size).
 const char* const kOcp = R"(preset: initial
 vary:
-  v_max: {from: 0.3, to: 1.2, steps: 6, scale: log}
+  v_max: {from: 0.3, to: 1.2, steps: 8, scale: log}
 metrics: [ocp_area]
 options:
   ocp_area: {points: 8, intervals: 12, trace: rays, refine: off, probe: off}
 )";
 
-int designs_of(const std::string& name) { return name == "sampled" ? 16 : 6; }
+int designs_of(const std::string& name) { return name == "sampled" ? 36 : 8; }
 
 void sweep(benchmark::State& state, const std::string& name, const std::string& launcher, int threads) {
   const std::string dir = "/tmp/seahop_bench_sweep_" + std::to_string(::getpid()) + "_" + name;

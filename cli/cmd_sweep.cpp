@@ -79,18 +79,22 @@ void add_sweep_command(CLI::App& app) {
       "journal.jsonl and sweep_METRIC.svg (docs/sweep.md)");
   cmd->add_option("spec", o->spec, "sweep spec (YAML): preset/config/set, apex, alpha_td, vary, combine, metrics, options")
       ->required();
-  cmd->add_option("--out", o->out, "output folder")->required();
+  cmd->add_option("--out", o->out, "output folder (required unless --dry-run)");
   cmd->add_option("--threads", o->threads,
                   "worker threads per process (default: all cores; under MPI the cores of a node shared among its ranks)");
   cmd->add_flag("--resume", o->resume, "continue the sweep whose journal is in DIR: compute only the missing designs");
-  cmd->add_flag("--no-time{false}", o->time_column,
+  auto no_time = std::make_shared<bool>(false);
+  cmd->add_flag("--no-time", *no_time,
                 "leave the time_s column out of sweep.csv (then the file is byte-for-byte reproducible across runs and engines)");
+  auto dry_run = std::make_shared<bool>(false);
+  cmd->add_flag("--dry-run", *dry_run, "check the spec and every design, print the designs and columns, compute nothing");
   cmd->add_option("--engine", o->engine, "auto (MPI when started by mpirun/srun, else threads), threads or mpi")
       ->capture_default_str();
   cmd->add_option("--worker-timeout", o->worker_timeout_s,
                   "[mpi] seconds without a heartbeat after which a worker's designs are handed out again")
       ->capture_default_str();
-  cmd->callback([o] {
+  cmd->callback([o, no_time, dry_run] {
+    o->time_column = !*no_time;
     if (o->engine != "auto" && o->engine != "threads" && o->engine != "mpi")
       throw InputError("--engine '" + o->engine + "': expected auto, threads or mpi");
     if (o->threads < 0 || o->threads > 1024) throw InputError("--threads: expected 1..1024");
@@ -102,6 +106,18 @@ void add_sweep_command(CLI::App& app) {
     // The spec and every design are checked before MPI starts or anything is written.
     const SweepSpec spec = load_sweep_spec(o->spec);
     const std::vector<SweepDesign> designs = sweep_designs(spec);
+    if (*dry_run) {
+      std::cout << "spec " << o->spec << ": " << designs.size() << " designs (" << (spec.zip ? "zip" : "product")
+                << " of";
+      for (const auto& a : spec.axes) std::cout << " " << a.key << "[" << a.values.size() << "]";
+      std::cout << ")\ncolumns:";
+      for (const auto& a : spec.axes) std::cout << " " << a.key;
+      for (const auto& m : spec.metrics)
+        for (const auto& c : m->columns()) std::cout << " " << c;
+      std::cout << " status" << (o->time_column ? " time_s" : "") << "\n";
+      return;
+    }
+    if (o->out.empty()) throw InputError("--out DIR is required");
     install_signal_handlers();
     int code = 0;
     if (mpi) {

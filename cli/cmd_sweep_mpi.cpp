@@ -60,6 +60,7 @@ bool mpi_engine_available() { return true; }
 namespace {
 
 enum Tag { kReady = 1, kAssign = 2, kResult = 3, kHeartbeat = 4, kStop = 5 };
+constexpr int kSkipFinalize = -1;  // work(): end without MPI_Finalize (a peer died)
 using Clock = std::chrono::steady_clock;
 
 // Ipopt's sequential MUMPS carries its own MPI stubs: the Fortran mpi_*_ it calls, and C MPI_Init,
@@ -111,12 +112,20 @@ class MpiWorkers : public RemoteWorkers {
     finished_ = true;
     // Every worker, also those declared lost (a slow one is still waiting); non-blocking, since a dead one
     // never receives.
-    static int zero = 0;
+    // The payload says whether a worker was lost: then MPI_Finalize would wait for it forever, so every rank
+    // ends without it (Open MPI's --enable-recovery lets such a job end with status 0).
+    static int lost;
+    lost = lost_any() ? 1 : 0;
     for (auto& [w, k] : workers_) {
       MPI_Request req;
-      MPI_Isend(&zero, 1, MPI_INT, w, kStop, MPI_COMM_WORLD, &req);
+      MPI_Isend(&lost, 1, MPI_INT, w, kStop, MPI_COMM_WORLD, &req);
       MPI_Request_free(&req);
     }
+  }
+  bool lost_any() const {
+    for (const auto& [w, k] : workers_)
+      if (!k.alive) return true;
+    return false;
   }
   bool any_alive() const override {
     for (const auto& [w, k] : workers_)
@@ -205,7 +214,7 @@ int work(const SweepSpec& spec, const std::vector<SweepDesign>& designs, int thr
     if (flag) {
       int index = 0;
       MPI_Recv(&index, 1, MPI_INT, 0, st.MPI_TAG, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
-      if (st.MPI_TAG == kStop) break;
+      if (st.MPI_TAG == kStop) return index ? kSkipFinalize : 0;  // index: a worker was lost
       pool.give(index);
       continue;
     }
@@ -240,19 +249,28 @@ int run_sweep_mpi(const SweepCommandOptions& o, const SweepSpec& spec, const std
     if (const char* l = std::getenv("OMPI_COMM_WORLD_LOCAL_SIZE")) local = std::max(1, std::atoi(l));
     threads = std::max(1, static_cast<int>(std::thread::hardware_concurrency()) / local);
   }
-  int code = 0;
+  auto end_without_finalize = [](int code) {
+    std::fflush(stdout);
+    std::fflush(stderr);
+    std::_Exit(code);
+  };
   if (rank != 0) {
-    code = work(spec, designs, threads, rank, interrupted);
-  } else {
-    MpiWorkers remote(size, o.worker_timeout_s);
-    try {
-      code = coordinate(&remote, threads);
-    } catch (...) {
-      remote.finish();  // the workers must not wait for designs that never come
-      PMPI_Finalize();
-      throw;
-    }
+    const int code = work(spec, designs, threads, rank, interrupted);
+    if (code == kSkipFinalize) end_without_finalize(0);
+    PMPI_Finalize();
+    return code;
   }
+  MpiWorkers remote(size, o.worker_timeout_s);
+  int code = 0;
+  try {
+    code = coordinate(&remote, threads);
+  } catch (...) {
+    remote.finish();  // the workers must not wait for designs that never come
+    if (remote.lost_any()) throw;  // (the exception ends the process without MPI_Finalize)
+    PMPI_Finalize();
+    throw;
+  }
+  if (remote.lost_any()) end_without_finalize(code);
   PMPI_Finalize();
   return code;
 }

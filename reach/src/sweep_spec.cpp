@@ -219,7 +219,8 @@ SweepSpec load_sweep_spec(const std::string& path) {
   try {
     validate(s.base, "parameters");
   } catch (const InputError& e) {
-    throw InputError(r.at(root["set"] ? root["set"] : root, "set") + ": " + e.what());
+    const char* last = root["set"] ? "set" : root["config"] ? "config" : "preset";  // what made them
+    throw InputError((root[last] ? r.at(root[last], last) : path + ": preset") + ": " + e.what());
   }
 
   if (const YAML::Node a = root["apex"]) {
@@ -304,8 +305,13 @@ SweepSpec load_sweep_spec(const std::string& path) {
       if (!names.count(kv.first.Scalar()))
         throw InputError(r.at(kv.first, "options." + kv.first.Scalar()) + ": options for a metric not in metrics");
 
-  // Every design's parameters and options, before any work.
-  const int vary_line = s.axes.front().line;
+  // Every design's parameters and options, before any work. The message points at the varied key it names
+  // (else the first one).
+  auto line_for = [&](const std::string& msg) {
+    for (const SweepAxis& a : s.axes)
+      if (msg.find("'" + a.key + "'") != std::string::npos || msg.rfind(a.key + ":", 0) == 0) return a.line;
+    return s.axes.front().line;
+  };
   for (const SweepDesign& d : sweep_designs(s)) {
     try {
       validate(d.p, "parameters");
@@ -313,7 +319,7 @@ SweepSpec load_sweep_spec(const std::string& path) {
       if (!d.alpha_neutral && !(d.alpha_td_deg > 0 && d.alpha_td_deg < 180))
         throw InputError("alpha_td: expected degrees in (0, 180)");
     } catch (const InputError& e) {
-      throw InputError(path + ":" + std::to_string(vary_line) + ": vary: " + design_label(s, d) + ": " + e.what());
+      throw InputError(path + ":" + std::to_string(line_for(e.what())) + ": vary: " + design_label(s, d) + ": " + e.what());
     }
     for (const auto& m : s.metrics) m->check(d);
   }

@@ -45,7 +45,8 @@ int sh(const std::string& cmd, std::string* out = nullptr) {
 const std::string kBin = SEAHOP_BIN;
 
 bool have_mpirun() { return sh("command -v mpirun") == 0; }
-std::string mpirun(int n) { return "mpirun -n " + std::to_string(n) + " --oversubscribe "; }
+// Bounded: a hung MPI job fails the test instead of stalling CI.
+std::string mpirun(int n) { return "timeout -k 5 240 mpirun -n " + std::to_string(n) + " --oversubscribe "; }
 
 std::vector<std::vector<std::string>> parse_csv(const std::string& text) {
   std::vector<std::vector<std::string>> rows;
@@ -316,7 +317,8 @@ TEST(CliSweep, EveryBadSpecClassIsRejectedBeforeAnyWorkWithFileLineKey) {
       {"log of zero", "vary:\n  v_max: {from: 0, to: 2, steps: 3, scale: log}\nmetrics: [neutral_alpha_td]\n", ":2: vary.v_max: scale log"},
       {"invalid combination", "preset: initial\nvary:\n  L_f: [0.37, 0.6]\nmetrics: [neutral_alpha_td]\n",
        ":3: vary: design 1 (L_f = 0.6): parameters: parameter 'L_f'"},
-      {"negative mass", "vary:\n  M: [7.5, -1]\nmetrics: [neutral_alpha_td]\n", ":2: vary: design 1 (M = -1)"},
+      {"negative mass", "vary:\n  k: [2000]\n  M: [7.5, -1]\nmetrics: [neutral_alpha_td]\n",
+       ":3: vary: design 1 (k = 2000, M = -1): parameters: parameter 'M'"},
       {"zip of unequal lengths", "vary:\n  k: [1, 2]\n  M: [1, 2, 3]\ncombine: zip\nmetrics: [neutral_alpha_td]\n",
        ":4: combine: zip needs lists of one length"},
       {"unknown preset", "preset: old\nvary: {k: [1000]}\nmetrics: [neutral_alpha_td]\n", ":1: preset: unknown preset"},
@@ -337,6 +339,30 @@ TEST(CliSweep, EveryBadSpecClassIsRejectedBeforeAnyWorkWithFileLineKey) {
     EXPECT_EQ(r.err.rfind("seahop: " + spec + ":", 0), 0u) << c.what << ": " << r.err;
     EXPECT_FALSE(std::ifstream(out + "/journal.jsonl").good()) << c.what << ": work started";
   }
+}
+
+TEST(CliSweep, DryRunChecksAFullSpecAndNamesItsColumnsWithoutWork) {
+  const std::string d = fresh_dir("dry");
+  const std::string spec = write(d + "/spec.yaml", R"(preset: initial            # and/or config: FILE.yaml, set: {key: value}
+apex: [1.0, 0.7]
+alpha_td: neutral
+vary:
+  k: [1500, 1750, 2000, 2250, 2500]
+  precompression: {from: 0.0, to: 0.08, steps: 9}
+  v_max: {from: 0.25, to: 2.0, steps: 4, scale: log}
+combine: product
+metrics: [neutral_alpha_td, min_precompression_passive, family_area, ocp_area, deadbeat_dh]
+options:
+  ocp_area: {limits: accel, spring_limit: on}
+  deadbeat_dh: {motion: accel, spring_limit: on, target: [1.0, 0.7]}
+)");
+  const CliResult r = run_seahop("sweep " + spec + " --dry-run");
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("180 designs"), std::string::npos) << r.out;
+  for (const char* c : {" k ", " precompression ", " v_max ", " family_area.accel.limit ", " family_area.unit.no_limit ",
+                        " ocp_area.area ", " ocp_area.area_sweep ", " deadbeat_dh.dh_min ", " deadbeat_dh.dh_max ",
+                        " status time_s"})
+    EXPECT_NE(r.out.find(c), std::string::npos) << c << "\n" << r.out;
 }
 
 TEST(CliSweep, PicturesHeatMapForTwoKeysLinePlotForOneAndPairsForMore) {
