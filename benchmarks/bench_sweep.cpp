@@ -43,19 +43,37 @@ options:
 
 int designs_of(const std::string& name) { return name == "sampled" ? 36 : 8; }
 
-void sweep(benchmark::State& state, const std::string& name, const std::string& launcher, int threads) {
+// Sum of the designs' time_s (the last CSV column): worker-seconds spent inside designs.
+double design_seconds(const std::string& csv_path) {
+  std::ifstream in(csv_path);
+  std::string line;
+  std::getline(in, line);  // header
+  double sum = 0;
+  while (std::getline(in, line)) sum += std::strtod(line.c_str() + line.rfind(',') + 1, nullptr);
+  return sum;
+}
+
+// `workers`: designs computed at once (threads x ranks). Besides designs per second it reports busy_fraction,
+// the worker-seconds spent inside designs over wall time x workers: the engine's own efficiency (hand-out,
+// start-up, writing), which a shared, loaded machine does not hide the way it hides the speed-up.
+void sweep(benchmark::State& state, const std::string& name, const std::string& launcher, int threads, int workers) {
   const std::string dir = "/tmp/seahop_bench_sweep_" + std::to_string(::getpid()) + "_" + name;
   std::system(("mkdir -p " + dir).c_str());
   std::ofstream(dir + "/spec.yaml") << (name == "sampled" ? kSampled : kOcp);
   const std::string cmd = launcher + seahop_binary() + " sweep " + dir + "/spec.yaml --out " + dir + "/out --threads " +
                           std::to_string(threads) + " >" + dir + "/log 2>&1";
+  double busy = 0, wall = 0;
   for (auto _ : state) {
     std::system(("rm -rf " + dir + "/out").c_str());
     const auto t0 = std::chrono::steady_clock::now();
     const int rc = std::system(cmd.c_str());
-    state.SetIterationTime(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    state.SetIterationTime(t);
     if (rc != 0) state.SkipWithError(("failed: " + cmd).c_str());
+    busy += design_seconds(dir + "/out/sweep.csv");
+    wall += t;
   }
+  state.counters["busy_fraction"] = busy / (wall * workers);
   state.counters["designs_per_s"] = benchmark::Counter(designs_of(name), benchmark::Counter::kIsIterationInvariantRate);
 }
 
@@ -65,12 +83,12 @@ const std::string kMpirun = [] {
   return std::string("mpirun -n 2 --oversubscribe ");
 }();
 
-void BM_sweep_sampled_threads1(benchmark::State& s) { sweep(s, "sampled", "", 1); }
-void BM_sweep_sampled_threads2(benchmark::State& s) { sweep(s, "sampled", "", 2); }
-void BM_sweep_sampled_mpi2(benchmark::State& s) { sweep(s, "sampled", kMpirun, 1); }
-void BM_sweep_ocp_threads1(benchmark::State& s) { sweep(s, "ocp", "", 1); }
-void BM_sweep_ocp_threads2(benchmark::State& s) { sweep(s, "ocp", "", 2); }
-void BM_sweep_ocp_mpi2(benchmark::State& s) { sweep(s, "ocp", kMpirun, 1); }
+void BM_sweep_sampled_threads1(benchmark::State& s) { sweep(s, "sampled", "", 1, 1); }
+void BM_sweep_sampled_threads2(benchmark::State& s) { sweep(s, "sampled", "", 2, 2); }
+void BM_sweep_sampled_mpi2(benchmark::State& s) { sweep(s, "sampled", kMpirun, 1, 2); }
+void BM_sweep_ocp_threads1(benchmark::State& s) { sweep(s, "ocp", "", 1, 1); }
+void BM_sweep_ocp_threads2(benchmark::State& s) { sweep(s, "ocp", "", 2, 2); }
+void BM_sweep_ocp_mpi2(benchmark::State& s) { sweep(s, "ocp", kMpirun, 1, 2); }
 
 #define SWEEP_BENCH(fn) BENCHMARK(fn)->Unit(benchmark::kSecond)->UseManualTime()->Iterations(2)
 SWEEP_BENCH(BM_sweep_sampled_threads1);
