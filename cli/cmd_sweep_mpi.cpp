@@ -12,6 +12,8 @@
 
 #ifdef SEAHOP_HAVE_MPI
 #include <dlfcn.h>
+#define OMPI_SKIP_MPICXX 1  // the C API only: no deprecated C++ bindings
+#define MPICH_SKIP_MPICXX 1
 #include <mpi.h>
 #include <unistd.h>
 
