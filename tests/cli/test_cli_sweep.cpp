@@ -199,6 +199,22 @@ TEST(CliSweep, KilledRunResumesToTheSameCsv) {
   EXPECT_EQ(run_sweep(spec, out, "", "--no-time --resume"), ref);
 }
 
+TEST(CliSweep, KilledMpiRunResumesToTheSameCsv) {
+  if (!have_mpirun()) GTEST_SKIP() << "mpirun not installed";
+  const std::string d = fresh_dir("mpiresume");
+  const std::string spec = write(d + "/spec.yaml", kSampledSpec);
+  const std::string ref = run_sweep(spec, d + "/ref", "", "--no-time --threads 1");
+  const std::string out = d + "/run";
+  // Rank 0 takes SIGTERM after 3 designs; mpirun then ends the job (non-zero exit), the journal stays.
+  std::string log;
+  EXPECT_NE(sh("SEAHOP_SWEEP_TEST_SIGNAL_AFTER=3 " + mpirun(2) + kBin + " sweep " + spec + " --out " + out +
+               " --no-time --threads 1", &log), 0);
+  EXPECT_NE(log.find("interrupted"), std::string::npos) << log;
+  EXPECT_FALSE(std::ifstream(out + "/sweep.csv").good());
+  EXPECT_EQ(run_sweep(spec, out, mpirun(2), "--no-time --threads 1 --resume", &log), ref);
+  EXPECT_NE(log.find("resuming"), std::string::npos) << log;
+}
+
 TEST(CliSweep, SigintFromOutsideLosesOnlyDesignsInFlight) {
   const std::string d = fresh_dir("sigint");
   // Enough designs that the run is still going when the signal comes.
