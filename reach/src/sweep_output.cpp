@@ -101,7 +101,9 @@ SvgPlot heat_map(const SweepSpec& s, const std::vector<SweepDesign>& designs, co
   // Colour key: swatches (zero-size polygons at a cell corner) in the legend, and room for it on the right
   // (an invisible point widens the x range).
   const Point2 corner{ex.front(), ey.front()};
-  if (std::isfinite(lo))
+  if (std::isfinite(lo) && hi == lo)
+    plot.polygon({corner, corner, corner}, colour(0.5), 1.0, shortest_number(lo));  // one value: one swatch
+  else if (std::isfinite(lo))
     for (int q = 4; q >= 0; --q) {
       const double v = lo + (hi - lo) * q / 4.0;
       plot.polygon({corner, corner, corner}, colour(q / 4.0), 1.0, shortest_number(std::round(v * 1e6) / 1e6));
