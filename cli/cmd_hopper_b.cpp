@@ -14,6 +14,7 @@
 #include "seahop/models/hopper_b_limits.h"
 #include "seahop/models/hopper_b_step.h"
 #include "seahop/models/io.h"
+#include "seahop/models/provenance.h"
 #include "seahop/models/svg.h"
 
 namespace seahop::cli {
@@ -81,9 +82,9 @@ void run_step(const StepArgs& a) {
   std::snprintf(title, sizeof title, "Hopper B: %.3g A for %.3g s, pitch %.0f mm, added mass %.3g kg", a.opt.current,
                 a.opt.duration, p.pitch * 1e3, p.added_mass);
   SvgPlot pb(std::string(title) + " - body position", "t [s]", "body y_M [mm] (0: spring on its stop, L_a = 0)");
-  pb.line(body, "#1f77b4", 1.5, "body (frame)").line(foot, "#d62728", 1.2, "foot clearance (airborne > 0)", true);
+  pb.line(body, series_style(0), "body (frame)").line(foot, series_style(1, 1.2), "foot clearance (airborne > 0)");
   SvgPlot pv("Actuator velocity", "t [s]", "L_a' [m/s]");
-  pv.line(vel, "#2ca02c", 1.5, "actuator velocity");
+  pv.line(vel, series_style(2), "actuator velocity");
   write_text_file(a.out, "step.csv", csv);
   write_text_file(a.out, "step.svg", svg_document({pb, pv}));
   nlohmann::json j = {{"status", to_string(r.status)},
@@ -111,19 +112,32 @@ void run_bode(const BodeArgs& a) {
   if (!(a.f_min > 0 && a.f_max > a.f_min)) throw InputError("--f-min/--f-max: expected 0 < f_min < f_max [Hz]");
   if (a.points < 2) throw InputError("--points: expected at least 2");
   const auto pts = hopper_b_bode(p, a.f_min, a.f_max, a.points);
-  std::string csv = "f_Hz,actuator_m_per_A,body_m_per_A,actuator_dB,body_dB\n";
-  std::vector<Point2> act, body;
+  std::string csv = "f_Hz,actuator_m_per_A,body_m_per_A,actuator_dB,body_dB,actuator_phase_deg,body_phase_deg\n";
+  std::vector<Point2> act, body, act_ph, body_ph;
   for (const auto& b : pts) {
     const double da = 20 * std::log10(b.actuator), db = 20 * std::log10(b.body);
-    csv += num(b.f_hz) + "," + num(b.actuator) + "," + num(b.body) + "," + num(da) + "," + num(db) + "\n";
+    csv += num(b.f_hz) + "," + num(b.actuator) + "," + num(b.body) + "," + num(da) + "," + num(db) + "," +
+           num(b.actuator_phase_deg) + "," + num(b.body_phase_deg) + "\n";
     act.push_back({b.f_hz, da});
     body.push_back({b.f_hz, db});
+    act_ph.push_back({b.f_hz, b.actuator_phase_deg});
+    body_ph.push_back({b.f_hz, b.body_phase_deg});
   }
   SvgPlot plot("Hopper B linearised standing model: magnitude", "frequency [Hz]", "|X / i| [dB re 1 m/A]");
-  plot.log_x().line(act, "#1f77b4", 1.5, "actuator position L_a / current").line(body, "#d62728", 1.5,
-                                                                                    "body position / current");
+  SvgPlot phase("Phase", "frequency [Hz]", "arg(X / i) [deg]");
+  for (SvgPlot* panel : {&plot, &phase}) {
+    const bool mag = panel == &plot;
+    panel->log_x().line(mag ? act : act_ph, series_style(0), "actuator position L_a / current");
+    panel->line(mag ? body : body_ph, series_style(1), "body position / current");
+    Style lm = series_style(2, 1.0);
+    lm.color = kLimitColor;
+    lm.dash = "8,3";
+    panel->vline(hopper_b_actuator_zero(p) / (2 * M_PI), lm, "actuator zero sqrt(k/M1)");
+    lm.dash = "2,2";
+    panel->vline(hopper_b_resonance(p) / (2 * M_PI), lm, "resonance");
+  }
   write_text_file(a.out, "bode.csv", csv);
-  write_text_file(a.out, "bode.svg", svg_document({plot}));
+  write_text_file(a.out, "bode.svg", svg_document({plot, phase}));
   nlohmann::json j = {{"actuator_zero_rad_per_s", hopper_b_actuator_zero(p)},
                       {"resonance_rad_per_s", hopper_b_resonance(p)},
                       {"points", pts.size()},
@@ -144,7 +158,7 @@ void run_limits(const LimitsArgs& a) {
   j["slip_params"] = to_json(hopper_b_slip_params(p));
   j["parameters"] = to_json(p);
   if (a.out.empty())
-    std::cout << dump_json(j);
+    std::cout << dump_json(with_provenance(j));
   else
     write_json_result(j, a.out, "limits.json", true);
 }
@@ -163,7 +177,7 @@ void add_hopper_b_commands(CLI::App& app) {
   step->callback([sa] { run_step(*sa); });
 
   auto ba = std::make_shared<BodeArgs>();
-  auto* bode = hb->add_subcommand("bode", "Frequency-response magnitude of the linearised standing model (Fig. 13)");
+  auto* bode = hb->add_subcommand("bode", "Frequency response (magnitude and phase) of the linearised standing model (Fig. 13)");
   ba->hb.add_to(bode, 2.0);
   bode->add_option("--f-min", ba->f_min, "lowest frequency [Hz]")->capture_default_str();
   bode->add_option("--f-max", ba->f_max, "highest frequency [Hz]")->capture_default_str();

@@ -81,10 +81,10 @@ void add_symmetry_command(CLI::App& app) {
     const SymmetrySummary s = symmetry_grid(p, grid, opt);
     nlohmann::json j = to_json(s, grid, opt);
     j["preset"] = args->params.preset;
-    j["params"] = to_json(p);
+    j["parameters"] = to_json(p);
     // Pictures first, the JSON last: a folder with symmetry.json is complete.
     write_text_file(args->out, "symmetry_fig7.svg", symmetry_fig7_svg(s, opt));
-    write_text_file(args->out, "symmetry_fig8.svg", symmetry_fig8_svg(s));
+    write_text_file(args->out, "symmetry_fig8.svg", symmetry_fig8_svg(s, p));
     write_json_result(j, args->out, "symmetry.json", args->json);
     if (!args->json) {
       std::cout << "feasible starts: " << s.feasible_count << " of " << s.total << " (|La'| <= " << opt.v_max

@@ -35,7 +35,7 @@ int main(int argc, char** argv) {
 
   ensure_directory(out);
   write_file_atomic(out + "/symmetry_fig7.svg", symmetry_fig7_svg(s, opt));
-  write_file_atomic(out + "/symmetry_fig8.svg", symmetry_fig8_svg(s));
+  write_file_atomic(out + "/symmetry_fig8.svg", symmetry_fig8_svg(s, p));
   write_file_atomic(out + "/symmetry.json", dump_json(to_json(s, grid, opt)));
   const bool mirrored = r.status == StepStatus::ok && std::fabs(r.to_state[kAlpha] - (M_PI - grid.alpha_td)) < 1e-6;
   return mirrored ? 0 : 1;

@@ -3,6 +3,7 @@
 // bottom out the spring.
 // Usage: example_fig5_precompression [OUT_DIR]   writes OUT_DIR/fig5.svg, OUT_DIR/fig6.svg, OUT_DIR/fig5_6.json
 #include <iostream>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -19,15 +20,19 @@ int main(int argc, char** argv) {
   grid.n_t0 = grid.n_A = 21;
   grid.threads = 2;
   // Fig. 5: the initial set at five precompressions.
-  SvgPlot fig5 = apex_plot("Fig. 5: precompression 0..8 cm, initial set (dashed: no limit; filled: limit)");
-  for (double pc : {0.0, 0.02, 0.04, 0.06, 0.08}) {
+  SvgPlot fig5 = apex_plot("Fig. 5: accelerated step, initial set, precompression p = 0..8 cm");
+  const std::vector<double> values{0.0, 0.02, 0.04, 0.06, 0.08};
+  for (size_t i = 0; i < values.size(); ++i) {
+    const double pc = values[i];
     Params p = preset("initial");
     set_param(p, "precompression", pc);
     const NeutralResult n = neutral_touchdown_angle(p, 1.0, 0.7);
-    if (!n.ok) continue;
+    if (!n.ok) {
+      fig5.note("p = " + std::to_string(100 * pc).substr(0, 4) + " cm: no neutral touchdown angle");
+      continue;
+    }
     const FamilyRegions f = family_regions(p, {1.0, 0.7, n.alpha_td}, MotionClass::accel, grid);
-    draw_region(fig5, f.concave[0], "#d62728", 0.05, "", true);
-    draw_region(fig5, f.concave[1], "#2e9e44", 0.35, "", false);
+    draw_precompression(fig5, i, pc, f.concave[0], f.concave[1]);
     result["fig5"].push_back({{"precompression", pc}, {"area_no_limit", f.concave[0].area()},
                               {"area_limit", f.concave[1].area()}});
   }
@@ -41,10 +46,8 @@ int main(int argc, char** argv) {
   const NeutralResult n = neutral_touchdown_angle(p, 1.0, 0.7);
   if (!n.ok) return 1;
   const FamilyRegions f = family_regions(p, {1.0, 0.7, n.alpha_td}, MotionClass::accel, grid);
-  SvgPlot fig6 = apex_plot("Fig. 6: new set, accelerated step (dashed: no limit; filled: limit)");
-  fig6.points(admitted_apexes(f.points, false), "#d62728", 1.0);
-  draw_region(fig6, f.concave[0], "#d62728", 0.08, "no spring limit", true);
-  draw_region(fig6, f.concave[1], "#2e9e44", 0.35, "spring limit L_k >= 0", false);
+  SvgPlot fig6 = apex_plot("Fig. 6: accelerated step, new set (p = 3.7 cm)");
+  draw_family(fig6, f, family_color(MotionClass::accel), "accel");
   result["fig6"] = {{"area_no_limit", f.concave[0].area()}, {"area_limit", f.concave[1].area()}};
   write_file_atomic(out + "/fig6.svg", fig6.render(820, 620));
   write_file_atomic(out + "/fig5_6.json", dump_json(result));

@@ -38,7 +38,13 @@ std::vector<BodePoint> hopper_b_bode(const HopperBParams& p, double f_min_hz, do
     const C s(0.0, 2 * M_PI * f);
     const Eigen::Matrix4cd M = s * Eigen::Matrix4cd::Identity() - lin.A.cast<C>();
     const Eigen::Vector4cd x = M.partialPivLu().solve(lin.B.cast<C>());
-    out.push_back({f, std::abs(x[0]), std::abs(x[0] + x[1])});
+    BodePoint b{f, std::abs(x[0]), std::abs(x[0] + x[1]), std::arg(x[0]) * 180 / M_PI,
+                std::arg(x[0] + x[1]) * 180 / M_PI};
+    if (!out.empty()) {  // unwrap: continue from the previous frequency instead of jumping by 360 deg
+      b.actuator_phase_deg += 360 * std::round((out.back().actuator_phase_deg - b.actuator_phase_deg) / 360);
+      b.body_phase_deg += 360 * std::round((out.back().body_phase_deg - b.body_phase_deg) / 360);
+    }
+    out.push_back(b);
   }
   return out;
 }

@@ -1,5 +1,7 @@
 // JSON and pictures of the enforced-symmetry grid (kept apart from the numerics in symmetry.cpp).
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include <nlohmann/json.hpp>
 
@@ -52,6 +54,79 @@ std::vector<Point2> curve(const std::vector<double>& x, const std::vector<double
   return c;
 }
 
+using Member = std::vector<double> SymmetryPoint::*;
+
+// The band every feasible curve lies in: min and max over the curves in each of `bins` time bins, as a
+// closed polygon (upper edge forward, lower edge back). Hundreds of overplotted curves say less than it.
+std::vector<Point2> envelope(const std::vector<const SymmetryPoint*>& pts, Member values, int bins = 80) {
+  double t_end = 0;
+  for (const auto* pt : pts)
+    if (!pt->t.empty()) t_end = std::max(t_end, pt->t.back());
+  if (!(t_end > 0)) return {};
+  std::vector<double> lo(bins, INFINITY), hi(bins, -INFINITY);
+  for (const auto* pt : pts) {
+    const auto& v = pt->*values;
+    for (size_t i = 0; i + 1 < pt->t.size() && i + 1 < v.size(); ++i)
+      for (int k = 0; k <= 4; ++k) {  // the segment sampled finely enough for every bin it crosses
+        const double w = k / 4.0, t = (1 - w) * pt->t[i] + w * pt->t[i + 1], y = (1 - w) * v[i] + w * v[i + 1];
+        const int bin = std::min(bins - 1, int(t / t_end * bins));
+        lo[bin] = std::min(lo[bin], y), hi[bin] = std::max(hi[bin], y);
+      }
+  }
+  std::vector<Point2> up, down;
+  for (int b = 0; b < bins; ++b)
+    if (std::isfinite(lo[b])) {
+      const double t = (b + 0.5) / bins * t_end;
+      up.emplace_back(t, hi[b]);
+      down.emplace_back(t, lo[b]);
+    }
+  up.insert(up.end(), down.rbegin(), down.rend());
+  return up;
+}
+
+// A few feasible starts drawn as curves: the slowest and fastest, lowest and highest apex (distinct ones).
+std::vector<const SymmetryPoint*> highlighted(const std::vector<const SymmetryPoint*>& pts) {
+  std::vector<const SymmetryPoint*> out;
+  if (pts.empty()) return out;
+  auto pick = [&](auto better) {
+    const SymmetryPoint* best = pts[0];
+    for (const auto* pt : pts)
+      if (better(pt, best)) best = pt;
+    if (std::find(out.begin(), out.end(), best) == out.end()) out.push_back(best);
+  };
+  pick([](auto* a, auto* b) { return a->xdot + a->y < b->xdot + b->y; });
+  pick([](auto* a, auto* b) { return a->xdot + a->y > b->xdot + b->y; });
+  pick([](auto* a, auto* b) { return a->xdot - a->y < b->xdot - b->y; });
+  pick([](auto* a, auto* b) { return a->xdot - a->y > b->xdot - b->y; });
+  return out;
+}
+
+std::string start_label(const SymmetryPoint& pt) {
+  char b[64];
+  std::snprintf(b, sizeof b, "start %.2f m/s, %.3f m", pt.xdot, pt.y);
+  return b;
+}
+
+// Envelope of all feasible curves plus the highlighted starts, in one panel.
+void draw_curves(SvgPlot& plot, const std::vector<const SymmetryPoint*>& feas, Member values,
+                 const std::string& what) {
+  Style band;
+  band.color = "#7f7f7f";
+  band.opacity = 0.25;
+  band.width = 0.6;
+  plot.polygon(envelope(feas, values), band, what + " range, " + std::to_string(feas.size()) + " feasible starts");
+  const auto hl = highlighted(feas);
+  for (size_t i = 0; i < hl.size(); ++i) plot.line(curve(hl[i]->t, hl[i]->*values), series_style(i, 1.6), start_label(*hl[i]));
+}
+
+Style limit_style(const char* dash = "5,3") {
+  Style s;
+  s.color = kLimitColor;
+  s.dash = dash;
+  s.width = 1.2;
+  return s;
+}
+
 }  // namespace
 
 nlohmann::json to_json(const SymmetrySummary& s, const SymmetryGrid& grid, const SymmetryOptions& opt) {
@@ -90,32 +165,43 @@ nlohmann::json to_json(const SymmetrySummary& s, const SymmetryGrid& grid, const
 
 std::string symmetry_fig7_svg(const SymmetrySummary& s, const SymmetryOptions& opt) {
   std::vector<Point2> feas, infeas, failed;
-  for (const auto& pt : s.points)
+  std::vector<const SymmetryPoint*> feasible;
+  for (const auto& pt : s.points) {
     (pt.status != SymmetryStatus::ok ? failed : pt.feasible ? feas : infeas).emplace_back(pt.xdot, pt.y);
-  SvgPlot a("Fig. 7a: apex starts, feasible for |La'| <= " + std::to_string(opt.v_max).substr(0, 4) + " m/s",
-            "apex speed xdot [m/s]", "apex height y [m]");
-  a.points(feas, "#1f4fd8", 3.0, "feasible").points(infeas, "#bbbbbb", 2.0, "too fast").points(failed, "#d62728", 2.0,
-                                                                                                 "no symmetric stance");
-  SvgPlot b("Fig. 7b: actuator speed during stance (feasible starts)", "time since TD [s]", "La' [m/s]");
-  bool first = true;
-  for (const auto& pt : s.points)
-    if (pt.feasible) {
-      b.line(curve(pt.t, pt.dLa), "#1f4fd8", 0.6, first ? "La'(t)" : "");
-      first = false;
-    }
+    if (pt.feasible) feasible.push_back(&pt);
+  }
+  char vmax[32];
+  std::snprintf(vmax, sizeof vmax, "%.3g", opt.v_max);
+  SvgPlot a(std::string("Fig. 7a: apex starts, feasible for |La'| <= ") + vmax + " m/s", "apex speed xdot [m/s]",
+            "apex height y [m]");
+  Style f = series_style(0, 3.0), slow = series_style(6, 2.2), bad = series_style(4, 2.6);
+  slow.color = "#9a9a9a";
+  bad.color = kFailColor;
+  a.points(feas, f, "feasible").points(infeas, slow, "too fast (max |La'| > v_max)").points(failed, bad, "no symmetric stance");
+  Style hl = series_style(4, 5.0);
+  hl.color = "#000000";
+  hl.marker = Marker::diamond;
+  std::vector<Point2> starts;
+  for (const auto* pt : highlighted(feasible)) starts.emplace_back(pt->xdot, pt->y);
+  a.points(starts, hl, "starts drawn in Fig. 7b / 8");
+  SvgPlot b("Fig. 7b: actuator speed during stance", "time since TD [s]", "La' [m/s]");
+  draw_curves(b, feasible, &SymmetryPoint::dLa, "La'(t)");
+  b.hline(opt.v_max, limit_style(), std::string("+-v_max = ") + vmax + " m/s").hline(-opt.v_max, limit_style());
   return svg_document({a, b});
 }
 
-std::string symmetry_fig8_svg(const SymmetrySummary& s) {
-  SvgPlot a("Fig. 8a: actuator displacement (feasible starts)", "time since TD [s]", "La [m]");
-  SvgPlot b("Fig. 8b: spring length (feasible starts)", "time since TD [s]", "Lk [m]");
-  bool first = true;
+std::string symmetry_fig8_svg(const SymmetrySummary& s, const Params& p) {
+  std::vector<const SymmetryPoint*> feasible;
   for (const auto& pt : s.points)
-    if (pt.feasible) {
-      a.line(curve(pt.t, pt.La), "#1f4fd8", 0.6, first ? "La(t) (first value: the TD jump)" : "");
-      b.line(curve(pt.t, pt.Lk), "#2ca02c", 0.6, first ? "Lk(t)" : "");
-      first = false;
-    }
+    if (pt.feasible) feasible.push_back(&pt);
+  SvgPlot a("Fig. 8a: actuator displacement (first value: the TD jump)", "time since TD [s]", "La [m]");
+  SvgPlot b("Fig. 8b: spring length", "time since TD [s]", "Lk [m]");
+  draw_curves(a, feasible, &SymmetryPoint::La, "La(t)");
+  draw_curves(b, feasible, &SymmetryPoint::Lk, "Lk(t)");
+  char travel[64];
+  std::snprintf(travel, sizeof travel, "actuator travel %.3g .. %.3g m", p.La_min, p.La_max);
+  a.hline(p.La_max, limit_style(), travel).hline(p.La_min, limit_style());
+  b.hline(p.Lk_min, limit_style(), "spring limit Lk_min").hline(p.Lk_max(), limit_style("2,2"), "spring stop L0 - L_f");
   return svg_document({a, b});
 }
 

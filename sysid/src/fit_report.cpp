@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include <nlohmann/json.hpp>
 
@@ -20,14 +21,14 @@ nlohmann::json to_json(const FitResult& r) {
   nlohmann::json j;
   j["k"] = estimate(r.k);
   j["precompression"] = estimate(r.precompression);
-  j["mass"] = estimate(r.mass);
-  j["damping"] = estimate(r.damping);
-  j["friction"] = estimate(r.friction);
+  j["M"] = estimate(r.mass);
+  j["c_k"] = estimate(r.damping);
+  j["F_k"] = estimate(r.friction);
   j["omega_n"] = estimate(r.omega_n);
   j["zeta"] = estimate(r.zeta);
-  j["units"] = {{"k", "N/m"},      {"precompression", "m"}, {"mass", "kg"}, {"damping", "N s/m"},
-                {"friction", "N"}, {"omega_n", "rad/s"},    {"zeta", "1"}};
-  j["parameter_order"] = {"k", "precompression", "mass", "damping", "friction"};
+  j["units"] = {{"k", "N/m"}, {"precompression", "m"}, {"M", "kg"}, {"c_k", "N s/m"},
+                {"F_k", "N"}, {"omega_n", "rad/s"},    {"zeta", "1"}};
+  j["parameter_order"] = {"k", "precompression", "M", "c_k", "F_k"};
   if (r.covariance_status == CovarianceStatus::ok) {
     nlohmann::json m = nlohmann::json::array();
     for (int a = 0; a < 5; ++a) {
@@ -56,9 +57,9 @@ nlohmann::json to_json(const FitResult& r) {
                  {"white_noise_sigmas",
                   {{"k", finite_or_null(r.white_sigmas[0].sigma)},
                    {"precompression", finite_or_null(r.white_sigmas[1].sigma)},
-                   {"mass", finite_or_null(r.white_sigmas[2].sigma)},
-                   {"damping", finite_or_null(r.white_sigmas[3].sigma)},
-                   {"friction", finite_or_null(r.white_sigmas[4].sigma)}}},
+                   {"M", finite_or_null(r.white_sigmas[2].sigma)},
+                   {"c_k", finite_or_null(r.white_sigmas[3].sigma)},
+                   {"F_k", finite_or_null(r.white_sigmas[4].sigma)}}},
                  {"final_cost", finite_or_null(r.final_cost)},
                  {"residuals", r.residuals},
                  {"message", r.message}};
@@ -71,9 +72,9 @@ nlohmann::json to_json(const FitResult& r) {
 }
 
 std::string fit_plot_svg(const std::vector<DropLog>& logs, const FitResult& r, double g) {
-  SvgPlot fit("Drop tests: measured vs fitted leg compression", "t - t_release [s]", "leg compression [mm]");
+  SvgPlot fit("Drop tests: measured (points) vs fitted model (lines), leg compression", "t - t_release [s]",
+              "leg compression [mm]");
   SvgPlot res("Residuals (model - measured)", "t - t_release [s]", "residual [um]");
-  const char* colors[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd"};
   // A few logs: the first two at the lightest and the first two at the heaviest added mass.
   std::vector<size_t> pick;
   if (!logs.empty() && logs.size() == r.logs.size()) {
@@ -87,20 +88,37 @@ std::string fit_plot_svg(const std::vector<DropLog>& logs, const FitResult& r, d
     const DropLog& log = logs[pick[c]];
     const LogFit& lf = r.logs[pick[c]];
     const std::vector<double> x = fitted_compression(log, lf, r, g);
-    const size_t every = std::max<size_t>(1, log.size() / 600);
+    // Points are thinned (every sample of a 3 s log at 1 kHz would hide the line); the line is not.
+    const size_t every = std::max<size_t>(1, log.size() / 150), every_line = std::max<size_t>(1, log.size() / 800);
     std::vector<Point2> meas, model, resid;
     for (size_t j = 0; j < log.size(); j += every) {
       const double tt = log.t[j] - lf.t_release;
       meas.push_back({tt, 1e3 * log.leg_compression[j]});
-      model.push_back({tt, 1e3 * x[j]});
       resid.push_back({tt, 1e6 * (x[j] - log.leg_compression[j])});
     }
+    for (size_t j = 0; j < log.size(); j += every_line) model.push_back({log.t[j] - lf.t_release, 1e3 * x[j]});
     char label[96];
     std::snprintf(label, sizeof label, "%s (+%.2f kg)", lf.file.c_str(), lf.added_mass);
-    fit.points(meas, colors[c], 1.2, std::string(label) + " measured");
-    fit.line(model, colors[c], 1.2, "fitted");
-    res.points(resid, colors[c], 1.0, label);
+    Style pts = series_style(c, 2.0);
+    pts.opacity = 0.75;
+    Style ln = series_style(c, 1.3);
+    ln.color = "#000000";
+    fit.points(meas, pts, std::string(label) + " measured");
+    fit.line(model, ln, std::string(label) + " fit");
+    res.points(resid, pts, label);
   }
+  auto value = [](const char* name, const Estimate& e, double scale, const char* unit) {
+    char b[120];
+    if (std::isfinite(e.sigma))
+      std::snprintf(b, sizeof b, "%s = %.4g +- %.2g %s", name, e.value * scale, e.sigma * scale, unit);
+    else
+      std::snprintf(b, sizeof b, "%s = %.4g %s (no sigma)", name, e.value * scale, unit);
+    return std::string(b);
+  };
+  fit.caption({value("k", r.k, 1, "N/m"), value("precompression", r.precompression, 1e3, "mm"),
+               value("M", r.mass, 1, "kg"), value("c_k", r.damping, 1, "N s/m"), value("F_k", r.friction, 1, "N"),
+               value("omega_n", r.omega_n, 1, "rad/s"), value("zeta", r.zeta, 1, ""),
+               std::string("fit ") + to_string(r.status) + ", sigmas: " + r.covariance_model + " (1 sigma)"});
   return svg_document({fit, res});
 }
 

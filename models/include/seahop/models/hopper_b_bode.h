@@ -20,6 +20,8 @@ struct BodePoint {
   double f_hz = 0;
   double actuator = 0;  // |L_a / i| [m/A]
   double body = 0;      // |(L_a + q) / i| [m/A] (frame height)
+  double actuator_phase_deg = 0;  // arg(L_a / i), unwrapped along the frequencies [deg]
+  double body_phase_deg = 0;      // arg((L_a + q) / i), unwrapped [deg]
 };
 
 // Jacobians of hopper_b_rhs at standing, by central differences (exact to rounding: the stance equations

@@ -116,7 +116,9 @@ SymmetrySamples symmetry_samples(const SymmetryPoint& pt, const Params& p, int n
 // set, null when it is empty), the grid, and one record per start (null for values a failed start lacks).
 nlohmann::json to_json(const SymmetrySummary& s, const SymmetryGrid& grid, const SymmetryOptions& opt);
 // Pictures in the style of the paper: Fig. 7 (a: feasible starts, b: L_a'(t)), Fig. 8 (a: L_a(t), b: L_k(t)).
+// Curves are drawn as the envelope of all feasible starts plus a few highlighted starts, with the +-v_max,
+// actuator-travel and spring limits as reference lines.
 std::string symmetry_fig7_svg(const SymmetrySummary& s, const SymmetryOptions& opt);
-std::string symmetry_fig8_svg(const SymmetrySummary& s);
+std::string symmetry_fig8_svg(const SymmetrySummary& s, const Params& p);
 
 }  // namespace seahop
