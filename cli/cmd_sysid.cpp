@@ -1,4 +1,5 @@
-// `seahop sysid simulate|fit`: synthetic drop-test logs and the joint Ceres fit (issue 5; docs/sysid.md).
+// `seahop sysid simulate|fit`: synthetic drop-test logs and the joint Ceres fit (docs/sysid.md).
+#include <filesystem>
 #include <iostream>
 #include <memory>
 
@@ -9,6 +10,7 @@
 #include "common.h"
 #include "seahop/models/errors.h"
 #include "seahop/models/io.h"
+#include "seahop/models/provenance.h"
 #include "seahop/models/svg.h"
 #include "seahop/sysid/fit.h"
 #include "seahop/sysid/simulate.h"
@@ -59,12 +61,12 @@ void run_simulate(const SimulateArgs& a) {
       last_mass = d.log.added_mass;
     }
   }
-  nlohmann::json truth_json = {{"k", truth.k}, {"precompression", truth.precompression}, {"mass", truth.mass},
-                               {"damping", truth.damping}, {"friction", truth.friction}, {"g", truth.g},
+  nlohmann::json truth_json = {{"k", truth.k}, {"precompression", truth.precompression}, {"M", truth.mass},
+                               {"c_k", truth.damping}, {"F_k", truth.friction}, {"g", truth.g},
                                {"omega_n", std::sqrt(truth.k / truth.mass)},
                                {"zeta", truth.damping / (2 * std::sqrt(truth.k * truth.mass))},
                                {"seed", opt.seed}, {"logs", nuisance}};
-  write_text_file(a.out, "truth.json", dump_json(truth_json));
+  write_text_file(a.out, "truth.json", dump_json(with_provenance(truth_json)));
   write_text_file(a.out, "drops.svg", svg_document({plot}));
   // The manifest last: a folder with a manifest is complete.
   write_text_file(a.out, "manifest.yaml", sysid::manifest_yaml(logs));
@@ -84,11 +86,19 @@ void run_fit(const FitArgs& a) {
   const std::vector<sysid::DropLog> logs = sysid::read_manifest(a.manifest);
   const sysid::FitResult r = sysid::fit_drops(logs, opt);
   const nlohmann::json j = sysid::to_json(r);
+  if (opt.covariance == sysid::FitOptions::Covariance::per_log_robust && r.covariance_model == "white")
+    std::cerr << "note: --covariance per-log needs at least 10 logs, " << logs.size()
+              << " given: the sigmas use the white-noise model (solver.covariance_model = white)\n";
   write_text_file(a.out, "fit.svg", sysid::fit_plot_svg(logs, r, a.opt.g));
+  // fitted.yaml only for a converged fit: a file that --config reads must not carry a failed estimate.
+  if (r.status == sysid::FitStatus::converged)
+    write_text_file(a.out, "fitted.yaml", sysid::fitted_yaml(r, a.opt.g));
+  else if (std::filesystem::remove(a.out + "/fitted.yaml") || true)
+    std::cerr << "fitted.yaml not written: fit status " << to_string(r.status) << "\n";
   write_json_result(j, a.out, "fit.json", a.json);
   if (!a.json)
     std::cerr << "fit " << to_string(r.status) << ", covariance " << to_string(r.covariance_status) << ": k = "
-              << r.k.value << " N/m, M = " << r.mass.value << " kg; wrote " << a.out << "/fit.json and fit.svg\n";
+              << r.k.value << " N/m, M = " << r.mass.value << " kg; wrote " << a.out << "/fit.json, fitted.yaml and fit.svg\n";
 }
 
 void add_sysid_commands(CLI::App& app) {
@@ -98,7 +108,7 @@ void add_sysid_commands(CLI::App& app) {
   auto sa = std::make_shared<SimulateArgs>();
   auto* sim = sysid->add_subcommand("simulate", "Write synthetic drop-test logs (CSV) and their manifest");
   sim->add_option("--truth", sa->truth,
-                  "YAML truth: k [N/m], precompression [m], mass [kg], damping [N s/m] or zeta [-], friction [N], "
+                  "YAML truth: k [N/m], precompression [m], M [kg], c_k [N s/m] or zeta [-], F_k [N], "
                   "g [m/s^2] (default: Table V, zeta 0.13, friction 2 N)");
   sim->add_option("--drops", sa->opt.drops_per_mass, "drops per added mass")->capture_default_str();
   sim->add_option("--added-masses", sa->added, "comma-separated added masses [kg]")->capture_default_str();
@@ -113,7 +123,7 @@ void add_sysid_commands(CLI::App& app) {
   sim->callback([sa] { run_simulate(*sa); });
 
   auto fa = std::make_shared<FitArgs>();
-  auto* fit = sysid->add_subcommand("fit", "Fit k, precompression, mass, damping, friction jointly over the logs");
+  auto* fit = sysid->add_subcommand("fit", "Fit k, precompression, M, c_k, F_k jointly over the logs; writes fit.json, fitted.yaml, fit.svg");
   fit->add_option("manifest", fa->manifest, "manifest YAML listing the logs and their added_mass [kg]")->required();
   fit->add_flag("--json", fa->json, "also print the result JSON on stdout");
   fit->add_option("--noise", fa->opt.noise,
@@ -133,7 +143,7 @@ void add_sysid_commands(CLI::App& app) {
   fit->add_flag("--numeric-diff", fa->opt.numeric_diff, "central differences instead of autodiff (slower)");
   fit->add_option("--nominal-mass", fa->opt.nominal_mass, "starting base mass [kg] when k and M are not separable")
       ->capture_default_str();
-  fit->add_option("--out", fa->out, "output folder for fit.json and fit.svg")->capture_default_str();
+  fit->add_option("--out", fa->out, "output folder for fit.json, fitted.yaml (a --config file) and fit.svg")->capture_default_str();
   fit->callback([fa] { run_fit(*fa); });
 }
 

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <iostream>
 
 #include <yaml-cpp/yaml.h>
 
@@ -31,6 +32,9 @@ double parse_number(const std::string& text, const std::string& what) {
 }
 
 std::vector<YamlEntry> read_yaml_mapping(const std::string& path, const std::string& what) {
+  if (path.size() >= 5 && path.compare(path.size() - 5, 5, ".json") == 0)
+    throw InputError(path + ": a JSON result is not a parameter file: --config expects YAML of " + what +
+                     " (after `seahop sysid fit`, pass DIR/fitted.yaml, written next to fit.json)");
   std::ifstream in(path);
   if (!in) throw InputError(path + ": cannot open file");
   YAML::Node root;
@@ -65,8 +69,15 @@ Params load_config(const std::string& path, const Params& base) {
   Params p = base;
   for (const auto& e : entries)  // the base preset first, wherever the key stands
     if (e.key == "preset") apply_yaml_entry(e, [&] { p = preset(e.value); });
-  for (const auto& e : entries)
-    if (e.key != "preset") apply_yaml_entry(e, [&] { set_param(p, e.key, parse_number(e.value, e.where)); });
+  for (const auto& e : entries) {
+    if (e.key == "preset") continue;
+    if (e.key == "c_k" || e.key == "F_k") {  // spring losses of a drop fit (fitted.yaml): hopper-b only
+      std::cerr << e.where << ": spring " << (e.key == "c_k" ? "damping" : "friction")
+                << " is not part of the SLIP model (its stance is lossless); not used\n";
+      continue;
+    }
+    apply_yaml_entry(e, [&] { set_param(p, e.key, parse_number(e.value, e.where)); });
+  }
   return p;
 }
 

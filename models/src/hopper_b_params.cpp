@@ -37,7 +37,7 @@ const Field kFields[] = {
 std::string known_keys() {
   std::string s;
   for (const auto& f : kFields) s += std::string(s.empty() ? "" : ", ") + f.key;
-  return s;
+  return s + ", M (sprung mass, sets M_Fr)";
 }
 
 }  // namespace
@@ -61,6 +61,7 @@ const std::vector<std::string>& hopper_b_keys() {
   static const std::vector<std::string> keys = [] {
     std::vector<std::string> k;
     for (const auto& f : kFields) k.emplace_back(f.key);
+    k.emplace_back("M");
     return k;
   }();
   return keys;
@@ -68,6 +69,13 @@ const std::vector<std::string>& hopper_b_keys() {
 
 void set_hopper_b_param(HopperBParams& p, const std::string& key, double value) {
   if (!std::isfinite(value)) throw InputError("hopper-b parameter '" + key + "': expected a finite number");
+  if (key == "M") {  // the sprung mass (the SLIP's M, a drop fit's M): set through the frame mass
+    p.M_Fr = value - (p.M_m + p.M_c + p.M_bs + p.M_n);
+    if (p.M_Fr < 0)
+      throw InputError("hopper-b parameter 'M' = " + std::to_string(value) + " kg: expected at least the motor, "
+                       "coupler, screw and nut masses (" + std::to_string(value - p.M_Fr) + " kg)");
+    return;
+  }
   for (const auto& f : kFields)
     if (key == f.key) {
       p.*(f.member) = value;
@@ -77,6 +85,7 @@ void set_hopper_b_param(HopperBParams& p, const std::string& key, double value) 
 }
 
 double get_hopper_b_param(const HopperBParams& p, const std::string& key) {
+  if (key == "M") return p.M_m + p.M_c + p.M_Fr + p.M_bs + p.M_n;
   for (const auto& f : kFields)
     if (key == f.key) return p.*(f.member);
   throw InputError("unknown hopper-b parameter '" + key + "' (expected one of: " + known_keys() + ")");
@@ -84,8 +93,13 @@ double get_hopper_b_param(const HopperBParams& p, const std::string& key) {
 
 HopperBParams load_hopper_b_config(const std::string& path, const HopperBParams& base) {
   HopperBParams p = base;
-  for (const auto& e : read_yaml_mapping(path, "hopper-b parameter keys to numbers"))
+  for (const auto& e : read_yaml_mapping(path, "hopper-b parameter keys to numbers")) {
+    if (e.key == "preset") {  // fitted.yaml names the preset it refines; hopper-b has only its own
+      if (e.value != "hopper-b") throw InputError(e.where + ": '" + e.value + "': hopper-b reads only preset hopper-b");
+      continue;
+    }
     apply_yaml_entry(e, [&] { set_hopper_b_param(p, e.key, parse_number(e.value, e.where)); });
+  }
   return p;
 }
 
@@ -102,6 +116,10 @@ void validate(const HopperBParams& p, const std::string& where) {
   for (const char* key : {"pitch", "K_t", "R_m", "eta", "V_s", "eta_mc", "i_max", "k", "L_k0", "travel", "L0", "La_max", "g"})
     if (get_hopper_b_param(p, key) <= 0) fail(key, "a positive value");
   if (p.M_T() <= 0) fail("M_Fr", "a positive frame mass (M_T > 0)");
+  // SI units: a lead or a length given in mm would pass the sign checks and silently give nonsense.
+  if (p.pitch > 0.05) fail("pitch", "a ball-screw lead in (0, 0.05] m/rev (SI units: 2 mm is 0.002)");
+  for (const char* key : {"L_k0", "travel", "L0", "La_max", "precompression"})
+    if (get_hopper_b_param(p, key) > 5) fail(key, "a length in metres, at most 5 m (SI units: 20 mm is 0.02)");
   if (p.eta > 1) fail("eta", "an efficiency in (0, 1]");
   if (p.eta_mc > 1) fail("eta_mc", "an efficiency in (0, 1]");
   if (p.precompression < 0 || p.precompression >= p.L_k0) fail("precompression", "0 <= precompression < L_k0");

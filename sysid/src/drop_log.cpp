@@ -29,9 +29,56 @@ std::string fmt(double v) {
   return buf;
 }
 
+// The manifest's optional `columns: {QUANTITY: HEADER}` and `units: {QUANTITY: UNIT}` for t, body_height,
+// leg_compression.
+LogColumns manifest_columns(const YAML::Node& root, const std::string& path) {
+  LogColumns c;
+  const char* quantity[3] = {"t", "body_height", "leg_compression"};
+  auto line_of = [](const YAML::Node& n) { return std::to_string(n.Mark().line + 1); };
+  auto index_of = [&](const YAML::Node& key, const char* block) {
+    const std::string k = key.as<std::string>();
+    for (int r = 0; r < 3; ++r)
+      if (k == quantity[r]) return r;
+    throw InputError(path + ":" + line_of(key) + ": " + block + ": unknown quantity '" + k +
+                     "' (expected t, body_height, leg_compression)");
+  };
+  for (const char* block : {"columns", "units"}) {
+    const YAML::Node n = root[block];
+    if (!n) continue;
+    if (!n.IsMap())
+      throw InputError(path + ":" + line_of(n) + ": key '" + block + "': expected a mapping, e.g. " +
+                       (std::string(block) == "columns" ? "{t: time, body_height: z_mm}" : "{body_height: mm}"));
+    for (const auto& kv : n) {
+      const int r = index_of(kv.first, block);
+      const std::string v = kv.second.IsScalar() ? kv.second.Scalar() : "";
+      const std::string where = path + ":" + line_of(kv.first) + ": " + block + "." + quantity[r];
+      if (std::string(block) == "columns") {
+        if (v.empty()) throw InputError(where + ": expected the CSV column header");
+        c.name[r] = v;
+      } else if (r == 0) {
+        if (v == "s") c.scale[0] = 1;
+        else if (v == "ms") c.scale[0] = 1e-3;
+        else if (v == "us") c.scale[0] = 1e-6;
+        else throw InputError(where + ": unit '" + v + "': expected s, ms or us");
+      } else {
+        if (v == "m") c.scale[r] = 1;
+        else if (v == "mm") c.scale[r] = 1e-3;
+        else if (v == "um") c.scale[r] = 1e-6;
+        else throw InputError(where + ": unit '" + v + "': expected m, mm or um");
+      }
+    }
+  }
+  for (int a = 0; a < 3; ++a)
+    for (int b = a + 1; b < 3; ++b)
+      if (c.name[a] == c.name[b])
+        throw InputError(path + ": columns: " + quantity[a] + " and " + quantity[b] + " both read column '" +
+                         c.name[a] + "'");
+  return c;
+}
+
 }  // namespace
 
-DropLog read_drop_log(const std::string& path) {
+DropLog read_drop_log(const std::string& path, const LogColumns& columns) {
   std::ifstream in(path);
   if (!in) throw InputError(path + ": cannot open drop log");
   DropLog log;
@@ -48,7 +95,7 @@ DropLog read_drop_log(const std::string& path) {
     }
   }
   if (header.empty()) throw InputError(path + ": empty file: expected a header line 't,body_height,leg_compression'");
-  const char* required[3] = {"t", "body_height", "leg_compression"};
+  const std::string required[3] = {columns.name[0], columns.name[1], columns.name[2]};
   int col[3] = {-1, -1, -1};
   for (int r = 0; r < 3; ++r)
     for (size_t c = 0; c < header.size(); ++c)
@@ -59,8 +106,9 @@ DropLog read_drop_log(const std::string& path) {
       }
   for (int r = 0; r < 3; ++r)
     if (col[r] < 0)
-      throw InputError(path + ":" + std::to_string(lineno) + ": missing column '" + required[r] +
-                       "' (expected a header with t, body_height, leg_compression)");
+      throw InputError(path + ":" + std::to_string(lineno) + ": missing column '" + required[r] + "' (expected a header with " +
+                       required[0] + ", " + required[1] + ", " + required[2] +
+                       "; the manifest's `columns:` maps other names, e.g. columns: {t: time})");
   const size_t header_line = lineno;
   while (std::getline(in, line)) {
     ++lineno;
@@ -71,7 +119,8 @@ DropLog read_drop_log(const std::string& path) {
       throw InputError(where + ": expected " + std::to_string(header.size()) + " comma-separated fields (as in the header), got " +
                        std::to_string(f.size()));
     double v[3];
-    for (int r = 0; r < 3; ++r) v[r] = parse_number(f[size_t(col[r])], where + ": column '" + required[r] + "'");
+    for (int r = 0; r < 3; ++r)
+      v[r] = columns.scale[r] * parse_number(f[size_t(col[r])], where + ": column '" + required[r] + "'");
     if (!log.t.empty()) {
       if (v[0] == log.t.back())
         throw InputError(where + ": duplicate time t = " + fmt(v[0]) + " s (expected strictly increasing time)");
@@ -101,10 +150,13 @@ std::vector<DropLog> read_manifest(const std::string& path) {
   auto line_of = [](const YAML::Node& n) { return std::to_string(n.Mark().line + 1); };
   if (!root.IsMap() || !root["logs"])
     throw InputError(path + ": expected a mapping with key 'logs: [{file: NAME.csv, added_mass: KG}, ...]'");
-  for (const auto& kv : root)
-    if (kv.first.as<std::string>() != "logs")
-      throw InputError(path + ":" + line_of(kv.first) + ": unknown key '" + kv.first.as<std::string>() +
-                       "' (expected only 'logs')");
+  for (const auto& kv : root) {
+    const std::string key = kv.first.as<std::string>();
+    if (key != "logs" && key != "columns" && key != "units")
+      throw InputError(path + ":" + line_of(kv.first) + ": unknown key '" + key +
+                       "' (expected 'logs', and optionally 'columns' and 'units')");
+  }
+  const LogColumns columns = manifest_columns(root, path);
   const YAML::Node list = root["logs"];
   if (!list.IsSequence() || list.size() == 0)
     throw InputError(path + ":" + line_of(list) + ": key 'logs': expected a non-empty list of {file, added_mass}");
@@ -138,7 +190,7 @@ std::vector<DropLog> read_manifest(const std::string& path) {
     const std::filesystem::path full = std::filesystem::path(file).is_absolute() ? std::filesystem::path(file) : base / file;
     if (!std::filesystem::is_regular_file(full))
       throw InputError(where + ": log '" + file + "': no such file " + full.string());
-    DropLog log = read_drop_log(full.string());
+    DropLog log = read_drop_log(full.string(), columns);
     log.file = file;  // as the manifest names it (results refer to it so)
     log.added_mass = added;
     logs.push_back(std::move(log));

@@ -18,9 +18,9 @@ void validate(const DropTruth& t, const std::string& where) {
     throw InputError(where + ": key '" + key + "' = " + std::to_string(v) + ": expected " + expected);
   };
   if (!(t.k > 0)) fail("k", t.k, "a positive stiffness [N/m]");
-  if (!(t.mass > 0)) fail("mass", t.mass, "a positive mass [kg]");
-  if (!(t.damping >= 0)) fail("damping", t.damping, "a non-negative damping [N s/m]");
-  if (!(t.friction >= 0)) fail("friction", t.friction, "a non-negative Coulomb friction [N]");
+  if (!(t.mass > 0)) fail("M", t.mass, "a positive mass [kg]");
+  if (!(t.damping >= 0)) fail("c_k", t.damping, "a non-negative damping [N s/m]");
+  if (!(t.friction >= 0)) fail("F_k", t.friction, "a non-negative Coulomb friction [N]");
   if (!(t.g > 0)) fail("g", t.g, "positive gravity [m/s^2]");
   if (!std::isfinite(t.precompression)) fail("precompression", t.precompression, "a finite length [m]");
 }
@@ -35,7 +35,7 @@ DropTruth load_drop_truth(const std::string& path) {
     throw InputError(path + ":" + std::to_string(e.mark.line + 1) + ": malformed YAML: " + e.msg);
   }
   if (!root.IsMap())
-    throw InputError(path + ": expected a mapping of k, precompression, mass, damping|zeta, friction, g");
+    throw InputError(path + ": expected a mapping of k, precompression, M, c_k or zeta, F_k, g");
   DropTruth t;
   bool has_damping = false, has_zeta = false;
   double zeta = 0;
@@ -46,15 +46,15 @@ DropTruth load_drop_truth(const std::string& path) {
     const double v = parse_number(kv.second.Scalar(), where);
     if (key == "k") t.k = v;
     else if (key == "precompression") t.precompression = v;
-    else if (key == "mass") t.mass = v;
-    else if (key == "damping") { t.damping = v; has_damping = true; }
+    else if (key == "M") t.mass = v;
+    else if (key == "c_k") { t.damping = v; has_damping = true; }
     else if (key == "zeta") { zeta = v; has_zeta = true; }
-    else if (key == "friction") t.friction = v;
+    else if (key == "F_k") t.friction = v;
     else if (key == "g") t.g = v;
-    else throw InputError(where + ": unknown key (expected k, precompression, mass, damping or zeta, friction, g)");
-    if (key == "mass" && v <= 0) throw InputError(where + ": mass " + kv.second.Scalar() + " kg: expected > 0");
+    else throw InputError(where + ": unknown key (expected k, precompression, M, c_k or zeta, F_k, g)");
+    if (key == "M" && v <= 0) throw InputError(where + ": mass " + kv.second.Scalar() + " kg: expected > 0");
   }
-  if (has_damping && has_zeta) throw InputError(path + ": give either 'damping' or 'zeta', not both");
+  if (has_damping && has_zeta) throw InputError(path + ": give either 'c_k' or 'zeta', not both");
   if (has_zeta) {
     if (zeta < 0) throw InputError(path + ": key 'zeta': expected a non-negative damping ratio");
     t.damping = 2.0 * zeta * std::sqrt(t.k * t.mass);

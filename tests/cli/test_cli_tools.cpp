@@ -63,7 +63,7 @@ TEST(CliTools, SysidSimulateFitAndBadManifest) {
   const CliResult r = run_seahop("sysid fit " + dir + "/manifest.yaml --json --out " + dir + "/fit");
   ASSERT_EQ(r.code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
-  for (const char* key : {"k", "precompression", "mass", "damping", "friction", "omega_n", "zeta"}) {
+  for (const char* key : {"k", "precompression", "M", "c_k", "F_k", "omega_n", "zeta"}) {
     ASSERT_TRUE(j[key]["value"].is_number()) << key;
     EXPECT_TRUE(j[key].contains("sigma")) << key;
   }

@@ -208,7 +208,7 @@ TEST(Fit, JsonHasTheIssueKeys) {
   o.drops_per_mass = 6;
   const FitResult r = fit_drops(logs_of(simulate_drops(truth, o)));
   const nlohmann::json j = to_json(r);
-  for (const char* key : {"k", "precompression", "mass", "damping", "friction", "omega_n", "zeta"}) {
+  for (const char* key : {"k", "precompression", "M", "c_k", "F_k", "omega_n", "zeta"}) {
     ASSERT_TRUE(j.contains(key)) << key;
     EXPECT_TRUE(j[key]["value"].is_number()) << key;
     EXPECT_TRUE(j[key]["sigma"].is_number()) << key;

@@ -4,7 +4,9 @@
 // CSV: a header line naming the columns; `t` [s], `body_height` [m] and `leg_compression` [m] are required
 // (any order), extra columns are ignored. Time must rise strictly; every value must be a finite number.
 // Manifest: `logs: [{file: drop_00.csv, added_mass: 0.0}, ...]` (flow or block style), paths relative to
-// the manifest, added_mass [kg] >= 0 over the base configuration.
+// the manifest, added_mass [kg] >= 0 over the base configuration; optional `columns: {t: time, body_height:
+// z_mm, leg_compression: x_mm}` (the CSV header of each quantity) and `units: {t: ms, body_height: mm,
+// leg_compression: mm}` (s|ms|us and m|mm|um) for logs written by other tools.
 // Every reader throws seahop::InputError naming the file and line and what was expected: a fit never runs
 // on silently dropped data.
 #include <string>
@@ -24,7 +26,15 @@ struct DropLog {
   size_t size() const { return t.size(); }
 };
 
-DropLog read_drop_log(const std::string& path);
+// How a log's CSV names and scales the three quantities (the manifest's `columns:` and `units:`): the column
+// header of each quantity and the factor from its unit to SI (m or s). The default reads t, body_height and
+// leg_compression in s and m.
+struct LogColumns {
+  std::string name[3] = {"t", "body_height", "leg_compression"};
+  double scale[3] = {1.0, 1.0, 1.0};
+};
+
+DropLog read_drop_log(const std::string& path, const LogColumns& columns = {});
 // Reads the manifest and every log it lists.
 std::vector<DropLog> read_manifest(const std::string& path);
 

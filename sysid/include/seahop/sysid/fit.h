@@ -1,5 +1,5 @@
 #pragma once
-// Joint fit of the passive drop model (MODEL.md §6) to drop-test logs with Ceres: k, precompression, base
+// Joint fit of the passive drop model (docs/model.md, drop model) to drop-test logs with Ceres: k, precompression, base
 // mass, viscous damping and Coulomb friction shared by all logs, plus per-log release time and body-height
 // offset. Residuals are model-minus-measured compression and body height at every sample, from the
 // templated exact piecewise-linear integrator (models/hopper_b_drop.h) differentiated by Ceres autodiff,
@@ -93,9 +93,12 @@ double detect_quantization(const std::vector<DropLog>& logs);
 // Model compression for a log under a result (for plots and checks).
 std::vector<double> fitted_compression(const DropLog& log, const LogFit& lf, const FitResult& r, double g = 9.81);
 
-// JSON with the keys of issue 5 (k, precompression, mass, damping, friction, omega_n, zeta as {value, sigma};
+// JSON (docs/json.md): k, precompression, M, c_k, F_k, omega_n, zeta as {value, sigma};
 // correlation; logs; solver) plus units and the noise used.
 nlohmann::json to_json(const FitResult& r);
+// fitted.yaml: `preset: hopper-b` and M, k, precompression, c_k, F_k, g with their sigmas in comments, a file
+// that --config accepts for the SLIP commands and for hopper-b (sysid/src/fitted_yaml.cpp).
+std::string fitted_yaml(const FitResult& r, double g = 9.81);
 // SVG: measured vs fitted compression for a few logs, and their residuals.
 std::string fit_plot_svg(const std::vector<DropLog>& logs, const FitResult& r, double g = 9.81);
 
