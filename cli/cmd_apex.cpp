@@ -6,6 +6,7 @@
 #include "common.h"
 #include "seahop/models/errors.h"
 #include "seahop/models/io.h"
+#include "seahop/models/provenance.h"
 #include "seahop/models/simulator.h"
 
 namespace seahop::cli {
@@ -52,7 +53,7 @@ void add_apex_command(CLI::App& app) {
         apex_step(p, a[0], a[1], alpha, ActuatorProfile::step(mc, args->t0, args->amp, p.v_max, p.a_max), opt);
     if (!args->trajectory.empty()) write_file_atomic(args->trajectory, trajectory_csv(r));
     if (args->json) {
-      std::cout << dump_json(to_json(r));
+      std::cout << dump_json(with_provenance(to_json(r)));
       return;
     }
     std::cout << "status: " << to_string(r.status) << "\n"
@@ -81,7 +82,7 @@ void add_neutral_command(CLI::App& app) {
     const NeutralResult n = neutral_touchdown_angle(p, a[0], a[1]);
     if (!n.ok) throw InputError("no neutral touchdown angle for apex " + *apex + ": " + n.message);
     if (*json)
-      std::cout << dump_json({{"alpha_td_deg", n.alpha_td * 180 / M_PI}});
+      std::cout << dump_json(with_provenance({{"alpha_td_deg", n.alpha_td * 180 / M_PI}}));
     else
       std::cout << "neutral touchdown angle: " << n.alpha_td * 180 / M_PI << " deg\n";
   });

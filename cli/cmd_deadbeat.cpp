@@ -6,6 +6,7 @@
 #include "common.h"
 #include "seahop/models/errors.h"
 #include "seahop/models/io.h"
+#include "seahop/models/provenance.h"
 #include "seahop/models/svg.h"
 #include "seahop/reach/deadbeat.h"
 #include "seahop/reach/deadbeat_ocp.h"
@@ -34,26 +35,66 @@ bool parse_on_off(const std::string& v, const std::string& option) {
 }
 
 std::string tolerance_svg(const TerrainTolerance& t) {
-  std::vector<Point2> A, t0, fail;
+  // A node without a command is a gap in both curves and a cross on the dh axis; both panels share dh.
+  std::vector<Point2> A, t0;
+  std::vector<double> fail;
+  const double gap = std::nan("");
   for (const auto& e : t.grid) {
-    if (e.cmd.status == DeadbeatStatus::ok) {
-      A.emplace_back(e.dh, e.cmd.A);
-      t0.emplace_back(e.dh, e.cmd.t0);
-    } else {
-      fail.emplace_back(e.dh, 0.0);
+    const bool ok = e.cmd.status == DeadbeatStatus::ok;
+    A.emplace_back(e.dh, ok ? e.cmd.A : gap);
+    t0.emplace_back(e.dh, ok ? e.cmd.t0 : gap);
+    if (!ok) fail.push_back(e.dh);
+  }
+  const std::string dh_label = "unsensed height change dh [m] (positive = higher ground)";
+  SvgPlot a("Deadbeat command amplitude per unsensed height change", dh_label, "A [m]");
+  SvgPlot b("Deadbeat command start time", dh_label, "t0 [s]");
+  Style fs = series_style(4);
+  fs.color = kFailColor;
+  fs.width = 4;
+  a.line(A, series_style(1), "A(dh)");
+  b.line(t0, series_style(0), "t0(dh)");
+  if (!fail.empty()) {
+    a.x_markers(fail, fs, "no command (" + std::to_string(fail.size()) + (fail.size() == 1 ? " node)" : " nodes)"));
+    b.x_markers(fail, fs, "no command (" + std::to_string(fail.size()) + (fail.size() == 1 ? " node)" : " nodes)"));
+  }
+  if (t.status == DeadbeatStatus::ok) {
+    Style ls = series_style(2, 1.2);
+    ls.dash = "6,4";
+    Style hs = series_style(3, 1.2);
+    hs.dash = "2,2";
+    for (SvgPlot* panel : {&a, &b}) {
+      panel->vline(t.dh_min, ls, t.dh_min_at_search_limit ? "dh_min (search limit)" : "dh_min (largest drop)");
+      panel->vline(t.dh_max, hs, t.dh_max_at_search_limit ? "dh_max (search limit)" : "dh_max (largest rise)");
     }
   }
-  SvgPlot a("Deadbeat command amplitude per unsensed height change", "dh [m] (positive = higher ground)", "A [m]");
-  SvgPlot b("Deadbeat command start time", "dh [m]", "t0 [s]");
-  a.line(A, "#d62728", 1.5, "A(dh)").points(fail, "#555555", 3, "no command");
-  b.line(t0, "#1f4fd8", 1.5, "t0(dh)").points(fail, "#555555", 3, "no command");
-  if (t.status == DeadbeatStatus::ok) {
-    double lo = 1e9, hi = -1e9;
-    for (const auto& p : A) lo = std::min(lo, p.second), hi = std::max(hi, p.second);
-    if (A.empty()) lo = hi = 0;
-    for (double d : {t.dh_min, t.dh_max}) a.line({{d, lo}, {d, hi}}, "#2ca02c", 1.0, d == t.dh_min ? "dh_min, dh_max" : "", true);
-  }
   return svg_document({a, b});
+}
+
+// --motion ocp: the stance duration of each verified command against dh (no (t0, A) there).
+std::string ocp_tolerance_svg(const OcpTolerance& t) {
+  std::vector<Point2> T;
+  std::vector<double> fail;
+  for (const auto& e : t.grid) {
+    const bool ok = e.result.status == DeadbeatStatus::ok;
+    T.emplace_back(e.dh, ok ? e.result.duration : std::nan(""));
+    if (!ok) fail.push_back(e.dh);
+  }
+  SvgPlot a("Deadbeat stance (true limits, OCP) per unsensed height change",
+            "unsensed height change dh [m] (positive = higher ground)", "stance duration [s]");
+  a.line(T, series_style(0), "stance duration(dh)");
+  Style fs = series_style(4);
+  fs.color = kFailColor;
+  fs.width = 4;
+  if (!fail.empty()) a.x_markers(fail, fs, "no command (" + std::to_string(fail.size()) + (fail.size() == 1 ? " node)" : " nodes)"));
+  if (t.status == DeadbeatStatus::ok) {
+    Style ls = series_style(2, 1.2);
+    ls.dash = "6,4";
+    Style hs = series_style(3, 1.2);
+    hs.dash = "2,2";
+    a.vline(t.dh_min, ls, t.dh_min_at_search_limit ? "dh_min (search limit)" : "dh_min (largest drop)");
+    a.vline(t.dh_max, hs, t.dh_max_at_search_limit ? "dh_max (search limit)" : "dh_max (largest rise)");
+  }
+  return svg_document({a});
 }
 
 void add_deadbeat_command(CLI::App& app) {
@@ -69,7 +110,7 @@ void add_deadbeat_command(CLI::App& app) {
   cmd->add_option("--motion", args->motion,
                   "actuator step class unit|ramp|accel, or ocp: any L_a(t) within --limits (stance OCP with the "
                   "target as end constraint)")->capture_default_str();
-  cmd->add_option("--limits", args->limits, "with --motion ocp: the limit set unit|ramp|accel (MODEL.md §2)")->capture_default_str();
+  cmd->add_option("--limits", args->limits, "with --motion ocp: the limit set unit|ramp|accel (docs/model.md §2)")->capture_default_str();
   cmd->add_option("--intervals", args->intervals, "with --motion ocp: collocation intervals")->capture_default_str();
   cmd->add_option("--spring-limit", args->spring_limit, "on|off: commands must keep L_k >= Lk_min")->capture_default_str();
   cmd->add_option("--dh-range", args->dh_range, "grid of dh LO,HI [m]")->capture_default_str();
@@ -79,7 +120,7 @@ void add_deadbeat_command(CLI::App& app) {
   cmd->add_option("--search-limit", args->search_limit, "largest |dh| searched [m]")->capture_default_str();
   cmd->add_option("--out", args->out, "also write DIR/deadbeat.json and DIR/deadbeat.svg");
   cmd->add_flag("--json", args->json, "print the result as JSON");
-  cmd->callback([args] {
+  cmd->callback([args, cmd] {
     const Params p = args->params.resolve();
     const auto target = parse_list(args->target, "--target", 2);
     if (!(target[1] > 0)) throw InputError("--target '" + args->target + "': expected an apex height > 0");
@@ -87,6 +128,10 @@ void add_deadbeat_command(CLI::App& app) {
     if (args->motion != "unit" && args->motion != "ramp" && args->motion != "accel" && args->motion != "ocp")
       throw InputError("--motion '" + args->motion + "': expected unit, ramp, accel or ocp");
     const bool ocp_mode = args->motion == "ocp";
+    if (!ocp_mode)
+      for (const char* name : {"--limits", "--intervals"})
+        if (cmd->count(name) > 0)
+          throw InputError(std::string(name) + " belongs to --motion ocp; it has no effect with --motion " + args->motion);
     opt.motion = ocp_mode ? MotionClass::accel : parse_motion_class(args->motion);
     if (opt.motion == MotionClass::none) throw InputError("--motion none: the controller needs an actuator class");
     opt.spring_limit = parse_on_off(args->spring_limit, "--spring-limit");
@@ -115,25 +160,32 @@ void add_deadbeat_command(CLI::App& app) {
       const OcpTolerance t = terrain_tolerance_ocp(p, target[0], target[1], oo, topt);
       nlohmann::json j = to_json(t, oo, topt);
       j["preset"] = args->params.preset;
-      j["params"] = to_json(p);
-      if (!args->out.empty()) write_json_result(j, args->out, "deadbeat.json", false);
+      j["parameters"] = to_json(p);
+      if (!args->out.empty()) {
+        write_text_file(args->out, "deadbeat.svg", ocp_tolerance_svg(t));
+        write_json_result(j, args->out, "deadbeat.json", false);
+      }
+      if (t.dh_min_at_search_limit || t.dh_max_at_search_limit)
+        std::cerr << "note: a tolerance edge reached --search-limit " << topt.search_limit
+                  << " m: it is the search limit, not a bound\n";
       if (args->json)
-        std::cout << dump_json(j);
+        std::cout << dump_json(with_provenance(j));
       else
         std::cout << "deadbeat controller, true " << args->limits << " limits (OCP): status " << to_string(t.status)
-                  << ", dh_min = " << t.dh_min << " m, dh_max = " << t.dh_max << " m\n";
+                  << ", dh_min = " << t.dh_min << " m" << (t.dh_min_at_search_limit ? " (search limit)" : "")
+                  << ", dh_max = " << t.dh_max << " m" << (t.dh_max_at_search_limit ? " (search limit)" : "") << "\n";
       return;
     }
     const TerrainTolerance t = terrain_tolerance(p, target[0], target[1], opt, topt);
     nlohmann::json j = to_json(t, opt, topt);
     j["preset"] = args->params.preset;
-    j["params"] = to_json(p);
+    j["parameters"] = to_json(p);
     if (!args->out.empty()) {
       write_text_file(args->out, "deadbeat.svg", tolerance_svg(t));
       write_json_result(j, args->out, "deadbeat.json", false);
     }
     if (args->json) {
-      std::cout << dump_json(j);
+      std::cout << dump_json(with_provenance(j));
       return;
     }
     std::cout << "deadbeat controller, " << to_string(opt.motion) << " step, spring limit " << args->spring_limit

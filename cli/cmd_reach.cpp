@@ -1,6 +1,8 @@
 // `seahop reach` (sampled families: Fig. 4; other methods register themselves) and
 // `seahop precompression` (Figs. 5-6).
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <iostream>
 #include <thread>
 
@@ -17,6 +19,8 @@ namespace seahop::cli {
 namespace {
 
 struct SampleArgs {
+  std::string format = "json";
+  bool summary = false;
   std::string motion = "all";
   std::string grid = "41x41";
   std::string amp_range = "-0.1,0.1";
@@ -71,7 +75,64 @@ ApexStart resolve_start(const Params& p, const ReachArgs& a) {
   return {v[0], v[1], resolve_touchdown_angle(p, v[0], v[1], a.alpha)};
 }
 
+// --summary: areas, statuses and counts only; the point lists and hull vertices (most of a big grid's
+// megabytes) are left out.
+void summarise(nlohmann::json& families) {
+  for (auto& fam : families)
+    for (auto& setting : fam) {
+      if (!setting.is_object() || !setting.contains("points")) continue;
+      nlohmann::json counts = nlohmann::json::object();
+      for (const auto& q : setting["points"]) counts[q["status"].get<std::string>()] = counts.value(q["status"].get<std::string>(), 0) + 1;
+      setting["point_count"] = setting["points"].size();
+      setting["status_counts"] = counts;
+      setting.erase("points");
+      for (const char* hull : {"convex_hull", "concave_hull"}) {
+        setting[hull]["vertex_count"] = setting[hull]["vertices"].size();
+        setting[hull].erase("vertices");
+        setting[hull].erase("pieces");
+      }
+    }
+}
+
+// region.csv: one row per sampled node and one per hull vertex, so a spreadsheet or plotting script needs no
+// JSON reader. kind = point | convex_hull | concave_hull; piece and ring index the polygon (ring 0: outer).
+std::string region_csv(const std::vector<FamilyRegions>& fams, bool no_limit, bool limit) {
+  std::string s = "family,limit,kind,piece,ring,index,t0_s,A_m,xdot_mps,y_m,status\n";
+  char b[256];
+  auto g = [](double v) { return std::isfinite(v) ? std::to_string(v) : std::string(""); };
+  for (const FamilyRegions& f : fams)
+    for (int lim = 0; lim < 2; ++lim) {
+      if (!(lim == 0 ? no_limit : limit)) continue;
+      const std::string head = to_string(f.motion) + "," + (lim ? "limit" : "no_limit") + ",";
+      for (size_t i = 0; i < f.points.size(); ++i) {
+        const auto& q = f.points[i];
+        const bool ok = q.status == StepStatus::ok;
+        const std::string status = lim == 1 && ok && q.bottomed_out ? "bottomed_out" : to_string(q.status);
+        std::snprintf(b, sizeof b, "point,,,%zu,%.9g,%.9g,", i, q.t0, q.A);
+        s += head + b + (ok ? g(q.xdot) : "") + "," + (ok ? g(q.y) : "") + "," + status + "\n";
+      }
+      for (int h = 0; h < 2; ++h) {
+        const Region& r = h ? f.concave[lim] : f.convex[lim];
+        for (size_t pc = 0; pc < r.pieces().size(); ++pc) {
+          std::vector<const Ring*> rings{&r.pieces()[pc].outer};
+          for (const auto& hole : r.pieces()[pc].holes) rings.push_back(&hole);
+          for (size_t ri = 0; ri < rings.size(); ++ri)
+            for (size_t v = 0; v < rings[ri]->size(); ++v) {
+              std::snprintf(b, sizeof b, "%s,%zu,%zu,%zu,,,%.9g,%.9g,%s\n", h ? "concave_hull" : "convex_hull", pc, ri, v,
+                            (*rings[ri])[v].first, (*rings[ri])[v].second, to_string(r.status()));
+              s += head + b;
+            }
+        }
+      }
+    }
+  return s;
+}
+
 void add_sample_options(CLI::App* cmd) {
+  cmd->add_option("--format", g_sample.format, "[sample] region file: json (region.json) or csv (region.csv: points "
+                                               "and hull vertices)")->capture_default_str();
+  cmd->add_flag("--summary", g_sample.summary, "[sample] region.json with areas, statuses and counts only (no point "
+                                               "lists or vertices: for big grids)");
   cmd->add_option("--motion", g_sample.motion, "[sample] actuator class: unit|ramp|accel|all")->capture_default_str();
   cmd->add_option("--grid", g_sample.grid, "[sample] grid N_T0xN_A over start time and amplitude")->capture_default_str();
   cmd->add_option("--amp-range", g_sample.amp_range, "[sample] amplitude range A_MIN,A_MAX [m]")->capture_default_str();
@@ -80,6 +141,8 @@ void add_sample_options(CLI::App* cmd) {
 }
 
 void run_sample(const ReachArgs& a) {
+  if (g_sample.format != "json" && g_sample.format != "csv")
+    throw InputError("--format '" + g_sample.format + "': expected json or csv");
   const Params p = a.params.resolve();
   const auto [no_limit, limit] = parse_spring_limit(a.spring_limit);
   const auto motions = parse_motions(g_sample.motion);
@@ -95,13 +158,20 @@ void run_sample(const ReachArgs& a) {
   j["grid"] = {{"n_t0", grid.n_t0}, {"n_A", grid.n_A}, {"A_range", {grid.A_min, grid.A_max}},
                {"t0_range", {grid.t0_min, grid.t0_max < 0 ? passive_stance_time(p, start) : grid.t0_max}}};
   SvgPlot plot = apex_plot("Reachable next apex states (" + a.params.preset + " set, apex " + a.apex + ")");
-  for (const FamilyRegions& f : family_regions(p, start, motions, grid)) {
+  const std::vector<FamilyRegions> fams = family_regions(p, start, motions, grid);
+  for (const FamilyRegions& f : fams) {
     j["families"][to_string(f.motion)] = to_json(f, p, no_limit, limit);
     draw_family(plot, f, family_color(f.motion), to_string(f.motion), no_limit, limit, true);
   }
+  if (g_sample.summary) summarise(j["families"]);
   write_text_file(a.out, "region.svg", plot.render(820, 620));
+  if (g_sample.format == "csv") write_text_file(a.out, "region.csv", region_csv(fams, no_limit, limit));
+  // region.json always (summary form with --format csv): region compare and scripts read it.
+  if (g_sample.format == "csv" && !g_sample.summary) summarise(j["families"]);
   write_json_result(j, a.out, "region.json", a.json);
-  if (!a.json) std::cerr << "wrote " << a.out << "/region.json and " << a.out << "/region.svg\n";
+  if (!a.json)
+    std::cerr << "wrote " << a.out << "/region.json" << (g_sample.format == "csv" ? ", region.csv" : "") << " and "
+              << a.out << "/region.svg\n";
 }
 
 const bool sample_registered = register_reach_method("sample", &add_sample_options, &run_sample);
@@ -116,14 +186,31 @@ void add_reach_command(CLI::App& app) {
   cmd->add_option("--method", args->method, "method: " + names)->capture_default_str();
   cmd->add_option("--apex", args->apex, "apex start XDOT_MPS,Y_M")->capture_default_str();
   cmd->add_option("--alpha-td", args->alpha, "touchdown angle [deg] or 'neutral'")->capture_default_str();
-  cmd->add_option("--spring-limit", args->spring_limit, "spring-travel limit L_k >= Lk_min: on|off|both (sample default both)");
+  cmd->add_option("--spring-limit", args->spring_limit, "spring-travel limit L_k >= Lk_min: on|off|both (default: both for --method sample, off for --method ocp, which takes on|off)");
   cmd->add_option("--out", args->out, "output folder")->capture_default_str();
   cmd->add_flag("--json", args->json, "also print the JSON result on stdout");
-  for (const auto& m : reach_methods()) m.add_options(cmd);
-  cmd->callback([args] {
+  // Which options each method added: one given to another method is an error, not silently ignored.
+  auto owned = std::make_shared<std::vector<std::pair<std::string, std::vector<const CLI::Option*>>>>();
+  for (const auto& m : reach_methods()) {
+    const auto before = cmd->get_options();
+    m.add_options(cmd);
+    std::vector<const CLI::Option*> added;
+    for (const CLI::Option* o : cmd->get_options())
+      if (std::find(before.begin(), before.end(), o) == before.end()) added.push_back(o);
+    owned->emplace_back(m.name, added);
+  }
+  cmd->callback([args, owned] {
+    bool known = false;
+    for (const auto& m : reach_methods()) known = known || m.name == args->method;
+    if (!known) throw InputError("--method '" + args->method + "': expected one of the built methods");
+    for (const auto& [method, options] : *owned)
+      if (method != args->method)
+        for (const CLI::Option* o : options)
+          if (o->count() > 0)
+            throw InputError(o->get_name() + " belongs to --method " + method + "; it has no effect with --method " +
+                             args->method + " (leave it out, or run --method " + method + ")");
     for (const auto& m : reach_methods())
       if (m.name == args->method) return m.run(*args);
-    throw InputError("--method '" + args->method + "': expected one of the built methods");
   });
 }
 
@@ -150,8 +237,9 @@ void add_precompression_command(CLI::App& app) {
     j["preset"] = args->params.preset;
     j["apex_in"] = {{"xdot", a[0]}, {"y", a[1]}};
     j["values"] = nlohmann::json::array();
-    SvgPlot plot = apex_plot("Precompression sweep (" + args->params.preset + " set): dashed no limit, filled with limit");
-    for (double pc : pcs) {
+    SvgPlot plot = apex_plot("Precompression sweep, " + *motion + " step (" + args->params.preset + " set)");
+    for (size_t index = 0; index < pcs.size(); ++index) {
+      const double pc = pcs[index];
       Params p = base;
       set_param(p, "precompression", pc);
       validate(p, "--values " + std::to_string(pc));
@@ -161,6 +249,7 @@ void add_precompression_command(CLI::App& app) {
       if (!n.ok) {
         v["status"] = "no_neutral_angle";
         v["alpha_td_deg"] = nullptr;
+        plot.note("p = " + std::to_string(100 * pc).substr(0, 4) + " cm: no neutral touchdown angle");
         j["values"].push_back(v);
         continue;
       }
@@ -172,8 +261,7 @@ void add_precompression_command(CLI::App& app) {
         const FamilyRegions f = family_regions(p, start, m, g);
         v["areas"][to_string(m)] = {{"no_limit", f.concave[0].area()}, {"limit", f.concave[1].area()}};
         if (m == drawn) {
-          draw_region(plot, f.concave[0], "#d62728", 0.05, "", true);
-          draw_region(plot, f.concave[1], "#2e9e44", 0.35, "", false);
+          draw_precompression(plot, index, pc, f.concave[0], f.concave[1]);
           v["regions"] = {{"no_limit", to_json(f.concave[0])}, {"limit", to_json(f.concave[1])}};
         }
       }

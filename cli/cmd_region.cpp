@@ -6,6 +6,7 @@
 #include "commands.h"
 #include "common.h"
 #include "seahop/models/io.h"
+#include "seahop/models/provenance.h"
 #include "seahop/reach/region_io.h"
 
 namespace seahop::cli {
@@ -46,7 +47,20 @@ void add_region_commands(CLI::App& app) {
     if (!opts->limit_b.empty()) select_b.limit = opts->limit_b;
     const Region a = read_region_file(opts->file_a, opts->select);
     const Region b = read_region_file(opts->file_b, select_b);
-    std::cout << dump_json(to_json(compare_regions(a, b)));
+    // An empty operand makes every number trivially 0 (or the distance infinite): say so, with why it is empty.
+    nlohmann::json j = to_json(compare_regions(a, b));
+    const char* status = a.empty() && b.empty() ? "both_empty" : a.empty() ? "a_empty" : b.empty() ? "b_empty" : "ok";
+    j["status"] = status;
+    auto why = [](const Region& r) -> std::string {
+      return !r.empty() ? "ok" : r.status() == RegionStatus::ok ? "empty" : to_string(r.status());
+    };
+    j["region_a_status"] = why(a);
+    j["region_b_status"] = why(b);
+    if (a.empty() || b.empty())
+      std::cerr << "note: region " << (a.empty() && b.empty() ? "A and B are" : a.empty() ? "A is" : "B is")
+                << " empty (status " << status << "): areas are 0 and the Hausdorff distance is "
+                << (a.empty() && b.empty() ? "0" : "infinite (null)") << "\n";
+    std::cout << dump_json(with_provenance(j));
   });
 }
 

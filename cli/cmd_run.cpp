@@ -38,7 +38,7 @@ void add_run_command(CLI::App& app) {
   cmd->add_option("--steps", args->steps, "hops (at most the rows of --terrain)")->capture_default_str();
   cmd->add_option("--seed", args->seed, "seed of --random-terrain")->capture_default_str();
   cmd->add_option("--motion", args->motion, "actuator step class: unit|ramp|accel")->capture_default_str();
-  cmd->add_option("--spring-limit", args->spring_limit, "on|off")->capture_default_str();
+  cmd->add_option("--spring-limit", args->spring_limit, "spring-travel limit L_k >= Lk_min on every hop: on|off")->capture_default_str();
   cmd->add_option("--out", args->out, "output folder")->required();
   cmd->add_flag("--json", args->json, "also print run.json");
   cmd->callback([args] {
@@ -81,7 +81,7 @@ void add_run_command(CLI::App& app) {
     j["terrain"] = source;
     j["heights_m"] = heights;
     j["preset"] = args->params.preset;
-    j["params"] = to_json(p);
+    j["parameters"] = to_json(p);
     write_text_file(args->out, "run.csv", run_csv(run));
     write_text_file(args->out, "run.svg", run_svg(run));
     write_json_result(j, args->out, "run.json", args->json);

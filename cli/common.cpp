@@ -7,6 +7,7 @@
 #include "seahop/models/config.h"
 #include "seahop/models/errors.h"
 #include "seahop/models/io.h"
+#include "seahop/models/provenance.h"
 #include "seahop/models/simulator.h"
 
 namespace seahop::cli {
@@ -85,8 +86,10 @@ bool register_reach_method(const std::string& name, ReachOptionsAdder add_option
 
 const std::vector<ReachMethod>& reach_methods() { return reach_registry(); }
 
-void write_json_result(const nlohmann::json& j, const std::string& dir, const std::string& name,
+void write_json_result(const nlohmann::json& result, const std::string& dir, const std::string& name,
                        bool also_stdout) {
+  nlohmann::json j = result;
+  add_provenance(j);  // seahop_version, git_commit, command_line (models/provenance.h)
   write_text_file(dir, name, dump_json(j));
   if (also_stdout) std::cout << dump_json(j);
 }

@@ -249,10 +249,12 @@ StepResult apex_step(const Params& p, double xdot, double y, double alpha_td, co
 std::string trajectory_csv(const StepResult& r) {
   std::ostringstream o;
   o.precision(12);
-  o << "t_s,L_m,Ldot_mps,alpha_rad,alphadot_radps,La_m,Lk_m\n";
+  // Angles in files are degrees (docs/model.md §7).
+  o << "t_s,L_m,Ldot_mps,alpha_deg,alphadot_degps,La_m,Lk_m\n";
+  const double deg = 180 / M_PI;
   for (const auto& s : r.trajectory)
-    o << s.t << "," << s.L << "," << s.Ldot << "," << s.alpha << "," << s.alphadot << "," << s.La << "," << s.Lk
-      << "\n";
+    o << s.t << "," << s.L << "," << s.Ldot << "," << s.alpha * deg << "," << s.alphadot * deg << "," << s.La << ","
+      << s.Lk << "\n";
   return o.str();
 }
 

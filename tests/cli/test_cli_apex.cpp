@@ -41,7 +41,7 @@ TEST(CliApex, TrajectoryCsv) {
   const CliResult r = run_seahop("apex --motion ramp --t0 0.02 --amp 0.05 --trajectory " + path);
   ASSERT_EQ(r.code, 0) << r.err;
   const std::string csv = slurp(path);
-  EXPECT_EQ(csv.rfind("t_s,L_m,Ldot_mps,alpha_rad,alphadot_radps,La_m,Lk_m\n", 0), 0u);
+  EXPECT_EQ(csv.rfind("t_s,L_m,Ldot_mps,alpha_deg,alphadot_degps,La_m,Lk_m\n", 0), 0u);
   EXPECT_GT(std::count(csv.begin(), csv.end(), '\n'), 20);
 }
 
