@@ -1,5 +1,6 @@
 // Use case: Hopper B current-step response from standing (paper Fig. 14) for two load masses, written as
 // CSV and one SVG into the folder given as argv[1] (default ".").
+// Usage: example_hopper_b_step [OUT_DIR]   writes OUT_DIR/hopper_b_step.csv and OUT_DIR/hopper_b_step.svg
 #include <cstdio>
 #include <string>
 

@@ -1,6 +1,7 @@
 // Use case: identify the passive Hopper B parameters from drop tests (paper Sec. V, Table V, Fig. 12).
 // Simulates 10 drops at two added masses, fits them jointly with Ceres and writes the result JSON and a
 // picture (measured vs fitted, residuals) into the folder given as argv[1] (default ".").
+// Usage: example_sysid_drop_test [OUT_DIR]   writes OUT_DIR/sysid_drop_test.json and OUT_DIR/sysid_drop_test.svg
 #include <cstdio>
 #include <string>
 

@@ -5,7 +5,8 @@ pkgs=(build-essential cmake pkg-config
       coinor-libipopt-dev libeigen3-dev libcgal-dev libgmp-dev libmpfr-dev libceres-dev
       libgtest-dev libbenchmark-dev libboost-dev
       libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
-      libopenmpi-dev openmpi-bin)  # Open MPI: the cluster engine of `seahop sweep`
+      libopenmpi-dev openmpi-bin   # Open MPI: the cluster engine of `seahop sweep`
+      librsvg2-bin)                # rsvg-convert: the figures as PNG (docs/figures.md)
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
