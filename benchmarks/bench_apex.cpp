@@ -1,6 +1,6 @@
 // One apex-to-apex map (accelerated step, default tolerance): seahop's event-located DOPRI5 against the same
 // map built from Boost.Odeint's controlled dopri5 with dense output and event bisection at the same accuracy.
-// Goal (issue): <= 20 us per map on one core and no slower than the Odeint baseline.
+// Goal: <= 20 us per map on one core and no slower than the Odeint baseline.
 #include <array>
 #include <cmath>
 #include <cstdio>

@@ -1,5 +1,5 @@
 // The full Fig. 4 computation: 3 actuator classes x 41x41 grid of (t0, A), both spring-limit settings
-// (convex and concave hulls of each), on one thread and on two. Goal (issue): under 0.5 s on one core and at
+// (convex and concave hulls of each), on one thread and on two. Goal: under 0.5 s on one core and at
 // least 1.8x faster on two.
 #include <cmath>
 

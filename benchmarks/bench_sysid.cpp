@@ -1,4 +1,4 @@
-// Fit time of the joint drop fit: 50 logs of 3 s at 1 kHz (25 drops at 0 and 1.5 kg, issue 5's acceptance
+// Fit time of the joint drop fit: 50 logs of 3 s at 1 kHz (25 drops at 0 and 1.5 kg, the reference
 // data), one thread, autodiff against central numeric differentiation of the same templated functor.
 // Goal: under 2 s on one core. Prints the autodiff / numeric time ratio of the run.
 #include <chrono>

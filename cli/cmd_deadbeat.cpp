@@ -34,6 +34,21 @@ bool parse_on_off(const std::string& v, const std::string& option) {
   throw InputError(option + " '" + v + "': expected on or off");
 }
 
+// Shared by both pictures: failed nodes as crosses on the dh axis, the tolerance edges as vertical lines.
+void mark_failures_and_edges(SvgPlot& panel, const std::vector<double>& fail, const ToleranceEdges& t) {
+  Style fs = series_style(4);
+  fs.color = kFailColor;
+  fs.width = 4;
+  if (!fail.empty())
+    panel.x_markers(fail, fs, "no command (" + std::to_string(fail.size()) + (fail.size() == 1 ? " node)" : " nodes)"));
+  if (t.status != DeadbeatStatus::ok) return;
+  Style ls = series_style(2, 1.2), hs = series_style(3, 1.2);
+  ls.dash = "6,4";
+  hs.dash = "2,2";
+  panel.vline(t.dh_min, ls, t.dh_min_at_search_limit ? "dh_min (search limit)" : "dh_min (largest drop)");
+  panel.vline(t.dh_max, hs, t.dh_max_at_search_limit ? "dh_max (search limit)" : "dh_max (largest rise)");
+}
+
 std::string tolerance_svg(const TerrainTolerance& t) {
   // A node without a command is a gap in both curves and a cross on the dh axis; both panels share dh.
   std::vector<Point2> A, t0;
@@ -48,25 +63,10 @@ std::string tolerance_svg(const TerrainTolerance& t) {
   const std::string dh_label = "unsensed height change dh [m] (positive = higher ground)";
   SvgPlot a("Deadbeat command amplitude per unsensed height change", dh_label, "A [m]");
   SvgPlot b("Deadbeat command start time", dh_label, "t0 [s]");
-  Style fs = series_style(4);
-  fs.color = kFailColor;
-  fs.width = 4;
   a.line(A, series_style(1), "A(dh)");
   b.line(t0, series_style(0), "t0(dh)");
-  if (!fail.empty()) {
-    a.x_markers(fail, fs, "no command (" + std::to_string(fail.size()) + (fail.size() == 1 ? " node)" : " nodes)"));
-    b.x_markers(fail, fs, "no command (" + std::to_string(fail.size()) + (fail.size() == 1 ? " node)" : " nodes)"));
-  }
-  if (t.status == DeadbeatStatus::ok) {
-    Style ls = series_style(2, 1.2);
-    ls.dash = "6,4";
-    Style hs = series_style(3, 1.2);
-    hs.dash = "2,2";
-    for (SvgPlot* panel : {&a, &b}) {
-      panel->vline(t.dh_min, ls, t.dh_min_at_search_limit ? "dh_min (search limit)" : "dh_min (largest drop)");
-      panel->vline(t.dh_max, hs, t.dh_max_at_search_limit ? "dh_max (search limit)" : "dh_max (largest rise)");
-    }
-  }
+  mark_failures_and_edges(a, fail, t);
+  mark_failures_and_edges(b, fail, t);
   return svg_document({a, b});
 }
 
@@ -82,18 +82,7 @@ std::string ocp_tolerance_svg(const OcpTolerance& t) {
   SvgPlot a("Deadbeat stance (true limits, OCP) per unsensed height change",
             "unsensed height change dh [m] (positive = higher ground)", "stance duration [s]");
   a.line(T, series_style(0), "stance duration(dh)");
-  Style fs = series_style(4);
-  fs.color = kFailColor;
-  fs.width = 4;
-  if (!fail.empty()) a.x_markers(fail, fs, "no command (" + std::to_string(fail.size()) + (fail.size() == 1 ? " node)" : " nodes)"));
-  if (t.status == DeadbeatStatus::ok) {
-    Style ls = series_style(2, 1.2);
-    ls.dash = "6,4";
-    Style hs = series_style(3, 1.2);
-    hs.dash = "2,2";
-    a.vline(t.dh_min, ls, t.dh_min_at_search_limit ? "dh_min (search limit)" : "dh_min (largest drop)");
-    a.vline(t.dh_max, hs, t.dh_max_at_search_limit ? "dh_max (search limit)" : "dh_max (largest rise)");
-  }
+  mark_failures_and_edges(a, fail, t);
   return svg_document({a});
 }
 

@@ -19,8 +19,6 @@ namespace seahop::cli {
 namespace {
 
 struct SampleArgs {
-  std::string format = "json";
-  bool summary = false;
   std::string motion = "all";
   std::string grid = "41x41";
   std::string amp_range = "-0.1,0.1";
@@ -129,10 +127,6 @@ std::string region_csv(const std::vector<FamilyRegions>& fams, bool no_limit, bo
 }
 
 void add_sample_options(CLI::App* cmd) {
-  cmd->add_option("--format", g_sample.format, "[sample] region file: json (region.json) or csv (region.csv: points "
-                                               "and hull vertices)")->capture_default_str();
-  cmd->add_flag("--summary", g_sample.summary, "[sample] region.json with areas, statuses and counts only (no point "
-                                               "lists or vertices: for big grids)");
   cmd->add_option("--motion", g_sample.motion, "[sample] actuator class: unit|ramp|accel|all")->capture_default_str();
   cmd->add_option("--grid", g_sample.grid, "[sample] grid N_T0xN_A over start time and amplitude")->capture_default_str();
   cmd->add_option("--amp-range", g_sample.amp_range, "[sample] amplitude range A_MIN,A_MAX [m]")->capture_default_str();
@@ -141,8 +135,8 @@ void add_sample_options(CLI::App* cmd) {
 }
 
 void run_sample(const ReachArgs& a) {
-  if (g_sample.format != "json" && g_sample.format != "csv")
-    throw InputError("--format '" + g_sample.format + "': expected json or csv");
+  if (a.format != "json" && a.format != "csv")
+    throw InputError("--format '" + a.format + "': expected json or csv");
   const Params p = a.params.resolve();
   const auto [no_limit, limit] = parse_spring_limit(a.spring_limit);
   const auto motions = parse_motions(g_sample.motion);
@@ -163,14 +157,14 @@ void run_sample(const ReachArgs& a) {
     j["families"][to_string(f.motion)] = to_json(f, p, no_limit, limit);
     draw_family(plot, f, family_color(f.motion), to_string(f.motion), no_limit, limit, true);
   }
-  if (g_sample.summary) summarise(j["families"]);
+  if (a.summary) summarise(j["families"]);
   write_text_file(a.out, "region.svg", plot.render(820, 620));
-  if (g_sample.format == "csv") write_text_file(a.out, "region.csv", region_csv(fams, no_limit, limit));
+  if (a.format == "csv") write_text_file(a.out, "region.csv", region_csv(fams, no_limit, limit));
   // region.json always (summary form with --format csv): region compare and scripts read it.
-  if (g_sample.format == "csv" && !g_sample.summary) summarise(j["families"]);
+  if (a.format == "csv" && !a.summary) summarise(j["families"]);
   write_json_result(j, a.out, "region.json", a.json);
   if (!a.json)
-    std::cerr << "wrote " << a.out << "/region.json" << (g_sample.format == "csv" ? ", region.csv" : "") << " and "
+    std::cerr << "wrote " << a.out << "/region.json" << (a.format == "csv" ? ", region.csv" : "") << " and "
               << a.out << "/region.svg\n";
 }
 
@@ -189,6 +183,10 @@ void add_reach_command(CLI::App& app) {
   cmd->add_option("--spring-limit", args->spring_limit, "spring-travel limit L_k >= Lk_min: on|off|both (default: both for --method sample, off for --method ocp, which takes on|off)");
   cmd->add_option("--out", args->out, "output folder")->capture_default_str();
   cmd->add_flag("--json", args->json, "also print the JSON result on stdout");
+  cmd->add_option("--format", args->format, "json, or csv: region.csv (points and hull vertices) / "
+                                            "boundary.csv (vertices) next to a summary JSON")->capture_default_str();
+  cmd->add_flag("--summary", args->summary, "areas, statuses and counts only: no point lists, vertices or per-solve "
+                                            "records (for big grids)");
   // Which options each method added: one given to another method is an error, not silently ignored.
   auto owned = std::make_shared<std::vector<std::pair<std::string, std::vector<const CLI::Option*>>>>();
   for (const auto& m : reach_methods()) {

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <iostream>
 
 #include "common.h"
@@ -29,8 +30,55 @@ struct OcpArgs {
   std::string step_length = "on";
   std::string refine = "on";
   int refine_budget = 64;
+  std::string trajectory_dir;
 };
 OcpArgs g_ocp;
+
+// The optimal motion of each vertex at the mesh knots (boundary.json) and each vertex's stance as CSV
+// (--trajectory DIR); angles in degrees (docs/model.md §7).
+nlohmann::json vertex_motions_json(const BoundaryResult& b) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const ocp::StanceTrajectory& m : b.ray_motions) {
+    nlohmann::json t = nlohmann::json::array(), La = nlohmann::json::array(), dLa = nlohmann::json::array();
+    for (size_t k = 0; k < m.z.size(); ++k) {
+      t.push_back(m.time(int(k)));
+      La.push_back(finite_or_null(m.z[k][4]));
+      dLa.push_back(finite_or_null(m.z[k][5]));
+    }
+    out.push_back({{"duration_s", m.empty() ? nlohmann::json() : finite_or_null(m.duration)},
+                   {"t_s", t}, {"La_m", La}, {"dLa_mps", dLa}});
+  }
+  return out;
+}
+
+void write_vertex_trajectories(const BoundaryResult& b, const std::string& dir) {
+  for (size_t v = 0; v < b.ray_motions.size(); ++v) {
+    const ocp::StanceTrajectory& m = b.ray_motions[v];
+    std::string csv = "t_s,L_m,Ldot_mps,alpha_deg,alphadot_degps,La_m,dLa_mps\n";
+    char row[256];
+    for (size_t k = 0; k < m.z.size(); ++k) {
+      const auto& z = m.z[k];
+      std::snprintf(row, sizeof row, "%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g\n", m.time(int(k)), z[0], z[1],
+                    z[2] * 180 / M_PI, z[3] * 180 / M_PI, z[4], z[5]);
+      csv += row;
+    }
+    char name[32];
+    std::snprintf(name, sizeof name, "vertex_%03zu.csv", v);
+    write_text_file(dir, name, csv);
+  }
+}
+
+std::string boundary_csv(const BoundaryResult& b) {
+  std::string s = "index,xdot_mps,y_m,x_m,stance_duration_s\n";
+  char row[160];
+  for (size_t v = 0; v < b.vertices.size(); ++v) {
+    const double x = v < b.ray_apex.size() ? b.ray_apex[v][0] : NAN;
+    const double T = v < b.ray_motions.size() && !b.ray_motions[v].empty() ? b.ray_motions[v].duration : NAN;
+    std::snprintf(row, sizeof row, "%zu,%.9g,%.9g,%.9g,%.9g\n", v, b.vertices[v].first, b.vertices[v].second, x, T);
+    s += row;
+  }
+  return s;
+}
 
 bool parse_on_off(const std::string& text, const std::string& option) {
   if (text == "on") return true;
@@ -71,6 +119,8 @@ void add_reach_ocp_options(CLI::App* cmd) {
                   "vertices; boundary.json gets both and a cross-check)")
       ->capture_default_str();
   cmd->add_option("--points", g_ocp.points, "[ocp] boundary rays (plus the 4 extremes)")->capture_default_str();
+  cmd->add_option("--trajectory", g_ocp.trajectory_dir, "[ocp] also write each vertex's optimal stance as "
+                                                        "DIR/vertex_NNN.csv");
   cmd->add_option("--intervals", g_ocp.intervals, "[ocp] collocation intervals")->capture_default_str();
   cmd->add_option("--scheme", g_ocp.scheme, "[ocp] hermite-simpson|trapezoid")->capture_default_str();
   cmd->add_option("--hessian", g_ocp.hessian, "[ocp] exact|lbfgs")->capture_default_str();
@@ -138,6 +188,10 @@ void run_reach_ocp(const ReachArgs& a) {
   }
   const BoundaryResult b = g_ocp.trace == "sweep" ? sweep_boundary(p, o, sweep_lines) : trace_boundary(p, o);
   nlohmann::json j = to_json(b);
+  if (a.format != "json" && a.format != "csv") throw InputError("--format '" + a.format + "': expected json or csv");
+  j["boundary"]["vertex_motions"] = vertex_motions_json(b);
+  if (!g_ocp.trajectory_dir.empty()) write_vertex_trajectories(b, g_ocp.trajectory_dir);
+  if (a.format == "csv") write_text_file(a.out, "boundary.csv", boundary_csv(b));
   if (g_ocp.trace == "both") {
     j["sweep"] = to_json(sweep);
     const RegionComparison c = compare_regions(b.region, sweep.region);
@@ -187,6 +241,11 @@ void run_reach_ocp(const ReachArgs& a) {
     for (const StepLengthRange& s : step_length_ranges(p, o, b)) steps.push_back(to_json(s));
   j["step_length"] = steps;
 
+  if (a.summary || a.format == "csv") {  // areas and statuses: no per-solve records or motions
+    j.erase("solves");
+    j["boundary"].erase("vertex_motions");
+    if (j.contains("sweep")) j["sweep"].erase("solves");
+  }
   write_text_file(a.out, "boundary.svg", plot.render(820, 620));
   write_json_result(j, a.out, "boundary.json", a.json);
   if (!a.json)

@@ -39,6 +39,8 @@ struct ReachArgs {
   std::string spring_limit;  // on|off|both; empty: the method's default
   std::string out = "out/reach";
   bool json = false;
+  std::string format = "json";  // json | csv: also the points/vertices as CSV
+  bool summary = false;         // areas and statuses only, no point lists
 };
 using ReachOptionsAdder = void (*)(CLI::App* reach_cmd);
 using ReachRunner = void (*)(const ReachArgs& args);

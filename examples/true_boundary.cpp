@@ -1,4 +1,4 @@
-// The true reachable next-apex set of the initial parameter set under the accelerated limits (MODEL.md §2),
+// The true reachable next-apex set of the initial parameter set under the accelerated limits (docs/model.md §2),
 // traced by optimal control (ray shooting, cross-checked by the epsilon-constraint sweep), against the sampled
 // accelerated family of the paper's Fig. 4.
 // Usage: example_true_boundary [OUT_DIR]   writes OUT_DIR/true_boundary.json and OUT_DIR/true_boundary.svg

@@ -31,7 +31,7 @@ struct Piece {
   double vel(double t) const { return ActuatorProfile::eval_poly(c, t - t0, 1); }
 };
 
-// Event functions (MODEL.md §1): take-off when the spring reaches its stop, the body on the ground, and the
+// Event functions (docs/model.md §1): take-off when the spring reaches its stop, the body on the ground, and the
 // spring's shortest length (where L_k' changes sign from - to +).
 struct Events {
   const Params& p;

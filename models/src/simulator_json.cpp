@@ -1,4 +1,4 @@
-// The JSON contract of one apex-to-apex step (issue: `seahop apex --json`); scripts depend on these keys.
+// The JSON contract of one apex-to-apex step (`seahop apex --json`, docs/json.md); scripts depend on these keys.
 #include <nlohmann/json.hpp>
 
 #include "seahop/models/io.h"

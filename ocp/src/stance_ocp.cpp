@@ -93,7 +93,7 @@ struct ActuatorHull {
 template <class T>
 Vec4<T> apex_at(const T* z, const Params& p) {
   const Vec4<T> s(z[0], z[1], z[2], z[3]);
-  const T leg = p.L_f + z[4] + p.Lk_max();  // MODEL.md §1: leg length at take-off
+  const T leg = p.L_f + z[4] + p.Lk_max();  // docs/model.md §1: leg length at take-off
   return takeoff_to_apex<T>(s, leg, p);
 }
 
@@ -253,7 +253,7 @@ Nlp StanceOcp::build_nlp_unit(const ApexGoal& goal, const StanceTrajectory& gues
   // A jump at the touchdown instant (a unit step at t0 = 0) is the limit of admissible motions: with
   // release_unbounded_start L_a(0+) is free, and the spring must then leave its stop at once (knot 0's path).
   o.path_first_knot = opt_.release_unbounded_start ? 0 : 1;
-  // Take-off is a retraction jump to La_min at T (MODEL.md allows jumps under unit limits; the simulator
+  // Take-off is a retraction jump to La_min at T (docs/model.md allows jumps under unit limits; the simulator
   // takes off at once when a jump carries the spring past its stop). A take-off with the spring reaching
   // its stop by itself is the limit of these, and the jump keeps the replay from grazing the stop: before
   // T, up to and including T-, the spring stays below it.

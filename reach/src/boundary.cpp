@@ -425,7 +425,7 @@ nlohmann::json to_json(const BoundarySolve& s) {
   nlohmann::json j;
   j["role"] = s.role;
   j["index"] = s.index;
-  j["angle_rad"] = finite_or_null(s.angle);
+  j["angle_deg"] = finite_or_null(s.angle * 180 / M_PI);  // angles in files are degrees (docs/model.md §7)
   j["status"] = s.ok ? "ok" : "failed";
   j["ipopt_status"] = s.status;
   j["guess"] = s.guess;

@@ -27,8 +27,8 @@ nlohmann::json point_json(const SymmetryPoint& pt) {
   j["status"] = to_string(pt.status);
   const bool ok = pt.status == SymmetryStatus::ok;
   auto val = [&](double v) { return ok ? finite_or_null(v) : nlohmann::json(); };
-  j["a_radps"] = val(pt.law.a);
-  j["b_radps"] = val(pt.law.b);
+  j["a_degps"] = val(pt.law.a * 180 / M_PI);  // angles in files are degrees (docs/model.md §7)
+  j["b_degps"] = val(pt.law.b * 180 / M_PI);
   j["stance_time_s"] = val(pt.stance_time);
   j["La_jump_m"] = val(pt.La_jump);
   j["max_abs_dLa_mps"] = val(pt.max_abs_dLa);

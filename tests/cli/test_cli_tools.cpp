@@ -1,4 +1,4 @@
-// The remaining commands through the real binary: JSON keys the issues fix, files written, and bad input
+// The remaining commands through the real binary: JSON keys, files written, and bad input
 // answered with one message and exit code 2 without touching earlier results.
 #include <gtest/gtest.h>
 #include <unistd.h>

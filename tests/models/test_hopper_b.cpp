@@ -66,7 +66,7 @@ TEST(HopperB, StandingWithHoldingCurrentIsAnEquilibrium) {
 }
 
 TEST(HopperB, LockedActuatorReducesToThePassiveDropEquation) {
-  // With L_a held (L_a'' = 0 forced by the actuator force that achieves it), q'' must be MODEL.md §6's
+  // With L_a held (L_a'' = 0 forced by the actuator force that achieves it), q'' must be docs/model.md §6's
   // M1 q'' = k (L_k0 - q) - c_k q' - F_k sign(q') - M1 g: check via the second row of the mass matrix.
   HopperBParams p = hopper_b_preset(5.0);
   HopperBState<double> s;

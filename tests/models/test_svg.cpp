@@ -105,7 +105,7 @@ TEST(Svg, StackedPanelsWithTheSameXLabelShareTheRange) {
              tc = panels_x(svg.substr(pc));
   EXPECT_EQ(ta, tb);
   EXPECT_NE(ta, tc);
-  EXPECT_EQ(ta.front(), "-2");
+  EXPECT_EQ(ta.front(), "-2.0");  // 0.5 steps: one decimal
 }
 
 TEST(Svg, XMarkersAndReferenceLinesAreDrawnAndListed) {
@@ -118,7 +118,9 @@ TEST(Svg, XMarkersAndReferenceLinesAreDrawnAndListed) {
   EXPECT_EQ(ps[0].entries.size(), 4u);
   ASSERT_TRUE(ps[0].has_caption);
   EXPECT_TRUE(ps[0].caption.inside(ps[0].frame));
-  EXPECT_FALSE(ps[0].caption.x < ps[0].legend.x + ps[0].legend.w && ps[0].legend.x < ps[0].caption.x + ps[0].caption.w &&
-               ps[0].caption.y < ps[0].legend.y + ps[0].legend.h && ps[0].legend.y < ps[0].caption.y + ps[0].caption.h))
+  const auto& c = ps[0].caption;
+  const auto& l = ps[0].legend;
+  const bool overlap = c.x < l.x + l.w && l.x < c.x + c.w && c.y < l.y + l.h && l.y < c.y + c.h;
+  EXPECT_FALSE(overlap)
       << "caption over the legend";
 }

@@ -1,5 +1,5 @@
 // The joint drop fit against known truth: noise-free recovery, sigma calibration on the acceptance
-// configuration of issue 5, Huber against spikes, the non-separable single-mass case, autodiff vs numeric.
+// reference configuration, Huber against spikes, the non-separable single-mass case, autodiff vs numeric.
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -100,7 +100,7 @@ TEST(Fit, ExpectedRoundedReadingsGiveTheTruthBack) {
   EXPECT_GT(std::abs(plain.precompression.value / truth.precompression - 1.0), 1e-6);
 }
 
-// Issue 5's acceptance configuration (Table V truth, 25 drops at 0 and 1.5 kg, 15 um rounding, 5 um noise)
+// The reference configuration (Table V truth, 25 drops at 0 and 1.5 kg, 15 um rounding, 5 um noise)
 // over six seeds: sigma(k)/k < 1 %, omega_n within 0.1 rad/s of sqrt(k/M), and the sigmas calibrated: at
 // least 90 % of the 42 estimates within 2 sigma of the truth (a Gaussian gives 95.4 %), none beyond 4.
 TEST(Fit, AcceptanceConfigurationSigmasCoverTheTruth) {
@@ -202,7 +202,7 @@ TEST(Fit, NumericDifferentiationAgreesWithAutodiff) {
   EXPECT_NEAR(a.friction.value, n.friction.value, 1e-5 * a.friction.value);
 }
 
-TEST(Fit, JsonHasTheIssueKeys) {
+TEST(Fit, JsonHasTheDocumentedKeys) {
   DropTruth truth;
   SimulateOptions o;
   o.drops_per_mass = 6;

@@ -1,5 +1,5 @@
 #pragma once
-// Actuator motions L_a(t) during stance (MODEL.md §2), all represented as one piecewise cubic in time so
+// Actuator motions L_a(t) during stance (docs/model.md §2), all represented as one piecewise cubic in time so
 // that the simulator treats them alike: it integrates each smooth piece separately and stops at the
 // breakpoints (jumps of a unit step, kinks of a ramp, acceleration switches of an accelerated step, the
 // knots of a re-simulated optimal motion) instead of stepping across them.

@@ -1,5 +1,5 @@
 #pragma once
-// The actuated lossy SLIP equations (paper eqs. 3-5, MODEL.md §1), each written once and templated on the
+// The actuated lossy SLIP equations (paper eqs. 3-5, docs/model.md §1), each written once and templated on the
 // scalar so the simulator (double), the collocation derivatives (ceres::Jet) and any fit use the same code.
 #include <cmath>
 
@@ -20,7 +20,7 @@ T spring_length(const T& L, const T& La, const Params& p) {
   return L - p.L_f - La;  // L = L_f + L_a + L_k
 }
 
-// Spring force along the leg, pushing the body away from the foot (MODEL.md §1).
+// Spring force along the leg, pushing the body away from the foot (docs/model.md §1).
 template <class T>
 T spring_force(const T& Lk, const Params& p) {
   return p.k * (p.L_k0 - Lk);
@@ -52,7 +52,7 @@ Eigen::Matrix<T, 2, 1> body_velocity(const Vec4<T>& s) {
   return {s[kLdot] * c - s[kL] * s[kAlphaDot] * sn, s[kLdot] * sn + s[kL] * s[kAlphaDot] * c};
 }
 
-// Take-off and flight to the next apex (MODEL.md §1). The foot, `leg` = L_f + L_a + L_kmax from the body
+// Take-off and flight to the next apex (docs/model.md §1). The foot, `leg` = L_f + L_a + L_kmax from the body
 // along the leg, is picked up inelastically: momentum is kept, so the COM moves at M/(M+m_f) times the body
 // velocity. Returns [x, xdot, y, vy_TO] of the system COM: next apex position from the TD foothold, speed,
 // height, and the COM's vertical take-off speed (a flight exists only when vy_TO > 0).

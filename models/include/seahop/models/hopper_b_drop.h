@@ -1,9 +1,9 @@
 #pragma once
-// Passive drop test of Hopper B (MODEL.md §6, paper Sec. V and Fig. 12), templated on the scalar so the
+// Passive drop test of Hopper B (docs/model.md §6, paper Sec. V and Fig. 12), templated on the scalar so the
 // synthetic logs (double) and the Ceres fit (ceres::Jet) run the same code.
 //
 // Released from full leg extension (spring on its stop) the body falls, compresses the spring and settles.
-// In compression x = y_stop - y >= 0 the model of MODEL.md §6 reads
+// In compression x = y_stop - y >= 0 the model of docs/model.md §6 reads
 //     M x'' = M g - k (p + x) - c x' - F_c sign(x').
 // Between reversals of x' the friction sign is constant and the equation is linear with constant forcing, so
 // its flow over any interval is an exact 2x2 affine map. The integrator below steps from sample to sample

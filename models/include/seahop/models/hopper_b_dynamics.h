@@ -1,5 +1,5 @@
 #pragma once
-// Hopper B vertical 1-D dynamics (paper Sec. III-A eqs. 9-16, MODEL.md §5), written once and templated on
+// Hopper B vertical 1-D dynamics (paper Sec. III-A eqs. 9-16, docs/model.md §5), written once and templated on
 // the scalar.
 //
 // Coordinates: L_a (ball-screw travel: frame relative to nut) and q = nut height above the ground with the

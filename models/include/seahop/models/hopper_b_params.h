@@ -1,6 +1,6 @@
 #pragma once
 // Parameters of Hopper B, the ball-screw series-elastic leg constrained to vertical motion (paper Sec. III,
-// Tables IV and V; conventions in MODEL.md §5). SI units throughout; the pitch is in metres per revolution.
+// Tables IV and V; conventions in docs/model.md §5). SI units throughout; the pitch is in metres per revolution.
 #include <string>
 #include <vector>
 
@@ -67,7 +67,7 @@ HopperBParams load_hopper_b_config(const std::string& path, const HopperBParams&
 void validate(const HopperBParams& p, const std::string& where = "hopper-b parameters");
 nlohmann::json to_json(const HopperBParams& p);
 
-// The SLIP parameters this hardware corresponds to (MODEL.md §3 `hopper-b`): M = sprung mass, the spring,
+// The SLIP parameters this hardware corresponds to (docs/model.md §3 `hopper-b`): M = sprung mass, the spring,
 // the leg geometry, and v_max / a_max from hopper_b_limits(). No foot mass (Table IV: TBD).
 Params hopper_b_slip_params(const HopperBParams& p);
 

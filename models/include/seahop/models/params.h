@@ -1,5 +1,5 @@
 #pragma once
-// Parameters of the actuated lossy SLIP (paper Tables I-III, conventions in MODEL.md §1-3).
+// Parameters of the actuated lossy SLIP (paper Tables I-III, conventions in docs/model.md §1-3).
 #include <string>
 #include <vector>
 
@@ -24,7 +24,7 @@ struct Params {
 
   // The spring's hard stop: the resting leg with L_a = 0 is L0 long.
   double Lk_max() const { return L0 - L_f; }
-  // p = L_k0 - L_kmax (MODEL.md §1).
+  // p = L_k0 - L_kmax (docs/model.md §1).
   double precompression() const { return L_k0 - Lk_max(); }
   double total_mass() const { return M + m_f; }
 };

@@ -1,5 +1,5 @@
 #pragma once
-// One apex-to-apex step of the actuated lossy SLIP (MODEL.md §1): flight to touchdown, the event-located
+// One apex-to-apex step of the actuated lossy SLIP (docs/model.md §1): flight to touchdown, the event-located
 // stance under a prescribed L_a(t), take-off and flight to the next apex.
 #include <string>
 #include <vector>
@@ -61,7 +61,7 @@ StepResult apex_step(const Params& p, double xdot, double y, double alpha_td, co
 
 // The JSON contract of `seahop apex --json` (angles in degrees).
 nlohmann::json to_json(const StepResult& r);
-// Stance trajectory as CSV (header: t_s,L_m,Ldot_mps,alpha_rad,alphadot_radps,La_m,Lk_m).
+// Stance trajectory as CSV (header: t_s,L_m,Ldot_mps,alpha_deg,alphadot_degps,La_m,Lk_m).
 std::string trajectory_csv(const StepResult& r);
 
 // Neutral touchdown angle: with L_a = 0 the next apex speed equals xdot (bracketed root solve).

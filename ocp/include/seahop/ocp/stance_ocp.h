@@ -1,5 +1,5 @@
 #pragma once
-// The stance optimal-control problem of the actuated lossy SLIP (MODEL.md §1-2): from the fixed touchdown
+// The stance optimal-control problem of the actuated lossy SLIP (docs/model.md §1-2): from the fixed touchdown
 // state, choose the actuator motion L_a(t) within the limits of one motion class and the free stance
 // duration T, so that the next apex [x, xdot, y] (through the take-off and flight maps of dynamics.h)
 // minimises a linear objective subject to linear apex constraints.
@@ -32,7 +32,7 @@
 
 namespace seahop::ocp {
 
-// The limit sets of MODEL.md §2 on an arbitrary L_a(t).
+// The limit sets of docs/model.md §2 on an arbitrary L_a(t).
 enum class ActuatorLimits { unit, ramp, accel };
 // "unit" | "ramp" | "accel"; throws InputError naming `option` otherwise.
 ActuatorLimits parse_limits(const std::string& name, const std::string& option = "limits");
@@ -47,11 +47,11 @@ struct StanceOcpOptions {
   bool spring_limit = false;       // enforce L_k >= Lk_min
   double min_duration = 0.01;      // [s]; the upper bound is Params::t_max
   double min_takeoff_vy = 1e-4;    // [m/s] the COM must leave the ground upwards
-  // Before the end the spring must stay this far below its stop: MODEL.md takes off at the first instant
+  // Before the end the spring must stay this far below its stop: docs/model.md takes off at the first instant
   // L_k >= L_kmax, so a stance that rests on the stop (the actuator retracting as fast as the leg
   // shortens) would take off in the simulator at once.
   double stop_margin = 1e-4;       // [m]
-  // MODEL.md §2 starts every true set at rest: L_a(0) = 0, L_a'(0) = 0. Where a limit is absent that start
+  // docs/model.md §2 starts every true set at rest: L_a(0) = 0, L_a'(0) = 0. Where a limit is absent that start
   // is no restriction in the limit (unit: a jump right after TD; ramp: L_a' at once at +-v_max), but the
   // transcription would enforce it over the first interval. true: free L_a(0+) (unit) and L_a'(0+) (ramp),
   // so that the sampled steps starting at t0 = 0 are representable; accel always starts at rest.

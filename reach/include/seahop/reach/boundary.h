@@ -30,7 +30,7 @@ namespace seahop {
 struct BoundaryOptions {
   ocp::StanceOcpOptions ocp;    // limits, spring limit, mesh, solver
   int points = 64;              // rays
-  double xdot = 1.0, y = 0.7;   // apex in (MODEL.md §3)
+  double xdot = 1.0, y = 0.7;   // apex in (docs/model.md §3)
   double alpha_td = NAN;        // [rad]; NaN: the neutral touchdown angle
   bool probe = true;            // feasibility probe at half radius on every ray (star-shapedness check)
   int max_attempts = 5;         // initial guesses tried per solve

@@ -1,5 +1,5 @@
 #pragma once
-// Deadbeat terrain tolerance (paper Sec. II-B, last paragraph; MODEL.md §1 "Terrain").
+// Deadbeat terrain tolerance (paper Sec. II-B, last paragraph; docs/model.md §1 "Terrain").
 //
 // The controller commits to a touchdown angle in flight (the neutral angle of the target apex on flat
 // ground). The ground under the next foothold is dh higher than assumed (unsensed), so the hopper touches

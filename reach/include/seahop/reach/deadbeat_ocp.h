@@ -1,5 +1,5 @@
 #pragma once
-// Deadbeat terrain tolerance for the "true" limits (MODEL.md §2): at each TD the stance OCP of ocp/ is
+// Deadbeat terrain tolerance for the "true" limits (docs/model.md §2): at each TD the stance OCP of ocp/ is
 // solved with the target apex as an end constraint (xdot = xdot*, y = y*; no objective), any L_a(t) within
 // the class's limits (travel; + speed; + acceleration), L_a(0) = L_a'(0) = 0 at TD. A command exists when
 // Ipopt converges and the re-simulated motion (ActuatorProfile::hermite through the knots) reaches the

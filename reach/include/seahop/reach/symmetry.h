@@ -1,5 +1,5 @@
 #pragma once
-// Enforced symmetry of the stance phase (paper Sec. II-C, MODEL.md §4).
+// Enforced symmetry of the stance phase (paper Sec. II-C, docs/model.md §4).
 //
 // The control law prescribes the body's angular velocity as alpha' = a sin(alpha) + b (eq. 6). Eq. (3) then
 // fixes the leg length as a function of the angle in closed form: with u = alpha' = a sin(alpha) + b,
@@ -76,7 +76,7 @@ struct SymmetryPoint {
   bool travel_ok = false;      // La_min <= L_a(t) <= La_max throughout
   bool spring_ok = false;      // L_k(t) >= Lk_min throughout (no bottoming out)
   bool contact_ok = false;     // L_k(t) < L_kmax inside the stance: the spring stays off its stop, so the
-                               // foot stays on the ground (with the stop of MODEL.md §1 a retracting jump
+                               // foot stays on the ground (with the stop of docs/model.md §1 a retracting jump
                                // at TD would lift the foot at once)
   bool feasible = false;       // status ok and speed_ok
   double La_min = 0, La_max = 0, Lk_min = 0, Lk_max = 0;  // ranges over the stance (incl. the jump) [m]
@@ -87,7 +87,7 @@ struct SymmetryPoint {
 SymmetryPoint enforced_symmetry(const Params& p, double xdot, double y, double alpha_td,
                                 const SymmetryOptions& opt = {});
 
-// The grid of MODEL.md §3: n_xdot x n_y starts, xdot in [xdot_lo, xdot_hi], y in [y_lo, y_hi].
+// The grid of docs/model.md §3: n_xdot x n_y starts, xdot in [xdot_lo, xdot_hi], y in [y_lo, y_hi].
 struct SymmetryGrid {
   int n_xdot = 35, n_y = 29;
   double xdot_lo = 0.5, xdot_hi = 1.2, y_lo = 0.53, y_hi = 0.70;

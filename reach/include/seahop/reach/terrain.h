@@ -1,5 +1,5 @@
 #pragma once
-// Multi-hop runs of the deadbeat controller over foothold heights (paper Sec. II-B, MODEL.md §1 "Terrain").
+// Multi-hop runs of the deadbeat controller over foothold heights (paper Sec. II-B, docs/model.md §1 "Terrain").
 //
 // Hop i lands on foothold i at ground height h_i (h_0 = 0 under the start apex). The change
 // dh_i = h_i - h_(i-1) is unsensed: the touchdown angle stays the committed one (the neutral angle of the

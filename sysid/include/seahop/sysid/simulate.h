@@ -1,5 +1,5 @@
 #pragma once
-// Synthetic drop-test logs from a known truth (MODEL.md §6): release from full extension after a random
+// Synthetic drop-test logs from a known truth (docs/model.md §6): release from full extension after a random
 // hold, settle to rest, random log lengths, sensor noise and quantisation, optional outlier spikes.
 #include <cstdint>
 #include <string>
