@@ -43,7 +43,6 @@ void run_simulate(const SimulateArgs& a) {
   ensure_directory(a.out);
   std::vector<sysid::DropLog> logs;
   SvgPlot plot("Synthetic drop tests (first log per added mass)", "t [s]", "leg compression [mm]");
-  const char* colors[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e"};
   double last_mass = -1;
   int series = 0;
   nlohmann::json nuisance = nlohmann::json::array();
@@ -57,7 +56,7 @@ void run_simulate(const SimulateArgs& a) {
       for (size_t j = 0; j < d.log.size(); j += 2) pts.push_back({d.log.t[j], 1e3 * d.log.leg_compression[j]});
       char label[64];
       std::snprintf(label, sizeof label, "%s, +%.2f kg", d.log.file.c_str(), d.log.added_mass);
-      plot.line(pts, colors[series++], 1.0, label);
+      plot.line(pts, series_style(size_t(series++), 1.2), label);
       last_mass = d.log.added_mass;
     }
   }
