@@ -222,7 +222,14 @@ TEST(SimulatorStatus, MotionAfterTakeOffEqualsThePassiveMap) {
   const Params p = preset("initial");
   const StepResult passive = apex_step(p, 1.0, 0.7, deg(100), ActuatorProfile::none());
   const StepResult late = apex_step(p, 1.0, 0.7, deg(100), ActuatorProfile::accelerated_step(passive.stance_time + 0.01, 0.1, p.v_max, p.a_max));
-  EXPECT_EQ(late.x, passive.x);
-  EXPECT_EQ(late.xdot, passive.xdot);
-  EXPECT_EQ(late.y, passive.y);
+  ASSERT_EQ(late.status, StepStatus::ok);
+  // The motion never acts: no work, no actuator travel at take-off, exactly.
+  EXPECT_EQ(late.actuator_work, 0.0);
+  EXPECT_EQ(late.La_takeoff, 0.0);
+  // The integration stops at the later breakpoint, which cuts the step holding the take-off short in one run
+  // and not in the other; the two agree to a tenth of the relative tolerance (1e-10), far below its accuracy.
+  EXPECT_NEAR(late.stance_time, passive.stance_time, 1e-13);
+  EXPECT_NEAR(late.x, passive.x, 1e-11);
+  EXPECT_NEAR(late.xdot, passive.xdot, 1e-11);
+  EXPECT_NEAR(late.y, passive.y, 1e-11);
 }

@@ -52,6 +52,56 @@ Eigen::Matrix<T, 2, 1> body_velocity(const Vec4<T>& s) {
   return {s[kLdot] * c - s[kL] * s[kAlphaDot] * sn, s[kLdot] * sn + s[kL] * s[kAlphaDot] * c};
 }
 
+// The same stance in Cartesian body coordinates, foot at the origin: q = [x, y, x', y'] of the body. Newton's
+// law for the body under gravity and the spring force along the leg, the leg direction being q's position
+// itself, so no trigonometry. The simulator integrates this form (a sin and a cos per evaluation were
+// about half of an apex map's time); the collocation keeps the polar form above, whose state is what the
+// optimiser bounds. A test holds the two to 1e-12 (rhs, touchdown and take-off maps, apex).
+enum CartesianIndex { kX = 0, kY = 1, kXdot = 2, kYdot = 3 };
+
+template <class T>
+T leg_length(const Vec4<T>& q) {
+  using std::sqrt;
+  return sqrt(q[kX] * q[kX] + q[kY] * q[kY]);
+}
+
+template <class T>
+Vec4<T> stance_rhs_cartesian(const Vec4<T>& q, const T& La, const Params& p) {
+  const T L = leg_length(q);
+  const T f_over_ML = spring_force(spring_length(L, La, p), p) / (p.M * L);  // acceleration per unit of q
+  Vec4<T> d;
+  d[kX] = q[kXdot];
+  d[kY] = q[kYdot];
+  d[kXdot] = f_over_ML * q[kX];
+  d[kYdot] = f_over_ML * q[kY] - p.g;
+  return d;
+}
+
+// Leg rate L' = (q . q') / L in Cartesian coordinates.
+template <class T>
+T leg_rate(const Vec4<T>& q) {
+  return (q[kX] * q[kXdot] + q[kY] * q[kYdot]) / leg_length(q);
+}
+
+template <class T>
+Vec4<T> cartesian_from_polar(const Vec4<T>& s) {
+  using std::cos;
+  using std::sin;
+  const Eigen::Matrix<T, 2, 1> v = body_velocity(s);
+  Vec4<T> q;
+  q << s[kL] * cos(s[kAlpha]), s[kL] * sin(s[kAlpha]), v[0], v[1];
+  return q;
+}
+
+template <class T>
+Vec4<T> polar_from_cartesian(const Vec4<T>& q) {
+  using std::atan2;
+  const T L = leg_length(q);
+  Vec4<T> s;
+  s << L, leg_rate(q), atan2(q[kY], q[kX]), (q[kX] * q[kYdot] - q[kY] * q[kXdot]) / (L * L);
+  return s;
+}
+
 // Take-off and flight to the next apex (docs/model.md §1). The foot, `leg` = L_f + L_a + L_kmax from the body
 // along the leg, is picked up inelastically: momentum is kept, so the COM moves at M/(M+m_f) times the body
 // velocity. Returns [x, xdot, y, vy_TO] of the system COM: next apex position from the TD foothold, speed,

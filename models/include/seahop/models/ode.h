@@ -1,11 +1,21 @@
 #pragma once
-// Adaptive Dormand-Prince 5(4) integrator with the method's 4th-order dense output (Hairer, Norsett &
-// Wanner, "Solving ODEs I", Sec. II.5-6). Fixed-size Eigen states, no heap. The caller sees every accepted
-// step through its dense interpolant and decides whether an event lies inside it; see roots.h.
+// Adaptive explicit Runge-Kutta integration with dense output: the options and outcome shared by the
+// integrators, and Dormand-Prince 5(4) with the method's 4th-order dense output (Hairer, Norsett & Wanner,
+// "Solving ODEs I", Sec. II.5-6). dop853.h holds the 8th-order pair the simulator uses. Fixed-size Eigen
+// states, no heap. The caller sees every accepted step through its dense interpolant and decides whether an
+// event lies inside it; see roots.h.
 #include <algorithm>
 #include <cmath>
 
 #include <Eigen/Core>
+
+// A right-hand side is called a dozen times per step; inlining it lets the compiler overlap its square root
+// and division with the stage arithmetic of the next stage.
+#if defined(__GNUC__)
+#define SEAHOP_ALWAYS_INLINE __attribute__((always_inline))
+#else
+#define SEAHOP_ALWAYS_INLINE
+#endif
 
 namespace seahop {
 
@@ -17,7 +27,31 @@ struct OdeOptions {
   // Only the first `error_dims` components control the step (-1: all). Quadratures appended to a state
   // (e.g. work integrals that start at 0) would otherwise force tiny steps through the absolute tolerance.
   int error_dims = -1;
+  // Most step attempts (accepted or rejected) before giving up: the trip count of every loop is bounded,
+  // whatever the data (a huge stiffness or a tiny mass would otherwise ask for steps without end).
+  int max_steps = 100000;
 };
+
+enum class OdeStatus {
+  reached_end,     // integrated up to t_end
+  stopped,         // on_step asked to stop
+  step_budget,     // max_steps attempts spent
+  not_finite,      // the state or its derivative is not finite (no step size can fix that)
+  step_underflow,  // the step size fell below the resolution of t
+};
+
+struct OdeRun {
+  int evaluations = 0;
+  int steps = 0;      // step attempts, accepted and rejected
+  double h_next = 0;  // the step it would take next: continue across a breakpoint without a restart
+  OdeStatus status = OdeStatus::reached_end;
+  bool failed() const { return status != OdeStatus::reached_end && status != OdeStatus::stopped; }
+};
+
+namespace detail {
+// Shared by the integrators: a step no longer moves t once h is below a few ulps of t.
+inline bool step_too_small(double t, double h) { return !(h > 8 * 2.2e-16 * std::max(1.0, std::fabs(t))); }
+}  // namespace detail
 
 // One accepted step [t0, t0 + h] and its continuous extension.
 template <int N>
@@ -56,11 +90,6 @@ class DenseStep {
   mutable Vec r1_, r2_, r3_, r4_, r5_;
 };
 
-struct OdeRun {
-  int evaluations = 0;
-  double h_next = 0;  // the step it would take next: continue across a breakpoint without a restart
-};
-
 // Integrates y' = f(t, y) from (t0, y0) to t_end. After each accepted step calls
 // `on_step(const DenseStep<N>&)`, which returns true to stop there.
 template <int N, class F, class OnStep>
@@ -80,12 +109,19 @@ OdeRun dopri5(F&& f, double t0, const Eigen::Matrix<double, N, 1>& y0, double t_
                    e6 = 22.0 / 525, e7 = -1.0 / 40;
 
   const double span = t_end - t0;
-  if (!(span > 0)) return {0, opt.h_initial};
+  OdeRun run;
+  run.h_next = opt.h_initial;
+  if (!(span > 0)) return run;
   const int n_err = opt.error_dims > 0 && opt.error_dims < N ? opt.error_dims : N;
   double t = t0;
   Vec y = y0;
   Vec k1 = f(t, y);
-  int evals = 1;
+  int& evals = run.evaluations;
+  evals = 1;
+  if (!y.allFinite() || !k1.allFinite()) {
+    run.status = OdeStatus::not_finite;
+    return run;
+  }
   double h = opt.h_initial > 0 ? opt.h_initial : 0.01 * std::pow(opt.rtol, 0.2);
   const double h_max = opt.h_max > 0 ? opt.h_max : span;
   while (t < t_end) {
@@ -94,6 +130,12 @@ OdeRun dopri5(F&& f, double t0, const Eigen::Matrix<double, N, 1>& y0, double t_
       h = t_end - t;
       last = true;
     }
+    if (run.steps >= opt.max_steps || (!last && detail::step_too_small(t, h))) {
+      run.status = run.steps >= opt.max_steps ? OdeStatus::step_budget : OdeStatus::step_underflow;
+      run.h_next = h;
+      return run;
+    }
+    ++run.steps;
     const Vec k2 = f(t + c2 * h, y + h * (a21 * k1));
     const Vec k3 = f(t + c3 * h, y + h * (a31 * k1 + a32 * k2));
     const Vec k4 = f(t + c4 * h, y + h * (a41 * k1 + a42 * k2 + a43 * k3));
@@ -108,7 +150,7 @@ OdeRun dopri5(F&& f, double t0, const Eigen::Matrix<double, N, 1>& y0, double t_
     const Vec scale =
         (opt.atol + opt.rtol * (y.cwiseAbs().cwiseMax(y_new.cwiseAbs()) + h * k1.cwiseAbs()).array()).matrix();
     const double e2 = err.cwiseQuotient(scale).head(n_err).squaredNorm() / n_err;
-    if (!std::isfinite(e2)) {
+    if (!std::isfinite(e2) || !y_new.allFinite()) {  // an overflowing trial step: try a shorter one
       h *= 0.2;
       continue;
     }
@@ -121,7 +163,11 @@ OdeRun dopri5(F&& f, double t0, const Eigen::Matrix<double, N, 1>& y0, double t_
       const DenseStep<N> dense(t, h, y, y_new, k1, k3, k4, k5, k6, k7);
       const double h_taken = h;
       h = std::min(h * fac, h_max);
-      if (on_step(dense)) return {evals, h_taken};
+      if (on_step(dense)) {
+        run.status = OdeStatus::stopped;
+        run.h_next = h_taken;
+        return run;
+      }
       t = last ? t_end : t + h_taken;
       y = y_new;
       k1 = k7;  // first same as last
@@ -129,7 +175,8 @@ OdeRun dopri5(F&& f, double t0, const Eigen::Matrix<double, N, 1>& y0, double t_
       h *= std::min(fac, 1.0);
     }
   }
-  return {evals, h};
+  run.h_next = h;
+  return run;
 }
 
 }  // namespace seahop

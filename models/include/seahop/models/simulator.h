@@ -12,13 +12,17 @@
 
 namespace seahop {
 
-enum class StepStatus { ok, no_touchdown, fell, stance_timeout, no_flight };
+// integration_failed: the stance could not be integrated to an event within the step budget (a state that
+// overflowed to inf/NaN, a step size below the resolution of t, or StepOptions::max_steps spent), which only
+// extreme inputs cause; the result then holds no apex.
+enum class StepStatus { ok, no_touchdown, fell, stance_timeout, no_flight, integration_failed };
 std::string to_string(StepStatus s);
 
 struct StepOptions {
   double rtol = 1e-10;          // relative tolerance of the adaptive integrator
   double atol = 1e-12;          // absolute tolerance
   double event_tol = 1e-13;     // event times located to this [s]
+  int max_steps = 20000;        // integrator step attempts per apex map (a normal map takes well under 100)
   bool record_trajectory = false;
 };
 
@@ -50,6 +54,7 @@ struct StepResult {
   bool bottomed_out = false;              // min L_k < Lk_min
   double lost_touchdown = 0, lost_takeoff = 0, actuator_work = 0;  // [J]
   int rhs_evaluations = 0;
+  int integrator_steps = 0;               // step attempts, accepted and rejected (<= StepOptions::max_steps)
   std::vector<StanceSample> trajectory;   // when StepOptions::record_trajectory
 };
 
