@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include "seahop/models/ode.h"
 #include "seahop/models/simulator.h"
@@ -232,4 +234,95 @@ TEST(SimulatorStatus, MotionAfterTakeOffEqualsThePassiveMap) {
   EXPECT_NEAR(late.x, passive.x, 1e-11);
   EXPECT_NEAR(late.xdot, passive.xdot, 1e-11);
   EXPECT_NEAR(late.y, passive.y, 1e-11);
+}
+
+// Extreme but finite inputs end in a named status within the step budget: never a loop without end, never a
+// NaN or inf under status ok. (Range checks of the command line come on top; these are the library's own.)
+namespace {
+
+struct Extreme {
+  const char* what;
+  double xdot, y;
+  Params p;
+};
+
+std::vector<Extreme> extreme_cases() {
+  const Params base = preset("initial");
+  auto with = [&](double Params::*key, double v) {
+    Params q = base;
+    q.*key = v;
+    return q;
+  };
+  return {{"apex height 1e308", 1, 1e308, base},   {"apex speed 1e308", 1e308, 0.7, base},
+          {"apex speed 1e150", 1e150, 0.7, base},  {"k 1e308", 1, 0.7, with(&Params::k, 1e308)},
+          {"k 1e30", 1, 0.7, with(&Params::k, 1e30)}, {"M 1e-300", 1, 0.7, with(&Params::M, 1e-300)},
+          {"g 1e308", 1, 0.7, with(&Params::g, 1e308)}, {"t_max 1e308", 1, 0.7, with(&Params::t_max, 1e308)},
+          {"g 1e-300", 1, 0.7, with(&Params::g, 1e-300)}, {"m_f 1e308", 1, 0.7, with(&Params::m_f, 1e308)}};
+}
+
+bool all_finite(const StepResult& r) {
+  return std::isfinite(r.x) && std::isfinite(r.xdot) && std::isfinite(r.y) && std::isfinite(r.stance_time) &&
+         std::isfinite(r.actuator_work) && std::isfinite(r.lost_takeoff) && std::isfinite(r.lost_touchdown) &&
+         std::isfinite(r.min_spring_length) && r.to_state.allFinite();
+}
+
+}  // namespace
+
+TEST(SimulatorHardening, ExtremeFiniteInputsEndWithinTheStepBudget) {
+  const StepOptions opt;
+  for (const Extreme& c : extreme_cases())
+    for (const ActuatorProfile& La : {ActuatorProfile::none(), ActuatorProfile::accelerated_step(0.05, 0.08, 0.5, 10)}) {
+      const StepResult r = apex_step(c.p, c.xdot, c.y, deg(100), La, opt);
+      EXPECT_LE(r.integrator_steps, opt.max_steps) << c.what;
+      // Each step attempt costs at most 12 evaluations, plus 4 per piece (start, first step, extension).
+      EXPECT_LE(r.rhs_evaluations, 12 * r.integrator_steps + 4 * 8) << c.what;
+      if (r.status == StepStatus::ok) EXPECT_TRUE(all_finite(r)) << c.what;
+    }
+}
+
+TEST(SimulatorHardening, OverflowingInputsAreIntegrationFailed) {
+  for (const Extreme& c : extreme_cases()) {
+    const std::string what = c.what;
+    if (what.find("1e-300") != std::string::npos && what[0] == 'g') continue;  // tiny g: a long, finite flight
+    if (what.find("t_max") == 0 || what.find("m_f") == 0) continue;           // legal, if odd, outcomes
+    const StepResult r = apex_step(c.p, c.xdot, c.y, deg(100), ActuatorProfile::accelerated_step(0.05, 0.08, 0.5, 10));
+    EXPECT_EQ(r.status, StepStatus::integration_failed) << c.what;
+    EXPECT_EQ(to_string(r.status), "integration_failed");
+  }
+}
+
+TEST(SimulatorHardening, TheStepBudgetIsHonoured) {
+  const Params p = preset("initial");
+  StepOptions opt;
+  opt.max_steps = 5;  // a normal map takes about 14
+  const StepResult r = apex_step(p, 1.0, 0.7, deg(100), ActuatorProfile::accelerated_step(0.05, 0.08, 0.5, 10), opt);
+  EXPECT_EQ(r.status, StepStatus::integration_failed);
+  EXPECT_EQ(r.integrator_steps, 5);
+  // The same map with the default budget is ok and well inside it.
+  const StepResult ok = apex_step(p, 1.0, 0.7, deg(100), ActuatorProfile::accelerated_step(0.05, 0.08, 0.5, 10));
+  ASSERT_EQ(ok.status, StepStatus::ok);
+  EXPECT_LT(ok.integrator_steps, 40);
+  EXPECT_TRUE(all_finite(ok));
+}
+
+// The accuracy behind the default tolerance: the next apex within 1e-9 of a 1e-13 reference, for each
+// motion class of the test suite.
+TEST(Simulator, DefaultToleranceReachesTheNextApexTo1e9) {
+  for (const char* name : {"initial", "new"}) {
+    const Params p = preset(name);
+    for (MotionClass c : {MotionClass::none, MotionClass::unit, MotionClass::ramp, MotionClass::accel})
+      for (double A : {0.08, -0.03}) {
+        const auto La = ActuatorProfile::step(c, 0.05, A, p.v_max, p.a_max);
+        StepOptions ref;
+        ref.rtol = 1e-13;
+        ref.atol = 1e-15;
+        const StepResult a = apex_step(p, 1.0, 0.7, deg(100), La), b = apex_step(p, 1.0, 0.7, deg(100), La, ref);
+        ASSERT_EQ(a.status, b.status) << name << " " << to_string(c) << " " << A;
+        if (a.status != StepStatus::ok) continue;
+        EXPECT_LT(std::fabs(a.x - b.x), 1e-9) << name << " " << to_string(c) << " " << A;
+        EXPECT_LT(std::fabs(a.xdot - b.xdot), 1e-9) << name << " " << to_string(c) << " " << A;
+        EXPECT_LT(std::fabs(a.y - b.y), 1e-9) << name << " " << to_string(c) << " " << A;
+        EXPECT_LT(std::fabs(a.stance_time - b.stance_time), 1e-11) << name << " " << to_string(c) << " " << A;
+      }
+  }
 }
