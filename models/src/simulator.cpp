@@ -147,9 +147,9 @@ StepResult apex_step(const Params& p, double xdot, double y, double alpha_td, co
 
     // The stance equations and the actuator power F(L_k) L_a' as the quadrature's integrand.
     auto rhs = [&](double tt, const State& q, double& power) {
-      const double la = piece.pos(tt);
-      power = spring_force(spring_length(leg_length(q), la, p), p) * piece.vel(tt);
-      return stance_rhs_cartesian(q, la, p);
+      const double la = piece.pos(tt), L = leg_length(q);
+      power = spring_force(spring_length(L, la, p), p) * piece.vel(tt);
+      return stance_rhs_cartesian(q, L, la, p);
     };
     double stop_time = 0;
     double end_time = t, stop_work = 0, end_work = 0;  // the quadrature runs from 0 at this piece's start

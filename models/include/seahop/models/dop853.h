@@ -176,16 +176,7 @@ OdeRun dop853(F&& f, double t0, const Eigen::Matrix<double, N, 1>& y0, double t_
   }
   while (t < t_end) {
     bool last = false;
-    if (t + 1.01 * h >= t_end) {  // land exactly on t_end, no sliver step
-      h = t_end - t;
-      last = true;
-    }
-    if (run.steps >= opt.max_steps || (!last && detail::step_too_small(t, h))) {
-      run.status = run.steps >= opt.max_steps ? OdeStatus::step_budget : OdeStatus::step_underflow;
-      run.h_next = h;
-      return run;
-    }
-    ++run.steps;
+    if (!detail::begin_step(t, t_end, opt, h, last, run)) return run;
     k[1] = rhs(t + 0.05260015195876773 * h, (y + h * (0.05260015195876773 * k[0])).eval(), w[1]);
     k[2] = rhs(t + 0.0789002279381516 * h, ((y + h * (0.0197250569845379 * k[0])) + (0.0591751709536137 * h) *
         k[1]).eval(), w[2]);

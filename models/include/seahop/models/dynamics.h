@@ -65,9 +65,9 @@ T leg_length(const Vec4<T>& q) {
   return sqrt(q[kX] * q[kX] + q[kY] * q[kY]);
 }
 
+// L = leg_length(q), passed in by callers that need it for more than the rhs (one square root per stage).
 template <class T>
-Vec4<T> stance_rhs_cartesian(const Vec4<T>& q, const T& La, const Params& p) {
-  const T L = leg_length(q);
+Vec4<T> stance_rhs_cartesian(const Vec4<T>& q, const T& L, const T& La, const Params& p) {
   const T f_over_ML = spring_force(spring_length(L, La, p), p) / (p.M * L);  // acceleration per unit of q
   Vec4<T> d;
   d[kX] = q[kXdot];
@@ -75,6 +75,11 @@ Vec4<T> stance_rhs_cartesian(const Vec4<T>& q, const T& La, const Params& p) {
   d[kXdot] = f_over_ML * q[kX];
   d[kYdot] = f_over_ML * q[kY] - p.g;
   return d;
+}
+
+template <class T>
+Vec4<T> stance_rhs_cartesian(const Vec4<T>& q, const T& La, const Params& p) {
+  return stance_rhs_cartesian(q, leg_length(q), La, p);
 }
 
 // Leg rate L' = (q . q') / L in Cartesian coordinates.

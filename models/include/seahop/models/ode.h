@@ -49,8 +49,22 @@ struct OdeRun {
 };
 
 namespace detail {
-// Shared by the integrators: a step no longer moves t once h is below a few ulps of t.
-inline bool step_too_small(double t, double h) { return !(h > 8 * 2.2e-16 * std::max(1.0, std::fabs(t))); }
+// The start of every step attempt, shared by the integrators: land exactly on t_end (no sliver step), and end
+// the run (false, status set) once the budget is spent or h no longer moves t (below a few ulps of t).
+inline bool begin_step(double t, double t_end, const OdeOptions& opt, double& h, bool& last, OdeRun& run) {
+  if (t + 1.01 * h >= t_end) {
+    h = t_end - t;
+    last = true;
+  }
+  const bool too_small = !last && !(h > 8 * 2.2e-16 * std::max(1.0, std::fabs(t)));
+  if (run.steps >= opt.max_steps || too_small) {
+    run.status = run.steps >= opt.max_steps ? OdeStatus::step_budget : OdeStatus::step_underflow;
+    run.h_next = h;
+    return false;
+  }
+  ++run.steps;
+  return true;
+}
 }  // namespace detail
 
 // One accepted step [t0, t0 + h] and its continuous extension.
@@ -126,16 +140,7 @@ OdeRun dopri5(F&& f, double t0, const Eigen::Matrix<double, N, 1>& y0, double t_
   const double h_max = opt.h_max > 0 ? opt.h_max : span;
   while (t < t_end) {
     bool last = false;
-    if (t + 1.01 * h >= t_end) {  // land exactly on t_end, no sliver step
-      h = t_end - t;
-      last = true;
-    }
-    if (run.steps >= opt.max_steps || (!last && detail::step_too_small(t, h))) {
-      run.status = run.steps >= opt.max_steps ? OdeStatus::step_budget : OdeStatus::step_underflow;
-      run.h_next = h;
-      return run;
-    }
-    ++run.steps;
+    if (!detail::begin_step(t, t_end, opt, h, last, run)) return run;
     const Vec k2 = f(t + c2 * h, y + h * (a21 * k1));
     const Vec k3 = f(t + c3 * h, y + h * (a31 * k1 + a32 * k2));
     const Vec k4 = f(t + c4 * h, y + h * (a41 * k1 + a42 * k2 + a43 * k3));
