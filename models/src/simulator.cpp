@@ -193,14 +193,26 @@ StepResult apex_step(const Params& p, double xdot, double y, double alpha_td, co
           what = Stop::fell;
         }
       }
+      // A recorded trajectory is sampled inside the step from its continuous extension, every
+      // record_dt at most: the steps themselves are some 20 ms long.
+      auto record_inside = [&](double t_stop) {
+        if (!opt.record_trajectory) return;
+        const int n = static_cast<int>(std::min(1e4, std::ceil((t_stop - ta) / opt.record_dt)));
+        for (int j = 1; j < n; ++j) {
+          const double tj = ta + (t_stop - ta) * j / n;
+          record(tj, dense(tj), piece.pos(tj));
+        }
+      };
       if (what != Stop::none) {
         stop = what;
         stop_time = t_hit;
         stop_state = dense(t_hit);
         stop_work = dense.quadrature(t_hit);
+        record_inside(t_hit);
         return true;
       }
       r.min_spring_length = std::min(r.min_spring_length, gb + p.Lk_max());
+      record_inside(tb);
       record(tb, y_new, piece.pos(tb));
       return false;
     };

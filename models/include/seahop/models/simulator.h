@@ -24,6 +24,7 @@ struct StepOptions {
   double event_tol = 1e-13;     // event times located to this [s]
   int max_steps = 20000;        // integrator step attempts per apex map (a normal map takes well under 100)
   bool record_trajectory = false;
+  double record_dt = 1e-3;      // the recorded trajectory's largest sample spacing [s]
 };
 
 // Touchdown from an apex [xdot, y] of the system COM with leg angle alpha_td [rad].
