@@ -11,6 +11,14 @@ endif()
 option(SEAHOP_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(SEAHOP_BUILD_BENCHMARKS "Build the Google Benchmark executables" ON)
 option(SEAHOP_BUILD_EXAMPLES "Build the example programs" ON)
+option(SEAHOP_PYTHON "Build the Python module (pybind11)" ON)
+
+# The static module libraries are linked into the Python module (a shared object) and into users' shared
+# libraries, so they are position independent.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+include(GNUInstallDirs)
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(SeahopInstall)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3 REQUIRED)
@@ -41,6 +49,10 @@ if(SEAHOP_WITH_MPI)
   find_package(MPI COMPONENTS CXX)
 endif()
 add_subdirectory(cli)
+if(SEAHOP_PYTHON)
+  add_subdirectory(python)
+endif()
+seahop_install_package()
 
 if(SEAHOP_BUILD_EXAMPLES)
   add_subdirectory(examples)

@@ -1,16 +1,32 @@
-# Every cli/cmd_*.cpp registers its subcommands with the registry in commands.h at static-initialisation
-# time, so a module adds its commands by adding one file here and nothing else.
+# The command line as a library (seahop_cli), linked by the `seahop` executable and the Python module, so
+# both run the very same commands. Every cli/cmd_*.cpp registers its subcommands with the registry in
+# commands.h at static-initialisation time, so a module adds its commands by adding one file here and
+# nothing else. It is an object library: the registering objects must not be dropped by the linker.
 file(GLOB SEAHOP_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
-add_executable(seahop main.cpp common.cpp ${SEAHOP_CLI_SOURCES})
-target_link_libraries(seahop PRIVATE seahop::models CLI11::CLI11)
+list(REMOVE_ITEM SEAHOP_CLI_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/cmd_sweep_mpi.cpp)  # below
+add_library(seahop_cli OBJECT app.cpp common.cpp output_session.cpp ${SEAHOP_CLI_SOURCES})
+target_include_directories(seahop_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(seahop_cli PUBLIC seahop::models CLI11::CLI11)
 foreach(lib ocp reach sysid)
   if(TARGET seahop_${lib})
-    target_link_libraries(seahop PRIVATE seahop_${lib})
+    target_link_libraries(seahop_cli PUBLIC seahop_${lib})
   endif()
 endforeach()
+
 # The MPI engine of `seahop sweep` (cmd_sweep_mpi.cpp): libmpi (C API) in the command only, so no library,
-# test or example carries it, and nothing but the sweep under mpirun/srun initialises MPI.
+# test, example or the Python module carries it, and nothing but the sweep under mpirun/srun initialises
+# MPI. The others get the same file built without MPI (its engine then says so).
+add_library(seahop_cli_sweep_mpi OBJECT cmd_sweep_mpi.cpp)
+add_library(seahop_cli_sweep_no_mpi OBJECT cmd_sweep_mpi.cpp)
+foreach(t seahop_cli_sweep_mpi seahop_cli_sweep_no_mpi)
+  set_target_properties(${t} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  target_link_libraries(${t} PUBLIC seahop_cli)
+endforeach()
 if(MPI_CXX_FOUND)
-  target_link_libraries(seahop PRIVATE MPI::MPI_CXX)
-  target_compile_definitions(seahop PRIVATE SEAHOP_HAVE_MPI)
+  target_link_libraries(seahop_cli_sweep_mpi PUBLIC MPI::MPI_CXX)
+  target_compile_definitions(seahop_cli_sweep_mpi PRIVATE SEAHOP_HAVE_MPI)
 endif()
+
+add_executable(seahop main.cpp)
+target_link_libraries(seahop PRIVATE seahop_cli seahop_cli_sweep_mpi)
+install(TARGETS seahop RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

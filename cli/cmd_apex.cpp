@@ -51,17 +51,17 @@ void add_apex_command(CLI::App& app) {
     opt.record_trajectory = !args->trajectory.empty();
     const StepResult r =
         apex_step(p, a[0], a[1], alpha, ActuatorProfile::step(mc, args->t0, args->amp, p.v_max, p.a_max), opt);
-    if (!args->trajectory.empty()) write_file_atomic(args->trajectory, trajectory_csv(r));
+    if (!args->trajectory.empty()) write_output_file(args->trajectory, trajectory_csv(r));
     if (args->json) {
-      std::cout << dump_json(with_provenance(to_json(r)));
+      print_json_result(with_provenance(to_json(r)));
       return;
     }
-    std::cout << "status: " << to_string(r.status) << "\n"
+    cli_stdout() << "status: " << to_string(r.status) << "\n"
               << "touchdown angle: " << alpha * 180 / M_PI << " deg\n";
     if (r.status == StepStatus::ok)
-      std::cout << "next apex: x = " << r.x << " m, xdot = " << r.xdot << " m/s, y = " << r.y << " m\n";
+      cli_stdout() << "next apex: x = " << r.x << " m, xdot = " << r.xdot << " m/s, y = " << r.y << " m\n";
     if (r.status != StepStatus::no_touchdown)
-      std::cout << "stance time: " << r.stance_time << " s, min spring length: " << r.min_spring_length << " m"
+      cli_stdout() << "stance time: " << r.stance_time << " s, min spring length: " << r.min_spring_length << " m"
                 << (r.bottomed_out ? " (bottomed out)" : "") << "\n"
                 << "energy: lost at TD " << r.lost_touchdown << " J, lost at TO " << r.lost_takeoff
                 << " J, actuator work " << r.actuator_work << " J\n";
@@ -82,9 +82,9 @@ void add_neutral_command(CLI::App& app) {
     const NeutralResult n = neutral_touchdown_angle(p, a[0], a[1]);
     if (!n.ok) throw InputError("no neutral touchdown angle for apex " + *apex + ": " + n.message);
     if (*json)
-      std::cout << dump_json(with_provenance({{"alpha_td_deg", n.alpha_td * 180 / M_PI}}));
+      print_json_result(with_provenance({{"alpha_td_deg", n.alpha_td * 180 / M_PI}}));
     else
-      std::cout << "neutral touchdown angle: " << n.alpha_td * 180 / M_PI << " deg\n";
+      cli_stdout() << "neutral touchdown angle: " << n.alpha_td * 180 / M_PI << " deg\n";
   });
 }
 

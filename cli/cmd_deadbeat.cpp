@@ -155,12 +155,12 @@ void add_deadbeat_command(CLI::App& app) {
         write_json_result(j, args->out, "deadbeat.json", false);
       }
       if (t.dh_min_at_search_limit || t.dh_max_at_search_limit)
-        std::cerr << "note: a tolerance edge reached --search-limit " << topt.search_limit
+        cli_stderr() << "note: a tolerance edge reached --search-limit " << topt.search_limit
                   << " m: it is the search limit, not a bound\n";
       if (args->json)
-        std::cout << dump_json(with_provenance(j));
+        print_json_result(with_provenance(j));
       else
-        std::cout << "deadbeat controller, true " << args->limits << " limits (OCP): status " << to_string(t.status)
+        cli_stdout() << "deadbeat controller, true " << args->limits << " limits (OCP): status " << to_string(t.status)
                   << ", dh_min = " << t.dh_min << " m" << (t.dh_min_at_search_limit ? " (search limit)" : "")
                   << ", dh_max = " << t.dh_max << " m" << (t.dh_max_at_search_limit ? " (search limit)" : "") << "\n";
       return;
@@ -174,16 +174,16 @@ void add_deadbeat_command(CLI::App& app) {
       write_json_result(j, args->out, "deadbeat.json", false);
     }
     if (args->json) {
-      std::cout << dump_json(with_provenance(j));
+      print_json_result(with_provenance(j));
       return;
     }
-    std::cout << "deadbeat controller, " << to_string(opt.motion) << " step, spring limit " << args->spring_limit
+    cli_stdout() << "deadbeat controller, " << to_string(opt.motion) << " step, spring limit " << args->spring_limit
               << ", target xdot = " << target[0] << " m/s, y = " << target[1] << " m\n";
     if (t.status != DeadbeatStatus::ok) {
-      std::cout << "status: " << to_string(t.status) << " (the target is not held even on flat ground)\n";
+      cli_stdout() << "status: " << to_string(t.status) << " (the target is not held even on flat ground)\n";
       return;
     }
-    std::cout << "touchdown angle (neutral for the target): " << t.alpha_td * 180 / M_PI << " deg\n"
+    cli_stdout() << "touchdown angle (neutral for the target): " << t.alpha_td * 180 / M_PI << " deg\n"
               << "dh_min = " << t.dh_min << " m" << (t.dh_min_at_search_limit ? " (search limit)" : "")
               << ", dh_max = " << t.dh_max << " m" << (t.dh_max_at_search_limit ? " (search limit)" : "") << "\n";
   });

@@ -24,7 +24,7 @@ void add_design_commands(CLI::App& app) {
   spring->add_option("--rate", in->rate, "spring rate k [N/m]");
   spring->add_option("--g", in->g, "gravity [m/s^2]")->capture_default_str();
   spring->add_flag("--json", "accepted for symmetry with other commands: the output is always JSON");
-  spring->callback([in] { std::cout << dump_json(with_provenance(to_json(size_spring(*in)))); });
+  spring->callback([in] { print_json_result(with_provenance(to_json(size_spring(*in)))); });
 }
 
 const bool registered = register_commands(&add_design_commands);

@@ -96,7 +96,7 @@ void run_step(const StepArgs& a) {
                       {"duration_s", a.opt.duration},
                       {"parameters", to_json(p)}};
   write_json_result(j, a.out, "step.json", false);
-  std::cerr << "step: " << to_string(r.status) << ", airborne " << r.airborne_time << " s; wrote " << a.out
+  cli_stderr() << "step: " << to_string(r.status) << ", airborne " << r.airborne_time << " s; wrote " << a.out
             << "/step.csv, step.svg, step.json\n";
 }
 
@@ -143,7 +143,7 @@ void run_bode(const BodeArgs& a) {
                       {"points", pts.size()},
                       {"parameters", to_json(p)}};
   write_json_result(j, a.out, "bode.json", false);
-  std::cerr << "bode: wrote " << a.out << "/bode.csv, bode.svg, bode.json\n";
+  cli_stderr() << "bode: wrote " << a.out << "/bode.csv, bode.svg, bode.json\n";
 }
 
 struct LimitsArgs {
@@ -158,7 +158,7 @@ void run_limits(const LimitsArgs& a) {
   j["slip_params"] = to_json(hopper_b_slip_params(p));
   j["parameters"] = to_json(p);
   if (a.out.empty())
-    std::cout << dump_json(with_provenance(j));
+    print_json_result(with_provenance(j));
   else
     write_json_result(j, a.out, "limits.json", true);
 }

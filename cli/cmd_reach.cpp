@@ -25,7 +25,7 @@ struct SampleArgs {
   std::string t0_range;  // default: TD .. passive stance end
   int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));  // results do not depend on it
 };
-SampleArgs g_sample;
+thread_local SampleArgs g_sample;  // per thread and reset per app: the Python module runs commands in threads
 
 FamilyGrid parse_grid(const Params& p, const SampleArgs& s) {
   FamilyGrid g;
@@ -127,6 +127,7 @@ std::string region_csv(const std::vector<FamilyRegions>& fams, bool no_limit, bo
 }
 
 void add_sample_options(CLI::App* cmd) {
+  g_sample = SampleArgs{};
   cmd->add_option("--motion", g_sample.motion, "[sample] actuator class: unit|ramp|accel|all")->capture_default_str();
   cmd->add_option("--grid", g_sample.grid, "[sample] grid N_T0xN_A over start time and amplitude")->capture_default_str();
   cmd->add_option("--amp-range", g_sample.amp_range, "[sample] amplitude range A_MIN,A_MAX [m]")->capture_default_str();
@@ -142,7 +143,7 @@ void run_sample(const ReachArgs& a) {
   const auto motions = parse_motions(g_sample.motion);
   const FamilyGrid grid = parse_grid(p, g_sample);
   const ApexStart start = resolve_start(p, a);
-  ensure_directory(a.out);
+  check_output_dir(a.out);
 
   nlohmann::json j;
   j["preset"] = a.params.preset;
@@ -164,7 +165,7 @@ void run_sample(const ReachArgs& a) {
   if (a.format == "csv" && !a.summary) summarise(j["families"]);
   write_json_result(j, a.out, "region.json", a.json);
   if (!a.json)
-    std::cerr << "wrote " << a.out << "/region.json" << (a.format == "csv" ? ", region.csv" : "") << " and "
+    cli_stderr() << "wrote " << a.out << "/region.json" << (a.format == "csv" ? ", region.csv" : "") << " and "
               << a.out << "/region.svg\n";
 }
 
@@ -268,7 +269,7 @@ void add_precompression_command(CLI::App& app) {
     j["min_precompression_passive"] = finite_or_null(min_precompression_passive(base, a[0], a[1]));
     write_text_file(args->out, "precompression.svg", plot.render(820, 620));
     write_json_result(j, args->out, "precompression.json", args->json);
-    if (!args->json) std::cerr << "wrote " << args->out << "/precompression.json and .svg\n";
+    if (!args->json) cli_stderr() << "wrote " << args->out << "/precompression.json and .svg\n";
   });
 }
 

@@ -32,7 +32,7 @@ struct OcpArgs {
   int refine_budget = 64;
   std::string trajectory_dir;
 };
-OcpArgs g_ocp;
+thread_local OcpArgs g_ocp;  // per thread and reset per app: the Python module runs commands in threads
 
 // The optimal motion of each vertex at the mesh knots (boundary.json) and each vertex's stance as CSV
 // (--trajectory DIR); angles in degrees (docs/model.md §7).
@@ -112,6 +112,7 @@ std::vector<MotionClass> admissible_families(ocp::ActuatorLimits l) {
 }  // namespace
 
 void add_reach_ocp_options(CLI::App* cmd) {
+  g_ocp = OcpArgs{};
   cmd->add_option("--limits", g_ocp.limits, "[ocp] limit set on L_a(t): accel|ramp|unit")->capture_default_str();
   cmd->add_option("--trace", g_ocp.trace,
                   "[ocp] rays (ray shooting from an interior point), sweep (min and max apex height per apex "
@@ -160,7 +161,7 @@ void run_reach_ocp(const ReachArgs& a) {
   const bool refine = parse_on_off(g_ocp.refine, "--refine");
   if (g_ocp.refine_budget < 0 || g_ocp.refine_budget > 100000) throw InputError("--refine-budget: expected 0..100000");
   FamilyGrid grid = parse_compare_grid(g_ocp.compare_grid);
-  ensure_directory(a.out);
+  check_output_dir(a.out);
 
   // The sampled families with the same (or stricter) limits, from the same apex and touchdown angle: their
   // admitted apexes are reachable, so the boundary is refined wherever it leaves one outside.
@@ -249,7 +250,7 @@ void run_reach_ocp(const ReachArgs& a) {
   write_text_file(a.out, "boundary.svg", plot.render(820, 620));
   write_json_result(j, a.out, "boundary.json", a.json);
   if (!a.json)
-    std::cerr << "wrote " << a.out << "/boundary.json and " << a.out << "/boundary.svg (status " << b.status
+    cli_stderr() << "wrote " << a.out << "/boundary.json and " << a.out << "/boundary.svg (status " << b.status
               << ", area " << b.area << ", " << b.vertices.size() << " vertices)\n";
 }
 

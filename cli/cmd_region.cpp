@@ -57,10 +57,10 @@ void add_region_commands(CLI::App& app) {
     j["region_a_status"] = why(a);
     j["region_b_status"] = why(b);
     if (a.empty() || b.empty())
-      std::cerr << "note: region " << (a.empty() && b.empty() ? "A and B are" : a.empty() ? "A is" : "B is")
+      cli_stderr() << "note: region " << (a.empty() && b.empty() ? "A and B are" : a.empty() ? "A is" : "B is")
                 << " empty (status " << status << "): areas are 0 and the Hausdorff distance is "
                 << (a.empty() && b.empty() ? "0" : "infinite (null)") << "\n";
-    std::cout << dump_json(with_provenance(j));
+    print_json_result(with_provenance(j));
   });
 }
 

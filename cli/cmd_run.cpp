@@ -86,7 +86,7 @@ void add_run_command(CLI::App& app) {
     write_text_file(args->out, "run.svg", run_svg(run));
     write_json_result(j, args->out, "run.json", args->json);
     if (!args->json)
-      std::cout << "status: " << run.status << (run.message.empty() ? "" : " (" + run.message + ")") << "\n"
+      cli_stdout() << "status: " << run.status << (run.message.empty() ? "" : " (" + run.message + ")") << "\n"
                 << "hops completed: " << run.hops_completed << " of " << heights.size()
                 << ", max apex error " << run.max_apex_error << "\nwrote " << args->out
                 << "/run.csv, run.svg, run.json\n";

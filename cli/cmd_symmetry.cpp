@@ -87,12 +87,12 @@ void add_symmetry_command(CLI::App& app) {
     write_text_file(args->out, "symmetry_fig8.svg", symmetry_fig8_svg(s, p));
     write_json_result(j, args->out, "symmetry.json", args->json);
     if (!args->json) {
-      std::cout << "feasible starts: " << s.feasible_count << " of " << s.total << " (|La'| <= " << opt.v_max
+      cli_stdout() << "feasible starts: " << s.feasible_count << " of " << s.total << " (|La'| <= " << opt.v_max
                 << " m/s)\n";
       if (s.any_feasible)
-        std::cout << "La over the feasible set: [" << s.La_min << ", " << s.La_max << "] m, Lk: [" << s.Lk_min << ", "
+        cli_stdout() << "La over the feasible set: [" << s.La_min << ", " << s.La_max << "] m, Lk: [" << s.Lk_min << ", "
                   << s.Lk_max << "] m\n";
-      std::cout << "wrote " << args->out << "/symmetry.json, symmetry_fig7.svg, symmetry_fig8.svg\n";
+      cli_stdout() << "wrote " << args->out << "/symmetry.json, symmetry_fig7.svg, symmetry_fig8.svg\n";
     }
   });
 }

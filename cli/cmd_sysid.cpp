@@ -40,7 +40,7 @@ void run_simulate(const SimulateArgs& a) {
   opt.length_min = a.duration - 0.5;
   opt.length_max = a.duration + 0.5;
   const std::vector<sysid::SimulatedDrop> drops = sysid::simulate_drops(truth, opt);
-  ensure_directory(a.out);
+  check_output_dir(a.out);
   std::vector<sysid::DropLog> logs;
   SvgPlot plot("Synthetic drop tests (first log per added mass)", "t [s]", "leg compression [mm]");
   double last_mass = -1;
@@ -65,11 +65,11 @@ void run_simulate(const SimulateArgs& a) {
                                {"omega_n", std::sqrt(truth.k / truth.mass)},
                                {"zeta", truth.damping / (2 * std::sqrt(truth.k * truth.mass))},
                                {"seed", opt.seed}, {"logs", nuisance}};
-  write_text_file(a.out, "truth.json", dump_json(with_provenance(truth_json)));
+  write_json_result(truth_json, a.out, "truth.json", false);
   write_text_file(a.out, "drops.svg", svg_document({plot}));
   // The manifest last: a folder with a manifest is complete.
   write_text_file(a.out, "manifest.yaml", sysid::manifest_yaml(logs));
-  std::cerr << "wrote " << drops.size() << " logs and manifest.yaml to " << a.out << "\n";
+  cli_stderr() << "wrote " << drops.size() << " logs and manifest.yaml to " << a.out << "\n";
 }
 
 void run_fit(const FitArgs& a) {
@@ -86,17 +86,17 @@ void run_fit(const FitArgs& a) {
   const sysid::FitResult r = sysid::fit_drops(logs, opt);
   const nlohmann::json j = sysid::to_json(r);
   if (opt.covariance == sysid::FitOptions::Covariance::per_log_robust && r.covariance_model == "white")
-    std::cerr << "note: --covariance per-log needs at least 10 logs, " << logs.size()
+    cli_stderr() << "note: --covariance per-log needs at least 10 logs, " << logs.size()
               << " given: the sigmas use the white-noise model (solver.covariance_model = white)\n";
   write_text_file(a.out, "fit.svg", sysid::fit_plot_svg(logs, r, a.opt.g));
   // fitted.yaml only for a converged fit: a file that --config reads must not carry a failed estimate.
   if (r.status == sysid::FitStatus::converged)
     write_text_file(a.out, "fitted.yaml", sysid::fitted_yaml(r, a.opt.g));
   else if (std::filesystem::remove(a.out + "/fitted.yaml") || true)
-    std::cerr << "fitted.yaml not written: fit status " << to_string(r.status) << "\n";
+    cli_stderr() << "fitted.yaml not written: fit status " << to_string(r.status) << "\n";
   write_json_result(j, a.out, "fit.json", a.json);
   if (!a.json)
-    std::cerr << "fit " << to_string(r.status) << ", covariance " << to_string(r.covariance_status) << ": k = "
+    cli_stderr() << "fit " << to_string(r.status) << ", covariance " << to_string(r.covariance_status) << ": k = "
               << r.k.value << " N/m, M = " << r.mass.value << " kg; wrote " << a.out << "/fit.json, fitted.yaml and fit.svg\n";
 }
 

@@ -1,5 +1,6 @@
 #include "common.h"
 
+#include <filesystem>
 #include <iostream>
 #include <sstream>
 
@@ -90,13 +91,23 @@ void write_json_result(const nlohmann::json& result, const std::string& dir, con
                        bool also_stdout) {
   nlohmann::json j = result;
   add_provenance(j);  // seahop_version, git_commit, command_line (models/provenance.h)
-  write_text_file(dir, name, dump_json(j));
-  if (also_stdout) std::cout << dump_json(j);
+  output().set_result(j);
+  if (!dir.empty()) output().stage(dir, name, dump_json(j));
+  if (also_stdout) output().text() << dump_json(j);
 }
 
+void print_json_result(const nlohmann::json& j) { write_json_result(j, "", "", true); }
+
 void write_text_file(const std::string& dir, const std::string& name, const std::string& content) {
-  ensure_directory(dir);
-  write_file_atomic(dir + "/" + name, content);
+  output().stage(dir, name, content);
 }
+
+void write_output_file(const std::string& path, const std::string& content) {
+  const std::filesystem::path p(path);
+  write_text_file(p.has_parent_path() ? p.parent_path().string() : ".", p.filename().string(), content);
+}
+
+std::ostream& cli_stdout() { return output().text(); }
+std::ostream& cli_stderr() { return output().note(); }
 
 }  // namespace seahop::cli

@@ -6,6 +6,7 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include "output_session.h"
 #include "seahop/models/params.h"
 
 namespace seahop::cli {
@@ -52,9 +53,21 @@ struct ReachMethod {
 };
 const std::vector<ReachMethod>& reach_methods();
 
-// Writes DIR/NAME (atomically, creating DIR) and, if `also_stdout`, prints the JSON.
+// Everything a command writes goes through the output session of its thread (output_session.h): files
+// are staged and appear together when the command has returned; its result JSON is kept for the Python
+// module; its text is held until then.
+//
+// Stages DIR/NAME with the JSON, records it as the command's result and, if `also_stdout`, prints it.
+// An empty DIR records and prints only.
 void write_json_result(const nlohmann::json& j, const std::string& dir, const std::string& name,
                        bool also_stdout);
+// The command's result printed as JSON on stdout (no file).
+void print_json_result(const nlohmann::json& j);
+// Stages DIR/NAME, or PATH.
 void write_text_file(const std::string& dir, const std::string& name, const std::string& content);
+void write_output_file(const std::string& path, const std::string& content);
+// The command's stdout and stderr text (printed by the CLI once its files are in place).
+std::ostream& cli_stdout();
+std::ostream& cli_stderr();
 
 }  // namespace seahop::cli

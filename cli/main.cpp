@@ -3,25 +3,22 @@
 
 #include <CLI/CLI.hpp>
 
-#include "commands.h"
+#include "app.h"
 #include "seahop/models/errors.h"
 #include "seahop/ocp/ipopt_solver.h"
 
 int main(int argc, char** argv) {
-  CLI::App app{"seahop: reachable apex sets, optimal actuator motions and system identification for "
-               "series-elastic hopping robots (actuated lossy SLIP).\nRun 'seahop COMMAND --help' for a command."};
-  app.require_subcommand(1);
-  app.set_version_flag("--version", "seahop 0.1.0");
-  seahop::cli::add_registered_commands(app);
+  const auto app = seahop::cli::make_app();
   seahop::ocp::retain_freed_heap_memory();  // Ipopt/MUMPS reallocate every iteration (ipopt_solver.h)
+  seahop::cli::OutputSession session;  // the command's files appear when it has returned, all or none
   try {
-    app.parse(argc, argv);
+    seahop::cli::run_command(*app, std::vector<std::string>(argv + 1, argv + argc), session);
   } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
+    return app->exit(e);
   } catch (const CLI::CallForAllHelp& e) {
-    return app.exit(e);
+    return app->exit(e);
   } catch (const CLI::CallForVersion& e) {
-    return app.exit(e);
+    return app->exit(e);
   } catch (const CLI::ParseError& e) {
     std::cerr << "seahop: " << e.what() << "\n";
     return 2;
@@ -32,5 +29,7 @@ int main(int argc, char** argv) {
     std::cerr << "seahop: error: " << e.what() << "\n";
     return 1;
   }
+  std::cout << session.take_text();
+  std::cerr << session.take_note();
   return 0;
 }

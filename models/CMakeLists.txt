@@ -2,7 +2,7 @@
 file(GLOB SEAHOP_MODELS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(seahop_models ${SEAHOP_MODELS_SOURCES})
 add_library(seahop::models ALIAS seahop_models)
-target_include_directories(seahop_models PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+seahop_install_module(models)  # public headers, install rules, export as seahop::models (cmake/SeahopInstall.cmake)
 target_link_libraries(seahop_models PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE yaml-cpp)
 # Provenance of every JSON result (models/provenance.h): the version and the commit at configure time, on
 # one source file only so a new commit recompiles nothing else.

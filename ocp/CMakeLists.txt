@@ -4,7 +4,7 @@ find_package(Ceres REQUIRED)
 file(GLOB SEAHOP_OCP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(seahop_ocp ${SEAHOP_OCP_SOURCES})
 add_library(seahop::ocp ALIAS seahop_ocp)
-target_include_directories(seahop_ocp PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+seahop_install_module(ocp)  # public headers, install rules, export as seahop::ocp (cmake/SeahopInstall.cmake)
 # Ceres is public only for its header-only ceres/jet.h, which autodiff_block.h needs so that users (and the
 # tests) can build their own AD blocks; Ipopt stays private to ipopt_solver.cpp.
 target_link_libraries(seahop_ocp PUBLIC seahop::models Ceres::ceres PRIVATE PkgConfig::IPOPT)

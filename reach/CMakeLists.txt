@@ -6,7 +6,7 @@ find_package(CGAL REQUIRED)  # Debian 12: header-only CGAL 5.5, brings GMP and M
 file(GLOB SEAHOP_REACH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(seahop_reach ${SEAHOP_REACH_SOURCES})
 add_library(seahop::reach ALIAS seahop_reach)
-target_include_directories(seahop_reach PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+seahop_install_module(reach)  # public headers, install rules, export as seahop::reach (cmake/SeahopInstall.cmake)
 target_link_libraries(seahop_reach PUBLIC seahop::models PRIVATE CGAL::CGAL)
 if(TARGET seahop_ocp)
   target_link_libraries(seahop_reach PUBLIC seahop_ocp)

@@ -6,7 +6,8 @@ pkgs=(build-essential cmake pkg-config
       libgtest-dev libbenchmark-dev libboost-dev
       libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
       libopenmpi-dev openmpi-bin   # Open MPI: the cluster engine of `seahop sweep`
-      librsvg2-bin)                # rsvg-convert: the figures as PNG (docs/figures.md)
+      librsvg2-bin                 # rsvg-convert: the figures as PNG (docs/figures.md)
+      python3-dev pybind11-dev python3-numpy python3-pytest python3-matplotlib)  # the Python module
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

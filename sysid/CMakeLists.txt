@@ -3,6 +3,6 @@ find_package(Ceres REQUIRED)
 file(GLOB SEAHOP_SYSID_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(seahop_sysid ${SEAHOP_SYSID_SOURCES})
 add_library(seahop::sysid ALIAS seahop_sysid)
-target_include_directories(seahop_sysid PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+seahop_install_module(sysid)  # public headers, install rules, export as seahop::sysid (cmake/SeahopInstall.cmake)
 # Ceres stays private: the public headers take plain doubles, so only sysid/src compiles Ceres templates.
 target_link_libraries(seahop_sysid PUBLIC seahop::models PRIVATE Ceres::ceres yaml-cpp)

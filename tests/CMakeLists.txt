@@ -5,3 +5,8 @@ foreach(module models ocp reach sysid examples cli)
     add_subdirectory(${module})
   endif()
 endforeach()
+# The Python module and the installed package (cmake --install, find_package(seahop), import seahop).
+if(SEAHOP_PYTHON)
+  add_subdirectory(python)
+endif()
+add_subdirectory(install)

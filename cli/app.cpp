@@ -1,0 +1,63 @@
+#include "app.h"
+
+#include <algorithm>
+
+#include <CLI/CLI.hpp>
+
+#include "commands.h"
+
+namespace seahop::cli {
+
+std::unique_ptr<CLI::App> make_app() {
+  auto app = std::make_unique<CLI::App>(
+      "seahop: reachable apex sets, optimal actuator motions and system identification for "
+      "series-elastic hopping robots (actuated lossy SLIP).\nRun 'seahop COMMAND --help' for a command.",
+      "seahop");
+  app->require_subcommand(1);
+  app->set_version_flag("--version", "seahop 0.1.0");
+  add_registered_commands(*app);
+  return app;
+}
+
+void run_command(CLI::App& app, const std::vector<std::string>& args, OutputSession& session) {
+  ScopedOutputSession scope(session);
+  std::vector<std::string> reversed(args.rbegin(), args.rend());  // CLI11 takes them last first
+  app.parse(reversed);
+  session.commit();
+}
+
+namespace {
+
+void describe(const CLI::App* app, std::vector<std::string> path, nlohmann::json& out) {
+  if (app->get_parent()) path.push_back(app->get_name());  // not the program name
+  const auto subs = app->get_subcommands({});
+  if (!path.empty() && subs.empty()) {
+    nlohmann::json c{{"path", path}, {"help", app->get_description()}, {"options", nlohmann::json::array()}};
+    for (const CLI::Option* o : app->get_options({})) {
+      if (o->get_name() == "--help" || o->get_name() == "--help-all") continue;
+      std::string name = o->get_positional() ? o->get_name() : o->get_lnames().empty() ? o->get_name()
+                                                                                          : o->get_lnames().front();
+      name.erase(0, name.find_first_not_of('-'));
+      c["options"].push_back({{"name", name},
+                              {"flag", o->get_type_size() == 0},
+                              {"positional", o->get_positional()},
+                              {"required", o->get_required()},
+                              {"repeatable", o->get_items_expected_max() > 1},
+                              {"default", o->get_default_str()},
+                              {"help", o->get_description()}});
+    }
+    out.push_back(c);
+  }
+  for (const CLI::App* s : subs) describe(s, path, out);
+}
+
+}  // namespace
+
+nlohmann::json describe_commands() {
+  nlohmann::json out = nlohmann::json::array();
+  const auto app = make_app();
+  describe(app.get(), {}, out);
+  return out;
+}
+
+}  // namespace seahop::cli

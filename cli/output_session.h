@@ -1,0 +1,95 @@
+#pragma once
+// The output session of one command run: everything a command writes (files, its JSON result, its text
+// on stdout and stderr) goes through the session of the thread that runs it, so that
+//  - a command's files appear all together or not at all: they are staged in a folder next to the output
+//    folder and moved into place only after the command returned; a failed run leaves the earlier outputs
+//    whole and creates no folder;
+//  - the Python module can run the very same command in-process and get the result as a dict, with files
+//    written only when the caller asked for them.
+#include <map>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "seahop/models/errors.h"
+
+namespace seahop::cli {
+
+// An output that cannot be written (a folder in the way, a path below a file, a full disk). It is the
+// user's to fix, so the CLI treats it as bad input (exit code 2); the message names the path.
+struct OutputError : InputError {
+  explicit OutputError(const std::string& what) : InputError(what) {}
+};
+
+class OutputSession {
+ public:
+  // write_files false: staged files are dropped (the Python module without out=).
+  explicit OutputSession(bool write_files = true);
+  ~OutputSession();  // discards whatever was not committed
+  OutputSession(const OutputSession&) = delete;
+  OutputSession& operator=(const OutputSession&) = delete;
+
+  // Stages DIR/NAME. The content goes to disk at once (into the staging folder), so memory stays small.
+  void stage(const std::string& dir, const std::string& name, const std::string& content);
+  // Moves every staged file into place, creating the output folders. All or nothing: if any move fails,
+  // the moved ones are put back, the replaced ones restored and the created folders removed, then it
+  // throws OutputError naming the path.
+  void commit();
+  // Removes the staging folders (and any folder created for them).
+  void discard();
+
+  // The command's result, the dict it writes as JSON (the last one set).
+  void set_result(const nlohmann::json& j) { result_ = j; has_result_ = true; }
+  bool has_result() const { return has_result_; }
+  const nlohmann::json& result() const { return result_; }
+
+  // The command's text for stdout and stderr, held until commit (the CLI prints it then; nothing is said
+  // about files that were never written).
+  std::ostream& text() { return text_; }
+  std::ostream& note() { return note_; }
+  std::string take_text() { return take(text_); }
+  std::string take_note() { return take(note_); }
+
+  bool writes_files() const { return write_files_; }
+
+ private:
+  struct Staged {
+    std::string final_path, staged_path;
+  };
+  struct Folder {
+    std::string staging;                // where its files wait
+    std::vector<std::string> created;   // folders made for the staging folder, outermost first
+  };
+  static std::string take(std::ostringstream& s);
+  Folder& folder_for(const std::string& dir);
+
+  bool write_files_;
+  std::map<std::string, Folder> folders_;  // by normalised output folder
+  std::vector<Staged> files_;
+  nlohmann::json result_;
+  bool has_result_ = false;
+  std::ostringstream text_, note_;
+};
+
+// The session of the calling thread. main() and the Python module install one per command run; without
+// one, a default session that writes files is used (and must be committed by whoever ran the command).
+OutputSession& output();
+
+// Installs `s` as the calling thread's session for the scope.
+class ScopedOutputSession {
+ public:
+  explicit ScopedOutputSession(OutputSession& s);
+  ~ScopedOutputSession();
+
+ private:
+  OutputSession* previous_;
+};
+
+// Throws OutputError (before any computation) if DIR cannot become an output folder: it is a file, or it
+// lies below a file. Creates nothing.
+void check_output_dir(const std::string& dir);
+
+}  // namespace seahop::cli

@@ -1,0 +1,107 @@
+// seahop.apex_batch: the apex step of `seahop apex` over arrays of motion start times and amplitudes, on
+// threads, without the GIL. The scalar options are resolved by the same functions as the command's, and
+// each element is checked with the command's rule for --t0 and --amp (the message names the element).
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <exception>
+#include <mutex>
+#include <thread>
+
+#include <nlohmann/json.hpp>
+
+#include "common.h"
+#include "seahop/models/errors.h"
+#include "seahop/models/simulator.h"
+
+namespace py = pybind11;
+
+namespace {
+
+using seahop::InputError;
+
+double number_or_nan(const nlohmann::json& j) { return j.is_number() ? j.get<double>() : std::nan(""); }
+
+py::dict apex_batch(const std::string& preset, const std::string& config, const std::vector<std::string>& set,
+                    const std::string& apex, const std::string& alpha_td, const std::string& motion, double rtol,
+                    py::array_t<double, py::array::c_style | py::array::forcecast> t0_in,
+                    py::array_t<double, py::array::c_style | py::array::forcecast> amp_in, int threads) {
+  if (t0_in.size() != amp_in.size()) throw InputError("t0, amp: expected arrays of one shape");
+  const std::vector<double> t0(t0_in.data(), t0_in.data() + t0_in.size());
+  const std::vector<double> amp(amp_in.data(), amp_in.data() + amp_in.size());
+  const size_t n = t0.size();
+  std::vector<double> x(n), xdot(n), y(n), lk(n);
+  std::vector<std::string> status(n);
+  double alpha = 0;
+  {
+    py::gil_scoped_release nogil;
+    seahop::cli::ParamOptions po;
+    po.preset = preset;
+    po.config = config;
+    po.overrides = set;
+    const seahop::Params p = po.resolve();
+    const auto a = seahop::cli::parse_list(apex, "--apex", 2);
+    if (!(rtol > 0 && rtol < 1e-2)) throw InputError("--rtol: expected a tolerance in (0, 1e-2)");
+    const seahop::MotionClass mc = seahop::parse_motion_class(motion);
+    for (size_t i = 0; i < n; ++i) {
+      const std::string at = "[" + std::to_string(i) + "]";
+      if (!std::isfinite(t0[i]) || t0[i] < 0) throw InputError("--t0" + at + ": expected a time >= 0 [s]");
+      if (!std::isfinite(amp[i])) throw InputError("--amp" + at + ": expected a finite amplitude [m]");
+      if (amp[i] < p.La_min || amp[i] > p.La_max)
+        throw InputError("--amp" + at + " " + std::to_string(amp[i]) + ": outside the actuator travel [La_min, La_max] = [" +
+                         std::to_string(p.La_min) + ", " + std::to_string(p.La_max) + "] m");
+    }
+    alpha = seahop::cli::resolve_touchdown_angle(p, a[0], a[1], alpha_td);
+    seahop::StepOptions opt;
+    opt.rtol = rtol;
+    // Dynamic scheduling: steps with no touchdown are much cheaper than full stances.
+    std::atomic<size_t> next{0};
+    std::exception_ptr failure;
+    std::mutex failure_mutex;
+    auto work = [&] {
+      try {
+        for (size_t i; (i = next++) < n;) {
+          const auto r = seahop::apex_step(p, a[0], a[1], alpha,
+                                           seahop::ActuatorProfile::step(mc, t0[i], amp[i], p.v_max, p.a_max), opt);
+          const nlohmann::json j = to_json(r);  // the values `seahop apex --json` gives (null -> NaN)
+          x[i] = number_or_nan(j["apex_out"]["x"]);
+          xdot[i] = number_or_nan(j["apex_out"]["xdot"]);
+          y[i] = number_or_nan(j["apex_out"]["y"]);
+          lk[i] = number_or_nan(j["min_spring_length"]);
+          status[i] = j["status"].get<std::string>();
+        }
+      } catch (...) {
+        const std::lock_guard<std::mutex> lock(failure_mutex);
+        if (!failure) failure = std::current_exception();
+        next = n;
+      }
+    };
+    if (threads < 0 || threads > 256) throw InputError("threads: expected 0 (all cores) .. 256");
+    const size_t nt = std::min<size_t>(std::max<size_t>(1, n), threads > 0 ? threads : std::max(1u, std::thread::hardware_concurrency()));
+    std::vector<std::thread> pool;
+    for (size_t k = 1; k < nt; ++k) pool.emplace_back(work);
+    work();
+    for (auto& t : pool) t.join();
+    if (failure) std::rethrow_exception(failure);
+  }
+  py::dict out;
+  out["x"] = py::array_t<double>(n, x.data());
+  out["xdot"] = py::array_t<double>(n, xdot.data());
+  out["y"] = py::array_t<double>(n, y.data());
+  out["min_spring_length"] = py::array_t<double>(n, lk.data());
+  out["status"] = status;
+  out["alpha_td_deg"] = alpha * 180 / M_PI;
+  return out;
+}
+
+}  // namespace
+
+void add_apex_batch(py::module_& m) {
+  m.def("apex_batch", &apex_batch, py::arg("preset"), py::arg("config"), py::arg("set"), py::arg("apex"),
+        py::arg("alpha_td"), py::arg("motion"), py::arg("rtol"), py::arg("t0"), py::arg("amp"), py::arg("threads"),
+        "flat arrays x, xdot, y, min_spring_length, a list of statuses, and alpha_td_deg");
+}

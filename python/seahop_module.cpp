@@ -1,0 +1,49 @@
+// The C++ side of the Python module `seahop` (python/seahop/__init__.py is the API): it runs a `seahop`
+// command in-process, through the same CLI11 app and output plumbing as the executable, and returns the
+// command's JSON result; plus the vectorised apex step (apex_batch.cpp).
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <CLI/CLI.hpp>
+
+#include "app.h"
+#include "seahop/models/errors.h"
+
+namespace py = pybind11;
+
+void add_apex_batch(py::module_& m);
+
+PYBIND11_MODULE(_seahop, m) {
+  m.doc() = "seahop's compiled core; use the package `seahop`";
+  // Bad input raises ValueError with the message the CLI prints after "seahop: "; an output that cannot be
+  // written raises OSError.
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const seahop::cli::OutputError& e) {
+      PyErr_SetString(PyExc_OSError, e.what());
+    } catch (const seahop::InputError& e) {
+      PyErr_SetString(PyExc_ValueError, e.what());
+    } catch (const CLI::ParseError& e) {
+      PyErr_SetString(PyExc_ValueError, e.what());
+    }
+  });
+  m.def("commands", [] { return seahop::cli::describe_commands().dump(); },
+        "JSON list of every command with its options (name, flag, positional, required, repeatable, default, "
+        "help)");
+  m.def(
+      "run",
+      [](const std::vector<std::string>& args, bool write_files) {
+        std::string result = "null";
+        py::gil_scoped_release nogil;  // commands run for seconds to hours; other Python threads go on
+        const auto app = seahop::cli::make_app();
+        seahop::cli::OutputSession session(write_files);
+        seahop::cli::run_command(*app, args, session);
+        if (session.has_result()) result = session.result().dump();
+        return result;
+      },
+      py::arg("args"), py::arg("write_files"),
+      "Runs `seahop ARGS...`; returns its JSON result as text ('null' if it has none). Files are written (all "
+      "together, once the command has succeeded) only if write_files.");
+  add_apex_batch(m);
+}

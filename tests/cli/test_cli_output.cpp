@@ -1,0 +1,128 @@
+// A command's outputs appear all together or not at all (cli/output_session.h): a failed run leaves the
+// earlier outputs whole, creates no folder and leaves no staging folder; the message names the path.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "cli_run.h"
+#include "output_session.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path d = fs::path(::testing::TempDir()) / ("seahop_output_" + std::to_string(::getpid()) + "_" + name);
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+std::vector<std::string> names(const fs::path& d) {
+  std::vector<std::string> n;
+  for (const auto& e : fs::directory_iterator(d)) n.push_back(e.path().filename().string());
+  std::sort(n.begin(), n.end());
+  return n;
+}
+
+void write(const fs::path& p, const std::string& s) { std::ofstream(p) << s; }
+
+}  // namespace
+
+TEST(CliOutput, FailedWriteKeepsEarlierOutputsWhole) {
+  const fs::path root = fresh_dir("reach");
+  const std::string out = (root / "initial").string();
+  const std::string args = "reach --preset initial --method sample --motion accel --threads 1 --out " + out;
+  ASSERT_EQ(run_seahop(args + " --grid 5x5").code, 0);
+  const std::string json_before = slurp(out + "/region.json");
+  ASSERT_NE(json_before.find("\"n_t0\": 5"), std::string::npos);
+  // The picture cannot be written: a folder is in the way.
+  fs::remove(out + "/region.svg");
+  fs::create_directories(out + "/region.svg/keep");
+  const CliResult r = run_seahop(args + " --grid 7x7");
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find(out + "/region.svg"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("wrote"), std::string::npos) << r.err;  // nothing is said about files never written
+  EXPECT_EQ(slurp(out + "/region.json"), json_before);  // not the 7x7 result
+  EXPECT_EQ(names(root), std::vector<std::string>{"initial"});  // no staging folder left
+  EXPECT_EQ(names(out), (std::vector<std::string>{"region.json", "region.svg"}));
+  // Once the way is clear, the same command writes both.
+  fs::remove_all(out + "/region.svg");
+  ASSERT_EQ(run_seahop(args + " --grid 7x7").code, 0);
+  EXPECT_NE(slurp(out + "/region.json").find("\"n_t0\": 7"), std::string::npos);
+  EXPECT_TRUE(fs::is_regular_file(out + "/region.svg"));
+  EXPECT_EQ(names(root), std::vector<std::string>{"initial"});
+}
+
+TEST(CliOutput, ReachOcpBelowAFileFailsBeforeAnyWorkAndCreatesNothing) {
+  const fs::path root = fresh_dir("ocp");
+  write(root / "file", "x");
+  const std::string out = (root / "file" / "sub").string();
+  const CliResult r = run_seahop("reach --method ocp --points 6 --intervals 8 --out " + out);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find(out), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("is a file"), std::string::npos) << r.err;
+  EXPECT_EQ(names(root), std::vector<std::string>{"file"});
+}
+
+TEST(CliOutput, BadInputAfterTheOutputFolderWasNamedCreatesNoFolder) {
+  const fs::path root = fresh_dir("bad");
+  const CliResult r =
+      run_seahop("reach --method ocp --limits nope --out " + (root / "new" / "deeper").string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("--limits"), std::string::npos) << r.err;
+  EXPECT_TRUE(names(root).empty());
+}
+
+TEST(OutputSession, CommitIsAllOrNothingAcrossFolders) {
+  using seahop::cli::OutputSession;
+  const fs::path root = fresh_dir("session");
+  fs::create_directories(root / "old");
+  write(root / "old" / "a.json", "old a");
+  fs::create_directories(root / "old" / "b.svg");  // in the way
+  {
+    OutputSession s;
+    s.stage((root / "new" / "deep").string(), "x.csv", "x");  // a folder that does not exist yet
+    s.stage((root / "old").string(), "a.json", "new a");
+    s.stage((root / "old").string(), "b.svg", "new b");
+    try {
+      s.commit();
+      FAIL() << "commit succeeded";
+    } catch (const seahop::cli::OutputError& e) {
+      EXPECT_NE(std::string(e.what()).find((root / "old" / "b.svg").string()), std::string::npos) << e.what();
+    }
+  }
+  EXPECT_EQ(slurp((root / "old" / "a.json").string()), "old a");  // restored
+  EXPECT_EQ(names(root), std::vector<std::string>{"old"});       // "new" removed again, no staging left
+  EXPECT_EQ(names(root / "old"), (std::vector<std::string>{"a.json", "b.svg"}));
+
+  fs::remove_all(root / "old" / "b.svg");
+  {
+    OutputSession s;
+    s.stage((root / "new" / "deep").string(), "x.csv", "x");
+    s.stage((root / "old").string(), "a.json", "new a");
+    s.stage((root / "old").string(), "a.json", "newer a");  // written twice: the last one counts
+    s.commit();
+  }
+  EXPECT_EQ(slurp((root / "old" / "a.json").string()), "newer a");
+  EXPECT_EQ(slurp((root / "new" / "deep" / "x.csv").string()), "x");
+  EXPECT_EQ(names(root), (std::vector<std::string>{"new", "old"}));
+  EXPECT_EQ(names(root / "new"), std::vector<std::string>{"deep"});
+}
+
+TEST(OutputSession, AnUncommittedSessionLeavesNothing) {
+  const fs::path root = fresh_dir("discard");
+  {
+    seahop::cli::OutputSession s;
+    s.stage((root / "a" / "b").string(), "x.json", "{}");
+    EXPECT_FALSE(fs::exists(root / "a" / "b"));  // staged next to it, not in it
+  }  // the command threw: the session is dropped
+  EXPECT_TRUE(names(root).empty());
+  {
+    seahop::cli::OutputSession s(/*write_files=*/false);
+    s.stage((root / "c").string(), "x.json", "{}");
+    s.commit();
+  }
+  EXPECT_TRUE(names(root).empty());
+}

@@ -1,0 +1,116 @@
+"""The module's own contract: apex_batch, errors, GIL release, files only with out=."""
+import threading
+import time
+
+import numpy as np
+import pytest
+
+import seahop
+from conftest import assert_same, run_cli
+
+
+def test_every_command_is_a_function():
+    names = seahop.commands()
+    for name in ("apex", "neutral", "reach", "precompression", "deadbeat", "symmetry", "sysid_fit", "sysid_simulate",
+                 "hopper_b_step", "hopper_b_bode", "hopper_b_limits", "region_compare", "design_spring", "run"):
+        assert name in names and callable(getattr(seahop, name)), name
+    assert "--amp" not in seahop.apex.__doc__ and "amp" in seahop.apex.__doc__ and "[default: 0]" in seahop.apex.__doc__
+
+
+def test_apex_batch_equals_a_loop_of_apex():
+    t0 = np.array([0.0, 0.03, 0.08, 0.2])
+    amp = np.array([-0.1, -0.02, 0.05, 0.1])[:, None]  # broadcast to 4x4
+    b = seahop.apex_batch(t0=t0, amp=amp, motion="accel", threads=2)
+    assert b["x"].shape == (4, 4) and b["status"].shape == (4, 4)
+    for i in range(4):
+        for j in range(4):
+            r = seahop.apex(motion="accel", t0=t0[j], amp=amp[i, 0])
+            assert b["status"][i, j] == r["status"]
+            for key in ("x", "xdot", "y"):
+                v = r["apex_out"][key]
+                assert (np.isnan(b[key][i, j]) and v is None) or b[key][i, j] == v, (i, j, key)
+            v = r["min_spring_length"]
+            assert (np.isnan(b["min_spring_length"][i, j]) and v is None) or b["min_spring_length"][i, j] == v
+            assert b["alpha_td_deg"] == r["alpha_td_deg"]
+    # The number of threads changes nothing.
+    one = seahop.apex_batch(t0=t0, amp=amp, motion="accel", threads=1)
+    for key in ("x", "xdot", "y", "min_spring_length"):
+        assert np.array_equal(one[key], b[key], equal_nan=True)
+    assert (one["status"] == b["status"]).all()
+
+
+def test_apex_batch_bad_element_names_it():
+    with pytest.raises(ValueError, match=r"--t0\[2\]: expected a time >= 0"):
+        seahop.apex_batch(t0=[0.0, 0.1, -1.0], amp=0.05, motion="accel")
+    with pytest.raises(ValueError, match="--alpha-td"):
+        seahop.apex_batch(t0=[0.0], amp=0.05, alpha_td="200")
+
+
+@pytest.mark.parametrize("kwargs, args, key", [
+    (dict(set={"k": -5}), ["--set", "k=-5"], "k"),
+    (dict(set={"no_such_key": 1}), ["--set", "no_such_key=1"], "no_such_key"),
+    (dict(motion="accel", amp=0.5), ["--motion", "accel", "--amp", "0.5"], "--amp"),
+    (dict(apex=(1.0,)), ["--apex", "1.0"], "--apex"),
+    (dict(preset="nope"), ["--preset", "nope"], "nope"),
+])
+def test_bad_input_raises_value_error_with_the_cli_message(kwargs, args, key):
+    with pytest.raises(ValueError) as e:
+        seahop.apex(**kwargs)
+    code, _, err = run_cli("apex", *args, "--json")
+    assert code == 2
+    assert err == "seahop: %s\n" % e.value
+    assert key in str(e.value)
+
+
+def test_bad_grid_and_unknown_keyword():
+    with pytest.raises(ValueError, match="--grid"):
+        seahop.reach(grid="0x3")
+    with pytest.raises(TypeError, match="no_such_option"):
+        seahop.apex(no_such_option=1)
+    with pytest.raises(TypeError):
+        seahop.sysid_fit()  # the manifest is required
+
+
+def test_files_only_with_out(tmp, monkeypatch):
+    monkeypatch.chdir(tmp)
+    r = seahop.hopper_b_step(current=2.0, duration=0.05, total_time=0.3)  # --out defaults to a folder
+    assert r["status"] and list(tmp.iterdir()) == []
+    r2 = seahop.hopper_b_step(current=2.0, duration=0.05, total_time=0.3, out="step")
+    assert_same(r, r2)
+    assert sorted(p.name for p in (tmp / "step").iterdir()) == ["step.csv", "step.json", "step.svg"]
+    assert list(tmp.iterdir()) == [tmp / "step"]  # no staging folder left
+
+
+def test_output_that_cannot_be_written_raises_oserror_and_keeps_the_earlier_files(tmp):
+    out = tmp / "r"
+    seahop.hopper_b_step(current=2.0, duration=0.05, total_time=0.3, out=out)
+    before = {p.name: p.read_bytes() for p in out.iterdir()}
+    (out / "step.svg").unlink()
+    (out / "step.svg").mkdir()
+    with pytest.raises(OSError, match="step.svg"):
+        seahop.hopper_b_step(current=3.0, duration=0.05, total_time=0.3, out=out)
+    assert (out / "step.json").read_bytes() == before["step.json"]
+    assert (out / "step.csv").read_bytes() == before["step.csv"]
+    assert sorted(p.name for p in tmp.iterdir()) == ["r"]
+
+
+def test_two_threads_run_reach_concurrently():
+    """While one thread is inside a long reach call, another thread completes whole reach calls: the GIL
+    is released (with it held, no Python code of the second thread could run during the first call)."""
+    window = {}
+
+    def long_call():
+        window["start"] = time.perf_counter()
+        seahop.reach(method="sample", motion="all", grid="41x41", threads=1)
+        window["end"] = time.perf_counter()
+
+    done = []
+    t = threading.Thread(target=long_call)
+    t.start()
+    while t.is_alive():
+        seahop.reach(method="sample", motion="accel", grid="3x3", threads=1)
+        done.append(time.perf_counter())
+    t.join()
+    inside = [d for d in done if window["start"] < d < window["end"]]
+    assert window["end"] - window["start"] > 0.2
+    assert len(inside) >= 3, (len(inside), window, done[:5])
