@@ -24,16 +24,18 @@ def main():
 
     r = seahop.reach(preset="initial", method="sample", motion="all", grid=a.grid)
     fig, ax = plt.subplots(figsize=(7, 5.5))
-    for family, regions in r["families"].items():
+    for family in ("unit", "ramp", "accel"):  # the largest first
+        regions = r["families"][family]
         c = COLORS[family]
         ok = regions["no_limit"]["points"]["status"] == "ok"
         pts = regions["no_limit"]["points"]
         ax.plot(pts["xdot"][ok], pts["y"][ok], ".", ms=2, color=c, alpha=0.4)
-        for limit, style in (("no_limit", dict(fill=False, ls="--", lw=1.2)), ("limit", dict(alpha=0.3, lw=1))):
+        for limit, fill, ls in (("no_limit", 0.08, "--"), ("limit", 0.3, "-")):
             v = regions[limit]["concave_hull"]["vertices"]
             if len(v):
                 label = "%s step%s" % (family, "" if limit == "limit" else " (no spring limit)")
-                ax.add_patch(plt.Polygon(v, closed=True, color=c, label=label, **style))
+                ax.add_patch(plt.Polygon(v, closed=True, facecolor=c, alpha=fill, lw=0))
+                ax.add_patch(plt.Polygon(v, closed=True, fill=False, edgecolor=c, ls=ls, lw=1.2, label=label))
     start = r["apex_in"]
     ax.plot([start["xdot"]], [start["y"]], "k+", ms=10, label="apex start")
     ax.set_xlabel("apex speed xdot [m/s]")

@@ -31,28 +31,31 @@ void write(const fs::path& p, const std::string& s) { std::ofstream(p) << s; }
 }  // namespace
 
 TEST(CliOutput, FailedWriteKeepsEarlierOutputsWhole) {
-  const fs::path root = fresh_dir("reach");
-  const std::string out = (root / "initial").string();
-  const std::string args = "reach --preset initial --method sample --motion accel --threads 1 --out " + out;
-  ASSERT_EQ(run_seahop(args + " --grid 5x5").code, 0);
-  const std::string json_before = slurp(out + "/region.json");
-  ASSERT_NE(json_before.find("\"n_t0\": 5"), std::string::npos);
-  // The picture cannot be written: a folder is in the way.
-  fs::remove(out + "/region.svg");
-  fs::create_directories(out + "/region.svg/keep");
-  const CliResult r = run_seahop(args + " --grid 7x7");
-  EXPECT_EQ(r.code, 2) << r.err;
-  EXPECT_NE(r.err.find(out + "/region.svg"), std::string::npos) << r.err;
-  EXPECT_EQ(r.err.find("wrote"), std::string::npos) << r.err;  // nothing is said about files never written
-  EXPECT_EQ(slurp(out + "/region.json"), json_before);  // not the 7x7 result
-  EXPECT_EQ(names(root), std::vector<std::string>{"initial"});  // no staging folder left
-  EXPECT_EQ(names(out), (std::vector<std::string>{"region.json", "region.svg"}));
-  // Once the way is clear, the same command writes both.
-  fs::remove_all(out + "/region.svg");
-  ASSERT_EQ(run_seahop(args + " --grid 7x7").code, 0);
-  EXPECT_NE(slurp(out + "/region.json").find("\"n_t0\": 7"), std::string::npos);
-  EXPECT_TRUE(fs::is_regular_file(out + "/region.svg"));
-  EXPECT_EQ(names(root), std::vector<std::string>{"initial"});
+  // Either file blocked: the other one keeps its earlier content (the command writes the picture first).
+  for (const std::string blocked : {"region.svg", "region.json"}) {
+    const fs::path root = fresh_dir("reach_" + blocked);
+    const std::string out = (root / "initial").string();
+    const std::string other = blocked == "region.svg" ? "region.json" : "region.svg";
+    const std::string args = "reach --preset initial --method sample --motion accel --threads 1 --out " + out;
+    ASSERT_EQ(run_seahop(args + " --grid 5x5").code, 0);
+    const std::string other_before = slurp(out + "/" + other);
+    ASSERT_FALSE(other_before.empty());
+    fs::remove(out + "/" + blocked);
+    fs::create_directories(out + "/" + blocked + "/keep");  // a folder is in the way
+    const CliResult r = run_seahop(args + " --grid 7x7");
+    EXPECT_EQ(r.code, 2) << r.err;
+    EXPECT_NE(r.err.find(out + "/" + blocked), std::string::npos) << r.err;
+    EXPECT_EQ(r.err.find("wrote"), std::string::npos) << r.err;  // nothing said about files never written
+    EXPECT_EQ(slurp(out + "/" + other), other_before) << blocked;  // not the 7x7 result
+    EXPECT_EQ(names(root), std::vector<std::string>{"initial"});  // no staging folder left
+    EXPECT_EQ(names(out), (std::vector<std::string>{"region.json", "region.svg"}));
+    // Once the way is clear, the same command writes both.
+    fs::remove_all(out + "/" + blocked);
+    ASSERT_EQ(run_seahop(args + " --grid 7x7").code, 0);
+    EXPECT_NE(slurp(out + "/region.json").find("\"n_t0\": 7"), std::string::npos);
+    EXPECT_NE(slurp(out + "/" + other), other_before);
+    EXPECT_EQ(names(root), std::vector<std::string>{"initial"});
+  }
 }
 
 TEST(CliOutput, ReachOcpBelowAFileFailsBeforeAnyWorkAndCreatesNothing) {

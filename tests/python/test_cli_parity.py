@@ -1,5 +1,6 @@
 """For the same inputs the module returns exactly the numbers of the command line's JSON."""
 import json
+import tempfile
 
 import numpy as np
 
@@ -55,15 +56,24 @@ def test_reach_small_ocp_equals_cli():
             "--probe", "off", "--refine", "off"]
     code, _, err = run_cli("reach", *opts, "--out", "/dev/null/never", "--json")
     assert code == 2  # an output folder below a file: refused before any work
-    import tempfile, pathlib
     with tempfile.TemporaryDirectory() as d:
         code, out, err = run_cli("reach", *opts, "--out", d, "--json")
         assert code == 0, err
         cli = seahop.from_json(json.loads(out))
     py = seahop.reach(method="ocp", points=6, intervals=12, limits="accel", preset="new", spring_limit=False,
                       compare_grid="7x7", step_length=False, trace="rays", probe=False, refine=False)
-    assert isinstance(py["vertices"], np.ndarray) and py["vertices"].shape[1] == 2
-    assert_same(py, cli)
+    assert py["status"] == cli["status"]
+    assert isinstance(py["boundary"]["vertices"], np.ndarray) and py["boundary"]["vertices"].shape[1] == 2
+    # Everything but the wall-clock times of the solves.
+    assert_same(without_times(py), without_times(cli))
+
+
+def without_times(obj):
+    if isinstance(obj, dict):
+        return {k: without_times(v) for k, v in obj.items() if k != "time_s"}
+    if isinstance(obj, list):
+        return [without_times(v) for v in obj]
+    return obj
 
 
 def test_deadbeat_equals_cli():
