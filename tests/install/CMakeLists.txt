@@ -1,5 +1,6 @@
 # `cmake --install` into a temporary prefix, then examples/downstream configured, built and run against it
-# (its apex step must equal the installed `seahop apex`), a COMPONENTS models configure that must not look
+# (its apex step must equal the installed `seahop apex`), a program linking the umbrella seahop::seahop,
+# a COMPONENTS models configure that must not look
 # for Ceres or CGAL, and `import seahop` from the prefix.
 add_test(NAME install_downstream
          COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -DSOURCE=${PROJECT_SOURCE_DIR}

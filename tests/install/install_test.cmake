@@ -45,6 +45,13 @@ foreach(key x xdot y)
   endif()
 endforeach()
 
+# The umbrella target links every module with its dependencies.
+run(${CMAKE_COMMAND} -S ${CMAKE_CURRENT_LIST_DIR}/umbrella -B ${WORK}/umbrella -G ${GENERATOR}
+    -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH=${prefix} ${launcher})
+run(${CMAKE_COMMAND} --build ${WORK}/umbrella)
+run(${WORK}/umbrella/umbrella)
+message(STATUS "umbrella: ${out}")
+
 # A user of seahop::models alone needs only what models needs.
 file(WRITE ${WORK}/models_only/CMakeLists.txt
      "cmake_minimum_required(VERSION 3.18)\nproject(models_only LANGUAGES CXX)\n"
@@ -63,7 +70,12 @@ endforeach()
 # The Python module from the prefix.
 if(PYTHON AND PYTHON_DIR)
   set(ENV{PYTHONPATH} ${prefix}/${PYTHON_DIR})
-  run(${PYTHON} -c "import seahop, sys; assert seahop.__file__.startswith(sys.argv[1]), seahop.__file__; r = seahop.apex(preset='initial', apex=(1.0, 0.7), motion='accel', t0=0.05, amp=0.08); print(repr(r['apex_out']['xdot']))" ${prefix})
+  file(WRITE ${WORK}/import_seahop.py
+       "import sys\nimport seahop\n"
+       "assert seahop.__file__.startswith(sys.argv[1]), seahop.__file__\n"
+       "r = seahop.apex(preset='initial', apex=(1.0, 0.7), motion='accel', t0=0.05, amp=0.08)\n"
+       "print(repr(r['apex_out']['xdot']))\n")
+  run(${PYTHON} ${WORK}/import_seahop.py ${prefix})
   string(STRIP "${out}" py)
   string(JSON b GET "${cli}" apex_out xdot)
   if(NOT py EQUAL b)
