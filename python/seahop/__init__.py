@@ -58,6 +58,21 @@ def _text(v):
     return _number(v)
 
 
+def _overrides(d):
+    """set={"k": 1800} -> ["k=1800"] (each a --set KEY=VALUE)."""
+    return ["%s=%s" % (k, _number(v)) for k, v in d.items()]
+
+
+def _config_file(d):
+    """config={...}: the parameter keys written as the YAML file the command reads (JSON is YAML), in a
+    temporary folder the caller cleans up; returns (folder, path)."""
+    temp = _tempfile.TemporaryDirectory(prefix="seahop-config-")
+    path = _os.path.join(temp.name, "config.yaml")
+    with open(path, "w") as f:
+        _json.dump(d, f)
+    return temp, path
+
+
 def _is_number(x):
     return isinstance(x, (int, float)) and not isinstance(x, bool)
 
@@ -148,14 +163,10 @@ class _Command:
                 if v:
                     args.append(flag)
             elif key == "set" and isinstance(v, dict):
-                for name, value in v.items():
-                    args += [flag, "%s=%s" % (name, _number(value))]
+                for item in _overrides(v):
+                    args += [flag, item]
             elif key == "config" and isinstance(v, dict):
-                # A dict of parameter keys: the same YAML (JSON is YAML) the command reads from a file.
-                temp = _tempfile.TemporaryDirectory(prefix="seahop-config-")
-                path = _os.path.join(temp.name, "config.yaml")
-                with open(path, "w") as f:
-                    _json.dump(v, f)
+                temp, path = _config_file(v)
                 args += [flag, path]
             elif o["repeatable"] and isinstance(v, (list, tuple)) and not all(_is_number(x) for x in v):
                 for item in v:
@@ -227,15 +238,11 @@ def apex_batch(t0, amp, threads=0, **kwargs):
 
     overrides = kwargs.get("set") or []
     if isinstance(overrides, dict):
-        overrides = ["%s=%s" % (k, _number(v)) for k, v in overrides.items()]
+        overrides = _overrides(overrides)
     config = kwargs.get("config") or ""
     temp = None
     if isinstance(config, dict):
-        temp = _tempfile.TemporaryDirectory(prefix="seahop-config-")
-        path = _os.path.join(temp.name, "config.yaml")
-        with open(path, "w") as f:
-            _json.dump(config, f)
-        config = path
+        temp, config = _config_file(config)
     try:
         r = _seahop.apex_batch(option("preset"), _os.fspath(config), list(overrides), option("apex"),
                                option("alpha_td"), option("motion"), float(option("rtol")),
