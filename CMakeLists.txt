@@ -13,9 +13,6 @@ option(SEAHOP_BUILD_BENCHMARKS "Build the Google Benchmark executables" ON)
 option(SEAHOP_BUILD_EXAMPLES "Build the example programs" ON)
 option(SEAHOP_PYTHON "Build the Python module (pybind11)" ON)
 
-# The static module libraries are linked into the Python module (a shared object) and into users' shared
-# libraries, so they are position independent.
-set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 include(GNUInstallDirs)
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(SeahopInstall)

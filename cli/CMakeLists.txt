@@ -5,6 +5,7 @@
 file(GLOB SEAHOP_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
 list(REMOVE_ITEM SEAHOP_CLI_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/cmd_sweep_mpi.cpp)  # below
 add_library(seahop_cli OBJECT app.cpp common.cpp output_session.cpp ${SEAHOP_CLI_SOURCES})
+set_target_properties(seahop_cli PROPERTIES POSITION_INDEPENDENT_CODE ON)  # also in the Python module
 target_include_directories(seahop_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(seahop_cli PUBLIC seahop::models CLI11::CLI11)
 foreach(lib ocp reach sysid)

@@ -7,7 +7,8 @@ set_property(GLOBAL PROPERTY SEAHOP_INSTALLED_MODULES "")
 # seahop_install_module(models): the target seahop_models, its headers in models/include.
 function(seahop_install_module module)
   set(target seahop_${module})
-  set_target_properties(${target} PROPERTIES EXPORT_NAME ${module})
+  # Position independent: the static libraries are linked into the Python module and users' shared objects.
+  set_target_properties(${target} PROPERTIES EXPORT_NAME ${module} POSITION_INDEPENDENT_CODE ON)
   target_include_directories(${target} PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                               $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   install(TARGETS ${target} EXPORT seahop-${module} ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
