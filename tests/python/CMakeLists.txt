@@ -6,5 +6,5 @@ foreach(test ${SEAHOP_PYTESTS})
   add_test(NAME python_${name}
            COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${test})
   set_tests_properties(python_${name} PROPERTIES TIMEOUT 600
-    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;SEAHOP_BIN=$<TARGET_FILE:seahop>;SEAHOP_TEST_DATA=${PROJECT_SOURCE_DIR}/tests/data")
+    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;SEAHOP_BIN=$<TARGET_FILE:seahop>")
 endforeach()

@@ -10,7 +10,6 @@ import pytest
 import seahop
 
 SEAHOP_BIN = os.environ.get("SEAHOP_BIN", "seahop")
-TEST_DATA = os.environ.get("SEAHOP_TEST_DATA", os.path.join(os.path.dirname(__file__), "..", "data"))
 
 
 def run_cli(*args, cwd=None):

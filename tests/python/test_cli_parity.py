@@ -5,7 +5,7 @@ import tempfile
 import numpy as np
 
 import seahop
-from conftest import TEST_DATA, assert_same, cli_json, run_cli
+from conftest import assert_same, cli_json, run_cli
 
 
 def test_apex_equals_cli():
@@ -68,9 +68,12 @@ def test_reach_small_ocp_equals_cli():
     assert_same(without_times(py), without_times(cli))
 
 
+WALL_CLOCK = {"time_s", "time", "covariance_time"}  # solver run times [s] (OCP boundary, sysid fit)
+
+
 def without_times(obj):
     if isinstance(obj, dict):
-        return {k: without_times(v) for k, v in obj.items() if k != "time_s"}
+        return {k: without_times(v) for k, v in obj.items() if k not in WALL_CLOCK}
     if isinstance(obj, list):
         return [without_times(v) for v in obj]
     return obj
@@ -83,10 +86,17 @@ def test_deadbeat_equals_cli():
 
 
 def test_sysid_fit_equals_cli(tmp):
-    manifest = TEST_DATA + "/sysid/manifest_good.yaml"
-    code, out, err = run_cli("sysid", "fit", manifest, "--json", "--out", tmp)
+    # Synthetic logs written by the module (files only because out= is given), fitted by both.
+    truth = seahop.sysid_simulate(drops=2, added_masses=(0, 1.5), seed=1, out=tmp / "drops")
+    assert sorted(p.name for p in (tmp / "drops").iterdir()) == [
+        "drop_00.csv", "drop_01.csv", "drop_02.csv", "drop_03.csv", "drops.svg", "manifest.yaml", "truth.json"]
+    assert_same(truth, seahop.from_json(json.loads((tmp / "drops" / "truth.json").read_text())))
+    manifest = tmp / "drops" / "manifest.yaml"
+    code, out, err = run_cli("sysid", "fit", manifest, "--json", "--out", tmp / "fit")
     assert code == 0, err
     cli = seahop.from_json(json.loads(out))
     py = seahop.sysid_fit(manifest)
-    assert_same(py, cli)
-    assert sorted(p.name for p in tmp.iterdir()) == ["fit.json", "fit.svg"]
+    assert py["solver"]["status"] == "converged"
+    assert abs(py["k"]["value"] - truth["k"]) < 5 * py["k"]["sigma"] + 0.01 * truth["k"]
+    assert_same(without_times(py), without_times(cli))
+    assert sorted(p.name for p in (tmp / "fit").iterdir()) == ["fit.json", "fit.svg"]
