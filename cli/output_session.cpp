@@ -192,6 +192,7 @@ ScopedOutputSession::ScopedOutputSession(OutputSession& s) : previous_(g_current
 ScopedOutputSession::~ScopedOutputSession() { g_current = previous_; }
 
 void check_output_dir(const std::string& dir) {
+  if (!output().writes_files()) return;  // nothing will be written there
   const fs::path p = normalised(dir);
   std::error_code ec;
   for (fs::path q = p;; q = q.parent_path()) {

@@ -89,7 +89,7 @@ class ScopedOutputSession {
 };
 
 // Throws OutputError (before any computation) if DIR cannot become an output folder: it is a file, or it
-// lies below a file. Creates nothing.
+// lies below a file. Creates nothing. A session that writes no files accepts any DIR.
 void check_output_dir(const std::string& dir);
 
 }  // namespace seahop::cli
