@@ -4,6 +4,8 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <mutex>
+
 #include <CLI/CLI.hpp>
 
 #include "app.h"
@@ -12,6 +14,25 @@
 namespace py = pybind11;
 
 void add_apex_batch(py::module_& m);
+
+namespace {
+
+// Ipopt's linear solver (sequential MUMPS) keeps Fortran module state, so two OCP solves at once in one
+// process crash it (and the interpreter with it). Commands that solve OCPs therefore run one at a time in
+// the Python process; every other command, and the GIL, stay free.
+bool solves_ocps(const std::vector<std::string>& args) {
+  for (size_t i = 0; i < args.size(); ++i) {
+    const bool option = args[i] == "--method" || args[i] == "--motion";
+    if ((option && i + 1 < args.size() && args[i + 1] == "ocp") || args[i] == "--method=ocp" ||
+        args[i] == "--motion=ocp")
+      return true;
+  }
+  return false;
+}
+
+std::mutex ocp_solves;
+
+}  // namespace
 
 PYBIND11_MODULE(_seahop, m) {
   m.doc() = "seahop's compiled core; use the package `seahop`";
@@ -36,6 +57,8 @@ PYBIND11_MODULE(_seahop, m) {
       [](const std::vector<std::string>& args, bool write_files) {
         std::string result = "null";
         py::gil_scoped_release nogil;  // commands run for seconds to hours; other Python threads go on
+        std::unique_lock<std::mutex> one_at_a_time(ocp_solves, std::defer_lock);
+        if (solves_ocps(args)) one_at_a_time.lock();
         const auto app = seahop::cli::make_app();
         seahop::cli::OutputSession session(write_files);
         seahop::cli::run_command(*app, args, session);

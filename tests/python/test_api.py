@@ -114,3 +114,24 @@ def test_two_threads_run_reach_concurrently():
     inside = [d for d in done if window["start"] < d < window["end"]]
     assert window["end"] - window["start"] > 0.2
     assert len(inside) >= 3, (len(inside), window, done[:5])
+
+
+def test_two_threads_running_ocp_commands_do_not_crash_and_agree():
+    """OCP solves are not re-entrant (sequential MUMPS): the module runs them one at a time, so two threads
+    calling reach --method ocp get the sequential result instead of a crash of the interpreter."""
+    kw = dict(method="ocp", points=6, intervals=12, limits="accel", preset="new", spring_limit=False,
+              compare_grid="7x7", step_length=False, trace="rays", probe=False, refine=False)
+    ref = seahop.reach(**kw)
+    results = [None, None]
+
+    def run(i):
+        results[i] = seahop.reach(**kw)
+
+    threads = [threading.Thread(target=run, args=(i,)) for i in range(2)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    for r in results:
+        assert r["status"] == ref["status"]
+        assert np.array_equal(r["boundary"]["vertices"], ref["boundary"]["vertices"])
