@@ -25,10 +25,17 @@ def cli_json(*args):
     return seahop.from_json(json.loads(out))
 
 
+# Keys that say how a result was made rather than what it is: the command line of the process that wrote it
+# (the Python interpreter's differs from the executable's).
+PROVENANCE = {"command_line"}
+
+
 def assert_same(a, b, where="result"):
-    """a and b hold the same values exactly (same keys, types and numbers; NaN == NaN)."""
+    """a and b hold the same values exactly (same keys, types and numbers; NaN == NaN), provenance aside."""
     if isinstance(a, dict):
         assert isinstance(b, dict), where
+        a = {k: v for k, v in a.items() if k not in PROVENANCE}
+        b = {k: v for k, v in b.items() if k not in PROVENANCE}
         assert sorted(a) == sorted(b), "%s: keys %s != %s" % (where, sorted(a), sorted(b))
         for k in a:
             assert_same(a[k], b[k], "%s.%s" % (where, k))
