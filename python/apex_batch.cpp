@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <exception>
 #include <mutex>
@@ -29,7 +30,8 @@ double number_or_nan(const nlohmann::json& j) { return j.is_number() ? j.get<dou
 py::dict apex_batch(const std::string& preset, const std::string& config, const std::vector<std::string>& set,
                     const std::string& apex, const std::string& alpha_td, const std::string& motion, double rtol,
                     py::array_t<double, py::array::c_style | py::array::forcecast> t0_in,
-                    py::array_t<double, py::array::c_style | py::array::forcecast> amp_in, int threads) {
+                    py::array_t<double, py::array::c_style | py::array::forcecast> amp_in, int threads,
+                    py::object progress) {
   if (t0_in.size() != amp_in.size()) throw InputError("t0, amp: expected arrays of one shape");
   const std::vector<double> t0(t0_in.data(), t0_in.data() + t0_in.size());
   const std::vector<double> amp(amp_in.data(), amp_in.data() + amp_in.size());
@@ -59,7 +61,7 @@ py::dict apex_batch(const std::string& preset, const std::string& config, const 
     seahop::StepOptions opt;
     opt.rtol = rtol;
     // Dynamic scheduling: steps with no touchdown are much cheaper than full stances.
-    std::atomic<size_t> next{0};
+    std::atomic<size_t> next{0}, done{0}, running{0};
     std::exception_ptr failure;
     std::mutex failure_mutex;
     auto work = [&] {
@@ -73,18 +75,44 @@ py::dict apex_batch(const std::string& preset, const std::string& config, const 
           y[i] = number_or_nan(j["apex_out"]["y"]);
           lk[i] = number_or_nan(j["min_spring_length"]);
           status[i] = j["status"].get<std::string>();
+          ++done;
         }
       } catch (...) {
         const std::lock_guard<std::mutex> lock(failure_mutex);
         if (!failure) failure = std::current_exception();
         next = n;
       }
+      --running;
     };
     if (threads < 0 || threads > 256) throw InputError("threads: expected 0 (all cores) .. 256");
     const size_t nt = std::min<size_t>(std::max<size_t>(1, n), threads > 0 ? threads : std::max(1u, std::thread::hardware_concurrency()));
     std::vector<std::thread> pool;
-    for (size_t k = 1; k < nt; ++k) pool.emplace_back(work);
-    work();
+    running = nt;  // workers not yet finished
+    if (progress.is_none()) {
+      for (size_t k = 1; k < nt; ++k) pool.emplace_back(work);
+      work();
+    } else {
+      // The calling thread reports instead of working: progress(done, total) about every 0.2 s and at the
+      // end, with the GIL held only for the call. An exception from the callback stops the batch.
+      for (size_t k = 0; k < nt; ++k) pool.emplace_back(work);
+      auto report = [&](size_t d) {
+        py::gil_scoped_acquire gil;
+        progress(d, n);
+      };
+      try {
+        for (int tick = 0; running > 0; ++tick) {
+          if (tick % 20 == 0) report(done);
+          std::this_thread::sleep_for(std::chrono::milliseconds(10));
+        }
+        for (auto& t : pool) t.join();
+        pool.clear();
+        if (!failure) report(done);
+      } catch (...) {
+        next = n;  // the workers finish their current step and stop
+        for (auto& t : pool) t.join();
+        throw;
+      }
+    }
     for (auto& t : pool) t.join();
     if (failure) std::rethrow_exception(failure);
   }
@@ -103,5 +131,5 @@ py::dict apex_batch(const std::string& preset, const std::string& config, const 
 void add_apex_batch(py::module_& m) {
   m.def("apex_batch", &apex_batch, py::arg("preset"), py::arg("config"), py::arg("set"), py::arg("apex"),
         py::arg("alpha_td"), py::arg("motion"), py::arg("rtol"), py::arg("t0"), py::arg("amp"), py::arg("threads"),
-        "flat arrays x, xdot, y, min_spring_length, a list of statuses, and alpha_td_deg");
+        py::arg("progress"), "flat arrays x, xdot, y, min_spring_length, a list of statuses, and alpha_td_deg");
 }

@@ -218,12 +218,14 @@ def commands():
     return sorted(_COMMANDS)
 
 
-def apex_batch(t0, amp, threads=0, **kwargs):
+def apex_batch(t0, amp, threads=0, progress=None, **kwargs):
     """The apex step of ``seahop.apex`` over arrays: ``t0`` [s] and ``amp`` [m] broadcast against each other;
     the other keyword arguments are those of ``seahop.apex`` (preset, config, set, apex, alpha_td, motion,
     rtol), with its defaults. ``threads=0`` uses every core. Returns a dict of arrays of the broadcast shape:
     ``x``, ``xdot``, ``y`` (next apex; NaN unless the status is ok), ``min_spring_length`` and ``status``
-    (strings, as ``apex()["status"]``), and ``alpha_td_deg``. Equals a loop of ``seahop.apex`` exactly."""
+    (strings, as ``apex()["status"]``), and ``alpha_td_deg``. Equals a loop of ``seahop.apex`` exactly.
+    Progress is off by default; ``progress=f`` calls ``f(done, total)`` about every 0.2 s and at the end (an
+    exception raised by ``f`` stops the batch and propagates)."""
     cmd = _COMMANDS["apex"]
     allowed = {"preset", "config", "set", "apex", "alpha_td", "motion", "rtol"}
     for k in kwargs:
@@ -246,7 +248,7 @@ def apex_batch(t0, amp, threads=0, **kwargs):
     try:
         r = _seahop.apex_batch(option("preset"), _os.fspath(config), list(overrides), option("apex"),
                                option("alpha_td"), option("motion"), float(option("rtol")),
-                               _np.ascontiguousarray(t0).ravel(), _np.ascontiguousarray(amp).ravel(), int(threads))
+                               _np.ascontiguousarray(t0).ravel(), _np.ascontiguousarray(amp).ravel(), int(threads), progress)
     finally:
         if temp is not None:
             temp.cleanup()

@@ -135,3 +135,22 @@ def test_two_threads_running_ocp_commands_do_not_crash_and_agree():
     for r in results:
         assert r["status"] == ref["status"]
         assert np.array_equal(r["boundary"]["vertices"], ref["boundary"]["vertices"])
+
+
+def test_apex_batch_progress_callback():
+    t0, amp = np.meshgrid(np.linspace(0, 0.2, 30), np.linspace(-0.1, 0.1, 30))
+    calls = []
+    b = seahop.apex_batch(t0=t0, amp=amp, motion="accel", threads=2, progress=lambda d, n: calls.append((d, n)))
+    assert calls and calls[-1] == (900, 900) and all(n == 900 for _, n in calls)
+    assert [d for d, _ in calls] == sorted(d for d, _ in calls)  # never backwards
+    plain = seahop.apex_batch(t0=t0, amp=amp, motion="accel", threads=2)
+    assert np.array_equal(plain["xdot"], b["xdot"], equal_nan=True)
+
+    class Stop(Exception):
+        pass
+
+    def stop(d, n):
+        raise Stop()
+
+    with pytest.raises(Stop):
+        seahop.apex_batch(t0=t0, amp=amp, motion="accel", threads=2, progress=stop)
