@@ -76,11 +76,7 @@ bool chain_boundary(const AlphaShape& as, std::vector<P>* ring) {
   }
   if (n_edges < 3) return false;
   ring->clear();
-  // Start at the smallest point, not at the smallest handle (an address): the same ring, and so the same
-  // area to the last bit, in every process.
   auto start = next.begin()->first;
-  for (const auto& e : next)
-    if (e.first->point() < start->point()) start = e.first;
   auto v = start;
   do {
     ring->push_back(v->point());
