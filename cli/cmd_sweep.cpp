@@ -60,11 +60,11 @@ int coordinate(const SweepCommandOptions& o, const SweepSpec& spec, const std::v
   }
   // Pictures and sweep.json first, sweep.csv last: a folder with sweep.csv is complete.
   for (const auto& [name, svg] : sweep_pictures(spec, designs, results)) write_text_file(o.out, name, svg);
-  write_text_file(o.out, "sweep.json", dump_json(sweep_json(spec, designs, results)));
+  write_json_result(sweep_json(spec, designs, results), o.out, "sweep.json", false);
   write_text_file(o.out, "sweep.csv", sweep_csv(spec, designs, results, o.time_column));
   int failed = 0;
   for (const auto& r : results) failed += r.status != "ok";
-  std::cerr << "wrote " << o.out << "/sweep.csv, sweep.json and the pictures: " << n << " designs, " << failed
+  cli_stderr() << "wrote " << o.out << "/sweep.csv, sweep.json and the pictures: " << n << " designs, " << failed
             << " with a failed metric (see status)\n";
   return 0;
 }
@@ -107,14 +107,14 @@ void add_sweep_command(CLI::App& app) {
     const SweepSpec spec = load_sweep_spec(o->spec);
     const std::vector<SweepDesign> designs = sweep_designs(spec);
     if (*dry_run) {
-      std::cout << "spec " << o->spec << ": " << designs.size() << " designs (" << (spec.zip ? "zip" : "product")
+      cli_stdout() << "spec " << o->spec << ": " << designs.size() << " designs (" << (spec.zip ? "zip" : "product")
                 << " of";
-      for (const auto& a : spec.axes) std::cout << " " << a.key << "[" << a.values.size() << "]";
-      std::cout << ")\ncolumns:";
-      for (const auto& a : spec.axes) std::cout << " " << a.key;
+      for (const auto& a : spec.axes) cli_stdout() << " " << a.key << "[" << a.values.size() << "]";
+      cli_stdout() << ")\ncolumns:";
+      for (const auto& a : spec.axes) cli_stdout() << " " << a.key;
       for (const auto& m : spec.metrics)
-        for (const auto& c : m->columns()) std::cout << " " << c;
-      std::cout << " status" << (o->time_column ? " time_s" : "") << "\n";
+        for (const auto& c : m->columns()) cli_stdout() << " " << c;
+      cli_stdout() << " status" << (o->time_column ? " time_s" : "") << "\n";
       return;
     }
     if (o->out.empty()) throw InputError("--out DIR is required");
