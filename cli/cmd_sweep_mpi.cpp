@@ -25,6 +25,7 @@
 #include <set>
 #endif
 
+#include "output_session.h"
 #include "seahop/models/errors.h"
 
 namespace seahop::cli {
@@ -272,7 +273,10 @@ int run_sweep_mpi(const SweepCommandOptions& o, const SweepSpec& spec, const std
     PMPI_Finalize();
     throw;
   }
-  if (remote.lost_any()) end_without_finalize(code);
+  if (remote.lost_any()) {
+    commit_output_before_exit();  // main() would move the files into place, but the process ends here
+    end_without_finalize(code);
+  }
   PMPI_Finalize();
   return code;
 }

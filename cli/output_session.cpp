@@ -6,6 +6,7 @@
 #include <atomic>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 
 namespace fs = std::filesystem;
 
@@ -190,6 +191,12 @@ OutputSession& output() {
 
 ScopedOutputSession::ScopedOutputSession(OutputSession& s) : previous_(g_current) { g_current = &s; }
 ScopedOutputSession::~ScopedOutputSession() { g_current = previous_; }
+
+void commit_output_before_exit() {
+  output().commit();
+  std::cout << output().take_text() << std::flush;
+  std::cerr << output().take_note() << std::flush;
+}
 
 void check_output_dir(const std::string& dir) {
   if (!output().writes_files()) return;  // nothing will be written there

@@ -88,6 +88,10 @@ class ScopedOutputSession {
   OutputSession* previous_;
 };
 
+// For a command that must end the process itself (std::_Exit) after its work: commits the calling thread's
+// session and prints its held text, as main() would have. Throws OutputError like commit().
+void commit_output_before_exit();
+
 // Throws OutputError (before any computation) if DIR cannot become an output folder: it is a file, or it
 // lies below a file. Creates nothing. A session that writes no files accepts any DIR.
 void check_output_dir(const std::string& dir);
