@@ -4,6 +4,7 @@
 
 #include "commands.h"
 #include "common.h"
+#include "option_checks.h"
 #include "seahop/models/errors.h"
 #include "seahop/models/io.h"
 #include "seahop/models/simulator.h"
@@ -29,14 +30,18 @@ void add_apex_command(CLI::App& app) {
   cmd->add_option("--apex", args->apex, "apex start XDOT_MPS,Y_M (COM speed [m/s], height [m])")->capture_default_str();
   cmd->add_option("--alpha-td", args->alpha, "touchdown angle [deg, CCW from +x] or 'neutral'")->capture_default_str();
   cmd->add_option("--motion", args->motion, "actuator motion: none|unit|ramp|accel")->capture_default_str();
-  cmd->add_option("--t0", args->t0, "motion start after touchdown [s]")->capture_default_str();
-  cmd->add_option("--amp", args->amp, "motion amplitude A [m] (positive lengthens the actuator)")->capture_default_str();
+  cmd->add_option("--t0", args->t0, "motion start after touchdown [s]")
+      ->check(in_range(ranges::time_span))
+      ->capture_default_str();
+  cmd->add_option("--amp", args->amp, "motion amplitude A [m] (positive lengthens the actuator)")
+      ->check(in_range({-10.0, 10.0, "m"}))
+      ->capture_default_str();
   cmd->add_option("--rtol", args->rtol, "integrator relative tolerance")->capture_default_str();
   cmd->add_option("--trajectory", args->trajectory, "write the stance trajectory to FILE.csv");
   cmd->add_flag("--json", args->json, "print the result as JSON");
   cmd->callback([args] {
     const Params p = args->params.resolve();
-    const auto a = parse_list(args->apex, "--apex", 2);
+    const auto a = parse_apex(args->apex, "--apex");
     if (!std::isfinite(args->t0) || args->t0 < 0) throw InputError("--t0: expected a time >= 0 [s]");
     if (!std::isfinite(args->amp)) throw InputError("--amp: expected a finite amplitude [m]");
     if (!(args->rtol > 0 && args->rtol < 1e-2)) throw InputError("--rtol: expected a tolerance in (0, 1e-2)");
@@ -44,6 +49,7 @@ void add_apex_command(CLI::App& app) {
       throw InputError("--amp " + std::to_string(args->amp) + ": outside the actuator travel [La_min, La_max] = [" +
                        std::to_string(p.La_min) + ", " + std::to_string(p.La_max) + "] m");
     const MotionClass mc = parse_motion_class(args->motion);
+    if (!args->trajectory.empty()) check_output_file(args->trajectory, "--trajectory");
     const double alpha = resolve_touchdown_angle(p, a[0], a[1], args->alpha);
     StepOptions opt;
     opt.rtol = args->rtol;
@@ -77,7 +83,7 @@ void add_neutral_command(CLI::App& app) {
   cmd->add_flag("--json", *json, "print the result as JSON");
   cmd->callback([params, apex, json] {
     const Params p = params->resolve();
-    const auto a = parse_list(*apex, "--apex", 2);
+    const auto a = parse_apex(*apex, "--apex");
     const NeutralResult n = neutral_touchdown_angle(p, a[0], a[1]);
     if (!n.ok) throw InputError("no neutral touchdown angle for apex " + *apex + ": " + n.message);
     if (*json)

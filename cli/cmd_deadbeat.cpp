@@ -4,6 +4,7 @@
 
 #include "commands.h"
 #include "common.h"
+#include "option_checks.h"
 #include "seahop/models/errors.h"
 #include "seahop/models/io.h"
 #include "seahop/models/svg.h"
@@ -81,7 +82,7 @@ void add_deadbeat_command(CLI::App& app) {
   cmd->add_flag("--json", args->json, "print the result as JSON");
   cmd->callback([args] {
     const Params p = args->params.resolve();
-    const auto target = parse_list(args->target, "--target", 2);
+    const auto target = parse_apex(args->target, "--target");
     if (!(target[1] > 0)) throw InputError("--target '" + args->target + "': expected an apex height > 0");
     DeadbeatOptions opt;
     if (args->motion != "unit" && args->motion != "ramp" && args->motion != "accel" && args->motion != "ocp")
@@ -93,7 +94,7 @@ void add_deadbeat_command(CLI::App& app) {
     if (!(args->tol > 0 && args->tol < 1e-2)) throw InputError("--tol: expected a tolerance in (0, 1e-2)");
     opt.tol = args->tol;
     ToleranceOptions topt;
-    const auto r = parse_list(args->dh_range, "--dh-range", 2);
+    const auto r = parse_list_in(args->dh_range, "--dh-range", 2, {-5.0, 5.0, "m"});
     if (!(r[0] <= r[1])) throw InputError("--dh-range '" + args->dh_range + "': expected LO <= HI");
     topt.grid_lo = r[0];
     topt.grid_hi = r[1];

@@ -1,4 +1,5 @@
 // `seahop hopper-b step|bode|limits`: the vertical Hopper B model (paper Sec. III, V; docs/hopper_b.md).
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -8,6 +9,7 @@
 
 #include "commands.h"
 #include "common.h"
+#include "option_checks.h"
 #include "seahop/models/config.h"
 #include "seahop/models/errors.h"
 #include "seahop/models/hopper_b_bode.h"
@@ -28,22 +30,24 @@ struct HopperBOptions {
     pitch_mm = default_pitch;
     cmd->add_option("--pitch", pitch_mm, "ball-screw pitch [mm/rev]: 2 or 5 (Table IV)")->capture_default_str();
     cmd->add_option("--added-mass", added_mass, "load on the frame over the base configuration [kg]")
+        ->check(in_range({0.0, 1e4, "kg"}))
         ->capture_default_str();
     cmd->add_option("--config", config, "YAML file of hopper-b parameter keys (SI units) over the preset");
-    std::string keys;
-    for (const auto& k : hopper_b_keys()) keys += (keys.empty() ? "" : " ") + k;
-    cmd->add_option("--set", overrides, "override KEY=VALUE (repeatable, SI units); keys: " + keys);
+    cmd->add_option("--set", overrides, "override KEY=VALUE (repeatable, SI units); keys and ranges: " +
+                                            hopper_b_key_help());
   }
   HopperBParams resolve() const {
     HopperBParams p = hopper_b_preset(pitch_mm);
     if (!config.empty()) p = load_hopper_b_config(config, p);
     for (const auto& o : overrides) {
       const auto eq = o.find('=');
-      if (eq == std::string::npos || eq == 0) throw InputError("--set '" + o + "': expected KEY=VALUE");
-      set_hopper_b_param(p, o.substr(0, eq), parse_number(o.substr(eq + 1), "--set " + o.substr(0, eq)));
+      if (eq == std::string::npos || eq == 0) throw InputError("--set '" + printable(o) + "': expected KEY=VALUE");
+      try {
+        set_hopper_b_param(p, o.substr(0, eq), parse_number(o.substr(eq + 1), "value"));
+      } catch (const InputError& e) {
+        throw InputError("--set " + printable(o) + ": " + e.what());
+      }
     }
-    if (!std::isfinite(added_mass) || added_mass < 0)
-      throw InputError("--added-mass " + std::to_string(added_mass) + ": expected a non-negative mass [kg]");
     p.added_mass += added_mass;
     validate(p, config.empty() ? "hopper-b parameters" : config);
     return p;
@@ -63,10 +67,7 @@ struct StepArgs {
 };
 
 void run_step(const StepArgs& a) {
-  const HopperBParams p = a.hb.resolve();
-  if (!(a.opt.duration >= 0)) throw InputError("--duration: expected a non-negative time [s]");
-  if (!(a.opt.total_time > 0)) throw InputError("--total-time: expected a positive time [s]");
-  if (!std::isfinite(a.opt.current)) throw InputError("--current: expected a finite current [A]");
+  const HopperBParams p = a.hb.resolve();  // the options' ranges are checked by CLI11 (option_checks.h)
   const HopperBStepResult r = hopper_b_step(p, a.opt);
   std::string csv = "t_s,La_m,q_m,La_dot_m_per_s,q_dot_m_per_s,body_m,foot_m,current_A,energy_J\n";
   std::vector<Point2> body, vel, foot;
@@ -87,10 +88,10 @@ void run_step(const StepArgs& a) {
   write_text_file(a.out, "step.csv", csv);
   write_text_file(a.out, "step.svg", svg_document({pb, pv}));
   nlohmann::json j = {{"status", to_string(r.status)},
-                      {"airborne_time_s", r.airborne_time},
-                      {"max_foot_clearance_m", r.max_foot},
-                      {"peak_actuator_velocity_m_per_s", r.peak_La_dot},
-                      {"holding_current_A", r.holding_current},
+                      {"airborne_time_s", finite_or_null(r.airborne_time)},
+                      {"max_foot_clearance_m", finite_or_null(r.max_foot)},
+                      {"peak_actuator_velocity_m_per_s", finite_or_null(r.peak_La_dot)},
+                      {"holding_current_A", finite_or_null(r.holding_current)},
                       {"current_A", a.opt.current},
                       {"duration_s", a.opt.duration},
                       {"parameters", to_json(p)}};
@@ -108,12 +109,13 @@ struct BodeArgs {
 
 void run_bode(const BodeArgs& a) {
   const HopperBParams p = a.hb.resolve();
-  if (!(a.f_min > 0 && a.f_max > a.f_min)) throw InputError("--f-min/--f-max: expected 0 < f_min < f_max [Hz]");
-  if (a.points < 2) throw InputError("--points: expected at least 2");
+  if (!(a.f_max > a.f_min)) throw InputError("--f-min/--f-max: expected f_min < f_max [Hz]");
   const auto pts = hopper_b_bode(p, a.f_min, a.f_max, a.points);
+  const std::string status = hopper_b_bode_status(p, pts);
   std::string csv = "f_Hz,actuator_m_per_A,body_m_per_A,actuator_dB,body_dB\n";
   std::vector<Point2> act, body;
   for (const auto& b : pts) {
+    if (status != "ok") break;  // no rows rather than -inf dB: the status says why
     const double da = 20 * std::log10(b.actuator), db = 20 * std::log10(b.body);
     csv += num(b.f_hz) + "," + num(b.actuator) + "," + num(b.body) + "," + num(da) + "," + num(db) + "\n";
     act.push_back({b.f_hz, da});
@@ -124,12 +126,13 @@ void run_bode(const BodeArgs& a) {
                                                                                     "body position / current");
   write_text_file(a.out, "bode.csv", csv);
   write_text_file(a.out, "bode.svg", svg_document({plot}));
-  nlohmann::json j = {{"actuator_zero_rad_per_s", hopper_b_actuator_zero(p)},
-                      {"resonance_rad_per_s", hopper_b_resonance(p)},
-                      {"points", pts.size()},
+  nlohmann::json j = {{"status", status},
+                      {"actuator_zero_rad_per_s", finite_or_null(hopper_b_actuator_zero(p))},
+                      {"resonance_rad_per_s", finite_or_null(hopper_b_resonance(p))},
+                      {"points", status == "ok" ? pts.size() : 0},
                       {"parameters", to_json(p)}};
   write_json_result(j, a.out, "bode.json", false);
-  std::cerr << "bode: wrote " << a.out << "/bode.csv, bode.svg, bode.json\n";
+  std::cerr << "bode: " << status << "; wrote " << a.out << "/bode.csv, bode.svg, bode.json\n";
 }
 
 struct LimitsArgs {
@@ -139,7 +142,11 @@ struct LimitsArgs {
 
 void run_limits(const LimitsArgs& a) {
   const HopperBParams p = a.hb.resolve();
-  nlohmann::json j = to_json(hopper_b_limits(p));
+  const HopperBLimits l = hopper_b_limits(p);
+  nlohmann::json j = to_json(l);
+  const bool finite = std::isfinite(l.force_max) && std::isfinite(l.v_no_load) && std::isfinite(l.v_max) &&
+                      std::isfinite(l.a_max) && std::isfinite(l.spring_force_max);
+  j["status"] = finite ? "ok" : "non_finite";
   j["units"] = {{"v_max", "m/s"}, {"a_max", "m/s^2"}};
   j["slip_params"] = to_json(hopper_b_slip_params(p));
   j["parameters"] = to_json(p);
@@ -156,18 +163,27 @@ void add_hopper_b_commands(CLI::App& app) {
   auto sa = std::make_shared<StepArgs>();
   auto* step = hb->add_subcommand("step", "Current-step response from standing (Fig. 14): CSV, SVG and JSON");
   sa->hb.add_to(step, 5.0);
-  step->add_option("--current", sa->opt.current, "step current [A]")->capture_default_str();
-  step->add_option("--duration", sa->opt.duration, "how long the current is applied [s]")->capture_default_str();
-  step->add_option("--total-time", sa->opt.total_time, "simulated time [s]")->capture_default_str();
+  step->add_option("--current", sa->opt.current, "step current [A]")
+      ->check(in_range({-1e3, 1e3, "A"}))
+      ->capture_default_str();
+  step->add_option("--duration", sa->opt.duration, "how long the current is applied [s]")
+      ->check(in_range({0.0, 60.0, "s"}))
+      ->capture_default_str();
+  step->add_option("--total-time", sa->opt.total_time, "simulated time [s] (RK4 steps of 10 us)")
+      ->check(in_range({0.0, 60.0, "s", true}))
+      ->capture_default_str();
   step->add_option("--out", sa->out, "output folder")->capture_default_str();
   step->callback([sa] { run_step(*sa); });
 
   auto ba = std::make_shared<BodeArgs>();
   auto* bode = hb->add_subcommand("bode", "Frequency-response magnitude of the linearised standing model (Fig. 13)");
   ba->hb.add_to(bode, 2.0);
-  bode->add_option("--f-min", ba->f_min, "lowest frequency [Hz]")->capture_default_str();
-  bode->add_option("--f-max", ba->f_max, "highest frequency [Hz]")->capture_default_str();
-  bode->add_option("--points", ba->points, "log-spaced frequencies")->capture_default_str();
+  const Range frequency{1e-4, 1e6, "Hz"};
+  bode->add_option("--f-min", ba->f_min, "lowest frequency [Hz]")->check(in_range(frequency))->capture_default_str();
+  bode->add_option("--f-max", ba->f_max, "highest frequency [Hz]")->check(in_range(frequency))->capture_default_str();
+  bode->add_option("--points", ba->points, "log-spaced frequencies")
+      ->check(count_in(2, limits::kMaxBodePoints))
+      ->capture_default_str();
   bode->add_option("--out", ba->out, "output folder")->capture_default_str();
   bode->callback([ba] { run_bode(*ba); });
 

@@ -6,6 +6,7 @@
 
 #include "commands.h"
 #include "common.h"
+#include "option_checks.h"
 #include "seahop/models/config.h"
 #include "seahop/models/errors.h"
 #include "seahop/models/io.h"
@@ -29,11 +30,9 @@ FamilyGrid parse_grid(const Params& p, const SampleArgs& s) {
   FamilyGrid g;
   const auto x = s.grid.find('x');
   if (x == std::string::npos) throw InputError("--grid '" + s.grid + "': expected N_T0xN_A, e.g. 41x41");
-  const double nt = parse_number(s.grid.substr(0, x), "--grid"), na = parse_number(s.grid.substr(x + 1), "--grid");
-  if (nt < 1 || na < 1 || nt != std::floor(nt) || na != std::floor(na) || nt * na > 4e6)
-    throw InputError("--grid '" + s.grid + "': expected two positive integers N_T0xN_A (at most 4e6 nodes)");
-  g.n_t0 = static_cast<int>(nt);
-  g.n_A = static_cast<int>(na);
+  g.n_t0 = static_cast<int>(parse_count(s.grid.substr(0, x), "--grid N_T0", 1, 100000));
+  g.n_A = static_cast<int>(parse_count(s.grid.substr(x + 1), "--grid N_A", 1, 100000));
+  check_grid_size(long(g.n_t0) * g.n_A, "--grid " + s.grid);
   const auto amp = parse_list(s.amp_range, "--amp-range", 2);
   if (amp[0] > amp[1] || amp[0] < p.La_min - 1e-12 || amp[1] > p.La_max + 1e-12)
     throw InputError("--amp-range '" + s.amp_range + "': expected A_MIN,A_MAX [m] inside the actuator travel [" +
@@ -41,7 +40,7 @@ FamilyGrid parse_grid(const Params& p, const SampleArgs& s) {
   g.A_min = amp[0];
   g.A_max = amp[1];
   if (!s.t0_range.empty()) {
-    const auto t = parse_list(s.t0_range, "--t0-range", 2);
+    const auto t = parse_list_in(s.t0_range, "--t0-range", 2, ranges::time_span);
     if (t[0] < 0 || t[0] > t[1]) throw InputError("--t0-range '" + s.t0_range + "': expected 0 <= A <= B [s]");
     g.t0_min = t[0];
     g.t0_max = t[1];
@@ -67,7 +66,7 @@ std::pair<bool, bool> parse_spring_limit(const std::string& text) {
 }
 
 ApexStart resolve_start(const Params& p, const ReachArgs& a) {
-  const auto v = parse_list(a.apex, "--apex", 2);
+  const auto v = parse_apex(a.apex, "--apex");
   return {v[0], v[1], resolve_touchdown_angle(p, v[0], v[1], a.alpha)};
 }
 
@@ -143,9 +142,10 @@ void add_precompression_command(CLI::App& app) {
   cmd->add_flag("--json", args->json, "also print the JSON result on stdout");
   cmd->callback([args, values, motion, grid] {
     const Params base = args->params.resolve();
-    const auto pcs = parse_list(*values, "--values");
+    const auto pcs = parse_list_in(*values, "--values", 0, {-10.0, 10.0, "m"});
     const MotionClass drawn = parse_motion_class(*motion);
-    const auto a = parse_list(args->apex, "--apex", 2);
+    const auto a = parse_apex(args->apex, "--apex");
+    parse_grid(base, *grid);  // the grid's size is checked before any work, not at the first value
     nlohmann::json j;
     j["preset"] = args->params.preset;
     j["apex_in"] = {{"xdot", a[0]}, {"y", a[1]}};

@@ -7,6 +7,7 @@
 #include <iostream>
 
 #include "common.h"
+#include "option_checks.h"
 #include "seahop/models/errors.h"
 #include "seahop/models/io.h"
 #include "seahop/reach/boundary.h"
@@ -88,7 +89,7 @@ void add_reach_ocp_options(CLI::App* cmd) {
 
 void run_reach_ocp(const ReachArgs& a) {
   const Params p = a.params.resolve();
-  const auto apex = parse_list(a.apex, "--apex", 2);
+  const auto apex = parse_apex(a.apex, "--apex");
   BoundaryOptions o;
   o.xdot = apex[0];
   o.y = apex[1];

@@ -5,7 +5,9 @@
 
 #include "commands.h"
 #include "common.h"
+#include "seahop/models/errors.h"
 #include "seahop/models/io.h"
+#include "seahop/models/validate.h"
 #include "seahop/reach/region_io.h"
 
 namespace seahop::cli {
@@ -46,6 +48,10 @@ void add_region_commands(CLI::App& app) {
     if (!opts->limit_b.empty()) select_b.limit = opts->limit_b;
     const Region a = read_region_file(opts->file_a, opts->select);
     const Region b = read_region_file(opts->file_b, select_b);
+    for (const auto& [r, file] : {std::pair<const Region&, const std::string&>{a, opts->file_a}, {b, opts->file_b}})
+      if (r.empty())  // nothing to compare: an area of 0 and a null distance would look like a result
+        throw InputError(printable(file, 200) + ": the region is empty (status " + to_string(r.status()) +
+                         "): expected a polygon with at least 3 vertices");
     std::cout << dump_json(to_json(compare_regions(a, b)));
   });
 }

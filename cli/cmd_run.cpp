@@ -4,6 +4,7 @@
 
 #include "commands.h"
 #include "common.h"
+#include "option_checks.h"
 #include "seahop/models/errors.h"
 #include "seahop/models/io.h"
 #include "seahop/reach/terrain.h"
@@ -33,7 +34,8 @@ void add_run_command(CLI::App& app) {
   args->params.add_to(cmd);
   cmd->add_option("--target", args->target, "target apex XDOT_MPS,Y_M above each foothold")->capture_default_str();
   auto* t = cmd->add_option("--terrain", args->terrain, "foothold heights CSV (one height_m per line)");
-  auto* r = cmd->add_option("--random-terrain", args->sigma, "random-walk foothold heights, step std. dev. SIGMA [m]");
+  auto* r = cmd->add_option("--random-terrain", args->sigma, "random-walk foothold heights, step std. dev. SIGMA [m]")
+                ->check(in_range({0.0, 1.0, "m"}));
   t->excludes(r);
   cmd->add_option("--steps", args->steps, "hops (at most the rows of --terrain)")->capture_default_str();
   cmd->add_option("--seed", args->seed, "seed of --random-terrain")->capture_default_str();
@@ -43,7 +45,7 @@ void add_run_command(CLI::App& app) {
   cmd->add_flag("--json", args->json, "also print run.json");
   cmd->callback([args] {
     const Params p = args->params.resolve();
-    const auto target = parse_list(args->target, "--target", 2);
+    const auto target = parse_apex(args->target, "--target");
     if (!(target[1] > 0)) throw InputError("--target '" + args->target + "': expected an apex height > 0");
     if (args->steps < 1 || args->steps > 100000) throw InputError("--steps: expected 1..100000 hops");
     DeadbeatOptions opt;

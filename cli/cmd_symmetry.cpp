@@ -4,6 +4,7 @@
 
 #include "commands.h"
 #include "common.h"
+#include "option_checks.h"
 #include "seahop/models/errors.h"
 #include "seahop/models/io.h"
 #include "seahop/reach/symmetry.h"
@@ -34,7 +35,7 @@ std::pair<int, int> parse_grid(const std::string& text, const std::string& optio
     } catch (...) {
       used = 0;
     }
-    if (used != s.size() || s.empty() || v < 1 || v > 2000)
+    if (used != s.size() || s.empty() || s.find_first_not_of("0123456789") != std::string::npos || v < 1 || v > 2000)
       throw InputError(option + " '" + text + "': expected NxM with whole numbers 1..2000 (apex speeds x heights)");
     return v;
   };
@@ -52,17 +53,27 @@ void add_symmetry_command(CLI::App& app) {
   cmd->add_option("--grid", args->grid, "grid NxM: N apex speeds by M apex heights")->capture_default_str();
   cmd->add_option("--xdot-range", args->xdot_range, "apex speeds LO,HI [m/s]")->capture_default_str();
   cmd->add_option("--y-range", args->y_range, "apex heights LO,HI [m]")->capture_default_str();
-  cmd->add_option("--alpha-td", args->alpha_td_deg, "touchdown angle [deg, CCW from +x]")->capture_default_str();
-  cmd->add_option("--vmax", args->vmax, "actuator speed limit for feasibility [m/s] (default: the preset's v_max)");
-  cmd->add_option("--samples", args->samples, "samples of L_a(t), L_a'(t), L_k(t) kept per start")->capture_default_str();
+  cmd->add_option("--alpha-td", args->alpha_td_deg, "touchdown angle [deg, CCW from +x]")
+      ->check(in_range({0.0, 180.0, "deg", true, true}))
+      ->capture_default_str();
+  cmd->add_option("--vmax", args->vmax, "actuator speed limit for feasibility [m/s] (default: the preset's v_max)")
+      ->check(in_range({0.0, 100.0, "m/s", true}));
+  cmd->add_option("--samples", args->samples, "samples of L_a(t), L_a'(t), L_k(t) kept per start")
+      ->check(count_in(2, 10000))
+      ->capture_default_str();
   cmd->add_option("--out", args->out, "output folder: symmetry.json, symmetry_fig7.svg, symmetry_fig8.svg")->required();
   cmd->add_flag("--json", args->json, "also print symmetry.json to stdout");
   cmd->callback([args] {
     const Params p = args->params.resolve();
     SymmetryGrid grid;
     std::tie(grid.n_xdot, grid.n_y) = parse_grid(args->grid, "--grid");
-    const auto xr = parse_list(args->xdot_range, "--xdot-range", 2);
-    const auto yr = parse_list(args->y_range, "--y-range", 2);
+    if (long(grid.n_xdot) * grid.n_y * args->samples > 50 * limits::kMaxGridNodes)
+      throw InputError("--grid " + args->grid + " with --samples " + std::to_string(args->samples) + ": " +
+                       std::to_string(long(grid.n_xdot) * grid.n_y) + " starts x " + std::to_string(args->samples) +
+                       " samples exceeds the cap of " + std::to_string(50 * limits::kMaxGridNodes) +
+                       " stored samples (about 1 GB of JSON)");
+    const auto xr = parse_list_in(args->xdot_range, "--xdot-range", 2, ranges::apex_speed);
+    const auto yr = parse_list_in(args->y_range, "--y-range", 2, ranges::apex_height);
     if (!(xr[0] <= xr[1])) throw InputError("--xdot-range '" + args->xdot_range + "': expected LO <= HI");
     if (!(yr[0] <= yr[1] && yr[0] > 0)) throw InputError("--y-range '" + args->y_range + "': expected 0 < LO <= HI");
     grid.xdot_lo = xr[0];

@@ -10,6 +10,7 @@
 #include "seahop/models/errors.h"
 #include "seahop/models/io.h"
 #include "seahop/models/svg.h"
+#include "seahop/models/validate.h"
 #include "seahop/sysid/fit.h"
 #include "seahop/sysid/simulate.h"
 
@@ -34,7 +35,8 @@ void run_simulate(const SimulateArgs& a) {
   if (!a.truth.empty()) truth = sysid::load_drop_truth(a.truth);
   sysid::SimulateOptions opt = a.opt;
   opt.added_masses = parse_list(a.added, "--added-masses");
-  if (!(a.duration > 0.6)) throw InputError("--duration: expected a log length above 0.6 s");
+  if (!(a.duration > 0.6 && a.duration <= 600))
+    throw InputError("--duration = " + format_value(a.duration) + ": expected a log length in (0.6, 600] s");
   opt.length_min = a.duration - 0.5;
   opt.length_max = a.duration + 0.5;
   const std::vector<sysid::SimulatedDrop> drops = sysid::simulate_drops(truth, opt);
@@ -72,11 +74,7 @@ void run_simulate(const SimulateArgs& a) {
 }
 
 void run_fit(const FitArgs& a) {
-  if (a.opt.noise < 0) throw InputError("--noise: expected a non-negative noise sigma [m]");
-  if (a.opt.huber < 0) throw InputError("--huber: expected a non-negative threshold [noise sigmas]");
-  if (a.opt.max_iterations < 1) throw InputError("--max-iterations: expected at least 1");
-  if (!(a.opt.quantization == -1.0 || a.opt.quantization >= 0))
-    throw InputError("--quantization: expected -1 (detect), 0 (none) or a resolution [m]");
+  sysid::validate(a.opt);  // ranges of --noise, --huber, --quantization, --max-iterations, --nominal-mass
   sysid::FitOptions opt = a.opt;
   if (a.covariance == "per-log") opt.covariance = sysid::FitOptions::Covariance::per_log_robust;
   else if (a.covariance == "white") opt.covariance = sysid::FitOptions::Covariance::white;
@@ -117,21 +115,23 @@ void add_sysid_commands(CLI::App& app) {
   fit->add_option("manifest", fa->manifest, "manifest YAML listing the logs and their added_mass [kg]")->required();
   fit->add_flag("--json", fa->json, "also print the result JSON on stdout");
   fit->add_option("--noise", fa->opt.noise,
-                  "measurement noise sigma [m]; 0: estimated, sigmas scaled by the residual variance")
+                  "measurement noise sigma [m] in [0, 0.01]; 0: estimated, sigmas scaled by the residual variance")
       ->capture_default_str();
-  fit->add_option("--huber", fa->opt.huber, "Huber threshold in noise sigmas, per sample (0: least squares; "
-                                            "e.g. 1.345 for logs with spikes)")
+  fit->add_option("--huber", fa->opt.huber, "Huber threshold in noise sigmas, per sample, in [0.1, 100] (0: least "
+                                            "squares; e.g. 1.345 for logs with spikes)")
       ->capture_default_str();
   fit->add_option("--max-iterations", fa->opt.max_iterations, "Levenberg-Marquardt iteration limit")
       ->capture_default_str();
   fit->add_option("--quantization", fa->opt.quantization,
-                  "encoder resolution [m]: -1 detects it from the readings, 0 treats them as unrounded")
+                  "encoder resolution [m] in [0, 0.01]: -1 detects it from the readings, 0 treats them as unrounded")
       ->capture_default_str();
   fit->add_option("--covariance", fa->covariance,
                   "sigma model: per-log (sandwich over logs, default) or white (ceres::Covariance x residual variance)")
       ->capture_default_str();
   fit->add_flag("--numeric-diff", fa->opt.numeric_diff, "central differences instead of autodiff (slower)");
-  fit->add_option("--nominal-mass", fa->opt.nominal_mass, "starting base mass [kg] when k and M are not separable")
+  fit->add_flag("--verbose", fa->opt.verbose, "let Ceres' own log messages through to stderr");
+  fit->add_option("--nominal-mass", fa->opt.nominal_mass,
+                  "starting base mass [kg] in [0.01, 1e4] when k and M are not separable")
       ->capture_default_str();
   fit->add_option("--out", fa->out, "output folder for fit.json and fit.svg")->capture_default_str();
   fit->callback([fa] { run_fit(*fa); });

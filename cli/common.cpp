@@ -8,6 +8,7 @@
 #include "seahop/models/errors.h"
 #include "seahop/models/io.h"
 #include "seahop/models/simulator.h"
+#include "seahop/models/validate.h"
 
 namespace seahop::cli {
 
@@ -32,15 +33,15 @@ void ParamOptions::add_to(CLI::App* cmd) {
   for (const auto& n : preset_names()) presets += (presets.empty() ? "" : "|") + n;
   cmd->add_option("--preset", preset, "parameter preset (" + presets + ")")->capture_default_str();
   cmd->add_option("--config", config, "YAML file of parameter keys applied over the preset");
-  std::string keys;
-  for (const auto& k : param_keys()) keys += (keys.empty() ? "" : " ") + k;
-  cmd->add_option("--set", overrides, "override KEY=VALUE (repeatable); keys: " + keys)->allow_extra_args(false);
+  cmd->add_option("--set", overrides, "override KEY=VALUE (repeatable); keys and ranges: " + param_key_help())->allow_extra_args(false);
 }
 
 Params ParamOptions::resolve() const { return resolve_params(preset, config, overrides); }
 
 std::vector<double> parse_list(const std::string& text, const std::string& option, size_t expected) {
   std::vector<double> out;
+  if (!text.empty() && text.back() == ',')
+    throw InputError(option + " '" + printable(text) + "': trailing comma (expected comma-separated numbers)");
   std::stringstream ss(text);
   std::string item;
   while (std::getline(ss, item, ',')) out.push_back(parse_number(item, option));

@@ -1,11 +1,15 @@
 #include "seahop/models/config.h"
 
+#include <cerrno>
 #include <cmath>
+#include <cstring>
+#include <filesystem>
 #include <fstream>
-
-#include <yaml-cpp/yaml.h>
+#include <sstream>
 
 #include "seahop/models/errors.h"
+#include "seahop/models/validate.h"
+#include "seahop/models/yaml_strict.h"
 
 namespace seahop {
 
@@ -26,25 +30,47 @@ double parse_number(const std::string& text, const std::string& what) {
   }
   // Trailing garbage ("1.0x") and "nan"/"inf" are rejected alike.
   if (used == 0 || used != text.size() || !std::isfinite(v))
-    throw InputError(what + ": expected a finite number, got '" + text + "'");
+    throw InputError(what + ": expected a finite number, got '" + printable(text) + "'");
   return v;
 }
 
-std::vector<YamlEntry> read_yaml_mapping(const std::string& path, const std::string& what) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": cannot open file");
-  YAML::Node root;
-  try {
-    root = YAML::Load(in);
-  } catch (const YAML::Exception& e) {
-    throw InputError(path + ":" + std::to_string(e.mark.line + 1) + ": malformed YAML: " + e.msg);
+std::string read_input_file(const std::string& path, const std::string& what) {
+  namespace fs = std::filesystem;
+  const std::string name = printable(path, 200);
+  auto fail = [&](const std::string& why) -> void { throw InputError(name + ": cannot read " + what + ": " + why); };
+  std::error_code ec;
+  const fs::file_status st = fs::status(path, ec);  // follows symlinks: a loop is an error here
+  if (ec && ec != std::errc::no_such_file_or_directory) fail(ec.message());
+  if (!fs::exists(st)) fail("no such file");
+  if (fs::is_directory(st)) fail("is a directory (expected a file)");
+  if (fs::is_regular_file(st)) {
+    const auto size = fs::file_size(path, ec);
+    if (!ec && size > limits::kMaxInputBytes) fail("larger than 256 MiB");
   }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) fail(std::strerror(errno));
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) fail("read error");
+  std::string s = text.str();
+  if (s.size() > limits::kMaxInputBytes) fail("larger than 256 MiB");
+  if (s.rfind("\xEF\xBB\xBF", 0) == 0) s.erase(0, 3);  // a UTF-8 byte-order mark, alike for YAML and CSV
+  return s;
+}
+
+std::vector<YamlEntry> read_yaml_mapping(const std::string& path, const std::string& what) {
+  return parse_yaml_mapping(read_input_file(path, "YAML file"), path, what);
+}
+
+std::vector<YamlEntry> parse_yaml_mapping(const std::string& text, const std::string& source, const std::string& what) {
+  const std::string name = printable(source, 200);
+  const YAML::Node root = load_yaml_strict(text, name);
   std::vector<YamlEntry> entries;
   if (root.IsNull()) return entries;
-  if (!root.IsMap()) throw InputError(path + ": expected a mapping of " + what);
+  if (!root.IsMap()) throw InputError(name + ": expected a mapping of " + what);
   for (const auto& kv : root) {
-    const std::string key = kv.first.as<std::string>();
-    const std::string where = path + ":" + std::to_string(kv.first.Mark().line + 1) + ": key '" + key + "'";
+    const std::string key = kv.first.Scalar();  // load_yaml_strict: every key is a plain scalar
+    const std::string where = name + ":" + yaml_line(kv.first) + ": key '" + printable(key) + "'";
     if (!kv.second.IsScalar()) throw InputError(where + ": expected a number");
     entries.push_back({key, kv.second.Scalar(), where});
   }
@@ -61,7 +87,11 @@ void apply_yaml_entry(const YamlEntry& e, const std::function<void()>& apply) {
 }
 
 Params load_config(const std::string& path, const Params& base) {
-  const auto entries = read_yaml_mapping(path, "parameter keys to numbers");
+  return parse_config(read_input_file(path, "YAML file"), path, base);
+}
+
+Params parse_config(const std::string& text, const std::string& source, const Params& base) {
+  const auto entries = parse_yaml_mapping(text, source, "parameter keys to numbers");
   Params p = base;
   for (const auto& e : entries)  // the base preset first, wherever the key stands
     if (e.key == "preset") apply_yaml_entry(e, [&] { p = preset(e.value); });
@@ -74,9 +104,13 @@ void apply_overrides(Params& p, const std::vector<std::string>& overrides) {
   for (const auto& o : overrides) {
     const auto eq = o.find('=');
     if (eq == std::string::npos || eq == 0)
-      throw InputError("--set '" + o + "': expected KEY=VALUE");
+      throw InputError("--set '" + printable(o) + "': expected KEY=VALUE");
     const std::string key = o.substr(0, eq);
-    set_param(p, key, parse_number(o.substr(eq + 1), "--set " + key));
+    try {
+      set_param(p, key, parse_number(o.substr(eq + 1), "value"));
+    } catch (const InputError& e) {
+      throw InputError("--set " + printable(o) + ": " + e.what());
+    }
   }
 }
 

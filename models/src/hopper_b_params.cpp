@@ -7,6 +7,7 @@
 #include "seahop/models/config.h"
 #include "seahop/models/errors.h"
 #include "seahop/models/hopper_b_limits.h"
+#include "seahop/models/validate.h"
 
 namespace seahop {
 namespace {
@@ -14,24 +15,38 @@ namespace {
 struct Field {
   const char* key;
   double HopperBParams::*member;
+  Range range;  // physically meaningful values for a ball-screw series-elastic leg
 };
 
-// One table drives set/get/json/validation of finiteness.
+// One table drives set/get/json/ranges.
 const Field kFields[] = {
-    {"M_m", &HopperBParams::M_m},       {"M_c", &HopperBParams::M_c},
-    {"M_Fr", &HopperBParams::M_Fr},     {"M_bs", &HopperBParams::M_bs},
-    {"M_n", &HopperBParams::M_n},       {"J_m", &HopperBParams::J_m},
-    {"J_c", &HopperBParams::J_c},       {"J_bs", &HopperBParams::J_bs},
-    {"pitch", &HopperBParams::pitch},   {"K_t", &HopperBParams::K_t},
-    {"R_m", &HopperBParams::R_m},       {"eta", &HopperBParams::eta},
-    {"V_s", &HopperBParams::V_s},       {"eta_mc", &HopperBParams::eta_mc},
-    {"i_max", &HopperBParams::i_max},   {"k", &HopperBParams::k},
-    {"L_k0", &HopperBParams::L_k0},     {"precompression", &HopperBParams::precompression},
-    {"travel", &HopperBParams::travel}, {"L0", &HopperBParams::L0},
-    {"La_max", &HopperBParams::La_max},
-    {"c_k", &HopperBParams::c_k},       {"F_k", &HopperBParams::F_k},
-    {"c_a", &HopperBParams::c_a},       {"F_a", &HopperBParams::F_a},
-    {"added_mass", &HopperBParams::added_mass}, {"g", &HopperBParams::g},
+    {"M_m", &HopperBParams::M_m, {0.0, 1e3, "kg"}},
+    {"M_c", &HopperBParams::M_c, {0.0, 1e3, "kg"}},
+    {"M_Fr", &HopperBParams::M_Fr, {0.0, 1e4, "kg"}},
+    {"M_bs", &HopperBParams::M_bs, {0.0, 1e3, "kg"}},
+    {"M_n", &HopperBParams::M_n, {0.0, 1e3, "kg"}},
+    {"J_m", &HopperBParams::J_m, {0.0, 1.0, "kg m^2"}},
+    {"J_c", &HopperBParams::J_c, {0.0, 1.0, "kg m^2"}},
+    {"J_bs", &HopperBParams::J_bs, {0.0, 1.0, "kg m^2"}},
+    {"pitch", &HopperBParams::pitch, {1e-4, 0.1, "m/rev"}},
+    {"K_t", &HopperBParams::K_t, {1e-4, 10.0, "N m/A"}},
+    {"R_m", &HopperBParams::R_m, {1e-4, 1e3, "ohm"}},
+    {"eta", &HopperBParams::eta, {0.0, 1.0, "", true}},
+    {"V_s", &HopperBParams::V_s, {0.0, 1e4, "V", true}},
+    {"eta_mc", &HopperBParams::eta_mc, {0.0, 1.0, "", true}},
+    {"i_max", &HopperBParams::i_max, {0.0, 1e3, "A", true}},
+    {"k", &HopperBParams::k, {1.0, 1e7, "N/m"}},
+    {"L_k0", &HopperBParams::L_k0, {0.0, 10.0, "m", true}},
+    {"precompression", &HopperBParams::precompression, {0.0, 10.0, "m"}},
+    {"travel", &HopperBParams::travel, {0.0, 10.0, "m", true}},
+    {"L0", &HopperBParams::L0, {0.0, 10.0, "m", true}},
+    {"La_max", &HopperBParams::La_max, {0.0, 10.0, "m", true}},
+    {"c_k", &HopperBParams::c_k, {0.0, 1e5, "N s/m"}},
+    {"F_k", &HopperBParams::F_k, {0.0, 1e5, "N"}},
+    {"c_a", &HopperBParams::c_a, {0.0, 1e5, "N s/m"}},
+    {"F_a", &HopperBParams::F_a, {0.0, 1e5, "N"}},
+    {"added_mass", &HopperBParams::added_mass, {0.0, 1e4, "kg"}},
+    {"g", &HopperBParams::g, {0.1, 100.0, "m/s^2"}},
 };
 
 std::string known_keys() {
@@ -66,20 +81,25 @@ const std::vector<std::string>& hopper_b_keys() {
   return keys;
 }
 
+std::string hopper_b_key_help() {
+  std::string s;
+  for (const auto& f : kFields) s += std::string(s.empty() ? "" : ", ") + f.key + " " + f.range.text();
+  return s;
+}
+
 void set_hopper_b_param(HopperBParams& p, const std::string& key, double value) {
-  if (!std::isfinite(value)) throw InputError("hopper-b parameter '" + key + "': expected a finite number");
   for (const auto& f : kFields)
     if (key == f.key) {
-      p.*(f.member) = value;
+      p.*(f.member) = check_range(value, "hopper-b parameter '" + key + "'", f.range);
       return;
     }
-  throw InputError("unknown hopper-b parameter '" + key + "' (expected one of: " + known_keys() + ")");
+  throw InputError("unknown hopper-b parameter '" + printable(key) + "' (expected one of: " + known_keys() + ")");
 }
 
 double get_hopper_b_param(const HopperBParams& p, const std::string& key) {
   for (const auto& f : kFields)
     if (key == f.key) return p.*(f.member);
-  throw InputError("unknown hopper-b parameter '" + key + "' (expected one of: " + known_keys() + ")");
+  throw InputError("unknown hopper-b parameter '" + printable(key) + "' (expected one of: " + known_keys() + ")");
 }
 
 HopperBParams load_hopper_b_config(const std::string& path, const HopperBParams& base) {
@@ -91,11 +111,11 @@ HopperBParams load_hopper_b_config(const std::string& path, const HopperBParams&
 
 void validate(const HopperBParams& p, const std::string& where) {
   auto fail = [&](const std::string& key, const std::string& expected) {
-    throw InputError(where + ": parameter '" + key + "' = " + std::to_string(get_hopper_b_param(p, key)) +
+    throw InputError(where + ": parameter '" + key + "' = " + format_value(get_hopper_b_param(p, key)) +
                      ": expected " + expected);
   };
   for (const auto& f : kFields)
-    if (!std::isfinite(p.*(f.member))) fail(f.key, "a finite number");
+    if (!f.range.contains(p.*(f.member))) fail(f.key, "a value in " + f.range.text());
   for (const char* key : {"M_m", "M_c", "M_Fr", "M_bs", "M_n", "J_m", "J_c", "J_bs", "added_mass", "c_k", "F_k",
                           "c_a", "F_a"})
     if (get_hopper_b_param(p, key) < 0) fail(key, "a non-negative value");

@@ -5,6 +5,7 @@
 
 #include "seahop/models/errors.h"
 #include "seahop/models/hopper_b_params.h"
+#include "seahop/models/validate.h"
 
 namespace seahop {
 namespace {
@@ -12,16 +13,32 @@ namespace {
 struct Field {
   const char* key;
   double Params::*member;
+  Range range;  // physically meaningful values (a toy hopper to a large legged machine)
 };
 
-// One table drives set/get/json so a new parameter is added in one place.
+// One table drives set/get/json/ranges so a new parameter is added in one place.
 const Field kFields[] = {
-    {"M", &Params::M},          {"m_f", &Params::m_f},       {"k", &Params::k},
-    {"L0", &Params::L0},        {"L_f", &Params::L_f},       {"L_k0", &Params::L_k0},
-    {"g", &Params::g},          {"v_max", &Params::v_max},   {"a_max", &Params::a_max},
-    {"La_min", &Params::La_min}, {"La_max", &Params::La_max}, {"Lk_min", &Params::Lk_min},
-    {"t_max", &Params::t_max},
+    {"M", &Params::M, {1e-3, 1e4, "kg"}},
+    {"m_f", &Params::m_f, {0.0, 1e4, "kg"}},
+    {"k", &Params::k, {1.0, 1e7, "N/m"}},
+    {"L0", &Params::L0, {1e-2, 10.0, "m"}},
+    {"L_f", &Params::L_f, {0.0, 10.0, "m"}},
+    {"L_k0", &Params::L_k0, {0.0, 10.0, "m"}},
+    {"g", &Params::g, {0.1, 100.0, "m/s^2"}},
+    {"v_max", &Params::v_max, {0.0, 100.0, "m/s", true}},
+    {"a_max", &Params::a_max, {0.0, 1e5, "m/s^2", true}},
+    {"La_min", &Params::La_min, {-10.0, 0.0, "m"}},
+    {"La_max", &Params::La_max, {0.0, 10.0, "m"}},
+    {"Lk_min", &Params::Lk_min, {0.0, 10.0, "m"}},
+    {"t_max", &Params::t_max, {0.0, 100.0, "s", true}},
 };
+const Range kPrecompressionRange{-10.0, 10.0, "m"};
+
+const Range& range_of(const std::string& key) {
+  for (const auto& f : kFields)
+    if (key == f.key) return f.range;
+  return kPrecompressionRange;
+}
 
 std::string known_keys() {
   std::string s;
@@ -70,9 +87,15 @@ const std::vector<std::string>& param_keys() {
   return keys;
 }
 
+std::string param_key_help() {
+  std::string s;
+  for (const auto& f : kFields) s += std::string(s.empty() ? "" : ", ") + f.key + " " + f.range.text();
+  return s + ", precompression " + kPrecompressionRange.text();
+}
+
 void set_param(Params& p, const std::string& key, double value) {
-  if (!std::isfinite(value))
-    throw InputError("parameter '" + key + "': expected a finite number");
+  get_param(p, key);  // unknown key first
+  check_range(value, "parameter '" + key + "'", range_of(key));
   if (key == "precompression") {
     p.L_k0 = p.L0 - p.L_f + value;
     return;
@@ -82,23 +105,23 @@ void set_param(Params& p, const std::string& key, double value) {
       p.*(f.member) = value;
       return;
     }
-  throw InputError("unknown parameter '" + key + "' (expected one of: " + known_keys() + ")");
+  throw InputError("unknown parameter '" + printable(key) + "' (expected one of: " + known_keys() + ")");
 }
 
 double get_param(const Params& p, const std::string& key) {
   if (key == "precompression") return p.precompression();
   for (const auto& f : kFields)
     if (key == f.key) return p.*(f.member);
-  throw InputError("unknown parameter '" + key + "' (expected one of: " + known_keys() + ")");
+  throw InputError("unknown parameter '" + printable(key) + "' (expected one of: " + known_keys() + ")");
 }
 
 void validate(const Params& p, const std::string& where) {
   auto fail = [&](const std::string& key, const std::string& expected) {
-    throw InputError(where + ": parameter '" + key + "' = " + std::to_string(get_param(p, key)) +
+    throw InputError(where + ": parameter '" + key + "' = " + format_value(get_param(p, key)) +
                      ": expected " + expected);
   };
   for (const auto& f : kFields)
-    if (!std::isfinite(p.*(f.member))) fail(f.key, "a finite number");
+    if (!f.range.contains(p.*(f.member))) fail(f.key, "a value in " + f.range.text());
   if (p.M <= 0) fail("M", "a positive body mass");
   if (p.m_f < 0) fail("m_f", "a non-negative foot mass");
   if (p.k <= 0) fail("k", "a positive stiffness");

@@ -7,7 +7,9 @@
 #include <nlohmann/json.hpp>
 
 #include "seahop/models/errors.h"
+#include "seahop/models/config.h"
 #include "seahop/models/io.h"
+#include "seahop/models/validate.h"
 #include "region_internal.h"
 
 namespace seahop {
@@ -44,7 +46,13 @@ Ring ring_from_json(const json& j, const std::string& source, const std::string&
     const json& v = j[i];
     if (!v.is_array() || v.size() != 2 || !v[0].is_number() || !v[1].is_number())
       fail(source, key + "[" + std::to_string(i) + "]", expected);
-    ring.emplace_back(v[0].get<double>(), v[1].get<double>());
+    // Apex states are metres and m/s: a coordinate beyond 1e6 is a corrupt file, and its area would overflow.
+    const Range coordinate{-1e6, 1e6, ""};
+    const double x = v[0].get<double>(), y = v[1].get<double>();
+    if (!coordinate.contains(x) || !coordinate.contains(y))
+      fail(source, key + "[" + std::to_string(i) + "]", "coordinate " + format_value(coordinate.contains(x) ? y : x) +
+                                                          ": expected values in " + coordinate.text());
+    ring.emplace_back(x, y);
   }
   return ring;
 }
@@ -141,15 +149,16 @@ Region region_from_document(const json& doc, const std::string& source, const Re
 }
 
 Region read_region_file(const std::string& path, const RegionSelector& sel) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open region file");
-  std::stringstream text;
-  text << in.rdbuf();
+  return parse_region_text(read_input_file(path, "region file"), path, sel);
+}
+
+Region parse_region_text(const std::string& text, const std::string& source, const RegionSelector& sel) {
+  const std::string path = printable(source, 200);
   json doc;
   try {
-    doc = json::parse(text.str());
+    doc = json::parse(text);
   } catch (const json::exception& e) {  // syntax errors, and numbers out of range such as 1e400
-    throw InputError(path + ": not valid JSON: " + e.what());
+    throw InputError(path + ": not valid JSON: " + printable(e.what(), 200));
   }
   return region_from_document(doc, path, sel);
 }

@@ -7,11 +7,16 @@
 
 #include "seahop/models/config.h"
 #include "seahop/models/errors.h"
+#include "seahop/models/validate.h"
 
 namespace seahop {
 std::vector<double> read_terrain_csv(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": cannot open terrain file");
+  return parse_terrain_csv(read_input_file(path, "terrain file"), path);
+}
+
+std::vector<double> parse_terrain_csv(const std::string& text, const std::string& source) {
+  const std::string path = printable(source, 200);
+  std::istringstream in(text);
   std::vector<double> h;
   std::string line;
   int n = 0;
@@ -27,17 +32,9 @@ std::vector<double> read_terrain_csv(const std::string& path) {
     }
     header_allowed = false;
     if (s.find(',') != std::string::npos)
-      throw InputError(where + "expected one foothold height per line (column height_m), got '" + s + "'");
-    size_t used = 0;
-    double v = 0;
-    try {
-      v = std::stod(s, &used);
-    } catch (...) {
-      used = 0;
-    }
-    if (used != s.size() || !std::isfinite(v))
-      throw InputError(where + "expected a finite foothold height [m], got '" + s + "'");
-    h.push_back(v);
+      throw InputError(where + "expected one foothold height per line (column height_m), got '" + printable(s) + "'");
+    if (h.size() >= 1000000) throw InputError(where + "more than 1000000 foothold heights");
+    h.push_back(parse_in_range(s, where + "foothold height", ranges::terrain_height));
   }
   if (h.empty()) throw InputError(path + ": no foothold heights (expected one number per line, header height_m)");
   return h;

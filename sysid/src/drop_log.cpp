@@ -6,10 +6,10 @@
 #include <set>
 #include <sstream>
 
-#include <yaml-cpp/yaml.h>
-
 #include "seahop/models/config.h"
 #include "seahop/models/errors.h"
+#include "seahop/models/validate.h"
+#include "seahop/models/yaml_strict.h"
 
 namespace seahop::sysid {
 namespace {
@@ -31,11 +31,13 @@ std::string fmt(double v) {
 
 }  // namespace
 
-DropLog read_drop_log(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": cannot open drop log");
+DropLog read_drop_log(const std::string& path) { return parse_drop_log(read_input_file(path, "drop log"), path); }
+
+DropLog parse_drop_log(const std::string& text, const std::string& source) {
+  const std::string path = printable(source, 200);
+  std::istringstream in(text);
   DropLog log;
-  log.file = path;
+  log.file = source;
   std::string line;
   size_t lineno = 0;
   // Header: the first non-empty line.
@@ -70,8 +72,13 @@ DropLog read_drop_log(const std::string& path) {
     if (f.size() != header.size())
       throw InputError(where + ": expected " + std::to_string(header.size()) + " comma-separated fields (as in the header), got " +
                        std::to_string(f.size()));
+    // Cells in the rig's range: a log that says 2147483648 m holds a sensor glitch, not a drop.
+    static const Range cell_range[3] = {{-1e6, 1e6, "s"}, {-10.0, 10.0, "m"}, {-1.0, 1.0, "m"}};
     double v[3];
-    for (int r = 0; r < 3; ++r) v[r] = parse_number(f[size_t(col[r])], where + ": column '" + required[r] + "'");
+    for (int r = 0; r < 3; ++r)
+      v[r] = parse_in_range(f[size_t(col[r])], where + ": column '" + required[r] + "'", cell_range[r]);
+    if (log.size() >= size_t(limits::kMaxLogSamples))
+      throw InputError(where + ": more than " + std::to_string(limits::kMaxLogSamples) + " samples in one log");
     if (!log.t.empty()) {
       if (v[0] == log.t.back())
         throw InputError(where + ": duplicate time t = " + fmt(v[0]) + " s (expected strictly increasing time)");
@@ -90,25 +97,23 @@ DropLog read_drop_log(const std::string& path) {
 }
 
 std::vector<DropLog> read_manifest(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": cannot open manifest");
-  YAML::Node root;
-  try {
-    root = YAML::Load(in);
-  } catch (const YAML::Exception& e) {
-    throw InputError(path + ":" + std::to_string(e.mark.line + 1) + ": malformed YAML: " + e.msg);
-  }
-  auto line_of = [](const YAML::Node& n) { return std::to_string(n.Mark().line + 1); };
+  return parse_manifest(read_input_file(path, "manifest"), path);
+}
+
+std::vector<DropLog> parse_manifest(const std::string& text, const std::string& source) {
+  const std::string path = printable(source, 200);
+  const YAML::Node root = load_yaml_strict(text, path);
+  auto line_of = [](const YAML::Node& n) { return yaml_line(n); };
   if (!root.IsMap() || !root["logs"])
     throw InputError(path + ": expected a mapping with key 'logs: [{file: NAME.csv, added_mass: KG}, ...]'");
   for (const auto& kv : root)
-    if (kv.first.as<std::string>() != "logs")
-      throw InputError(path + ":" + line_of(kv.first) + ": unknown key '" + kv.first.as<std::string>() +
+    if (kv.first.Scalar() != "logs")  // load_yaml_strict: plain scalar keys
+      throw InputError(path + ":" + line_of(kv.first) + ": unknown key '" + printable(kv.first.Scalar()) +
                        "' (expected only 'logs')");
   const YAML::Node list = root["logs"];
   if (!list.IsSequence() || list.size() == 0)
     throw InputError(path + ":" + line_of(list) + ": key 'logs': expected a non-empty list of {file, added_mass}");
-  const std::filesystem::path base = std::filesystem::path(path).parent_path();
+  const std::filesystem::path base = std::filesystem::path(source).parent_path();
   std::vector<DropLog> logs;
   std::set<std::string> seen;
   for (const auto& entry : list) {
@@ -118,15 +123,14 @@ std::vector<DropLog> read_manifest(const std::string& path) {
     double added = 0;
     bool has_file = false, has_mass = false;
     for (const auto& kv : entry) {
-      const std::string key = kv.first.as<std::string>();
-      const std::string kwhere = path + ":" + line_of(kv.first) + ": key '" + key + "'";
+      const std::string key = kv.first.Scalar();
+      const std::string kwhere = path + ":" + line_of(kv.first) + ": key '" + printable(key) + "'";
       if (!kv.second.IsScalar()) throw InputError(kwhere + ": expected a scalar");
       if (key == "file") {
         file = kv.second.Scalar();
         has_file = !file.empty();
       } else if (key == "added_mass") {
-        added = parse_number(kv.second.Scalar(), kwhere + " [kg]");
-        if (added < 0) throw InputError(kwhere + ": added mass " + kv.second.Scalar() + " kg: expected >= 0");
+        added = parse_in_range(kv.second.Scalar(), kwhere, {0.0, 1e4, "kg"});
         has_mass = true;
       } else {
         throw InputError(kwhere + ": unknown key (expected 'file' and 'added_mass')");
@@ -134,10 +138,14 @@ std::vector<DropLog> read_manifest(const std::string& path) {
     }
     if (!has_file) throw InputError(where + ": missing key 'file' (expected the log's CSV path)");
     if (!has_mass) throw InputError(where + ": log '" + file + "': missing key 'added_mass' [kg]");
-    if (!seen.insert(file).second) throw InputError(where + ": log '" + file + "' is listed twice");
     const std::filesystem::path full = std::filesystem::path(file).is_absolute() ? std::filesystem::path(file) : base / file;
-    if (!std::filesystem::is_regular_file(full))
-      throw InputError(where + ": log '" + file + "': no such file " + full.string());
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(full, ec))
+      throw InputError(where + ": log '" + printable(file, 200) + "': no such file " + printable(full.string(), 200));
+    // The same file under two names (drop_00.csv, ./drop_00.csv, a symlink) would count its data twice.
+    const std::filesystem::path canonical = std::filesystem::weakly_canonical(full, ec);
+    if (!seen.insert(ec ? full.lexically_normal().string() : canonical.string()).second)
+      throw InputError(where + ": log '" + printable(file, 200) + "' is listed twice (the same file as an earlier entry)");
     DropLog log = read_drop_log(full.string());
     log.file = file;  // as the manifest names it (results refer to it so)
     log.added_mass = added;

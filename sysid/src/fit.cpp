@@ -11,7 +11,9 @@
 
 #include "drop_residual.h"
 #include "fit_initial.h"
+#include "seahop/models/errors.h"
 #include "seahop/models/hopper_b_drop.h"
+#include "seahop/models/validate.h"
 
 namespace seahop::sysid {
 namespace {
@@ -22,7 +24,9 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 // so the log line is held back while the covariance is computed.
 struct QuietGlog {
   int saved = FLAGS_minloglevel;
-  QuietGlog() { FLAGS_minloglevel = 3; }
+  explicit QuietGlog(bool quiet = true) {
+    if (quiet) FLAGS_minloglevel = 3;
+  }
   ~QuietGlog() { FLAGS_minloglevel = saved; }
 };
 
@@ -94,7 +98,7 @@ double pre_rounding_noise(const std::vector<DropLog>& logs, const double* theta,
   };
   double lo = kMinDitherRatio * Q, hi = std::max(2.0 * std::sqrt(target), 2.0 * lo);
   if (expected(lo) >= target) return lo;
-  while (expected(hi) < target) hi *= 2.0;
+  for (int it = 0; it < 200 && expected(hi) < target; ++it) hi *= 2.0;  // bounded: expected() grows as hi^2
   for (int it = 0; it < 100 && hi - lo > 1e-12 * hi; ++it) {
     const double mid = 0.5 * (lo + hi);
     (expected(mid) < target ? lo : hi) = mid;
@@ -161,7 +165,18 @@ std::vector<double> fitted_compression(const DropLog& log, const LogFit& lf, con
   return drop_compression(log.t, lf.t_release, physical(theta, log.added_mass, g));
 }
 
+void validate(const FitOptions& o) {
+  check_range(o.noise, "--noise (0: estimated)", {0.0, 0.01, "m"});
+  if (o.huber != 0) check_range(o.huber, "--huber (0: least squares)", {0.1, 100.0, "noise sigmas"});
+  if (o.quantization != -1.0) check_range(o.quantization, "--quantization (-1: detect, 0: none)", {0.0, 0.01, "m"});
+  if (o.max_iterations < 1 || o.max_iterations > 100000)
+    throw InputError("--max-iterations = " + std::to_string(o.max_iterations) + ": expected 1..100000");
+  check_range(o.nominal_mass, "--nominal-mass", {0.01, 1e4, "kg"});
+  check_range(o.g, "--g", {0.1, 100.0, "m/s^2"});
+}
+
 FitResult fit_drops(const std::vector<DropLog>& logs, const FitOptions& opt) {
+  const QuietGlog quiet(!opt.verbose);  // Ceres' warnings are in the result's status and message
   FitResult r;
   r.covariance.setConstant(kNaN);
   r.correlation.setConstant(kNaN);
@@ -249,7 +264,10 @@ FitResult fit_drops(const std::vector<DropLog>& logs, const FitOptions& opt) {
     const auto t0 = std::chrono::steady_clock::now();
     ceres::Solve(so, problem.get(), &summary);
     r.time += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    r.iterations += int(summary.iterations.size()) - 1;
+    r.iterations += std::max(0, int(summary.iterations.size()) - 1);
+    // A stage that failed (e.g. "Residual and Jacobian evaluation failed") must not be hidden by the next
+    // stage converging from where it stopped.
+    if (summary.termination_type != ceres::CONVERGENCE && summary.termination_type != ceres::NO_CONVERGENCE) break;
   }
   r.noise = whiten;
   r.quantization_sigma = q_sigma;

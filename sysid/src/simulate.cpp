@@ -4,18 +4,34 @@
 #include <cstdio>
 #include <fstream>
 
-#include <yaml-cpp/yaml.h>
-
 #include "seahop/models/config.h"
 #include "seahop/models/errors.h"
 #include "seahop/models/hopper_b_drop.h"
+#include "seahop/models/validate.h"
+#include "seahop/models/yaml_strict.h"
 #include "seahop/sysid/random.h"
 
 namespace seahop::sysid {
 
+namespace {
+// The drop rig's physically meaningful values (Hopper B is k ~ 1e3 N/m, 8.6 kg).
+const Range kTruthK{1.0, 1e7, "N/m"}, kTruthPre{-1.0, 1.0, "m"}, kTruthMass{1e-3, 1e4, "kg"},
+    kTruthDamping{0.0, 1e5, "N s/m"}, kTruthFriction{0.0, 1e5, "N"}, kTruthG{0.1, 100.0, "m/s^2"},
+    kTruthZeta{0.0, 10.0, ""};
+// Synthetic-log options.
+const Range kSimAddedMass{0.0, 1e3, "kg"}, kSimRate{1.0, 1e6, "Hz"}, kSimSensor{0.0, 0.01, "m"},
+    kSimLength{0.0, 3600.0, "s", true};
+}  // namespace
+
 void validate(const DropTruth& t, const std::string& where) {
+  check_range(t.k, where + ": key 'k'", kTruthK);
+  check_range(t.precompression, where + ": key 'precompression'", kTruthPre);
+  check_range(t.mass, where + ": key 'mass'", kTruthMass);
+  check_range(t.damping, where + ": key 'damping'", kTruthDamping);
+  check_range(t.friction, where + ": key 'friction'", kTruthFriction);
+  check_range(t.g, where + ": key 'g'", kTruthG);
   auto fail = [&](const std::string& key, double v, const std::string& expected) {
-    throw InputError(where + ": key '" + key + "' = " + std::to_string(v) + ": expected " + expected);
+    throw InputError(where + ": key '" + key + "' = " + format_value(v) + ": expected " + expected);
   };
   if (!(t.k > 0)) fail("k", t.k, "a positive stiffness [N/m]");
   if (!(t.mass > 0)) fail("mass", t.mass, "a positive mass [kg]");
@@ -26,22 +42,16 @@ void validate(const DropTruth& t, const std::string& where) {
 }
 
 DropTruth load_drop_truth(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": cannot open truth file");
-  YAML::Node root;
-  try {
-    root = YAML::Load(in);
-  } catch (const YAML::Exception& e) {
-    throw InputError(path + ":" + std::to_string(e.mark.line + 1) + ": malformed YAML: " + e.msg);
-  }
+  const std::string name = printable(path, 200);
+  const YAML::Node root = load_yaml_strict(read_input_file(path, "truth file"), name);
   if (!root.IsMap())
-    throw InputError(path + ": expected a mapping of k, precompression, mass, damping|zeta, friction, g");
+    throw InputError(name + ": expected a mapping of k, precompression, mass, damping|zeta, friction, g");
   DropTruth t;
   bool has_damping = false, has_zeta = false;
   double zeta = 0;
   for (const auto& kv : root) {
-    const std::string key = kv.first.as<std::string>();
-    const std::string where = path + ":" + std::to_string(kv.first.Mark().line + 1) + ": key '" + key + "'";
+    const std::string key = kv.first.Scalar();  // load_yaml_strict: plain scalar keys
+    const std::string where = name + ":" + yaml_line(kv.first) + ": key '" + printable(key) + "'";
     if (!kv.second.IsScalar()) throw InputError(where + ": expected a number");
     const double v = parse_number(kv.second.Scalar(), where);
     if (key == "k") t.k = v;
@@ -56,7 +66,7 @@ DropTruth load_drop_truth(const std::string& path) {
   }
   if (has_damping && has_zeta) throw InputError(path + ": give either 'damping' or 'zeta', not both");
   if (has_zeta) {
-    if (zeta < 0) throw InputError(path + ": key 'zeta': expected a non-negative damping ratio");
+    check_range(zeta, name + ": key 'zeta'", kTruthZeta);
     t.damping = 2.0 * zeta * std::sqrt(t.k * t.mass);
   }
   validate(t, path);
@@ -67,16 +77,23 @@ void validate(const SimulateOptions& o) {
   auto fail = [](const std::string& what) { throw InputError(what); };
   if (o.drops_per_mass < 1) fail("--drops " + std::to_string(o.drops_per_mass) + ": expected at least 1 drop per mass");
   if (o.added_masses.empty()) fail("--added-masses: expected at least one added mass [kg]");
-  for (double m : o.added_masses)
-    if (!(m >= 0) || !std::isfinite(m)) fail("--added-masses: " + std::to_string(m) + " kg: expected >= 0");
-  if (!(o.rate > 0) || !std::isfinite(o.rate)) fail("--rate: expected a positive sample rate [Hz]");
-  if (!(o.quantization >= 0)) fail("--quantization: expected a non-negative resolution [m]");
-  if (!(o.noise >= 0)) fail("--noise: expected a non-negative noise sigma [m]");
+  for (double m : o.added_masses) check_range(m, "--added-masses", kSimAddedMass);
+  const double drops = double(o.drops_per_mass) * double(o.added_masses.size());
+  if (drops > limits::kMaxDrops)
+    fail("--drops x --added-masses: " + format_value(drops) + " logs exceeds the cap of " +
+         std::to_string(limits::kMaxDrops));
+  check_range(o.rate, "--rate", kSimRate);
+  check_range(o.quantization, "--quantization", kSimSensor);
+  check_range(o.noise, "--noise", kSimSensor);
   if (!(o.spikes >= 0 && o.spikes < 1)) fail("--spikes: expected a fraction in [0, 1)");
   if (!(o.hold_min > 0 && o.hold_max >= o.hold_min)) fail("hold time: expected 0 < min <= max [s]");
   if (!(o.length_min > o.hold_max && o.length_max >= o.length_min))
     fail("--duration: expected log lengths longer than the hold before release [s]");
-  if (o.length_max * o.rate > 1e7) fail("--duration/--rate: more than 1e7 samples per log");
+  check_range(o.length_max, "log length (--duration + 0.5)", kSimLength);
+  if (o.length_max * o.rate > 1e6) fail("--duration x --rate: more than 1e6 samples per log");
+  if (drops * o.length_max * o.rate > 2e7)
+    fail("--drops x --added-masses x --duration x --rate: " + format_value(drops * o.length_max * o.rate) +
+         " samples exceeds the cap of 2e7 (about 1 GB of CSV)");
 }
 
 std::vector<SimulatedDrop> simulate_drops(const DropTruth& truth, const SimulateOptions& opt) {

@@ -11,6 +11,8 @@ namespace seahop {
 // Reads a YAML mapping of parameter keys (any subset, see param_keys(); an optional `preset: NAME` selects
 // the base instead of `base`) and applies it over `base`. Throws InputError naming the file, line and key.
 Params load_config(const std::string& path, const Params& base);
+// The same from text already read (`source` names it in messages; for tests and the fuzz target).
+Params parse_config(const std::string& text, const std::string& source, const Params& base);
 
 // Applies "KEY=VALUE" overrides in order. Throws InputError naming the override.
 void apply_overrides(Params& p, const std::vector<std::string>& overrides);
@@ -27,8 +29,14 @@ struct YamlEntry {
 // file gives no entries. Throws InputError naming the file (and line) for a missing file, malformed YAML, a
 // non-mapping or a non-scalar value.
 std::vector<YamlEntry> read_yaml_mapping(const std::string& path, const std::string& what);
+std::vector<YamlEntry> parse_yaml_mapping(const std::string& text, const std::string& source, const std::string& what);
 // Runs `apply()` and makes any InputError it throws name the entry's file, line and key.
 void apply_yaml_entry(const YamlEntry& e, const std::function<void()>& apply);
+
+// The whole content of an input file, with a leading UTF-8 byte-order mark removed. Throws InputError
+// "PATH: cannot read WHAT: why" for a missing file, a directory, a symlink loop, an unreadable or an
+// oversized file. Every reader (YAML, CSV, JSON) goes through it.
+std::string read_input_file(const std::string& path, const std::string& what);
 
 // Text without leading and trailing blanks (spaces, tabs, CR): for CSV fields and lines.
 std::string trim(const std::string& s);

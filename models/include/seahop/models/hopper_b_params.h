@@ -57,6 +57,8 @@ struct HopperBParams {
 // Preset "hopper-b" with the 2 mm (default) or 5 mm pitch; throws InputError for any other pitch.
 HopperBParams hopper_b_preset(double pitch_mm = 2.0);
 
+// "KEY [LO, HI] UNIT, ..." for --help and the docs: the range each key accepts.
+std::string hopper_b_key_help();
 // The settable keys (YAML / --set), in declaration order.
 const std::vector<std::string>& hopper_b_keys();
 void set_hopper_b_param(HopperBParams& p, const std::string& key, double value);  // InputError if unknown

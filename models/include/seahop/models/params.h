@@ -36,8 +36,10 @@ Params preset(const std::string& name);
 
 // The settable keys, in the order of the documentation (plus "precompression").
 const std::vector<std::string>& param_keys();
+// "KEY [LO, HI] UNIT, ..." for --help and the docs: the range each key accepts.
+std::string param_key_help();
 // Sets one key; "precompression" sets L_k0 = L0 - L_f + value. Throws InputError for an unknown key or a
-// non-finite value.
+// value outside the key's range (non-finite values included).
 void set_param(Params& p, const std::string& key, double value);
 double get_param(const Params& p, const std::string& key);
 

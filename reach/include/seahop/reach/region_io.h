@@ -30,5 +30,7 @@ struct RegionSelector {
 Region region_from_document(const nlohmann::json& doc, const std::string& source, const RegionSelector& sel = {});
 // Reads and parses `path`, then region_from_document. Throws InputError naming the file (and key).
 Region read_region_file(const std::string& path, const RegionSelector& sel = {});
+// The same from text already read (`source` names it in messages; for tests and the fuzz target).
+Region parse_region_text(const std::string& text, const std::string& source, const RegionSelector& sel = {});
 
 }  // namespace seahop

@@ -19,6 +19,8 @@ namespace seahop {
 // header line `height_m`, blank lines and lines starting with '#' ignored; a second column is not allowed.
 // Throws InputError "FILE:LINE: ..." for anything else (non-numbers, NaN/inf, no heights at all).
 std::vector<double> read_terrain_csv(const std::string& path);
+// The same from text already read (`source` names it in messages; for tests and the fuzz target).
+std::vector<double> parse_terrain_csv(const std::string& text, const std::string& source);
 // n foothold heights of a random walk with N(0, sigma^2) steps (deterministic for a seed; own Box-Muller so
 // the sequence does not depend on the standard library's distribution).
 std::vector<double> random_terrain(int n, double sigma, std::uint64_t seed);

@@ -27,6 +27,10 @@ struct DropLog {
 DropLog read_drop_log(const std::string& path);
 // Reads the manifest and every log it lists.
 std::vector<DropLog> read_manifest(const std::string& path);
+// The same from text already read (`source` names it in messages; the manifest's log paths are relative
+// to its folder). For tests and the fuzz targets.
+DropLog parse_drop_log(const std::string& text, const std::string& source);
+std::vector<DropLog> parse_manifest(const std::string& text, const std::string& source);
 
 // CSV text of a log (header t,body_height,leg_compression; %.9g) and a manifest's YAML text.
 std::string drop_log_csv(const DropLog& log);

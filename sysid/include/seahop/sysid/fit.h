@@ -38,7 +38,11 @@ struct FitOptions {
   int num_threads = 1;
   double g = 9.81;            // [m/s^2]
   double nominal_mass = 8.0;  // starting base mass [kg] when the added masses cannot separate k and M
+  bool verbose = false;       // let Ceres' glog messages through (otherwise the result carries them)
 };
+// Throws InputError naming the option (--noise, --huber, --quantization, --max-iterations, --nominal-mass,
+// --g) for a value outside its physically meaningful range.
+void validate(const FitOptions& o);
 
 struct Estimate {
   double value = 0;

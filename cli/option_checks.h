@@ -1,0 +1,84 @@
+#pragma once
+// CLI11 checks built on the one validation layer (seahop/models/validate.h): the range shows in --help and
+// a value outside it is a parse error (exit 2) naming the option, the value and the range.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "common.h"
+#include "seahop/models/errors.h"
+#include "seahop/models/validate.h"
+
+namespace seahop::cli {
+
+// A finite number in `r`.
+inline CLI::Validator in_range(const Range& r) {
+  return CLI::Validator(
+      [r](std::string& text) -> std::string {
+        try {
+          parse_in_range(text, "value", r);
+        } catch (const InputError&) {
+          return "'" + printable(text) + "': expected a finite number in " + r.text();
+        }
+        return "";
+      },
+      r.text());
+}
+
+// A whole number (digits only) in [lo, hi].
+inline CLI::Validator count_in(long lo, long hi) {
+  return CLI::Validator(
+      [lo, hi](std::string& text) -> std::string {
+        try {
+          parse_count(text, "value", lo, hi);
+        } catch (const InputError&) {
+          return "'" + printable(text) + "': expected a whole number in [" + std::to_string(lo) + ", " +
+                 std::to_string(hi) + "]";
+        }
+        return "";
+      },
+      "[" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+}
+
+// An output file path given by the user (e.g. --trajectory): not a folder, and its folder exists. Checked
+// before any work, so a typo costs no computation and is exit 2.
+inline void check_output_file(const std::string& path, const std::string& option) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const std::string shown = option + " " + printable(path, 200);
+  if (path.empty() || path.back() == '/' || fs::is_directory(path, ec))
+    throw InputError(shown + ": is a folder (expected a file path)");
+  const fs::path dir = fs::path(path).parent_path();
+  if (!dir.empty() && !fs::is_directory(dir, ec))
+    throw InputError(shown + ": folder '" + printable(dir.string(), 200) + "' does not exist or is not a folder");
+}
+
+// A sampled reach grid of `nodes` nodes: at most limits::kMaxGridNodes, with the memory it would take in
+// the message (each node keeps its apex result per family and feeds the alpha-shape triangulation).
+inline void check_grid_size(long nodes, const std::string& what) {
+  constexpr double kBytesPerNode = 3 * 600.0;  // three families; measured peak RSS / node (docs/reach.md)
+  if (nodes > limits::kMaxGridNodes)
+    throw InputError(what + ": " + std::to_string(nodes) + " nodes (about " +
+                     std::to_string(long(nodes * kBytesPerNode / 1e6)) + " MB and as many simulations) exceeds the cap of " +
+                     std::to_string(limits::kMaxGridNodes) + " nodes");
+}
+
+// parse_list (common.h) with every number checked against `r`: "--dh-range = 1e+308: expected ...".
+inline std::vector<double> parse_list_in(const std::string& text, const std::string& option, std::size_t expected,
+                                         const Range& r) {
+  std::vector<double> v = parse_list(text, option, expected);
+  for (double x : v) check_range(x, option, r);
+  return v;
+}
+
+// An apex state XDOT_MPS,Y_M: speed and height in their ranges (validate.h).
+inline std::vector<double> parse_apex(const std::string& text, const std::string& option) {
+  std::vector<double> v = parse_list(text, option, 2);
+  check_range(v[0], option + " speed", ranges::apex_speed);
+  check_range(v[1], option + " height", ranges::apex_height);
+  return v;
+}
+
+}  // namespace seahop::cli
