@@ -43,6 +43,14 @@ std::vector<BodePoint> hopper_b_bode(const HopperBParams& p, double f_min_hz, do
   return out;
 }
 
+const char* hopper_b_bode_status(const HopperBParams& p, const std::vector<BodePoint>& points) {
+  if (!(hopper_b_standing(p)[kQ] > p.Lk_min())) return "cannot_stand";
+  for (const BodePoint& b : points)
+    if (!(std::isfinite(b.f_hz) && std::isfinite(b.actuator) && std::isfinite(b.body) && b.actuator > 0 && b.body > 0))
+      return "non_finite";
+  return "ok";
+}
+
 double hopper_b_resonance(const HopperBParams& p) {
   const double det = p.M1() * p.M2() - p.M_T() * p.M_T();
   return std::sqrt(p.k * p.M2() / det);

@@ -12,6 +12,7 @@ const char* to_string(HopperBStepStatus s) {
     case HopperBStepStatus::ok: return "ok";
     case HopperBStepStatus::bottomed_out: return "bottomed_out";
     case HopperBStepStatus::invalid_options: return "invalid_options";
+    case HopperBStepStatus::integration_failed: return "integration_failed";
   }
   return "unknown";
 }
@@ -51,7 +52,8 @@ bool hopper_b_apply_stops(HopperBState<double>& s, const HopperBParams& p) {
 
 HopperBStepResult hopper_b_step(const HopperBParams& p, const HopperBStepOptions& opt) {
   HopperBStepResult r;
-  if (!(opt.dt > 0 && opt.output_dt >= opt.dt && opt.duration >= 0 && opt.total_time > 0)) {
+  if (!(opt.dt > 0 && opt.output_dt >= opt.dt && opt.duration >= 0 && opt.total_time > 0 &&
+        std::isfinite(opt.current) && opt.total_time / opt.dt <= kMaxHopperBSteps)) {
     r.status = HopperBStepStatus::invalid_options;
     return r;
   }
@@ -85,6 +87,10 @@ HopperBStepResult hopper_b_step(const HopperBParams& p, const HopperBStepOptions
     for (int i = 1; i <= n; ++i) {
       const bool airborne = !in_stance(s[kQ], p);
       s = rk4_step(f, t0 + (i - 1) * h, s, h);
+      if (!s.allFinite()) {  // never a NaN sample: stop and say so
+        r.status = HopperBStepStatus::integration_failed;
+        return r;
+      }
       hopper_b_apply_stops(s, p);
       if (airborne) r.airborne_time += h;
       r.peak_La_dot = std::max(r.peak_La_dot, s[kLaDot]);

@@ -26,6 +26,10 @@ struct BodePoint {
 // are affine in the state and the current once Coulomb friction is removed).
 HopperBLinear hopper_b_linearise(const HopperBParams& p);
 std::vector<BodePoint> hopper_b_bode(const HopperBParams& p, double f_min_hz, double f_max_hz, int points);
+// Whether the points mean anything: "ok"; "cannot_stand" when the weight compresses the spring past its
+// travel (no standing state to linearise about); "non_finite" when a magnitude is zero, NaN or infinite
+// (it has no dB value).
+const char* hopper_b_bode_status(const HopperBParams& p, const std::vector<BodePoint>& points);
 
 // Closed-form landmarks of the undamped model: the resonance sqrt(k M2 / (M1 M2 - M_T^2)) and the
 // actuator-position zero sqrt(k / M1) (= the passive omega_n) [rad/s].

@@ -86,6 +86,10 @@ Flow2<T> drop_flow(const DropAffine<T>& A, const T& tau) {
 
 // Compression x at every sample time t[j] (ascending, seconds) of a drop released at t_release. Before the
 // release the spring sits on its stop (x = 0). `emit(j, x_j)` receives each sample in order.
+// Step budget: at most kMaxDropReversals half-periods without a sample in between (a stiff spring sampled
+// far too slowly, or parameters a solver has driven to extremes); past it, or when the state turns
+// non-finite, the remaining samples are NaN, which a fit reports as a failed evaluation instead of spinning.
+constexpr long kMaxDropReversals = 100000;
 template <class T, class Emit>
 void drop_trajectory(const std::vector<double>& t, const T& t_release, const DropParams<T>& d, Emit&& emit) {
   using std::exp;
@@ -107,7 +111,12 @@ void drop_trajectory(const std::vector<double>& t, const T& t_release, const Dro
 
   T seg_start = t_release, x0(0.0);
   const T fmax = d.F_c / d.M;  // friction bound on the acceleration at rest
+  long empty_segments = 0;
   while (j < n) {
+    if (empty_segments > kMaxDropReversals || !std::isfinite(value_of(x0)) || !std::isfinite(value_of(seg_start))) {
+      for (; j < n; ++j) emit(j, T(std::numeric_limits<double>::quiet_NaN()));
+      return;
+    }
     // At rest at x0: does the net force overcome friction, and which way?
     const T a_rest = drop_acceleration(x0, T(0.0), 0.0, d);
     const double ar = value_of(a_rest);
@@ -121,6 +130,7 @@ void drop_trajectory(const std::vector<double>& t, const T& t_release, const Dro
     const T x_eq = -A.f0 / A.a;
     const T seg_end = seg_start + half_period;
     const double te = value_of(seg_end);
+    if (!(j < n && t[j] < te)) ++empty_segments;
     if (j < n && t[j] < te) {
       // First sample of the segment: the flow over a fractional interval; then sample to sample.
       T u = x0 - x_eq, v(0.0);

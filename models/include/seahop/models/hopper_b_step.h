@@ -29,7 +29,10 @@ struct HopperBSample {
   double energy = 0;       // T + V [J]
 };
 
-enum class HopperBStepStatus { ok, bottomed_out, invalid_options };
+// integration_failed: the state became non-finite (the samples stop before it); invalid_options also covers
+// a run longer than kMaxHopperBSteps RK4 steps (the step budget: no run spins for minutes).
+enum class HopperBStepStatus { ok, bottomed_out, invalid_options, integration_failed };
+constexpr double kMaxHopperBSteps = 2e7;
 const char* to_string(HopperBStepStatus s);
 
 struct HopperBStepResult {
