@@ -139,7 +139,7 @@ double min_precompression_passive(const Params& base, double xdot, double y, dou
   const double g_lo = margin(lo), g_hi = margin(hi);
   if (!(g_hi >= 0)) return NAN;
   if (g_lo >= 0) return 0.0;
-  while (hi - lo > tol) {
+  for (int it = 0; it < 200 && hi - lo > tol; ++it) {  // bounded even for tol <= 0 or below one ulp
     const double mid = 0.5 * (lo + hi);
     const double g = margin(mid);
     if (!std::isfinite(g)) return NAN;

@@ -84,7 +84,14 @@ bool chain_boundary(const AlphaShape& as, std::vector<P>* ring) {
     if (it == next.end() || ring->size() > n_edges) return false;
     v = it->second;
   } while (v != start);
-  return ring->size() == n_edges;
+  if (ring->size() != n_edges) return false;
+  // `next` is ordered by vertex-handle addresses, which depend on the allocator (and so on which thread
+  // built the shape): start the ring at its lexicographically smallest vertex so the vertex list, and the
+  // area summed along it, are the same bytes for any thread count.
+  std::rotate(ring->begin(), std::min_element(ring->begin(), ring->end(), [](const P& a, const P& b) {
+                return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
+              }), ring->end());
+  return true;
 }
 
 // The smallest alpha of the spectrum at which every point is on the boundary or inside the regularised shape
