@@ -37,7 +37,7 @@ double parse_number(const std::string& text, const std::string& what) {
 std::string read_input_file(const std::string& path, const std::string& what) {
   namespace fs = std::filesystem;
   const std::string name = printable(path, 200);
-  auto fail = [&](const std::string& why) -> void { throw InputError(name + ": cannot read " + what + ": " + why); };
+  auto fail = [&](const std::string& why) -> void { throw InputError(name + ": cannot open " + what + ": " + why); };
   std::error_code ec;
   const fs::file_status st = fs::status(path, ec);  // follows symlinks: a loop is an error here
   if (ec && ec != std::errc::no_such_file_or_directory) fail(ec.message());
@@ -54,8 +54,11 @@ std::string read_input_file(const std::string& path, const std::string& what) {
   if (in.bad()) fail("read error");
   std::string s = text.str();
   if (s.size() > limits::kMaxInputBytes) fail("larger than 256 MiB");
-  if (s.rfind("\xEF\xBB\xBF", 0) == 0) s.erase(0, 3);  // a UTF-8 byte-order mark, alike for YAML and CSV
-  return s;
+  return strip_utf8_bom(s);
+}
+
+std::string strip_utf8_bom(const std::string& text) {
+  return text.rfind("\xEF\xBB\xBF", 0) == 0 ? text.substr(3) : text;
 }
 
 std::vector<YamlEntry> read_yaml_mapping(const std::string& path, const std::string& what) {

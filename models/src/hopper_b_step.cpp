@@ -59,6 +59,10 @@ HopperBStepResult hopper_b_step(const HopperBParams& p, const HopperBStepOptions
   }
   r.holding_current = hopper_b_holding_current(p);
   HopperBState<double> s = hopper_b_standing(p);
+  if (!s.allFinite() || !std::isfinite(r.holding_current)) {
+    r.status = HopperBStepStatus::integration_failed;
+    return r;
+  }
   auto record = [&](double t, const HopperBState<double>& x, double i_cmd) {
     HopperBSample m;
     m.t = t;

@@ -16,7 +16,7 @@ std::vector<double> read_terrain_csv(const std::string& path) {
 
 std::vector<double> parse_terrain_csv(const std::string& text, const std::string& source) {
   const std::string path = printable(source, 200);
-  std::istringstream in(text);
+  std::istringstream in(strip_utf8_bom(text));
   std::vector<double> h;
   std::string line;
   int n = 0;

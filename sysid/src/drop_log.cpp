@@ -35,7 +35,7 @@ DropLog read_drop_log(const std::string& path) { return parse_drop_log(read_inpu
 
 DropLog parse_drop_log(const std::string& text, const std::string& source) {
   const std::string path = printable(source, 200);
-  std::istringstream in(text);
+  std::istringstream in(strip_utf8_bom(text));
   DropLog log;
   log.file = source;
   std::string line;

@@ -285,6 +285,7 @@ FitResult fit_drops(const std::vector<DropLog>& logs, const FitOptions& opt) {
     r.message = "non-finite parameters or cost: " + r.message;
     return r;
   }
+  if (r.status == FitStatus::failed) return r;  // no estimates, and no covariance of a failed evaluation
 
   r.k.value = theta[0] * kPhysScale[0];
   r.precompression.value = theta[1] * kPhysScale[1];

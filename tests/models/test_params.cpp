@@ -54,8 +54,8 @@ TEST(Params, EachInvalidValueNamesItsKey) {
                                                 {"Lk_min", 0.2}, {"t_max", 0}};
   for (const auto& [key, value] : bad) {
     Params p = preset("initial");
-    set_param(p, key, value);
-    const std::string msg = message_of([&] { validate(p); });
+    // Out-of-range values are refused by set_param itself, relations between keys by validate.
+    const std::string msg = message_of([&] { set_param(p, key, value); validate(p); });
     EXPECT_NE(msg.find(std::string("'") + key + "'"), std::string::npos) << key << ": " << msg;
   }
   Params p = preset("initial");

@@ -114,7 +114,7 @@ TEST(RegionFiles, ReadsTheThreeLayouts) {
 
 TEST(RegionFiles, MissingAndMalformedFiles) {
   const std::string missing = ::testing::TempDir() + "seahop_no_such_region.json";
-  EXPECT_EQ(input_error([&] { read_region_file(missing); }), missing + ": cannot open region file");
+  EXPECT_EQ(input_error([&] { read_region_file(missing); }), missing + ": cannot open region file: no such file");
   const std::string bad = temp_file("bad.json", "{\"vertices\": [[0, 0], ");
   EXPECT_EQ(input_error([&] { read_region_file(bad); }).rfind(bad + ": not valid JSON", 0), 0u);
   const std::string huge = temp_file("huge.json", R"({"vertices": [[0, 0], [1e400, 1], [1, 0]]})");

@@ -34,9 +34,12 @@ std::vector<YamlEntry> parse_yaml_mapping(const std::string& text, const std::st
 void apply_yaml_entry(const YamlEntry& e, const std::function<void()>& apply);
 
 // The whole content of an input file, with a leading UTF-8 byte-order mark removed. Throws InputError
-// "PATH: cannot read WHAT: why" for a missing file, a directory, a symlink loop, an unreadable or an
+// "PATH: cannot open WHAT: why" for a missing file, a directory, a symlink loop, an unreadable or an
 // oversized file. Every reader (YAML, CSV, JSON) goes through it.
 std::string read_input_file(const std::string& path, const std::string& what);
+
+// `text` without a leading UTF-8 byte-order mark (every reader skips it alike, YAML and CSV).
+std::string strip_utf8_bom(const std::string& text);
 
 // Text without leading and trailing blanks (spaces, tabs, CR): for CSV fields and lines.
 std::string trim(const std::string& s);

@@ -1,0 +1,37 @@
+# libFuzzer targets for every parser of user files. A separate small build (not part of the main tree, so
+# the normal build needs no clang): scripts/fuzz.sh TARGET SECONDS configures it with clang++ and
+# -fsanitize=address,undefined,fuzzer and compiles only the parser sources each target needs.
+cmake_minimum_required(VERSION 3.18)
+project(seahop_fuzz CXX)
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(FATAL_ERROR "fuzz/: configure with CXX=clang++ (libFuzzer)")
+endif()
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(nlohmann_json REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(CGAL REQUIRED)
+
+set(ROOT ${CMAKE_CURRENT_SOURCE_DIR}/..)
+set(SAN -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g -O1)
+add_compile_options(${SAN} -fsanitize=fuzzer-no-link)
+add_link_options(${SAN})
+
+# The parsers and what they pull in (parameter tables, validation, strict YAML, regions).
+add_library(fuzz_parsers STATIC
+  ${ROOT}/models/src/config.cpp ${ROOT}/models/src/validate.cpp ${ROOT}/models/src/yaml_strict.cpp
+  ${ROOT}/models/src/params.cpp ${ROOT}/models/src/hopper_b_params.cpp ${ROOT}/models/src/hopper_b_limits.cpp
+  ${ROOT}/models/src/io.cpp
+  ${ROOT}/sysid/src/drop_log.cpp
+  ${ROOT}/reach/src/terrain.cpp
+  ${ROOT}/reach/src/region_io.cpp ${ROOT}/reach/src/region.cpp ${ROOT}/reach/src/region_hull.cpp
+  ${ROOT}/reach/src/region_boolean.cpp)
+target_include_directories(fuzz_parsers PUBLIC ${ROOT}/models/include ${ROOT}/sysid/include ${ROOT}/reach/include)
+target_link_libraries(fuzz_parsers PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json yaml-cpp CGAL::CGAL)
+
+foreach(t drop_log manifest yaml_config terrain region)
+  add_executable(fuzz_${t} fuzz_${t}.cpp)
+  target_link_libraries(fuzz_${t} PRIVATE fuzz_parsers)
+  target_link_options(fuzz_${t} PRIVATE -fsanitize=fuzzer)
+endforeach()

@@ -1,0 +1,1 @@
+logs: [{file: good.csv, added_mass: 0.0}

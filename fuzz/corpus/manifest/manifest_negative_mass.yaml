@@ -1,0 +1,3 @@
+logs:
+  - file: good.csv
+    added_mass: -1.5

@@ -1,0 +1,4 @@
+logs:
+  - {file: ./drop_00.csv, added_mass: 0}
+---
+logs: []
