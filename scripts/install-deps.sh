@@ -4,7 +4,8 @@ set -euo pipefail
 pkgs=(build-essential cmake pkg-config
       coinor-libipopt-dev libeigen3-dev libcgal-dev libgmp-dev libmpfr-dev libceres-dev
       libgtest-dev libbenchmark-dev libboost-dev
-      libyaml-cpp-dev nlohmann-json3-dev libcli11-dev)
+      libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
+      clang libfuzzer-14-dev)  # clang + libFuzzer: the opt-in fuzz targets (scripts/fuzz.sh)
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
