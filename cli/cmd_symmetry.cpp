@@ -71,7 +71,7 @@ void add_symmetry_command(CLI::App& app) {
       throw InputError("--grid " + args->grid + " with --samples " + std::to_string(args->samples) + ": " +
                        std::to_string(long(grid.n_xdot) * grid.n_y) + " starts x " + std::to_string(args->samples) +
                        " samples exceeds the cap of " + std::to_string(50 * limits::kMaxGridNodes) +
-                       " stored samples (about 1 GB of JSON)");
+                       " stored samples");
     const auto xr = parse_list_in(args->xdot_range, "--xdot-range", 2, ranges::apex_speed);
     const auto yr = parse_list_in(args->y_range, "--y-range", 2, ranges::apex_height);
     if (!(xr[0] <= xr[1])) throw InputError("--xdot-range '" + args->xdot_range + "': expected LO <= HI");

@@ -58,7 +58,8 @@ inline void check_output_file(const std::string& path, const std::string& option
 // A sampled reach grid of `nodes` nodes: at most limits::kMaxGridNodes, with the memory it would take in
 // the message (each node keeps its apex result per family and feeds the alpha-shape triangulation).
 inline void check_grid_size(long nodes, const std::string& what) {
-  constexpr double kBytesPerNode = 3 * 600.0;  // three families; measured peak RSS / node (docs/reach.md)
+  // Peak RSS per node with all three families: (115 MB - 37 MB) between 50x50 and 100x100 grids, one thread.
+  constexpr double kBytesPerNode = 10.4e3;
   if (nodes > limits::kMaxGridNodes)
     throw InputError(what + ": " + std::to_string(nodes) + " nodes (about " +
                      std::to_string(long(nodes * kBytesPerNode / 1e6)) + " MB and as many simulations) exceeds the cap of " +

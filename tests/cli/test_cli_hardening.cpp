@@ -233,8 +233,8 @@ TEST(CliHardening, MessagesEscapeControlBytesAndShortenValues) {
 
 TEST(CliHardening, WorkSizesCappedBeforeAnyWork) {
   const std::string d = scratch("caps");
-  expect_input_error("reach --grid 1000x1000 --out " + d + "/r", {"--grid 1000x1000", "MB", "250000"});
-  expect_input_error("precompression --grid 1000x1000 --out " + d + "/p", {"--grid", "250000"});
+  expect_input_error("reach --grid 1000x1000 --out " + d + "/r", {"--grid 1000x1000", "10400 MB", "100000"});
+  expect_input_error("precompression --grid 1000x1000 --out " + d + "/p", {"--grid", "100000"});
   expect_input_error("symmetry --grid 2000x2000 --out " + d + "/s", {"--grid"});
   expect_input_error("hopper-b step --total-time 1e4", {"--total-time"});
   expect_input_error("sysid simulate --drops 1000 --duration 500 --out " + d + "/x", {"samples"});

@@ -42,7 +42,7 @@ inline const Range terrain_height{-100.0, 100.0, "m"}; // a foothold height
 
 // Work-size caps, checked before any work starts.
 namespace limits {
-constexpr long kMaxGridNodes = 250000;        // reach / precompression sampled grids (N_T0 x N_A)
+constexpr long kMaxGridNodes = 100000;        // reach / precompression sampled grids (N_T0 x N_A), ~1 GB
 constexpr long kMaxSamples = 2000000;         // samples one simulation records (duration x rate)
 constexpr long kMaxBodePoints = 100000;       // frequencies of a Bode sweep
 constexpr long kMaxDrops = 2000;              // synthetic drop logs per run
