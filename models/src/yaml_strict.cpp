@@ -1,7 +1,10 @@
 #include "seahop/models/yaml_strict.h"
 
 #include <set>
+#include <sstream>
 #include <vector>
+
+#include <yaml-cpp/eventhandler.h>
 
 #include "seahop/models/errors.h"
 #include "seahop/models/validate.h"
@@ -31,6 +34,29 @@ void check_node(const YAML::Node& n, const std::string& path, int depth, long* v
   }
 }
 
+// Counts documents without building them. YAML::LoadAll is not used: on some malformed inputs (",L*")
+// yaml-cpp 0.7's parser reports a new document forever without consuming input (found by the fuzz target),
+// so documents are counted with a bounded number of HandleNextDocument calls instead.
+struct IgnoreEvents : YAML::EventHandler {
+  void OnDocumentStart(const YAML::Mark&) override {}
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+};
+
+// Whether `text` holds a second document: at most two HandleNextDocument calls, whatever the input.
+bool has_second_document(const std::string& text) {
+  std::istringstream in(text);
+  YAML::Parser parser(in);
+  IgnoreEvents ignore;
+  return parser.HandleNextDocument(ignore) && parser.HandleNextDocument(ignore);
+}
+
 }  // namespace
 
 std::string yaml_line(const YAML::Node& n) { return std::to_string(n.Mark().line + 1); }
@@ -38,10 +64,8 @@ std::string yaml_line(const YAML::Node& n) { return std::to_string(n.Mark().line
 YAML::Node load_yaml_strict(const std::string& text, const std::string& path) {
   std::vector<YAML::Node> docs;
   try {
-    docs = YAML::LoadAll(text);
-    if (docs.size() > 1)
-      throw InputError(path + ":" + yaml_line(docs[1]) + ": a second YAML document: expected exactly one");
-    if (docs.empty()) return YAML::Node();
+    docs.push_back(YAML::Load(text));
+    if (has_second_document(text)) throw InputError(path + ": a second YAML document ('---'): expected exactly one");
     long visited = 0;
     check_node(docs[0], path, 0, &visited);
   } catch (const YAML::Exception& e) {

@@ -82,6 +82,10 @@ TEST(Hardening, StrictYamlRejectsDuplicatesDocumentsAndComplexKeys) {
                 .find("more than"),
             std::string::npos);
   EXPECT_DOUBLE_EQ(parse_config("k: 1234\nM: 7\n", "c.yaml", base).k, 1234.0);
+  // Found by the yaml_config fuzz target: yaml-cpp's LoadAll never returned on this input.
+  const auto t0 = std::chrono::steady_clock::now();
+  message_of([&] { parse_config(",L*", "c.yaml", base); });
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 5.0);
 }
 
 TEST(Hardening, InputFilesThatAreNotFiles) {

@@ -1,0 +1,2 @@
+, a$ded_mass: 0}
+  - {file1.5}
