@@ -27,7 +27,8 @@ void add_apex_command(CLI::App& app) {
   auto args = std::make_shared<ApexArgs>();
   auto* cmd = app.add_subcommand("apex", "one apex-to-apex step of the actuated lossy SLIP");
   args->params.add_to(cmd);
-  cmd->add_option("--apex", args->apex, "apex start XDOT_MPS,Y_M (COM speed [m/s], height [m])")->capture_default_str();
+  cmd->add_option("--apex", args->apex, "apex start XDOT_MPS,Y_M (COM speed in " + ranges::apex_speed.text() + ", height in " +
+                                              ranges::apex_height.text() + ")")->capture_default_str();
   cmd->add_option("--alpha-td", args->alpha, "touchdown angle [deg, CCW from +x] or 'neutral'")->capture_default_str();
   cmd->add_option("--motion", args->motion, "actuator motion: none|unit|ramp|accel")->capture_default_str();
   cmd->add_option("--t0", args->t0, "motion start after touchdown [s]")
@@ -79,7 +80,8 @@ void add_neutral_command(CLI::App& app) {
   auto json = std::make_shared<bool>(false);
   auto* cmd = app.add_subcommand("neutral", "touchdown angle for which the passive step keeps the apex speed");
   params->add_to(cmd);
-  cmd->add_option("--apex", *apex, "apex start XDOT_MPS,Y_M")->capture_default_str();
+  cmd->add_option("--apex", *apex, "apex start XDOT_MPS,Y_M (speed in " + ranges::apex_speed.text() + ", height in " +
+                                         ranges::apex_height.text() + ")")->capture_default_str();
   cmd->add_flag("--json", *json, "print the result as JSON");
   cmd->callback([params, apex, json] {
     const Params p = params->resolve();
