@@ -7,6 +7,7 @@
 #include "option_checks.h"
 #include "seahop/models/errors.h"
 #include "seahop/models/io.h"
+#include "seahop/models/provenance.h"
 #include "seahop/reach/design.h"
 
 namespace seahop::cli {
@@ -32,7 +33,7 @@ void add_design_commands(CLI::App& app) {
     for (double v : {r.rate, r.sprung_mass, r.hop, r.deflection, r.stored_energy})
       if (!std::isfinite(v))  // inside the ranges this cannot happen; never print a null as a result
         throw InputError("design spring: the inputs give a non-finite " + r.solved_for);
-    std::cout << dump_json(to_json(r));
+    std::cout << dump_json(with_provenance(to_json(r)));
   });
 }
 

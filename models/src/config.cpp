@@ -6,6 +6,9 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <iostream>
+
+#include <yaml-cpp/yaml.h>
 
 #include "seahop/models/errors.h"
 #include "seahop/models/validate.h"
@@ -62,6 +65,9 @@ std::string strip_utf8_bom(const std::string& text) {
 }
 
 std::vector<YamlEntry> read_yaml_mapping(const std::string& path, const std::string& what) {
+  if (path.size() >= 5 && path.compare(path.size() - 5, 5, ".json") == 0)
+    throw InputError(printable(path, 200) + ": a JSON result is not a parameter file: --config expects YAML of " +
+                     what + " (after `seahop sysid fit`, pass DIR/fitted.yaml, written next to fit.json)");
   return parse_yaml_mapping(read_input_file(path, "YAML file"), path, what);
 }
 
@@ -98,8 +104,15 @@ Params parse_config(const std::string& text, const std::string& source, const Pa
   Params p = base;
   for (const auto& e : entries)  // the base preset first, wherever the key stands
     if (e.key == "preset") apply_yaml_entry(e, [&] { p = preset(e.value); });
-  for (const auto& e : entries)
-    if (e.key != "preset") apply_yaml_entry(e, [&] { set_param(p, e.key, parse_number(e.value, e.where)); });
+  for (const auto& e : entries) {
+    if (e.key == "preset") continue;
+    if (e.key == "c_k" || e.key == "F_k") {  // spring losses of a drop fit (fitted.yaml): hopper-b only
+      std::cerr << e.where << ": spring " << (e.key == "c_k" ? "damping" : "friction")
+                << " is not part of the SLIP model (its stance is lossless); not used\n";
+      continue;
+    }
+    apply_yaml_entry(e, [&] { set_param(p, e.key, parse_number(e.value, e.where)); });
+  }
   return p;
 }
 

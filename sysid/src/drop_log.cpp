@@ -29,11 +29,60 @@ std::string fmt(double v) {
   return buf;
 }
 
+// The manifest's optional `columns: {QUANTITY: HEADER}` and `units: {QUANTITY: UNIT}` for t, body_height,
+// leg_compression.
+LogColumns manifest_columns(const YAML::Node& root, const std::string& path) {
+  LogColumns c;
+  const char* quantity[3] = {"t", "body_height", "leg_compression"};
+  auto line_of = [](const YAML::Node& n) { return std::to_string(n.Mark().line + 1); };
+  auto index_of = [&](const YAML::Node& key, const char* block) {
+    const std::string k = key.as<std::string>();
+    for (int r = 0; r < 3; ++r)
+      if (k == quantity[r]) return r;
+    throw InputError(path + ":" + line_of(key) + ": " + block + ": unknown quantity '" + k +
+                     "' (expected t, body_height, leg_compression)");
+  };
+  for (const char* block : {"columns", "units"}) {
+    const YAML::Node n = root[block];
+    if (!n) continue;
+    if (!n.IsMap())
+      throw InputError(path + ":" + line_of(n) + ": key '" + block + "': expected a mapping, e.g. " +
+                       (std::string(block) == "columns" ? "{t: time, body_height: z_mm}" : "{body_height: mm}"));
+    for (const auto& kv : n) {
+      const int r = index_of(kv.first, block);
+      const std::string v = kv.second.IsScalar() ? kv.second.Scalar() : "";
+      const std::string where = path + ":" + line_of(kv.first) + ": " + block + "." + quantity[r];
+      if (std::string(block) == "columns") {
+        if (v.empty()) throw InputError(where + ": expected the CSV column header");
+        c.name[r] = v;
+      } else if (r == 0) {
+        if (v == "s") c.scale[0] = 1;
+        else if (v == "ms") c.scale[0] = 1e-3;
+        else if (v == "us") c.scale[0] = 1e-6;
+        else throw InputError(where + ": unit '" + v + "': expected s, ms or us");
+      } else {
+        if (v == "m") c.scale[r] = 1;
+        else if (v == "mm") c.scale[r] = 1e-3;
+        else if (v == "um") c.scale[r] = 1e-6;
+        else throw InputError(where + ": unit '" + v + "': expected m, mm or um");
+      }
+    }
+  }
+  for (int a = 0; a < 3; ++a)
+    for (int b = a + 1; b < 3; ++b)
+      if (c.name[a] == c.name[b])
+        throw InputError(path + ": columns: " + quantity[a] + " and " + quantity[b] + " both read column '" +
+                         c.name[a] + "'");
+  return c;
+}
+
 }  // namespace
 
-DropLog read_drop_log(const std::string& path) { return parse_drop_log(read_input_file(path, "drop log"), path); }
+DropLog read_drop_log(const std::string& path, const LogColumns& columns) {
+  return parse_drop_log(read_input_file(path, "drop log"), path, columns);
+}
 
-DropLog parse_drop_log(const std::string& text, const std::string& source) {
+DropLog parse_drop_log(const std::string& text, const std::string& source, const LogColumns& columns) {
   const std::string path = printable(source, 200);
   std::istringstream in(strip_utf8_bom(text));
   DropLog log;
@@ -50,7 +99,7 @@ DropLog parse_drop_log(const std::string& text, const std::string& source) {
     }
   }
   if (header.empty()) throw InputError(path + ": empty file: expected a header line 't,body_height,leg_compression'");
-  const char* required[3] = {"t", "body_height", "leg_compression"};
+  const std::string required[3] = {columns.name[0], columns.name[1], columns.name[2]};
   int col[3] = {-1, -1, -1};
   for (int r = 0; r < 3; ++r)
     for (size_t c = 0; c < header.size(); ++c)
@@ -61,8 +110,9 @@ DropLog parse_drop_log(const std::string& text, const std::string& source) {
       }
   for (int r = 0; r < 3; ++r)
     if (col[r] < 0)
-      throw InputError(path + ":" + std::to_string(lineno) + ": missing column '" + required[r] +
-                       "' (expected a header with t, body_height, leg_compression)");
+      throw InputError(path + ":" + std::to_string(lineno) + ": missing column '" + required[r] + "' (expected a header with " +
+                       required[0] + ", " + required[1] + ", " + required[2] +
+                       "; the manifest's `columns:` maps other names, e.g. columns: {t: time})");
   const size_t header_line = lineno;
   while (std::getline(in, line)) {
     ++lineno;
@@ -76,7 +126,8 @@ DropLog parse_drop_log(const std::string& text, const std::string& source) {
     static const Range cell_range[3] = {{-1e6, 1e6, "s"}, {-10.0, 10.0, "m"}, {-1.0, 1.0, "m"}};
     double v[3];
     for (int r = 0; r < 3; ++r)
-      v[r] = parse_in_range(f[size_t(col[r])], where + ": column '" + required[r] + "'", cell_range[r]);
+      v[r] = check_range(columns.scale[r] * parse_number(f[size_t(col[r])], where + ": column '" + required[r] + "'"),
+                         where + ": column '" + required[r] + "'", cell_range[r]);
     if (log.size() >= size_t(limits::kMaxLogSamples))
       throw InputError(where + ": more than " + std::to_string(limits::kMaxLogSamples) + " samples in one log");
     if (!log.t.empty()) {
@@ -106,10 +157,13 @@ std::vector<DropLog> parse_manifest(const std::string& text, const std::string& 
   auto line_of = [](const YAML::Node& n) { return yaml_line(n); };
   if (!root.IsMap() || !root["logs"])
     throw InputError(path + ": expected a mapping with key 'logs: [{file: NAME.csv, added_mass: KG}, ...]'");
-  for (const auto& kv : root)
-    if (kv.first.Scalar() != "logs")  // load_yaml_strict: plain scalar keys
-      throw InputError(path + ":" + line_of(kv.first) + ": unknown key '" + printable(kv.first.Scalar()) +
-                       "' (expected only 'logs')");
+  for (const auto& kv : root) {
+    const std::string key = kv.first.Scalar();  // load_yaml_strict: plain scalar keys
+    if (key != "logs" && key != "columns" && key != "units")
+      throw InputError(path + ":" + line_of(kv.first) + ": unknown key '" + printable(key) +
+                       "' (expected 'logs', and optionally 'columns' and 'units')");
+  }
+  const LogColumns columns = manifest_columns(root, path);
   const YAML::Node list = root["logs"];
   if (!list.IsSequence() || list.size() == 0)
     throw InputError(path + ":" + line_of(list) + ": key 'logs': expected a non-empty list of {file, added_mass}");
@@ -146,7 +200,7 @@ std::vector<DropLog> parse_manifest(const std::string& text, const std::string& 
     const std::filesystem::path canonical = std::filesystem::weakly_canonical(full, ec);
     if (!seen.insert(ec ? full.lexically_normal().string() : canonical.string()).second)
       throw InputError(where + ": log '" + printable(file, 200) + "' is listed twice (the same file as an earlier entry)");
-    DropLog log = read_drop_log(full.string());
+    DropLog log = read_drop_log(full.string(), columns);
     log.file = file;  // as the manifest names it (results refer to it so)
     log.added_mass = added;
     logs.push_back(std::move(log));

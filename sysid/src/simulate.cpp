@@ -26,17 +26,17 @@ const Range kSimAddedMass{0.0, 1e3, "kg"}, kSimRate{1.0, 1e6, "Hz"}, kSimSensor{
 void validate(const DropTruth& t, const std::string& where) {
   check_range(t.k, where + ": key 'k'", kTruthK);
   check_range(t.precompression, where + ": key 'precompression'", kTruthPre);
-  check_range(t.mass, where + ": key 'mass'", kTruthMass);
-  check_range(t.damping, where + ": key 'damping'", kTruthDamping);
-  check_range(t.friction, where + ": key 'friction'", kTruthFriction);
+  check_range(t.mass, where + ": key 'M'", kTruthMass);
+  check_range(t.damping, where + ": key 'c_k'", kTruthDamping);
+  check_range(t.friction, where + ": key 'F_k'", kTruthFriction);
   check_range(t.g, where + ": key 'g'", kTruthG);
   auto fail = [&](const std::string& key, double v, const std::string& expected) {
     throw InputError(where + ": key '" + key + "' = " + format_value(v) + ": expected " + expected);
   };
   if (!(t.k > 0)) fail("k", t.k, "a positive stiffness [N/m]");
-  if (!(t.mass > 0)) fail("mass", t.mass, "a positive mass [kg]");
-  if (!(t.damping >= 0)) fail("damping", t.damping, "a non-negative damping [N s/m]");
-  if (!(t.friction >= 0)) fail("friction", t.friction, "a non-negative Coulomb friction [N]");
+  if (!(t.mass > 0)) fail("M", t.mass, "a positive mass [kg]");
+  if (!(t.damping >= 0)) fail("c_k", t.damping, "a non-negative damping [N s/m]");
+  if (!(t.friction >= 0)) fail("F_k", t.friction, "a non-negative Coulomb friction [N]");
   if (!(t.g > 0)) fail("g", t.g, "positive gravity [m/s^2]");
   if (!std::isfinite(t.precompression)) fail("precompression", t.precompression, "a finite length [m]");
 }
@@ -45,7 +45,7 @@ DropTruth load_drop_truth(const std::string& path) {
   const std::string name = printable(path, 200);
   const YAML::Node root = load_yaml_strict(read_input_file(path, "truth file"), name);
   if (!root.IsMap())
-    throw InputError(name + ": expected a mapping of k, precompression, mass, damping|zeta, friction, g");
+    throw InputError(name + ": expected a mapping of k, precompression, M, c_k or zeta, F_k, g");
   DropTruth t;
   bool has_damping = false, has_zeta = false;
   double zeta = 0;
@@ -56,15 +56,15 @@ DropTruth load_drop_truth(const std::string& path) {
     const double v = parse_number(kv.second.Scalar(), where);
     if (key == "k") t.k = v;
     else if (key == "precompression") t.precompression = v;
-    else if (key == "mass") t.mass = v;
-    else if (key == "damping") { t.damping = v; has_damping = true; }
+    else if (key == "M") t.mass = v;
+    else if (key == "c_k") { t.damping = v; has_damping = true; }
     else if (key == "zeta") { zeta = v; has_zeta = true; }
-    else if (key == "friction") t.friction = v;
+    else if (key == "F_k") t.friction = v;
     else if (key == "g") t.g = v;
-    else throw InputError(where + ": unknown key (expected k, precompression, mass, damping or zeta, friction, g)");
-    if (key == "mass" && v <= 0) throw InputError(where + ": mass " + kv.second.Scalar() + " kg: expected > 0");
+    else throw InputError(where + ": unknown key (expected k, precompression, M, c_k or zeta, F_k, g)");
+    if (key == "M" && v <= 0) throw InputError(where + ": mass " + kv.second.Scalar() + " kg: expected > 0");
   }
-  if (has_damping && has_zeta) throw InputError(path + ": give either 'damping' or 'zeta', not both");
+  if (has_damping && has_zeta) throw InputError(path + ": give either 'c_k' or 'zeta', not both");
   if (has_zeta) {
     check_range(zeta, name + ": key 'zeta'", kTruthZeta);
     t.damping = 2.0 * zeta * std::sqrt(t.k * t.mass);

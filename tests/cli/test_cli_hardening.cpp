@@ -154,7 +154,9 @@ TEST(CliHardening, NoNullUnderStatusOk) {
   write(d + "/sq.json", "{\"vertices\": [[0, 0], [1, 0], [1, 1], [0, 1]]}");
   expect_input_error("region compare " + d + "/sq.json " + d + "/huge.json", {d + "/huge.json", "vertices[1]"});
   write(d + "/empty.json", "{\"vertices\": []}");
-  expect_input_error("region compare " + d + "/sq.json " + d + "/empty.json", {d + "/empty.json", "empty"});
+  r = run_limited("region compare " + d + "/sq.json " + d + "/empty.json");  // a named status, not "ok"
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["status"], "b_empty");
   r = run_limited("region compare " + d + "/sq.json " + d + "/sq.json");
   ASSERT_EQ(r.code, 0) << r.err;
   expect_finite_text(r.out, "region compare");
