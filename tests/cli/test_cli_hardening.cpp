@@ -192,8 +192,14 @@ TEST(CliHardening, ReachRegionIsByteIdenticalForAnyThreadCount) {
     const CliResult r = run_limited(std::string("reach --grid 41x41 --threads ") + t + " --out " + d + "/t" + t, 300);
     ASSERT_EQ(r.code, 0) << r.err;
   }
-  const std::string a = slurp(d + "/t1/region.json"), b = slurp(d + "/t2/region.json");
-  ASSERT_FALSE(a.empty());
+  // Everything but the provenance line that records the command itself (it names --threads).
+  auto body = [](const std::string& path) {
+    nlohmann::json j = nlohmann::json::parse(slurp(path));
+    j.erase("command_line");
+    return j.dump(1);
+  };
+  const std::string a = body(d + "/t1/region.json"), b = body(d + "/t2/region.json");
+  ASSERT_GT(a.size(), 100u);
   EXPECT_TRUE(a == b) << "region.json differs between --threads 1 and --threads 2";
 }
 
