@@ -4,6 +4,7 @@
 
 #include "commands.h"
 #include "common.h"
+#include "option_checks.h"
 #include "seahop/models/errors.h"
 #include "seahop/models/io.h"
 #include "seahop/models/provenance.h"
@@ -27,17 +28,22 @@ void add_apex_command(CLI::App& app) {
   auto args = std::make_shared<ApexArgs>();
   auto* cmd = app.add_subcommand("apex", "one apex-to-apex step of the actuated lossy SLIP");
   args->params.add_to(cmd);
-  cmd->add_option("--apex", args->apex, "apex start XDOT_MPS,Y_M (COM speed [m/s], height [m])")->capture_default_str();
+  cmd->add_option("--apex", args->apex, "apex start XDOT_MPS,Y_M (COM speed in " + ranges::apex_speed.text() + ", height in " +
+                                              ranges::apex_height.text() + ")")->capture_default_str();
   cmd->add_option("--alpha-td", args->alpha, "touchdown angle [deg, CCW from +x] or 'neutral'")->capture_default_str();
   cmd->add_option("--motion", args->motion, "actuator motion: none|unit|ramp|accel")->capture_default_str();
-  cmd->add_option("--t0", args->t0, "motion start after touchdown [s]")->capture_default_str();
-  cmd->add_option("--amp", args->amp, "motion amplitude A [m] (positive lengthens the actuator)")->capture_default_str();
+  cmd->add_option("--t0", args->t0, "motion start after touchdown [s]")
+      ->check(in_range(ranges::time_span))
+      ->capture_default_str();
+  cmd->add_option("--amp", args->amp, "motion amplitude A [m] (positive lengthens the actuator)")
+      ->check(in_range({-10.0, 10.0, "m"}))
+      ->capture_default_str();
   cmd->add_option("--rtol", args->rtol, "integrator relative tolerance")->capture_default_str();
   cmd->add_option("--trajectory", args->trajectory, "write the stance trajectory to FILE.csv");
   cmd->add_flag("--json", args->json, "print the result as JSON");
   cmd->callback([args] {
     const Params p = args->params.resolve();
-    const auto a = parse_list(args->apex, "--apex", 2);
+    const auto a = parse_apex(args->apex, "--apex");
     if (!std::isfinite(args->t0) || args->t0 < 0) throw InputError("--t0: expected a time >= 0 [s]");
     if (!std::isfinite(args->amp)) throw InputError("--amp: expected a finite amplitude [m]");
     if (!(args->rtol > 0 && args->rtol < 1e-2)) throw InputError("--rtol: expected a tolerance in (0, 1e-2)");
@@ -45,6 +51,7 @@ void add_apex_command(CLI::App& app) {
       throw InputError("--amp " + std::to_string(args->amp) + ": outside the actuator travel [La_min, La_max] = [" +
                        std::to_string(p.La_min) + ", " + std::to_string(p.La_max) + "] m");
     const MotionClass mc = parse_motion_class(args->motion);
+    if (!args->trajectory.empty()) check_output_file(args->trajectory, "--trajectory");
     const double alpha = resolve_touchdown_angle(p, a[0], a[1], args->alpha);
     StepOptions opt;
     opt.rtol = args->rtol;
@@ -74,11 +81,12 @@ void add_neutral_command(CLI::App& app) {
   auto json = std::make_shared<bool>(false);
   auto* cmd = app.add_subcommand("neutral", "touchdown angle for which the passive step keeps the apex speed");
   params->add_to(cmd);
-  cmd->add_option("--apex", *apex, "apex start XDOT_MPS,Y_M")->capture_default_str();
+  cmd->add_option("--apex", *apex, "apex start XDOT_MPS,Y_M (speed in " + ranges::apex_speed.text() + ", height in " +
+                                         ranges::apex_height.text() + ")")->capture_default_str();
   cmd->add_flag("--json", *json, "print the result as JSON");
   cmd->callback([params, apex, json] {
     const Params p = params->resolve();
-    const auto a = parse_list(*apex, "--apex", 2);
+    const auto a = parse_apex(*apex, "--apex");
     const NeutralResult n = neutral_touchdown_angle(p, a[0], a[1]);
     if (!n.ok) throw InputError("no neutral touchdown angle for apex " + *apex + ": " + n.message);
     if (*json)

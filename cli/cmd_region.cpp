@@ -5,6 +5,7 @@
 
 #include "commands.h"
 #include "common.h"
+#include "seahop/models/errors.h"
 #include "seahop/models/io.h"
 #include "seahop/models/provenance.h"
 #include "seahop/reach/region_io.h"
