@@ -31,6 +31,8 @@ struct OcpArgs {
   std::string refine = "on";
   int refine_budget = 64;
   std::string trajectory_dir;
+  double tol = 1e-5;
+  std::string mesh = "adaptive";
 };
 OcpArgs g_ocp;
 
@@ -121,7 +123,17 @@ void add_reach_ocp_options(CLI::App* cmd) {
   cmd->add_option("--points", g_ocp.points, "[ocp] boundary rays (plus the 4 extremes)")->capture_default_str();
   cmd->add_option("--trajectory", g_ocp.trajectory_dir, "[ocp] also write each vertex's optimal stance as "
                                                         "DIR/vertex_NNN.csv");
-  cmd->add_option("--intervals", g_ocp.intervals, "[ocp] collocation intervals")->capture_default_str();
+  cmd->add_option("--intervals", g_ocp.intervals,
+                  "[ocp] collocation intervals (the fixed mesh with --mesh uniform, the starting mesh otherwise)")
+      ->capture_default_str();
+  cmd->add_option("--tol", g_ocp.tol,
+                  "[ocp] accuracy [m, m/s]: the mesh is refined until every vertex's estimated discretisation "
+                  "error is below it")
+      ->capture_default_str();
+  cmd->add_option("--mesh", g_ocp.mesh,
+                  "[ocp] adaptive (refine the intervals holding a switch of the motion until --tol) or uniform "
+                  "(the fixed mesh of --intervals, its error estimated)")
+      ->capture_default_str();
   cmd->add_option("--scheme", g_ocp.scheme, "[ocp] hermite-simpson|trapezoid")->capture_default_str();
   cmd->add_option("--hessian", g_ocp.hessian, "[ocp] exact|lbfgs")->capture_default_str();
   cmd->add_option("--probe", g_ocp.probe, "[ocp] star-shapedness probe per ray: on|off")->capture_default_str();
@@ -149,6 +161,9 @@ void run_reach_ocp(const ReachArgs& a) {
   if (g_ocp.intervals < 4 || g_ocp.intervals > 1000) throw InputError("--intervals: expected 4..1000");
   o.points = g_ocp.points;
   o.ocp.intervals = g_ocp.intervals;
+  if (!(g_ocp.tol > 0) || !(g_ocp.tol < 1)) throw InputError("--tol: expected a number in (0, 1) [m, m/s]");
+  o.accuracy.tol = g_ocp.tol;
+  o.accuracy.mode = ocp::parse_mesh_mode(g_ocp.mesh, "--mesh");
   o.ocp.scheme = ocp::parse_scheme(g_ocp.scheme, "--scheme");
   if (g_ocp.hessian != "exact" && g_ocp.hessian != "lbfgs")
     throw InputError("--hessian '" + g_ocp.hessian + "': expected exact or lbfgs");
@@ -208,7 +223,8 @@ void run_reach_ocp(const ReachArgs& a) {
   j["spring_limit"] = o.ocp.spring_limit ? "on" : "off";
   j["alpha_td_deg"] = o.alpha_td * 180 / M_PI;
   j["apex_in"] = {{"xdot", o.xdot}, {"y", o.y}};
-  j["options"] = {{"trace", g_ocp.trace}, {"points", o.points}, {"intervals", o.ocp.intervals}, {"scheme", ocp::to_string(o.ocp.scheme)},
+  j["options"] = {{"trace", g_ocp.trace}, {"points", o.points}, {"intervals", o.ocp.intervals},
+                  {"tol", o.accuracy.tol}, {"mesh", ocp::to_string(o.accuracy.mode)}, {"scheme", ocp::to_string(o.ocp.scheme)},
                   {"hessian", g_ocp.hessian}, {"probe", o.probe}, {"compare_grid", {grid.n_t0, grid.n_A}},
                   {"refine", refine}, {"refine_budget", o.refine_budget}};
 

@@ -11,11 +11,10 @@ ActuatorProfile actuator_profile(const StanceTrajectory& tr) {
   std::vector<double> t, La, dLa;
   if (tr.limits == ActuatorLimits::unit) {
     const int N = tr.intervals();
-    const double h = tr.duration / N;
     for (int k = 0; k < N; ++k) {
-      const double slope = (tr.u[k][1] - tr.u[k][0]) / h;
+      const double slope = (tr.u[k][1] - tr.u[k][0]) / tr.step(k);
       if (k > 0) {  // end of the previous interval, then (after a jump or kink) the start of this one
-        const double prev = (tr.u[k - 1][1] - tr.u[k - 1][0]) / h;
+        const double prev = (tr.u[k - 1][1] - tr.u[k - 1][0]) / tr.step(k - 1);
         t.push_back(tr.time(k));
         La.push_back(tr.u[k - 1][1]);
         dLa.push_back(prev);
@@ -31,7 +30,7 @@ ActuatorProfile actuator_profile(const StanceTrajectory& tr) {
     }
     t.push_back(tr.duration);
     La.push_back(tr.u[N - 1][1]);
-    dLa.push_back((tr.u[N - 1][1] - tr.u[N - 1][0]) / h);
+    dLa.push_back((tr.u[N - 1][1] - tr.u[N - 1][0]) / tr.step(N - 1));
     if (std::isfinite(tr.takeoff_jump_to) && tr.takeoff_jump_to != tr.u[N - 1][1]) {  // the take-off jump
       t.push_back(tr.duration + kJumpDuration);
       La.push_back(tr.takeoff_jump_to);

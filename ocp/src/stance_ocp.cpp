@@ -80,10 +80,10 @@ struct HopperStanceDirect {
 // Inner Bernstein coefficients of the interval's cubic L_a and quadratic L_a' (inputs La_k, v_k, u0,
 // La_k+1, v_k+1, T): the whole curve lies in the hull of its coefficients.
 struct ActuatorHull {
-  int intervals;
+  double fraction;  // h / T
   template <class T>
   void operator()(const T* in, T* out) const {
-    const T h = in[5] / double(intervals);
+    const T h = in[5] * fraction;
     out[0] = in[0] + h * in[1] / 3.0;
     out[1] = in[3] - h * in[4] / 3.0;
     out[2] = in[1] + h * in[2] / 2.0;
@@ -147,27 +147,40 @@ struct ApexLinear {
 
 double lerp(double a, double b, double f) { return a + (b - a) * f; }
 
-// Resamples a trajectory onto N intervals (linear in normalised time).
-StanceTrajectory resample(const StanceTrajectory& g, int N) {
-  if (g.intervals() == N) return g;
+// Resamples a trajectory onto the mesh tau (normalised knot times): knot states linear in normalised time
+// between the old knots, controls linear within the old interval (their first-order hold), so that a
+// refined mesh starts from the same motion.
+StanceTrajectory resample(const StanceTrajectory& g, const std::vector<double>& tau) {
+  std::vector<double> old = g.tau;
+  const int M = g.intervals();
+  if (old.empty())
+    for (int k = 0; k <= M; ++k) old.push_back(double(k) / M);
+  if (old == tau) return g;
   StanceTrajectory r;
   r.limits = g.limits;
   r.duration = g.duration;
-  const int M = g.intervals();
+  r.tau = tau;
+  r.takeoff_jump_to = g.takeoff_jump_to;
+  // Interval of the old mesh holding s (the one that starts at s for a knot; `left`: the one that ends there).
+  auto locate = [&](double s, bool left) {
+    int i = static_cast<int>(std::upper_bound(old.begin(), old.end(), s) - old.begin()) - 1;
+    if (left && i > 0 && old[i] >= s) --i;
+    return std::clamp(i, 0, M - 1);
+  };
+  const int N = static_cast<int>(tau.size()) - 1;
   for (int k = 0; k <= N; ++k) {
-    const double s = double(k) * M / N;
-    const int i = std::min(static_cast<int>(s), M - 1);
-    const double f = s - i;
+    const int i = locate(tau[k], false);
+    const double f = std::clamp((tau[k] - old[i]) / (old[i + 1] - old[i]), 0.0, 1.0);
     std::array<double, 6> z;
     for (int c = 0; c < 6; ++c) z[c] = lerp(g.z[i][c], g.z[i + 1][c], f);
     r.z.push_back(z);
   }
-  for (int k = 0; k < N; ++k) {
-    const double s = (k + 0.5) * M / N;
-    const int i = std::min(static_cast<int>(s), M - 1);
-    const double u = 0.5 * (g.u[i][0] + g.u[i][1]);
-    r.u.push_back({u, u});
-  }
+  auto control = [&](double s, bool left) {
+    const int i = locate(s, left);
+    const double f = std::clamp((s - old[i]) / (old[i + 1] - old[i]), 0.0, 1.0);
+    return lerp(g.u[i][0], g.u[i][1], f);
+  };
+  for (int k = 0; k < N; ++k) r.u.push_back({control(tau[k], false), control(tau[k + 1], true)});
   return r;
 }
 
@@ -175,14 +188,30 @@ StanceTrajectory resample(const StanceTrajectory& g, int N) {
 
 StanceOcp::StanceOcp(const Params& p, double xdot, double y, double alpha_td, const StanceOcpOptions& o)
     : p_(p), xdot_(xdot), y_(y), alpha_td_(alpha_td), opt_(o) {
-  if (o.intervals < 2) throw InputError("intervals: expected at least 2, got " + std::to_string(o.intervals));
+  if (o.mesh.empty() && o.intervals < 2)
+    throw InputError("intervals: expected at least 2, got " + std::to_string(o.intervals));
+  TranscriptionOptions t;
+  t.intervals = o.intervals;
+  t.mesh = o.mesh;
+  try {
+    tau_ = knot_times(t);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(std::string("mesh: ") + e.what());
+  }
+  if (tau_.size() < 3) throw InputError("mesh: expected at least 2 intervals");
   td_ = touchdown(p, xdot, y, alpha_td);
+}
+
+StanceOcp StanceOcp::on_mesh(std::vector<double> tau) const {
+  StanceOcpOptions o = opt_;
+  o.mesh = std::move(tau);
+  return StanceOcp(p_, xdot_, y_, alpha_td_, o);
 }
 
 StanceTrajectory StanceOcp::guess(const ActuatorProfile& La) const {
   StanceTrajectory g;
   if (!td_.ok) return g;
-  const int N = opt_.intervals;
+  const int N = intervals();
   const double dt = 2e-4;
   auto f = [&](double t, const Vec4<double>& s) { return stance_rhs<double>(s, La.position(t), p_); };
   std::vector<Vec4<double>> samples{td_.state};
@@ -205,10 +234,11 @@ StanceTrajectory StanceOcp::guess(const ActuatorProfile& La) const {
   }
   if (T <= 0) return g;
   g.duration = T;
+  g.tau = tau_;
   const bool v_bounded = opt_.limits != ActuatorLimits::unit;
   const bool a_bounded = opt_.limits == ActuatorLimits::accel;
   for (int k = 0; k <= N; ++k) {
-    const double tk = T * k / N;
+    const double tk = T * tau_[k];
     const double q = tk / dt;
     const size_t i = std::min(static_cast<size_t>(q), samples.size() - 2);
     const double fr = std::clamp(q - i, 0.0, 1.0);
@@ -220,11 +250,11 @@ StanceTrajectory StanceOcp::guess(const ActuatorProfile& La) const {
   g.limits = opt_.limits;
   for (int k = 0; k < N; ++k) {
     if (opt_.limits == ActuatorLimits::unit) {  // the control is L_a itself
-      g.u.push_back({std::clamp(La.position(T * k / N), p_.La_min, p_.La_max),
-                     std::clamp(La.position(T * (k + 1) / N - 1e-12), p_.La_min, p_.La_max)});
+      g.u.push_back({std::clamp(La.position(T * tau_[k]), p_.La_min, p_.La_max),
+                     std::clamp(La.position(T * tau_[k + 1] - 1e-12), p_.La_min, p_.La_max)});
       continue;
     }
-    double u0 = La.acceleration(T * k / N), u1 = La.acceleration(T * (k + 1) / N - 1e-12);
+    double u0 = La.acceleration(T * tau_[k]), u1 = La.acceleration(T * tau_[k + 1] - 1e-12);
     if (a_bounded) {
       u0 = std::clamp(u0, -p_.a_max, p_.a_max);
       u1 = std::clamp(u1, -p_.a_max, p_.a_max);
@@ -235,12 +265,13 @@ StanceTrajectory StanceOcp::guess(const ActuatorProfile& La) const {
 }
 
 Nlp StanceOcp::build_nlp_unit(const ApexGoal& goal, const StanceTrajectory& guess, double margin) const {
-  const int N = opt_.intervals;
+  const int N = intervals();
   Nlp nlp;
   TranscriptionOptions o;
   o.scheme = opt_.scheme;
   o.chain_rule_hessian = opt_.chain_rule_hessian;
   o.intervals = N;
+  o.mesh = tau_;
   o.duration_lo = opt_.min_duration;
   o.duration_hi = p_.t_max;
   o.duration_init = guess.empty() ? 0.2 : guess.duration;
@@ -273,7 +304,7 @@ Nlp StanceOcp::build_nlp_unit(const ApexGoal& goal, const StanceTrajectory& gues
                         {goal.rows[r].hi}});
   nlp.add_cost({"apex_objective", make_autodiff_block<4, 1>(ApexLinear<true>{p_, goal.minimise}), last, 1.0});
   if (!guess.empty()) {
-    const StanceTrajectory g = resample(guess, N);
+    const StanceTrajectory g = resample(guess, tau_);
     for (int k = 0; k <= N; ++k)
       for (int i = 0; i < 4; ++i) nlp.set_initial(m.state(k, i), g.z[k][i]);
     for (int k = 0; k < N; ++k)
@@ -286,7 +317,7 @@ Nlp StanceOcp::build_nlp_unit(const ApexGoal& goal, const StanceTrajectory& gues
 
 Nlp StanceOcp::build_nlp(const ApexGoal& goal, const StanceTrajectory& guess, double margin) const {
   if (opt_.limits == ActuatorLimits::unit) return build_nlp_unit(goal, guess, margin);
-  const int N = opt_.intervals;
+  const int N = intervals();
   const bool v_bounded = opt_.limits != ActuatorLimits::unit;
   const bool a_bounded = opt_.limits == ActuatorLimits::accel;
   Nlp nlp;
@@ -294,6 +325,7 @@ Nlp StanceOcp::build_nlp(const ApexGoal& goal, const StanceTrajectory& guess, do
   o.scheme = opt_.scheme;
   o.chain_rule_hessian = opt_.chain_rule_hessian;
   o.intervals = N;
+  o.mesh = tau_;
   o.duration_lo = opt_.min_duration;
   o.duration_hi = p_.t_max;
   o.duration_init = guess.empty() ? 0.2 : guess.duration;
@@ -315,14 +347,17 @@ Nlp StanceOcp::build_nlp(const ApexGoal& goal, const StanceTrajectory& guess, do
   for (int i = 0; i < 6; ++i) nlp.set_bounds(m.state(0, i), z0[i], z0[i]);
   if (!a_bounded && opt_.release_unbounded_start) nlp.set_bounds(m.state(0, 5), -p_.v_max, p_.v_max);
 
-  auto hull = make_autodiff_block<6, 3>(ActuatorHull{N});
   const double big = kInf;
-  for (int k = 0; k < N; ++k)
+  std::shared_ptr<const Block> hull;
+  for (int k = 0; k < N; ++k) {
+    if (!hull || k == 0 || tau_[k + 1] - tau_[k] != tau_[k] - tau_[k - 1])
+      hull = make_autodiff_block<6, 3>(ActuatorHull{tau_[k + 1] - tau_[k]});
     nlp.add_constraint({"actuator_hull[" + std::to_string(k) + "]", hull,
                         {m.state(k, 4), m.state(k, 5), m.control(k, 0, 0), m.state(k + 1, 4), m.state(k + 1, 5),
                          m.duration},
                         {p_.La_min, p_.La_min, v_bounded ? -p_.v_max : -big},
                         {p_.La_max, p_.La_max, v_bounded ? p_.v_max : big}});
+  }
 
   std::vector<int> last;
   for (int i = 0; i < 6; ++i) last.push_back(m.state(N, i));
@@ -335,7 +370,7 @@ Nlp StanceOcp::build_nlp(const ApexGoal& goal, const StanceTrajectory& guess, do
   nlp.add_cost({"apex_objective", make_autodiff_block<6, 1>(ApexLinear<>{p_, goal.minimise}), last, 1.0});
 
   if (!guess.empty()) {
-    const StanceTrajectory g = resample(guess, N);
+    const StanceTrajectory g = resample(guess, tau_);
     for (int k = 0; k <= N; ++k)
       for (int i = 0; i < 6; ++i) nlp.set_initial(m.state(k, i), g.z[k][i]);
     // A unit-limits trajectory carries L_a, not L_a'', in u: start from zero acceleration then.
@@ -366,7 +401,7 @@ StanceSolution StanceOcp::solve(const ApexGoal& goal, const StanceTrajectory& gu
     sol.summary.ipopt_status = "no_initial_guess";
     return sol;
   }
-  const int N = opt_.intervals;
+  const int N = intervals();
   double margin = 0;
   int iterations = 0;
   double time_s = 0;
@@ -377,7 +412,8 @@ StanceSolution StanceOcp::solve(const ApexGoal& goal, const StanceTrajectory& gu
     std::vector<double> x;
     Multipliers duals;
     // Multipliers only with a warm start: far from the solution they mislead more than they help.
-    const Multipliers* warm_duals = so.warm_start && start.intervals() == N ? &start.duals : nullptr;
+    const bool same_mesh = start.intervals() == N && (start.tau.empty() ? opt_.mesh.empty() : start.tau == tau_);
+    const Multipliers* warm_duals = so.warm_start && same_mesh ? &start.duals : nullptr;
     sol.summary = ocp::solve(nlp, so, &x, &duals, warm_duals);
     iterations += sol.summary.iterations;
     time_s += sol.summary.time_s;
@@ -388,6 +424,7 @@ StanceSolution StanceOcp::solve(const ApexGoal& goal, const StanceTrajectory& gu
     const bool unit = opt_.limits == ActuatorLimits::unit;
     const int nx = unit ? 4 : 6;
     tr.limits = opt_.limits;
+    tr.tau = tau_;
     tr.z.assign(N + 1, {});
     tr.u.assign(N, {});
     for (int k = 0; k <= N; ++k)
@@ -400,7 +437,7 @@ StanceSolution StanceOcp::solve(const ApexGoal& goal, const StanceTrajectory& gu
     if (unit)  // knot L_a and L_a' (right-hand values; the last knot: left-hand) for plots and guesses
       for (int k = 0; k <= N; ++k) {
         const int i = std::min(k, N - 1);
-        const double slope = (tr.u[i][1] - tr.u[i][0]) / (tr.duration / N);
+        const double slope = (tr.u[i][1] - tr.u[i][0]) / tr.step(i);
         tr.z[k][4] = k < N ? tr.u[k][0] : tr.u[N - 1][1];
         tr.z[k][5] = slope;
       }

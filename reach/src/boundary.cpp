@@ -23,18 +23,6 @@ using ocp::StanceTrajectory;
 
 namespace {
 
-// The ray from c at angle th in the scaled plane: on the ray, beyond c, as far as possible.
-ApexGoal ray_goal(Point2 c, std::array<double, 2> s, double th) {
-  const double ct = std::cos(th), st = std::sin(th);
-  ApexGoal g;
-  g.rows.push_back({{0, -st / s[0], ct / s[1]}, -st * c.first / s[0] + ct * c.second / s[1],
-                    -st * c.first / s[0] + ct * c.second / s[1]});
-  const double along0 = ct * c.first / s[0] + st * c.second / s[1];
-  g.rows.push_back({{0, ct / s[0], st / s[1]}, along0, ocp::kInf});
-  g.minimise = {0, -ct / s[0], -st / s[1]};
-  return g;
-}
-
 double scaled_angle(Point2 c, std::array<double, 2> s, double xdot, double y) {
   return std::atan2((y - c.second) / s[1], (xdot - c.first) / s[0]);
 }
@@ -58,6 +46,17 @@ double sag_estimate(const std::array<double, 3>& a, const std::array<double, 3>&
 }
 
 }  // namespace
+
+ApexGoal ray_goal(Point2 c, std::array<double, 2> s, double th) {
+  const double ct = std::cos(th), st = std::sin(th);
+  ApexGoal g;
+  g.rows.push_back({{0, -st / s[0], ct / s[1]}, -st * c.first / s[0] + ct * c.second / s[1],
+                    -st * c.first / s[0] + ct * c.second / s[1]});
+  const double along0 = ct * c.first / s[0] + st * c.second / s[1];
+  g.rows.push_back({{0, ct / s[0], st / s[1]}, along0, ocp::kInf});
+  g.minimise = {0, -ct / s[0], -st / s[1]};
+  return g;
+}
 
 BoundaryResult trace_boundary(const Params& p, const BoundaryOptions& o) {
   const auto t_start = std::chrono::steady_clock::now();
@@ -115,7 +114,10 @@ BoundaryResult trace_boundary(const Params& p, const BoundaryOptions& o) {
     double angle;  // in [th0, th0 + 2 pi)
     std::array<double, 3> apex;
     StanceTrajectory motion;
+    double error;  // estimated discretisation error (NaN: none)
   };
+  const Accuracy vertex_accuracy{&o.accuracy, ocp::ErrorMeasure::apex_distance};
+  const bool adaptive = o.accuracy.mode == ocp::MeshMode::adaptive;
   std::vector<Vertex> found;
   int ray_index = 0;
   // One ray; warm-started from `near` (a neighbouring vertex's motion), then the other guesses.
@@ -140,11 +142,12 @@ BoundaryResult trace_boundary(const Params& p, const BoundaryOptions& o) {
     guesses.push_back(passive);
     guesses.insert(guesses.end(), family.begin(), family.end());
     const int i = ray_index++;
-    Attempted a = solve_with_retries(ocp, ray_goal(r.center, r.scale, th), guesses, o.max_attempts);
+    Attempted a = solve_with_retries(ocp, ray_goal(r.center, r.scale, th), guesses, o.max_attempts, vertex_accuracy);
     a.record.role = target ? "refine" : "ray";
     a.record.index = i;
     a.record.angle = th;
     account(r, a.record);
+    note_unestimated(r, a.record);
     if (!a.record.ok) {
       ++r.failed_rays;
       r.warnings.push_back(std::string(target ? "refinement ray " : "ray ") + std::to_string(i) + " failed after " +
@@ -156,10 +159,12 @@ BoundaryResult trace_boundary(const Params& p, const BoundaryOptions& o) {
       // cannot switch inside an interval; the rate and travel bounds are conservative Bernstein bounds), so a
       // ray through a reachable target can stop short of it. Then the ray is re-solved on finer meshes
       // (2x, 4x intervals), warm-started from the coarser solution; the farthest verified vertex is kept.
+      // (An adaptive mesh is already refined to tol: then the ray is reported short as it stands.)
       auto shortfall = [&](const std::array<double, 3>& apex) {
         return std::hypot(target->first - cx, target->second - cy) - std::hypot(apex[1] - cx, apex[2] - cy);
       };
       for (int factor : {2, 4}) {
+        if (adaptive) break;
         if (shortfall(a.solution.apex) <= o.refine_tol) break;
         ocp::StanceOcpOptions fo = o.ocp;
         fo.intervals = o.ocp.intervals * factor;
@@ -168,7 +173,7 @@ BoundaryResult trace_boundary(const Params& p, const BoundaryOptions& o) {
             fine, ray_goal(r.center, r.scale, th),
             {{"coarser mesh solution", a.solution.trajectory, true},
              {"passive", fine.passive_guess()}},
-            2);
+            2, vertex_accuracy);
         f.record.role = "refine";
         f.record.index = i;
         f.record.angle = th;
@@ -202,7 +207,7 @@ BoundaryResult trace_boundary(const Params& p, const BoundaryOptions& o) {
         r.warnings.push_back("not star-shaped: ray " + std::to_string(i) + " leaves the region between the centre "
                              "and its boundary point (probe at half radius: " + pr.record.status + ")");
     }
-    found.push_back({th, a.solution.apex, std::move(a.solution.trajectory)});
+    found.push_back({th, a.solution.apex, std::move(a.solution.trajectory), a.record.error_estimate});
     return true;
   };
   auto by_angle = [&] {
@@ -218,7 +223,7 @@ BoundaryResult trace_boundary(const Params& p, const BoundaryOptions& o) {
   for (const Attempted* e : good) {
     double th = scaled_angle(r.center, r.scale, e->solution.apex[1], e->solution.apex[2]);
     th = th0 + std::fmod(std::fmod(th - th0, 2.0 * M_PI) + 2.0 * M_PI, 2.0 * M_PI);
-    found.push_back({th, e->solution.apex, e->solution.trajectory});
+    found.push_back({th, e->solution.apex, e->solution.trajectory, e->record.error_estimate});
   }
   by_angle();
   // ... and the other half where the polygon is least accurate: the gap with the largest estimated sag.
@@ -289,13 +294,16 @@ BoundaryResult trace_boundary(const Params& p, const BoundaryOptions& o) {
       for (int step = 0; step < o.propagate_steps && step + 2 < static_cast<int>(n); ++step) {
         const size_t j = (from + n + dir) % n;
         Attempted a = solve_with_retries(ocp, ray_goal(r.center, r.scale, found[j].angle),
-                                         {{"propagated neighbour", found[from].motion, true}}, 1);
+                                         {{"propagated neighbour", found[from].motion, true}}, 1,
+                                         vertex_accuracy);
         a.record.role = "propagate";
         a.record.index = static_cast<int>(j);
         a.record.angle = found[j].angle;
         account(r, a.record);
         if (!a.record.ok || radius(a.solution.apex) <= radius(found[j].apex) + 1e-6) break;
+        note_unestimated(r, a.record);
         found[j].apex = a.solution.apex;
+        found[j].error = a.record.error_estimate;
         found[j].motion = std::move(a.solution.trajectory);
         ++r.refinement.propagated;
         from = j;
@@ -365,11 +373,13 @@ BoundaryResult trace_boundary(const Params& p, const BoundaryOptions& o) {
   // 6. The polygon, in angle order.
   std::vector<std::array<double, 3>> apexes;
   std::vector<StanceTrajectory> motions;
+  std::vector<double> errors;
   for (Vertex& v : found) {
     apexes.push_back(v.apex);
     motions.push_back(std::move(v.motion));
+    errors.push_back(v.error);
   }
-  set_polygon(r, apexes, std::move(motions),
+  set_polygon(r, apexes, std::move(motions), errors,
               "the region is not star-shaped from the centre, or a ray found a local optimum");
   r.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
   return r;
@@ -437,6 +447,10 @@ nlohmann::json to_json(const BoundarySolve& s) {
   j["apex_error"] = finite_or_null(s.apex_error);
   j["limit_violation"] = finite_or_null(s.limit_violation);
   j["constraint_violation"] = finite_or_null(s.constraint_violation);
+  j["error_estimate"] = finite_or_null(s.error_estimate);
+  j["intervals"] = s.intervals;
+  j["mesh_refinements"] = s.refinements;
+  j["refine_solves"] = s.refine_solves;
   return j;
 }
 
@@ -446,11 +460,21 @@ nlohmann::json to_json(const BoundaryResult& r) {
   j["status"] = r.status;
   nlohmann::json verts = nlohmann::json::array();
   for (const auto& [x, y] : r.vertices) verts.push_back({finite_or_null(x), finite_or_null(y)});
-  j["boundary"] = {{"vertices", verts}, {"area", finite_or_null(r.area)},
+  nlohmann::json errs = nlohmann::json::array();
+  for (double e : r.vertex_error) errs.push_back(finite_or_null(e));
+  j["boundary"] = {{"vertices", verts}, {"error_estimate", errs}, {"area", finite_or_null(r.area)},
                    {"polygon_status", to_string(r.region.status())},
                    {"vertex_order", r.trace == "sweep" ? "xdot_mps, y_m: min-speed extreme, highest apexes by rising "
                                                          "speed, max-speed extreme, lowest by falling speed"
                                                        : "xdot_mps, y_m by ray angle"}};
+  const BoundaryAccuracy& acc = r.accuracy;
+  j["accuracy"] = {{"tol", acc.tol},
+                   {"max_error_estimate", finite_or_null(acc.max_error_estimate)},
+                   {"method", acc.method},
+                   {"estimated", acc.estimated},
+                   {"intervals_min", r.vertices.empty() ? 0 : acc.intervals_min},
+                   {"intervals_max", acc.intervals_max},
+                   {"refinements", acc.refinements}};
   j["center"] = {{"xdot", finite_or_null(r.center.first)}, {"y", finite_or_null(r.center.second)}};
   j["scale"] = {{"xdot", r.scale[0]}, {"y", r.scale[1]}};
   nlohmann::json solves = nlohmann::json::array();

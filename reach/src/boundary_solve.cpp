@@ -36,7 +36,7 @@ std::vector<Guess> family_guesses(const StanceOcp& ocp, const Params& p, ocp::Ac
 }
 
 Attempted solve_with_retries(const StanceOcp& ocp, const ApexGoal& goal, const std::vector<Guess>& guesses,
-                             int max_attempts) {
+                             int max_attempts, Accuracy accuracy) {
   Attempted a;
   for (const Guess& g : guesses) {
     if (a.record.attempts >= max_attempts) break;
@@ -62,6 +62,18 @@ Attempted solve_with_retries(const StanceOcp& ocp, const ApexGoal& goal, const s
       a.record.ok = true;
       break;
     }
+  }
+  a.record.intervals = ocp.intervals();
+  if (a.record.ok && accuracy.options) {
+    ocp::RefinedSolution f = ocp::refine_to_tolerance(ocp, goal, a.solution, *accuracy.options, accuracy.measure);
+    a.record.iterations += f.iterations;
+    a.record.time_s += f.time_s;
+    a.record.refine_solves = f.solves;
+    a.record.refinements = f.refinements;
+    a.record.error_estimate = f.error_estimate;
+    a.record.intervals = static_cast<int>(f.mesh.size()) - 1;
+    a.record.accuracy_note = f.message;
+    a.solution = std::move(f.solution);
   }
   const StanceSolution& s = a.solution;
   if (!s.trajectory.empty()) {
@@ -99,7 +111,17 @@ void account(BoundaryResult& r, const BoundarySolve& s) {
   r.solves.push_back(s);
 }
 
+void note_unestimated(BoundaryResult& r, const BoundarySolve& s) {
+  if (s.ok && !s.accuracy_note.empty())
+    r.warnings.push_back(s.role + " " + std::to_string(s.index) + ": " + s.accuracy_note +
+                         (std::isnan(s.error_estimate) ? " (no error estimate)" : " (error estimate " +
+                                                                                      fmt(s.error_estimate) + ")"));
+}
+
 TraceStart::TraceStart(const Params& p, const BoundaryOptions& o, BoundaryResult& r) {
+  r.accuracy.tol = o.accuracy.tol;
+  r.accuracy.method = to_string(o.accuracy.mode);
+  r.accuracy.estimated = o.accuracy.mode == ocp::MeshMode::adaptive || o.accuracy.estimate;
   r.alpha_td = o.alpha_td;
   if (std::isnan(r.alpha_td)) {
     const NeutralResult n = neutral_touchdown_angle(p, o.xdot, o.y);
@@ -118,8 +140,11 @@ TraceStart::TraceStart(const Params& p, const BoundaryOptions& o, BoundaryResult
   passive = {"passive", ocp->passive_guess()};
   family = family_guesses(*ocp, p, o.ocp.limits);
   std::vector<BoundarySolve> records;
-  extremes = solve_extremes(*ocp, passive, family, o.max_attempts, &records);
-  for (const BoundarySolve& rec : records) account(r, rec);
+  extremes = solve_extremes(*ocp, passive, family, o.max_attempts, &o.accuracy, &records);
+  for (const BoundarySolve& rec : records) {
+    account(r, rec);
+    note_unestimated(r, rec);
+  }
   ok = true;
 }
 
@@ -135,12 +160,27 @@ std::vector<size_t> distinct_vertices(const std::vector<std::array<double, 3>>& 
 }
 
 void set_polygon(BoundaryResult& r, const std::vector<std::array<double, 3>>& apex,
-                 std::vector<StanceTrajectory> motions, const std::string& not_simple_why) {
+                 std::vector<StanceTrajectory> motions, const std::vector<double>& errors,
+                 const std::string& not_simple_why) {
   for (size_t i : distinct_vertices(apex, r.scale)) {
     r.vertices.emplace_back(apex[i][1], apex[i][2]);
     r.ray_apex.push_back(apex[i]);
+    r.vertex_error.push_back(errors[i]);
+    r.accuracy.intervals_min = std::min(r.accuracy.intervals_min, motions[i].intervals());
+    r.accuracy.intervals_max = std::max(r.accuracy.intervals_max, motions[i].intervals());
     r.ray_motions.push_back(std::move(motions[i]));
   }
+  // The accuracy of the polygon: the largest vertex estimate (NaN when one is missing).
+  r.accuracy.max_error_estimate = 0;
+  for (double e : r.vertex_error)
+    r.accuracy.max_error_estimate = std::isnan(e) || std::isnan(r.accuracy.max_error_estimate)
+                                        ? NAN
+                                        : std::max(r.accuracy.max_error_estimate, e);
+  if (r.vertex_error.empty()) r.accuracy.max_error_estimate = NAN;
+  for (const BoundarySolve& s : r.solves) r.accuracy.refinements = std::max(r.accuracy.refinements, s.refinements);
+  if (r.accuracy.estimated && !(r.accuracy.max_error_estimate <= r.accuracy.tol))
+    r.warnings.push_back("accuracy: the largest vertex error estimate " + fmt(r.accuracy.max_error_estimate) +
+                         " is not below tol " + fmt(r.accuracy.tol));
   if (r.vertices.size() < 3) {
     r.status = "infeasible";
     r.warnings.push_back("fewer than 3 boundary points solved: no boundary polygon");
@@ -168,14 +208,16 @@ void set_polygon(BoundaryResult& r, const std::vector<std::array<double, 3>>& ap
 }
 
 std::vector<Attempted> solve_extremes(const StanceOcp& ocp, const Guess& passive, const std::vector<Guess>& family,
-                                      int max_attempts, std::vector<BoundarySolve>* records) {
+                                      int max_attempts, const ocp::AccuracyOptions* accuracy,
+                                      std::vector<BoundarySolve>* records) {
+  const Accuracy acc{accuracy, ocp::ErrorMeasure::objective};
   std::vector<Attempted> ex;
   for (int i = 0; i < 4; ++i) {
     std::vector<Guess> guesses{passive};
     for (const auto& e : ex)
       if (e.record.ok) guesses.push_back({"extreme " + std::to_string(e.record.index), e.solution.trajectory});
     guesses.insert(guesses.end(), family.begin(), family.end());
-    ex.push_back(solve_with_retries(ocp, extreme_goal(i), guesses, max_attempts));
+    ex.push_back(solve_with_retries(ocp, extreme_goal(i), guesses, max_attempts, acc));
     ex.back().record.role = "extreme";
     ex.back().record.index = i;
     records->push_back(ex.back().record);
@@ -196,7 +238,7 @@ std::vector<Attempted> solve_extremes(const StanceOcp& ocp, const Guess& passive
         if (ex[i].record.ok && value(ex[j].solution.apex) >= value(ex[i].solution.apex) - 1e-9) continue;
         StanceTrajectory start = ex[j].solution.trajectory;
         start.duals = {};
-        Attempted a = solve_with_retries(ocp, g, {{"extreme " + std::to_string(j), std::move(start), true}}, 1);
+        Attempted a = solve_with_retries(ocp, g, {{"extreme " + std::to_string(j), std::move(start), true}}, 1, acc);
         a.record.role = "extreme";
         a.record.index = i;
         records->push_back(a.record);

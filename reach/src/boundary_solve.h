@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "seahop/ocp/mesh_refinement.h"
 #include "seahop/ocp/stance_ocp.h"
 #include "seahop/reach/boundary.h"
 
@@ -28,10 +29,18 @@ struct Attempted {
   ocp::StanceSolution solution;
 };
 
+// How an accepted optimum is brought to the stated accuracy (mesh_refinement.h); null: not at all (probes,
+// feasibility checks: no vertex).
+struct Accuracy {
+  const ocp::AccuracyOptions* options = nullptr;
+  ocp::ErrorMeasure measure = ocp::ErrorMeasure::apex_distance;
+};
+
 // Tries the guesses in order until one solve converges and survives re-simulation; every rejected attempt
-// is recorded with its reason.
+// is recorded with its reason. With `accuracy`, the accepted optimum is then refined to its tolerance
+// (record.error_estimate, record.intervals; a failed refinement keeps the coarser optimum, unestimated).
 Attempted solve_with_retries(const ocp::StanceOcp& ocp, const ocp::ApexGoal& goal, const std::vector<Guess>& guesses,
-                             int max_attempts);
+                             int max_attempts, Accuracy accuracy = {});
 
 // 0: max xdot, 1: max y, 2: min xdot, 3: min y.
 ocp::ApexGoal extreme_goal(int i);
@@ -42,7 +51,8 @@ ocp::ApexGoal point_goal(double xdot, double y);
 // family guesses; then every extreme that another extreme's apex beats is re-solved from that motion. Every
 // solve is appended to *records (in the order made).
 std::vector<Attempted> solve_extremes(const ocp::StanceOcp& ocp, const Guess& passive, const std::vector<Guess>& family,
-                                      int max_attempts, std::vector<BoundarySolve>* records);
+                                      int max_attempts, const ocp::AccuracyOptions* accuracy,
+                                      std::vector<BoundarySolve>* records);
 
 // The common start of both tracers: r.alpha_td (o.alpha_td, or the neutral angle when NaN), the stance OCP,
 // the initial guesses and the four extremes (their solves accounted in r). `ok` is false, with r.status set,
@@ -59,13 +69,17 @@ struct TraceStart {
 // The boundary polygon from verified vertices in boundary order: near-duplicates (an extreme that a ray or
 // sweep line hit exactly) dropped, r.vertices / ray_apex / ray_motions / region / area set, and the sweep-line
 // check run. `not_simple_why` says what a self-intersecting polygon means for this tracer.
+// errors: the error estimate of each vertex (NaN: none), and its mesh's interval count.
 void set_polygon(BoundaryResult& r, const std::vector<std::array<double, 3>>& apex,
-                 std::vector<ocp::StanceTrajectory> motions, const std::string& not_simple_why);
+                 std::vector<ocp::StanceTrajectory> motions, const std::vector<double>& errors,
+                 const std::string& not_simple_why);
 // Indices of the vertices kept in boundary order: a vertex within 1e-9 (in the plane scaled by `scale`) of
 // the one kept before it is dropped, and so is a last vertex on top of the first.
 std::vector<size_t> distinct_vertices(const std::vector<std::array<double, 3>>& apex, std::array<double, 2> scale);
 
 // Adds a solve record to the result (iterations, and the verification maxima of accepted solves).
 void account(BoundaryResult& r, const BoundarySolve& s);
+// A warning for an accepted vertex whose refinement stopped short of the tolerance.
+void note_unestimated(BoundaryResult& r, const BoundarySolve& s);
 
 }  // namespace seahop::boundary_detail

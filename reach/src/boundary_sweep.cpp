@@ -80,10 +80,12 @@ BoundaryResult sweep_boundary(const Params& p, const BoundaryOptions& o, int lin
       if (side == 1 && top[j].record.ok) guesses.push_back({"highest at this speed", top[j].solution.trajectory});
       guesses.push_back(passive);
       guesses.insert(guesses.end(), family.begin(), family.end());
-      Attempted a = solve_with_retries(ocp, height_at_speed(c, sign), guesses, o.max_attempts);
+      Attempted a = solve_with_retries(ocp, height_at_speed(c, sign), guesses, o.max_attempts,
+                                       {&o.accuracy, ocp::ErrorMeasure::objective});
       a.record.role = side == 0 ? "sweep_max" : "sweep_min";
       a.record.index = j;
       account(r, a.record);
+      note_unestimated(r, a.record);
       if (a.record.ok) {
         (side == 0 ? line.y_max : line.y_min) = a.solution.apex[2];
         (side == 0 ? line.ok_max : line.ok_min) = true;
@@ -126,30 +128,32 @@ BoundaryResult sweep_boundary(const Params& p, const BoundaryOptions& o, int lin
   struct Node {
     std::array<double, 3> apex;
     const StanceTrajectory* motion;
+    double error;
   };
+  auto node = [](const Attempted& a) { return Node{a.solution.apex, &a.solution.trajectory, a.record.error_estimate}; };
   std::vector<Node> tops, bottoms;
   for (int j = 0; j < M; ++j) {
-    if (top[j].record.ok) tops.push_back({top[j].solution.apex, &top[j].solution.trajectory});
-    if (bottom[j].record.ok) bottoms.push_back({bottom[j].solution.apex, &bottom[j].solution.trajectory});
+    if (top[j].record.ok) tops.push_back(node(top[j]));
+    if (bottom[j].record.ok) bottoms.push_back(node(bottom[j]));
   }
-  if (extremes[1].record.ok) tops.push_back({extremes[1].solution.apex, &extremes[1].solution.trajectory});
-  if (extremes[3].record.ok) bottoms.push_back({extremes[3].solution.apex, &extremes[3].solution.trajectory});
+  if (extremes[1].record.ok) tops.push_back(node(extremes[1]));
+  if (extremes[3].record.ok) bottoms.push_back(node(extremes[3]));
   auto by_speed = [](const Node& a, const Node& b) { return a.apex[1] < b.apex[1]; };
   std::stable_sort(tops.begin(), tops.end(), by_speed);
   std::stable_sort(bottoms.begin(), bottoms.end(), by_speed);
-  std::vector<std::array<double, 3>> apexes{ends[0]->solution.apex};
-  std::vector<StanceTrajectory> motions{ends[0]->solution.trajectory};
-  for (const Node& v : tops) {
+  std::vector<std::array<double, 3>> apexes;
+  std::vector<StanceTrajectory> motions;
+  std::vector<double> errors;
+  auto add = [&](const Node& v) {
     apexes.push_back(v.apex);
     motions.push_back(*v.motion);
-  }
-  apexes.push_back(ends[1]->solution.apex);
-  motions.push_back(ends[1]->solution.trajectory);
-  for (auto it = bottoms.rbegin(); it != bottoms.rend(); ++it) {
-    apexes.push_back(it->apex);
-    motions.push_back(*it->motion);
-  }
-  set_polygon(r, apexes, std::move(motions),
+    errors.push_back(v.error);
+  };
+  add(node(*ends[0]));
+  for (const Node& v : tops) add(v);
+  add(node(*ends[1]));
+  for (auto it = bottoms.rbegin(); it != bottoms.rend(); ++it) add(*it);
+  set_polygon(r, apexes, std::move(motions), errors,
               "a sweep line found a local optimum, or the region is not monotone in speed");
   stamp();
   return r;

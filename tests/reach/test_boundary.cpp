@@ -20,6 +20,10 @@ BoundaryOptions coarse(ocp::ActuatorLimits lim, bool spring_limit) {
   o.ocp.limits = lim;
   o.ocp.spring_limit = spring_limit;
   o.probe = false;
+  // These tests check the tracers' logic on a coarse fixed mesh; the accuracy tests below check the mesh
+  // refinement and its error estimate.
+  o.accuracy.mode = ocp::MeshMode::uniform;
+  o.accuracy.estimate = false;
   return o;
 }
 
@@ -49,6 +53,34 @@ TEST(Boundary, AcceleratedFamilyLiesInsideTheAcceleratedLimitsBoundary) {
   EXPECT_EQ(c.outside_beyond_tol, 0);
   EXPECT_LT(c.max_outside_distance, 1e-3);
   EXPECT_GT(c.area_ratio, 1.0);
+}
+
+// A boundary refined to tol: every vertex carries an estimate below tol, its mesh is finer than the start,
+// and the converged motions re-simulate to within 1e-6 of their apexes (the 32-interval start: 1e-4). The
+// estimate itself is checked against much finer uniform meshes in tests/ocp/test_mesh_refinement.cpp.
+TEST(BoundaryAccuracy, EveryVertexIsRefinedBelowTolAndResimulatesTo1e6) {
+  const Params p = preset("initial");
+  BoundaryOptions o;
+  o.points = 3;
+  o.probe = false;
+  o.accuracy.tol = 1e-5;
+  const BoundaryResult b = trace_boundary(p, o);
+  ASSERT_EQ(b.status, "ok");
+  ASSERT_EQ(b.vertex_error.size(), b.vertices.size());
+  EXPECT_GE(b.vertices.size(), 5u);
+  for (double e : b.vertex_error) EXPECT_LE(e, o.accuracy.tol);  // false for NaN too
+  EXPECT_LE(b.accuracy.max_error_estimate, o.accuracy.tol);
+  EXPECT_GT(b.accuracy.intervals_min, o.ocp.intervals);
+  EXPECT_EQ(b.accuracy.method, "adaptive");
+  int vertices = 0;
+  for (const BoundarySolve& s : b.solves) {
+    if (s.role != "ray" && s.role != "extreme") continue;
+    ASSERT_TRUE(s.ok);
+    EXPECT_LT(s.apex_error, 1e-6) << s.role << " " << s.index;
+    EXPECT_LT(s.limit_violation, 1e-6);
+    ++vertices;
+  }
+  EXPECT_GE(vertices, 7);
 }
 
 // Vertical extent [lo, hi] of a polygon on the line xdot = c (edge crossings).

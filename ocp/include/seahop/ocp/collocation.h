@@ -9,7 +9,9 @@
 //   template <class T> void path(const T* z, const T* u, T* out) const;    // kPath path-constraint outputs
 // written once for any scalar T (double, ceres::Jet, nested Jets).
 //
-// Mesh: N uniform intervals of length h = T/N over the free duration T. Controls: each interval carries its
+// Mesh: N intervals over the free duration T, interval k of length h_k = T (tau_k+1 - tau_k) for fixed
+// normalised knot times 0 = tau_0 < ... < tau_N = 1 (TranscriptionOptions::mesh; uniform tau_k = k/N by
+// default). The knots move with T, so a refined mesh keeps the problem's size fixed per solve. Controls: each interval carries its
 // own control at its start and end (u0, u1) and the control is linear in between (first-order hold, allowed
 // to jump at knots). Hermite-Simpson (compressed form, 4th order):
 //   z_c = (z_k + z_k+1)/2 + h/8 (f_k - f_k+1),  u_c = (u0 + u1)/2,
@@ -19,6 +21,7 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "seahop/ocp/autodiff_block.h"
@@ -54,6 +57,8 @@ struct Mesh {
 struct TranscriptionOptions {
   Scheme scheme = Scheme::hermite_simpson;
   int intervals = 32;
+  // Normalised knot times tau_0 = 0 < ... < tau_N = 1 (N + 1 of them); empty: uniform, N = intervals.
+  std::vector<double> mesh;
   double duration_lo = 0, duration_hi = kInf, duration_init = 1;
   std::vector<double> state_lo, state_hi;      // per state component (empty: unbounded)
   std::vector<double> control_lo, control_hi;  // per control component (empty: unbounded)
@@ -77,25 +82,41 @@ T scaled(const T& defect, const T& h, int power) {
   return d;
 }
 
-// A defect block's inputs in Mesh::interval_inputs order: z_k, u0, z_k+1, u1, T; h = T / N.
+// A defect block's inputs in Mesh::interval_inputs order: z_k, u0, z_k+1, u1, T; h = T * fraction, the
+// interval's share of the duration.
 template <class T, int nx, int nu>
 struct IntervalInputs {
   const T *zk, *u0, *z1, *u1;
   T h;
-  IntervalInputs(const T* in, int intervals)
-      : zk(in), u0(in + nx), z1(in + nx + nu), u1(in + 2 * nx + nu), h(in[2 * nx + 2 * nu] / double(intervals)) {}
+  IntervalInputs(const T* in, double fraction)
+      : zk(in), u0(in + nx), z1(in + nx + nu), u1(in + 2 * nx + nu), h(in[2 * nx + 2 * nu] * fraction) {}
 };
+
+// The normalised knot times of o (o.mesh, or uniform over o.intervals); throws std::invalid_argument for a
+// mesh that does not rise strictly from 0 to 1.
+inline std::vector<double> knot_times(const TranscriptionOptions& o) {
+  if (o.mesh.empty()) {
+    std::vector<double> tau(o.intervals + 1);
+    for (int k = 0; k <= o.intervals; ++k) tau[k] = double(k) / o.intervals;
+    return tau;
+  }
+  if (o.mesh.size() < 2 || o.mesh.front() != 0.0 || o.mesh.back() != 1.0)
+    throw std::invalid_argument("transcribe: mesh must run from 0 to 1");
+  for (size_t k = 1; k < o.mesh.size(); ++k)
+    if (!(o.mesh[k] > o.mesh[k - 1])) throw std::invalid_argument("transcribe: mesh times must increase");
+  return o.mesh;
+}
 
 template <class Sys>
 struct HermiteSimpsonDefect {
   static constexpr int nx = Sys::kStates, nu = Sys::kControls, np = Sys::kPath;
   static constexpr int kIn = 2 * nx + 2 * nu + 1, kOut = nx + np;
   Sys sys;
-  int intervals;
+  double fraction;  // h / T
   std::array<int, nx> power{};
   template <class T>
   void operator()(const T* in, T* out) const {
-    const IntervalInputs<T, nx, nu> x(in, intervals);
+    const IntervalInputs<T, nx, nu> x(in, fraction);
     const T *zk = x.zk, *u0 = x.u0, *z1 = x.z1, *u1 = x.u1;
     const T h = x.h;
     std::array<T, nx> fk, f1, zc, fc;
@@ -115,11 +136,11 @@ struct TrapezoidDefect {
   static constexpr int nx = Sys::kStates, nu = Sys::kControls;
   static constexpr int kIn = 2 * nx + 2 * nu + 1, kOut = nx;
   Sys sys;
-  int intervals;
+  double fraction;  // h / T
   std::array<int, nx> power{};
   template <class T>
   void operator()(const T* in, T* out) const {
-    const IntervalInputs<T, nx, nu> x(in, intervals);
+    const IntervalInputs<T, nx, nu> x(in, fraction);
     const T *zk = x.zk, *u0 = x.u0, *z1 = x.z1, *u1 = x.u1;
     const T h = x.h;
     std::array<T, nx> fk, f1;
@@ -148,11 +169,12 @@ std::shared_ptr<const Block> make_hermite_simpson_block(HermiteSimpsonDefect<Sys
 template <class Sys>
 Mesh transcribe(Nlp& nlp, const Sys& sys, const TranscriptionOptions& o) {
   Mesh m;
+  const std::vector<double> tau = knot_times(o);
+  const int N = static_cast<int>(tau.size()) - 1;
   m.scheme = o.scheme;
-  m.intervals = o.intervals;
+  m.intervals = N;
   m.nx = Sys::kStates;
   m.nu = Sys::kControls;
-  const int N = o.intervals;
   m.first_state = nlp.add_variables("z", (N + 1) * m.nx, -kInf, kInf, 0.0);
   m.first_control = nlp.add_variables("u", 2 * N * m.nu, -kInf, kInf, 0.0);
   m.duration = nlp.add_variables("T", 1, o.duration_lo, o.duration_hi, o.duration_init);
@@ -165,29 +187,38 @@ Mesh transcribe(Nlp& nlp, const Sys& sys, const TranscriptionOptions& o) {
         if (!o.control_lo.empty()) nlp.set_bounds(m.control(k, s, j), o.control_lo[j], o.control_hi[j]);
 
   std::vector<double> zero(m.nx, 0.0);
-  std::shared_ptr<const Block> defect;
   std::vector<double> lo = zero, hi = zero;
   std::array<int, Sys::kStates> power{};
   for (size_t i = 0; i < o.defect_power.size() && i < power.size(); ++i) {
     if (o.defect_power[i] < 0) throw std::invalid_argument("transcribe: defect_power must be >= 0");
     power[i] = o.defect_power[i];
   }
-  if (o.scheme == Scheme::hermite_simpson) {
-    using D = HermiteSimpsonDefect<Sys>;
-    if (o.chain_rule_hessian)
-      defect = make_hermite_simpson_block(D{sys, N, power});
-    else
-      defect = make_autodiff_block<D::kIn, D::kOut>(D{sys, N, power});
-    if constexpr (Sys::kPath > 0) {
-      lo.insert(lo.end(), o.path_lo.begin(), o.path_lo.end());
-      hi.insert(hi.end(), o.path_hi.begin(), o.path_hi.end());
+  // One defect block per distinct interval length (a uniform mesh shares one block).
+  auto make_defect = [&](double fraction) -> std::shared_ptr<const Block> {
+    if (o.scheme == Scheme::hermite_simpson) {
+      using D = HermiteSimpsonDefect<Sys>;
+      if (o.chain_rule_hessian) return make_hermite_simpson_block(D{sys, fraction, power});
+      return make_autodiff_block<D::kIn, D::kOut>(D{sys, fraction, power});
     }
-  } else {
     using D = TrapezoidDefect<Sys>;
-    defect = make_autodiff_block<D::kIn, D::kOut>(D{sys, N, power});
+    return make_autodiff_block<D::kIn, D::kOut>(D{sys, fraction, power});
+  };
+  if (o.scheme == Scheme::hermite_simpson && Sys::kPath > 0) {
+    lo.insert(lo.end(), o.path_lo.begin(), o.path_lo.end());
+    hi.insert(hi.end(), o.path_hi.begin(), o.path_hi.end());
   }
-  for (int k = 0; k < N; ++k)
+  std::vector<std::pair<double, std::shared_ptr<const Block>>> blocks;
+  for (int k = 0; k < N; ++k) {
+    const double fraction = tau[k + 1] - tau[k];
+    std::shared_ptr<const Block> defect;
+    for (const auto& [f, b] : blocks)
+      if (f == fraction) defect = b;
+    if (!defect) {
+      defect = make_defect(fraction);
+      blocks.emplace_back(fraction, defect);
+    }
     nlp.add_constraint({"defect[" + std::to_string(k) + "]", defect, m.interval_inputs(k), lo, hi});
+  }
 
   if constexpr (Sys::kPath > 0) {
     using P = PathAtKnot<Sys>;

@@ -9,7 +9,8 @@
 // still come from the AutoDiffBlock of HermiteSimpsonDefect, the one definition of the defect; the tests
 // compare this Hessian with that block's nested-Jet Hessian.
 //
-// Derivation (inputs x = [A, B, T], A = (z_k, u0), B = (z_k+1, u1), h = T/N, c = dh/dT = 1/N):
+// Derivation (inputs x = [A, B, T], A = (z_k, u0), B = (z_k+1, u1), h = T f, c = dh/dT = f,
+// f the interval's share of the duration):
 //   C = (z_c, u_c),  z_c = (z_A + z_B)/2 + h/8 (f_A - f_B),  u_c = (u_A + u_B)/2,
 //   out_i = R_i h^-p_i,  R = z_B - z_A - h/6 (f_A + 4 f_C + f_B),  out_nx+j = g_j(C).
 // With weights w (defects) and mu (path), s_i = w_i h^-p_i and q_i = s_i h / 6:
@@ -56,7 +57,7 @@ class HermiteSimpsonBlock final : public HermiteSimpsonBlockBase {
 
   void hessian(const double* in, const double* w, double* hess) const override {
     const Sys& sys = ad_.functor().sys;
-    const double c = 1.0 / ad_.functor().intervals, h = in[2 * n] * c;
+    const double c = ad_.functor().fraction, h = in[2 * n] * c;
     const auto rhs = [&sys](const auto* pt, auto* out) { sys.rhs(pt, pt + nx, out); };
     const SecondOrder<nx, n> A(rhs, in), B(rhs, in + n);
     std::array<double, n> mid;

@@ -44,6 +44,9 @@ struct StanceOcpOptions {
   ActuatorLimits limits = ActuatorLimits::accel;
   Scheme scheme = Scheme::hermite_simpson;
   int intervals = 32;
+  // Normalised knot times 0 = tau_0 < ... < tau_N = 1 (mesh_refinement.h refines them); empty: uniform over
+  // `intervals`.
+  std::vector<double> mesh;
   bool spring_limit = false;       // enforce L_k >= Lk_min
   double min_duration = 0.01;      // [s]; the upper bound is Params::t_max
   double min_takeoff_vy = 1e-4;    // [m/s] the COM must leave the ground upwards
@@ -80,6 +83,7 @@ struct ApexGoal {
 struct StanceTrajectory {
   ActuatorLimits limits = ActuatorLimits::accel;  // which transcription it belongs to
   double duration = 0;                   // T [s]
+  std::vector<double> tau;               // normalised knot times (N + 1, from 0 to 1)
   std::vector<std::array<double, 6>> z;  // knot states [L, L', alpha, alpha', L_a, L_a'], N+1 of them
   // At the start and end of each interval (N of them): L_a'' (accel, ramp), or L_a itself (unit limits,
   // where L_a is the control, linear per interval and free to jump at knots).
@@ -90,7 +94,8 @@ struct StanceTrajectory {
   Multipliers duals;
   bool empty() const { return z.empty(); }
   int intervals() const { return static_cast<int>(u.size()); }
-  double time(int k) const { return duration * k / intervals(); }
+  double time(int k) const { return duration * (tau.empty() ? double(k) / intervals() : tau[k]); }
+  double step(int k) const { return time(k + 1) - time(k); }  // length of interval k [s]
 };
 
 // The limits a replayed motion breaks, each as an amount >= 0 in its unit.
@@ -134,6 +139,11 @@ class StanceOcp {
   bool has_touchdown() const { return td_.ok; }
   const Touchdown& touchdown_state() const { return td_; }
   const StanceOcpOptions& options() const { return opt_; }
+  // The normalised knot times of this problem's mesh.
+  const std::vector<double>& mesh() const { return tau_; }
+  int intervals() const { return static_cast<int>(tau_.size()) - 1; }
+  // The same problem on another mesh (normalised knot times, see StanceOcpOptions::mesh).
+  StanceOcp on_mesh(std::vector<double> tau) const;
   const Params& params() const { return p_; }
 
   // A guess on this problem's mesh from simulating the stance with a given motion (fixed-step RK4 of
@@ -158,6 +168,7 @@ class StanceOcp {
   double xdot_, y_, alpha_td_;
   StanceOcpOptions opt_;
   Touchdown td_;
+  std::vector<double> tau_;
 };
 
 // The motion the simulator replays: the cubic Hermite through the knots (t_k, L_a,k, L_a',k); for unit

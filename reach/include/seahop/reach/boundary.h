@@ -22,13 +22,18 @@
 #include <nlohmann/json_fwd.hpp>
 
 #include "seahop/models/params.h"
+#include "seahop/ocp/mesh_refinement.h"
 #include "seahop/ocp/stance_ocp.h"
 #include "seahop/reach/region.h"
 
 namespace seahop {
 
 struct BoundaryOptions {
-  ocp::StanceOcpOptions ocp;    // limits, spring limit, mesh, solver
+  ocp::StanceOcpOptions ocp;    // limits, spring limit, starting mesh, solver
+  // Every vertex (extremes, rays, sweep lines) refined until its estimated discretisation error is below
+  // accuracy.tol (adaptive), or estimated on the fixed mesh (uniform); probes and the centre check are
+  // feasibility checks on the starting mesh.
+  ocp::AccuracyOptions accuracy;
   int points = 64;              // rays
   double xdot = 1.0, y = 0.7;   // apex in (docs/model.md §3)
   double alpha_td = NAN;        // [rad]; NaN: the neutral touchdown angle
@@ -86,6 +91,23 @@ struct BoundarySolve {
   double apex_error = NAN;       // vs re-simulation
   double limit_violation = NAN;  // of the replayed motion
   double constraint_violation = NAN;
+  // Accuracy (vertices only): estimated discretisation error of the apex [apex units] (NaN: not estimated),
+  // intervals of the reported mesh, refinement rounds and the extra solves they took.
+  double error_estimate = NAN;
+  int intervals = 0;
+  int refinements = 0;
+  int refine_solves = 0;
+  std::string accuracy_note;  // why the refinement stopped short of tol (empty: it did not)
+};
+
+// How accurate the polygon is (BoundaryOptions::accuracy).
+struct BoundaryAccuracy {
+  double tol = 0;
+  std::string method = "adaptive";
+  bool estimated = true;           // false: uniform mesh without an estimate
+  double max_error_estimate = NAN; // over the vertices (NaN: some vertex has none)
+  int intervals_min = 1 << 30, intervals_max = 0;  // of the vertices' meshes
+  int refinements = 0;             // the most refinement rounds any solve took
 };
 
 // One apex speed of the epsilon-constraint sweep.
@@ -109,6 +131,8 @@ struct BoundaryResult {
   std::vector<BoundarySolve> solves;
   std::vector<ocp::StanceTrajectory> ray_motions;  // optimal motion per vertex (same order as vertices)
   std::vector<std::array<double, 3>> ray_apex;     // [x, xdot, y] per vertex
+  std::vector<double> vertex_error;                // estimated discretisation error per vertex (NaN: none)
+  BoundaryAccuracy accuracy;
   std::vector<std::string> warnings;               // non-star-shaped, failed rays, ...
   int failed_rays = 0;
   BoundaryRefinement refinement;
@@ -122,6 +146,10 @@ struct BoundaryResult {
 };
 
 BoundaryResult trace_boundary(const Params& p, const BoundaryOptions& o);
+
+// The goal of the ray from c at angle th in the plane scaled by s: the apex on the ray, beyond c, as far as
+// possible.
+ocp::ApexGoal ray_goal(Point2 c, std::array<double, 2> s, double th);
 
 // The epsilon-constraint sweep, the second tracer: the min- and max-speed extremes bound the speeds; at
 // `lines` speeds between them (cosine-spaced, denser towards the pointed ends) the lowest and the highest
