@@ -131,7 +131,7 @@ void add_sample_options(CLI::App* cmd) {
   cmd->add_option("--grid", g_sample.grid, "[sample] grid N_T0xN_A over start time and amplitude")->capture_default_str();
   cmd->add_option("--amp-range", g_sample.amp_range, "[sample] amplitude range A_MIN,A_MAX [m]")->capture_default_str();
   cmd->add_option("--t0-range", g_sample.t0_range, "[sample] start-time range A,B [s] (default: TD .. passive take-off)");
-  cmd->add_option("--threads", g_sample.threads, "[sample] worker threads")->capture_default_str();
+  cmd->add_option("--threads", g_sample.threads, "[sample, ocp] worker threads (ocp: processes)")->capture_default_str();
 }
 
 void run_sample(const ReachArgs& a) {

@@ -6,10 +6,16 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <thread>
+
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
 
 #include "common.h"
 #include "seahop/models/errors.h"
 #include "seahop/models/io.h"
+#include "seahop/models/progress.h"
 #include "seahop/reach/boundary.h"
 #include "seahop/reach/boundary_compare.h"
 #include "seahop/reach/families.h"
@@ -33,8 +39,18 @@ struct OcpArgs {
   std::string trajectory_dir;
   double tol = 1e-5;
   std::string mesh = "adaptive";
+  std::string progress = "auto";
 };
 OcpArgs g_ocp;
+CLI::App* g_reach_cmd = nullptr;  // to read the shared --threads option of `reach`
+
+// `reach --threads` (added by the sampled method; read here whichever registered first): worker processes.
+int ocp_threads() {
+  const CLI::Option* opt = g_reach_cmd ? g_reach_cmd->get_option_no_throw("--threads") : nullptr;
+  const int n = opt && opt->count() > 0 ? opt->as<int>() : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  if (n < 1 || n > 256) throw InputError("--threads: expected 1..256");
+  return n;
+}
 
 // The optimal motion of each vertex at the mesh knots (boundary.json) and each vertex's stance as CSV
 // (--trajectory DIR); angles in degrees (docs/model.md §7).
@@ -114,6 +130,10 @@ std::vector<MotionClass> admissible_families(ocp::ActuatorLimits l) {
 }  // namespace
 
 void add_reach_ocp_options(CLI::App* cmd) {
+  g_reach_cmd = cmd;
+  cmd->add_option("--progress", g_ocp.progress,
+                  "[ocp] progress line on stderr: on|off|auto (auto: on when stderr is a terminal)")
+      ->capture_default_str();
   cmd->add_option("--limits", g_ocp.limits, "[ocp] limit set on L_a(t): accel|ramp|unit")->capture_default_str();
   cmd->add_option("--trace", g_ocp.trace,
                   "[ocp] rays (ray shooting from an interior point), sweep (min and max apex height per apex "
@@ -175,6 +195,9 @@ void run_reach_ocp(const ReachArgs& a) {
   const bool refine = parse_on_off(g_ocp.refine, "--refine");
   if (g_ocp.refine_budget < 0 || g_ocp.refine_budget > 100000) throw InputError("--refine-budget: expected 0..100000");
   FamilyGrid grid = parse_compare_grid(g_ocp.compare_grid);
+  o.threads = ocp_threads();
+  ProgressLine line(std::cerr, progress_enabled(g_ocp.progress, isatty(STDERR_FILENO) != 0, "--progress"));
+  o.progress = line.sink();
   ensure_directory(a.out);
 
   // The sampled families with the same (or stricter) limits, from the same apex and touchdown angle: their
@@ -224,7 +247,7 @@ void run_reach_ocp(const ReachArgs& a) {
   j["alpha_td_deg"] = o.alpha_td * 180 / M_PI;
   j["apex_in"] = {{"xdot", o.xdot}, {"y", o.y}};
   j["options"] = {{"trace", g_ocp.trace}, {"points", o.points}, {"intervals", o.ocp.intervals},
-                  {"tol", o.accuracy.tol}, {"mesh", ocp::to_string(o.accuracy.mode)}, {"scheme", ocp::to_string(o.ocp.scheme)},
+                  {"tol", o.accuracy.tol}, {"mesh", ocp::to_string(o.accuracy.mode)}, {"threads", o.threads}, {"scheme", ocp::to_string(o.ocp.scheme)},
                   {"hessian", g_ocp.hessian}, {"probe", o.probe}, {"compare_grid", {grid.n_t0, grid.n_A}},
                   {"refine", refine}, {"refine_budget", o.refine_budget}};
 
@@ -262,6 +285,12 @@ void run_reach_ocp(const ReachArgs& a) {
     j["boundary"].erase("vertex_motions");
     if (j.contains("sweep")) j["sweep"].erase("solves");
   }
+  line.finish();
+  // Warnings and a status other than ok on stderr too (the JSON keeps them all).
+  for (const std::string& w : b.warnings) std::cerr << "warning: " << w << "\n";
+  if (g_ocp.trace == "both")
+    for (const std::string& w : sweep.warnings) std::cerr << "warning (sweep): " << w << "\n";
+  if (b.status != "ok") std::cerr << "status: " << b.status << "\n";
   write_text_file(a.out, "boundary.svg", plot.render(820, 620));
   write_json_result(j, a.out, "boundary.json", a.json);
   if (!a.json)

@@ -11,6 +11,7 @@
 
 #include "seahop/models/io.h"
 #include "seahop/models/simulator.h"
+#include "boundary_parallel.h"
 #include "boundary_solve.h"
 
 namespace seahop {
@@ -31,6 +32,10 @@ double scaled_angle(Point2 c, std::array<double, 2> s, double xdot, double y) {
 // the angles it makes with the tangents at b and c (estimated by the secants a-c and b-d), over 8. Exact to
 // leading order for a circular arc, and it vanishes as the chord shrinks, so bisection converges.
 constexpr double kChordShare = 0.05;
+// Parallel work units of the base trace: uniform rays in warm-started chains of kChain, sag rays kBatch at a
+// time. Fixed numbers, so that the vertices do not depend on the thread count.
+constexpr int kChain = 4;
+constexpr int kBatch = 4;
 
 double sag_estimate(const std::array<double, 3>& a, const std::array<double, 3>& b, const std::array<double, 3>& c,
                     const std::array<double, 3>& d) {
@@ -120,17 +125,13 @@ BoundaryResult trace_boundary(const Params& p, const BoundaryOptions& o) {
   const bool adaptive = o.accuracy.mode == ocp::MeshMode::adaptive;
   std::vector<Vertex> found;
   int ray_index = 0;
-  // One ray; warm-started from `near` (a neighbouring vertex's motion), then the other guesses.
-  // With a target (refinement), a vertex that stops short of the target by more than refine_tol is a local
-  // optimum strictly dominated along its ray by a reachable apex: it is reported, not inserted.
-  bool last_short = false;
-  Region current;  // the polygon before a refinement ray
-  auto shoot = [&](double th, const std::vector<const StanceTrajectory*>& near,
-                   const Point2* target = nullptr) -> bool {
-    last_short = false;
+  // The solve of one ray, warm-started from `near` (neighbouring vertices' motions), then the other guesses.
+  // It depends only on its arguments and the fixed start of the trace (extremes, centre), so that a batch of
+  // rays can run in worker processes in any order (boundary_parallel.h).
+  auto solve_ray = [&](double th, const std::vector<StanceTrajectory>& near) -> Attempted {
     std::vector<Guess> guesses;
-    for (const StanceTrajectory* n : near)
-      if (n && !n->empty()) guesses.push_back({"neighbour", *n, true});
+    for (const StanceTrajectory& n : near)
+      if (!n.empty()) guesses.push_back({"neighbour", n, true});
     const Attempted* nearest = nullptr;
     double best = INFINITY;
     for (const Attempted* e : good) {
@@ -141,8 +142,49 @@ BoundaryResult trace_boundary(const Params& p, const BoundaryOptions& o) {
     guesses.push_back({"extreme " + std::to_string(nearest->record.index), nearest->solution.trajectory});
     guesses.push_back(passive);
     guesses.insert(guesses.end(), family.begin(), family.end());
+    return solve_with_retries(ocp, ray_goal(r.center, r.scale, th), guesses, o.max_attempts, vertex_accuracy);
+  };
+  // Star-shapedness probe of a vertex: the middle of the segment centre -> vertex must be reachable too.
+  struct Probe {
+    int index;
+    double angle;
+    std::array<double, 3> apex;
+    StanceTrajectory motion;
+  };
+  auto solve_probe = [&](const Probe& q) {
+    const double px = cx + 0.5 * (q.apex[1] - cx), py = cy + 0.5 * (q.apex[2] - cy);
+    Attempted pr = solve_with_retries(ocp, point_goal(px, py), {{"ray solution", q.motion, true}, passive}, 2);
+    pr.record.role = "probe";
+    pr.record.index = q.index;
+    pr.record.angle = q.angle;
+    return pr;
+  };
+  auto account_probe = [&](const Attempted& pr) {
+    account(r, pr.record);
+    if (!pr.record.ok)
+      r.warnings.push_back("not star-shaped: ray " + std::to_string(pr.record.index) + " leaves the region between "
+                           "the centre and its boundary point (probe at half radius: " + pr.record.status + ")");
+  };
+  std::vector<Probe> pending_probes;  // of the base rays, solved as one batch after them
+  bool defer_probes = true;
+  // One ray (solved here, or `presolved` in a batch), accounted and inserted.
+  // With a target (refinement), a vertex that stops short of the target by more than refine_tol is a local
+  // optimum strictly dominated along its ray by a reachable apex: it is reported, not inserted.
+  bool last_short = false;
+  Region current;  // the polygon before a refinement ray
+  auto shoot = [&](double th, const std::vector<const StanceTrajectory*>& near, const Point2* target = nullptr,
+                   Attempted* presolved = nullptr) -> bool {
+    last_short = false;
     const int i = ray_index++;
-    Attempted a = solve_with_retries(ocp, ray_goal(r.center, r.scale, th), guesses, o.max_attempts, vertex_accuracy);
+    Attempted a;
+    if (presolved) {
+      a = std::move(*presolved);
+    } else {
+      std::vector<StanceTrajectory> motions;
+      for (const StanceTrajectory* n : near)
+        if (n) motions.push_back(*n);
+      a = solve_ray(th, motions);
+    }
     a.record.role = target ? "refine" : "ray";
     a.record.index = i;
     a.record.angle = th;
@@ -194,18 +236,13 @@ BoundaryResult trace_boundary(const Params& p, const BoundaryOptions& o) {
         if (!extends) return false;
       }
     }
-    // 4. Star-shapedness probe: the middle of the segment centre -> vertex must be reachable too.
+    // 4. Star-shapedness probe (a batch for the base rays, here for refinement rays).
     if (o.probe) {
-      const double px = cx + 0.5 * (a.solution.apex[1] - cx), py = cy + 0.5 * (a.solution.apex[2] - cy);
-      Attempted pr = solve_with_retries(ocp, point_goal(px, py),
-                                        {{"ray solution", a.solution.trajectory, true}, passive}, 2);
-      pr.record.role = "probe";
-      pr.record.index = i;
-      pr.record.angle = th;
-      account(r, pr.record);
-      if (!pr.record.ok)
-        r.warnings.push_back("not star-shaped: ray " + std::to_string(i) + " leaves the region between the centre "
-                             "and its boundary point (probe at half radius: " + pr.record.status + ")");
+      Probe q{i, th, a.solution.apex, a.solution.trajectory};
+      if (defer_probes)
+        pending_probes.push_back(std::move(q));
+      else
+        account_probe(solve_probe(q));
     }
     found.push_back({th, a.solution.apex, std::move(a.solution.trajectory), a.record.error_estimate});
     return true;
@@ -214,10 +251,34 @@ BoundaryResult trace_boundary(const Params& p, const BoundaryOptions& o) {
     std::stable_sort(found.begin(), found.end(), [](const Vertex& a, const Vertex& b) { return a.angle < b.angle; });
   };
 
-  // Half the rays uniformly in angle, each warm-started from the previous one ...
+  // Half the rays uniformly in angle, in chains of kChain, each ray warm-started from the previous one of
+  // its chain (the first chain from the max-speed extreme, the others from their nearest extreme). The
+  // chains are independent, so they run in parallel; their length does not depend on the thread count.
   const int P0 = std::min(P, std::max(8, P / 2));
-  for (int i = 0; i < P0; ++i)
-    shoot(th0 + 2.0 * M_PI * i / P0, {found.empty() ? &first->solution.trajectory : &found.back().motion});
+  const int chains = (P0 + kChain - 1) / kChain;
+  long rays_done = 0;
+  auto ray_progress = [&](long add) {
+    rays_done += add;
+    report(o.progress, "boundary rays", rays_done, P);
+  };
+  auto chain = [&](int c) {
+    Results out;
+    StanceTrajectory prev = c == 0 ? first->solution.trajectory : StanceTrajectory{};
+    for (int i = c * kChain; i < std::min(P0, (c + 1) * kChain); ++i) {
+      Attempted a = solve_ray(th0 + 2.0 * M_PI * i / P0, prev.empty() ? std::vector<StanceTrajectory>{}
+                                                                      : std::vector<StanceTrajectory>{prev});
+      if (a.record.ok) prev = a.solution.trajectory;
+      out.push_back(std::move(a));
+    }
+    return out;
+  };
+  std::vector<Results> base = run_batch(chains, o.threads, chain, [&](int, int) { ray_progress(0); });
+  for (int c = 0, i = 0; c < chains; ++c)
+    for (Attempted& a : base[c]) {
+      shoot(th0 + 2.0 * M_PI * i++ / P0, {}, nullptr, &a);
+      ray_progress(1);
+    }
+  base.clear();
   // ... plus the four extremes, which are boundary points too (the region is pointed at its extreme heights,
   // where uniform rays would cut the tip off) ...
   for (const Attempted* e : good) {
@@ -226,12 +287,16 @@ BoundaryResult trace_boundary(const Params& p, const BoundaryOptions& o) {
     found.push_back({th, e->solution.apex, e->solution.trajectory, e->record.error_estimate});
   }
   by_angle();
-  // ... and the other half where the polygon is least accurate: the gap with the largest estimated sag.
+  // ... and the other half where the polygon is least accurate: the gaps with the largest estimated sag,
+  // kBatch at a time (solved in parallel, each warm-started from the two vertices bracketing it).
   std::vector<double> exhausted;  // mid-angles whose ray failed: not tried twice
-  for (int extra = P0; extra < P && found.size() >= 3; ++extra) {
+  for (int extra = P0; extra < P && found.size() >= 3;) {
     const size_t n = found.size();
-    double worst = -1, th_mid = 0;
-    size_t gap = 0;
+    struct Gap {
+      double sag, mid;
+      size_t at;
+    };
+    std::vector<Gap> gaps;
     for (size_t i = 0; i < n; ++i) {
       const Vertex &a = found[(i + n - 1) % n], &b = found[i], &c = found[(i + 1) % n], &d = found[(i + 2) % n];
       // The sag estimate misses bulges that the neighbours do not show; a small share of the chord length
@@ -242,15 +307,31 @@ BoundaryResult trace_boundary(const Params& p, const BoundaryOptions& o) {
       const double mid = 0.5 * (b.angle + hi);
       bool tried = false;
       for (double e : exhausted) tried = tried || std::abs(e - mid) < 1e-12;
-      if (!tried && sag > worst) worst = sag, th_mid = mid, gap = i;
+      if (!tried) gaps.push_back({sag, mid, i});
     }
-    if (worst < 0) break;
-    const Vertex& b = found[gap];
-    const Vertex& c = found[(gap + 1) % n];
-    const StanceTrajectory mb = b.motion, mc = c.motion;
-    const double th = th_mid >= th0 + 2.0 * M_PI ? th_mid - 2.0 * M_PI : th_mid;
-    if (!shoot(th, {&mb, &mc})) exhausted.push_back(th_mid);
+    if (gaps.empty()) break;
+    std::stable_sort(gaps.begin(), gaps.end(), [](const Gap& a, const Gap& b) { return a.sag > b.sag; });
+    gaps.resize(std::min<size_t>({gaps.size(), static_cast<size_t>(kBatch), static_cast<size_t>(P - extra)}));
+    auto angle_of = [&](const Gap& g) { return g.mid >= th0 + 2.0 * M_PI ? g.mid - 2.0 * M_PI : g.mid; };
+    std::vector<Results> solved = run_batch(static_cast<int>(gaps.size()), o.threads, [&](int k) {
+      const Gap& g = gaps[k];
+      return Results{solve_ray(angle_of(g), {found[g.at].motion, found[(g.at + 1) % n].motion})};
+    });
+    for (size_t k = 0; k < gaps.size(); ++k) {
+      if (!shoot(angle_of(gaps[k]), {}, nullptr, &solved[k][0])) exhausted.push_back(gaps[k].mid);
+      ray_progress(1);
+      ++extra;
+    }
     by_angle();
+  }
+  // The base rays' probes, one batch.
+  {
+    std::vector<Results> probes = run_batch(static_cast<int>(pending_probes.size()), o.threads,
+                                            [&](int k) { return Results{solve_probe(pending_probes[k])}; },
+                                            [&](int done, int total) { report(o.progress, "probes", done, total); });
+    for (Results& pr : probes) account_probe(pr[0]);
+    pending_probes.clear();
+    defer_probes = false;
   }
 
   // 5. Targeted refinement: a ray through every reachable target that the polygon leaves outside.

@@ -1,6 +1,8 @@
 // Helpers shared by the boundary tracers (boundary_solve.h).
 #include "boundary_solve.h"
 
+#include "boundary_parallel.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -140,7 +142,8 @@ TraceStart::TraceStart(const Params& p, const BoundaryOptions& o, BoundaryResult
   passive = {"passive", ocp->passive_guess()};
   family = family_guesses(*ocp, p, o.ocp.limits);
   std::vector<BoundarySolve> records;
-  extremes = solve_extremes(*ocp, passive, family, o.max_attempts, &o.accuracy, &records);
+  extremes = solve_extremes(*ocp, passive, family, o.max_attempts, &o.accuracy, o.threads, &records);
+  report(o.progress, "extremes", 4, 4);
   for (const BoundarySolve& rec : records) {
     account(r, rec);
     note_unestimated(r, rec);
@@ -208,16 +211,18 @@ void set_polygon(BoundaryResult& r, const std::vector<std::array<double, 3>>& ap
 }
 
 std::vector<Attempted> solve_extremes(const StanceOcp& ocp, const Guess& passive, const std::vector<Guess>& family,
-                                      int max_attempts, const ocp::AccuracyOptions* accuracy,
+                                      int max_attempts, const ocp::AccuracyOptions* accuracy, int threads,
                                       std::vector<BoundarySolve>* records) {
   const Accuracy acc{accuracy, ocp::ErrorMeasure::objective};
+  // The four are independent (passive motion, then the family guesses): one parallel batch.
+  std::vector<Guess> guesses{passive};
+  guesses.insert(guesses.end(), family.begin(), family.end());
+  std::vector<Results> first = run_batch(4, threads, [&](int i) {
+    return Results{solve_with_retries(ocp, extreme_goal(i), guesses, max_attempts, acc)};
+  });
   std::vector<Attempted> ex;
   for (int i = 0; i < 4; ++i) {
-    std::vector<Guess> guesses{passive};
-    for (const auto& e : ex)
-      if (e.record.ok) guesses.push_back({"extreme " + std::to_string(e.record.index), e.solution.trajectory});
-    guesses.insert(guesses.end(), family.begin(), family.end());
-    ex.push_back(solve_with_retries(ocp, extreme_goal(i), guesses, max_attempts, acc));
+    ex.push_back(std::move(first[i][0]));
     ex.back().record.role = "extreme";
     ex.back().record.index = i;
     records->push_back(ex.back().record);

@@ -51,7 +51,7 @@ ocp::ApexGoal point_goal(double xdot, double y);
 // family guesses; then every extreme that another extreme's apex beats is re-solved from that motion. Every
 // solve is appended to *records (in the order made).
 std::vector<Attempted> solve_extremes(const ocp::StanceOcp& ocp, const Guess& passive, const std::vector<Guess>& family,
-                                      int max_attempts, const ocp::AccuracyOptions* accuracy,
+                                      int max_attempts, const ocp::AccuracyOptions* accuracy, int threads,
                                       std::vector<BoundarySolve>* records);
 
 // The common start of both tracers: r.alpha_td (o.alpha_td, or the neutral angle when NaN), the stance OCP,

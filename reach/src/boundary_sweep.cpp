@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "boundary_parallel.h"
 #include "boundary_solve.h"
 #include "seahop/reach/boundary.h"
 
@@ -66,24 +67,38 @@ BoundaryResult sweep_boundary(const Params& p, const BoundaryOptions& o, int lin
   // along itself from the min-speed extreme.
   const int M = std::max(1, lines);
   r.sweep_lines.resize(M);
-  std::vector<Attempted> top(M), bottom(M);
-  for (int side = 0; side < 2; ++side) {
+  // The two chains are independent (one parallel batch of two).
+  auto speed = [&](int j) { return xlo + (xhi - xlo) * 0.5 * (1 - std::cos(M_PI * (j + 1) / (M + 1))); };
+  auto chain = [&](int side) {
     const double sign = side == 0 ? -1.0 : 1.0;
-    const StanceTrajectory* prev = &ends[0]->solution.trajectory;
+    Results out;
+    StanceTrajectory prev = ends[0]->solution.trajectory;
     for (int j = 0; j < M; ++j) {
-      const double c = xlo + (xhi - xlo) * 0.5 * (1 - std::cos(M_PI * (j + 1) / (M + 1)));
-      SweepLine& line = r.sweep_lines[j];
-      line.xdot = c;
-      std::vector<Guess> guesses{{"neighbour", *prev, true}};
+      const double c = speed(j);
+      std::vector<Guess> guesses{{"neighbour", prev, true}};
       guesses.push_back({"extreme " + std::to_string(c < r.center.first ? 2 : 0),
                          (c < r.center.first ? ends[0] : ends[1])->solution.trajectory});
-      if (side == 1 && top[j].record.ok) guesses.push_back({"highest at this speed", top[j].solution.trajectory});
       guesses.push_back(passive);
       guesses.insert(guesses.end(), family.begin(), family.end());
       Attempted a = solve_with_retries(ocp, height_at_speed(c, sign), guesses, o.max_attempts,
                                        {&o.accuracy, ocp::ErrorMeasure::objective});
       a.record.role = side == 0 ? "sweep_max" : "sweep_min";
       a.record.index = j;
+      if (a.record.ok) prev = a.solution.trajectory;
+      out.push_back(std::move(a));
+    }
+    return out;
+  };
+  std::vector<Results> chains = run_batch(2, o.threads, chain, [&](int done, int) {
+    report(o.progress, "sweep lines", done * M, 2 * M);
+  });
+  std::vector<Attempted>& top = chains[0];
+  std::vector<Attempted>& bottom = chains[1];
+  for (int side = 0; side < 2; ++side)
+    for (int j = 0; j < M; ++j) {
+      SweepLine& line = r.sweep_lines[j];
+      line.xdot = speed(j);
+      const Attempted& a = (side == 0 ? top : bottom)[j];
       account(r, a.record);
       note_unestimated(r, a.record);
       if (a.record.ok) {
@@ -91,37 +106,44 @@ BoundaryResult sweep_boundary(const Params& p, const BoundaryOptions& o, int lin
         (side == 0 ? line.ok_max : line.ok_min) = true;
       } else {
         ++r.failed_rays;
-        r.warnings.push_back(std::string("sweep line ") + std::to_string(j) + " (xdot = " + fmt(c) + " m/s): the " +
-                             (side == 0 ? "highest" : "lowest") + " apex failed after " +
+        r.warnings.push_back(std::string("sweep line ") + std::to_string(j) + " (xdot = " + fmt(line.xdot) +
+                             " m/s): the " + (side == 0 ? "highest" : "lowest") + " apex failed after " +
                              std::to_string(a.record.attempts) + " attempts; its vertex is left out");
       }
-      (side == 0 ? top : bottom)[j] = std::move(a);
-      if ((side == 0 ? top : bottom)[j].record.ok) prev = &(side == 0 ? top : bottom)[j].solution.trajectory;
     }
-  }
 
   // 3. Does a line cut the region twice? Its middle height must be reachable.
-  if (o.probe)
+  if (o.probe) {
+    std::vector<int> probed;
     for (int j = 0; j < M; ++j) {
-      SweepLine& line = r.sweep_lines[j];
-      if (!line.ok_min || !line.ok_max || line.y_max - line.y_min < 1e-9) continue;
-      const double ym = 0.5 * (line.y_min + line.y_max);
-      Attempted pr = solve_with_retries(ocp, point_goal(line.xdot, ym),
+      const SweepLine& line = r.sweep_lines[j];
+      if (line.ok_min && line.ok_max && line.y_max - line.y_min >= 1e-9) probed.push_back(j);
+    }
+    std::vector<Results> probes = run_batch(static_cast<int>(probed.size()), o.threads, [&](int k) {
+      const int j = probed[k];
+      const SweepLine& line = r.sweep_lines[j];
+      Attempted pr = solve_with_retries(ocp, point_goal(line.xdot, 0.5 * (line.y_min + line.y_max)),
                                         {{"highest at this speed", top[j].solution.trajectory, true},
                                          {"lowest at this speed", bottom[j].solution.trajectory, true},
                                          passive},
                                         3);
       pr.record.role = "sweep_probe";
       pr.record.index = j;
+      return Results{std::move(pr)};
+    }, [&](int done, int total) { report(o.progress, "sweep probes", done, total); });
+    for (size_t k = 0; k < probed.size(); ++k) {
+      const Attempted& pr = probes[k][0];
+      SweepLine& line = r.sweep_lines[probed[k]];
       account(r, pr.record);
       line.probed = true;
       line.gap = !pr.record.ok;
       if (line.gap)
-        r.warnings.push_back("sweep line " + std::to_string(j) + " (xdot = " + fmt(line.xdot) +
-                             " m/s) cuts the region twice: the apex height " + fmt(ym) + " m between its lowest " +
-                             fmt(line.y_min) + " and highest " + fmt(line.y_max) + " is unreachable (" +
-                             pr.record.status + ")");
+        r.warnings.push_back("sweep line " + std::to_string(probed[k]) + " (xdot = " + fmt(line.xdot) +
+                             " m/s) cuts the region twice: the apex height " +
+                             fmt(0.5 * (line.y_min + line.y_max)) + " m between its lowest " + fmt(line.y_min) +
+                             " and highest " + fmt(line.y_max) + " is unreachable (" + pr.record.status + ")");
     }
+  }
 
   // 4. The polygon: min-speed extreme, tops by rising speed, max-speed extreme, bottoms by falling speed.
   // The height extremes join their chains at their own speeds (the region is pointed there, between lines).

@@ -1,5 +1,6 @@
 // `seahop reach --method ocp`: the boundary.json layout (boundary, solves, verification, refinement,
 // inclusion, area ratio), the picture, and bad input (exit code 2, nothing written).
+#include <algorithm>
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -18,7 +19,7 @@ TEST(CliReachOcp, BoundaryJsonLayout) {
   const std::string dir = out_dir("reach_ocp");
   const CliResult r = run_seahop(
       "reach --method ocp --points 8 --intervals 16 --limits accel --preset new --spring-limit off "
-      "--compare-grid 9x9 --step-length off --out " + dir);
+      "--compare-grid 9x9 --step-length off --mesh uniform --tol 1e-3 --out " + dir);
   ASSERT_EQ(r.code, 0) << r.err;
   const auto j = nlohmann::json::parse(slurp(dir + "/boundary.json"));
   EXPECT_EQ(j["method"], "ocp");
@@ -50,6 +51,18 @@ TEST(CliReachOcp, BoundaryJsonLayout) {
   EXPECT_GT(j["area_ratio"]["accel"].get<double>(), 0.0);
   const std::string svg = slurp(dir + "/boundary.svg");
   EXPECT_NE(svg.find("<svg"), std::string::npos);
+  // Accuracy: the fixed mesh's error estimated per vertex (the adaptive mesh: tests/reach, tests/ocp).
+  const auto& acc = j["accuracy"];
+  EXPECT_EQ(acc["method"], "uniform");
+  EXPECT_EQ(acc["tol"].get<double>(), 1e-3);
+  EXPECT_EQ(acc["intervals_min"], 16);
+  EXPECT_GE(acc["intervals_max"].get<int>(), 16);  // refinement rays re-solve on 2x and 4x meshes
+  ASSERT_TRUE(acc["max_error_estimate"].is_number());
+  EXPECT_GT(acc["max_error_estimate"].get<double>(), 0.0);
+  ASSERT_EQ(j["boundary"]["error_estimate"].size(), j["boundary"]["vertices"].size());
+  double worst = 0;
+  for (const auto& e : j["boundary"]["error_estimate"]) worst = std::max(worst, e.get<double>());
+  EXPECT_EQ(worst, acc["max_error_estimate"].get<double>());
 }
 
 // --trace both: the sweep runs too, its polygon is written beside the rays' with a cross-check, and the
@@ -58,7 +71,7 @@ TEST(CliReachOcp, TraceBothWritesTheSweepAndACrossCheck) {
   const std::string dir = out_dir("reach_ocp_both");
   const CliResult r = run_seahop(
       "reach --method ocp --trace both --points 12 --intervals 16 --limits accel --preset initial "
-      "--spring-limit off --compare-grid 9x9 --step-length off --probe off --out " + dir);
+      "--spring-limit off --compare-grid 9x9 --step-length off --probe off --mesh uniform --out " + dir);
   ASSERT_EQ(r.code, 0) << r.err;
   const auto j = nlohmann::json::parse(slurp(dir + "/boundary.json"));
   EXPECT_EQ(j["trace"], "rays");
@@ -81,6 +94,8 @@ TEST(CliReachOcp, BadInputExitsWithCode2) {
       {"reach --method ocp --compare-grid 41 --out " + dir, "--compare-grid"},
       {"reach --method ocp --refine maybe --out " + dir, "--refine"},
       {"reach --method ocp --trace spiral --out " + dir, "--trace"},
+      {"reach --method ocp --mesh fine --out " + dir, "--mesh"},
+      {"reach --method ocp --tol -1 --out " + dir, "--tol"},
   };
   for (const auto& [args, needle] : cases) {
     const CliResult r = run_seahop(args);
@@ -88,4 +103,25 @@ TEST(CliReachOcp, BadInputExitsWithCode2) {
     EXPECT_NE(r.err.find(needle), std::string::npos) << args << " -> " << r.err;
   }
   EXPECT_FALSE(std::filesystem::exists(dir + "/boundary.json"));
+}
+
+// --progress on: one updating line on stderr (stages, done/total, elapsed, ETA); stdout stays clean, and
+// with --json it carries exactly the JSON written to boundary.json. --progress off: no progress line.
+TEST(CliReachOcp, ProgressGoesToStderrAndStdoutStaysClean) {
+  const std::string dir = out_dir("reach_ocp_progress");
+  const std::string base =
+      "reach --method ocp --trace rays --points 3 --intervals 16 --mesh uniform --probe off --refine off "
+      "--step-length off --compare-grid 5x5 --threads 2 --out " + dir;
+  const CliResult on = run_seahop(base + " --progress on");
+  ASSERT_EQ(on.code, 0) << on.err;
+  EXPECT_TRUE(on.out.empty()) << on.out;
+  EXPECT_NE(on.err.find("boundary rays 3/3"), std::string::npos) << on.err;
+  EXPECT_NE(on.err.find("ETA"), std::string::npos);
+  EXPECT_NE(on.err.find('\r'), std::string::npos);  // rewritten in place
+  const CliResult off = run_seahop(base + " --progress off --json");
+  ASSERT_EQ(off.code, 0) << off.err;
+  EXPECT_EQ(off.err.find("ETA"), std::string::npos) << off.err;
+  const auto printed = nlohmann::json::parse(off.out);
+  EXPECT_EQ(printed, nlohmann::json::parse(slurp(dir + "/boundary.json")));
+  EXPECT_EQ(run_seahop(base + " --progress sometimes").code, 2);
 }

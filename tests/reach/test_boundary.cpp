@@ -83,6 +83,39 @@ TEST(BoundaryAccuracy, EveryVertexIsRefinedBelowTolAndResimulatesTo1e6) {
   EXPECT_GE(vertices, 7);
 }
 
+// Worker processes: the ray chains, the sag-ray batch, the probes and the sweep's chains run in 2 processes,
+// their results come back through pipes; the vertices are the same bit for bit as on 1 (in this process).
+TEST(BoundaryThreads, OneAndTwoWorkersGiveIdenticalVertices) {
+  const Params p = preset("initial");
+  BoundaryOptions o = coarse(ocp::ActuatorLimits::accel, false);
+  o.points = 12;  // 8 rays in two chains, then a batch of 4 sag rays
+  o.ocp.intervals = 16;
+  o.probe = true;
+  std::vector<BoundaryResult> rays, sweeps;
+  for (int threads : {1, 2}) {
+    o.threads = threads;
+    rays.push_back(trace_boundary(p, o));
+    sweeps.push_back(sweep_boundary(p, o, 4));
+  }
+  for (const auto* pair : {&rays, &sweeps}) {
+    const BoundaryResult &a = (*pair)[0], &b = (*pair)[1];
+    ASSERT_EQ(a.status, "ok");
+    ASSERT_EQ(a.vertices.size(), b.vertices.size());
+    EXPECT_GE(a.vertices.size(), 8u);
+    for (size_t i = 0; i < a.vertices.size(); ++i) {
+      EXPECT_EQ(a.vertices[i], b.vertices[i]) << a.trace << " vertex " << i;
+      EXPECT_EQ(a.ray_apex[i][0], b.ray_apex[i][0]);
+    }
+    ASSERT_EQ(a.solves.size(), b.solves.size());
+    for (size_t i = 0; i < a.solves.size(); ++i) {
+      EXPECT_EQ(a.solves[i].role, b.solves[i].role);
+      EXPECT_EQ(a.solves[i].iterations, b.solves[i].iterations);
+      EXPECT_EQ(a.solves[i].failed_attempts, b.solves[i].failed_attempts);
+    }
+    EXPECT_EQ(a.warnings, b.warnings);
+  }
+}
+
 // Vertical extent [lo, hi] of a polygon on the line xdot = c (edge crossings).
 std::pair<double, double> extent_at(const std::vector<Point2>& ring, double c) {
   double lo = INFINITY, hi = -INFINITY;

@@ -22,6 +22,7 @@
 #include <nlohmann/json_fwd.hpp>
 
 #include "seahop/models/params.h"
+#include "seahop/models/progress.h"
 #include "seahop/ocp/mesh_refinement.h"
 #include "seahop/ocp/stance_ocp.h"
 #include "seahop/reach/region.h"
@@ -55,6 +56,10 @@ struct BoundaryOptions {
   // Branch propagation after each refinement vertex: neighbours re-solved from its motion, at most this
   // many per side (each an extra solve).
   int propagate_steps = 8;
+  // Worker processes for the independent solves (extremes, ray chains, sag-ray batches, probes, the sweep's
+  // two chains and its probes); the vertices do not depend on it (docs/ocp.md, "Every core").
+  int threads = 1;
+  Progress progress;  // optional: stage, done, total
 };
 
 // What the targeted refinement did.

@@ -1,0 +1,51 @@
+#pragma once
+// Progress of long computations: the library reports through a callback and never prints by itself; the
+// CLI (and a Python module) supply the sink.
+//
+//   Progress progress = ...;             // empty: nobody listens
+//   report(progress, "rays", done, total);
+//
+// ProgressLine is the CLI's sink: one line on a terminal stream, rewritten in place ("\r"), with
+// done/total, the elapsed time and an ETA from the rate so far; a new stage starts a new line. Warnings go
+// through warn(), which clears the line first so that they are not garbled.
+#include <chrono>
+#include <functional>
+#include <ostream>
+#include <string>
+
+namespace seahop {
+
+// done of total work units of the named stage have finished (total may grow between calls).
+using Progress = std::function<void(const std::string& stage, long done, long total)>;
+
+inline void report(const Progress& p, const std::string& stage, long done, long total) {
+  if (p) p(stage, done, total);
+}
+
+class ProgressLine {
+ public:
+  // enabled false: every call is a no-op (warnings are still printed).
+  ProgressLine(std::ostream& os, bool enabled);
+  ~ProgressLine();
+  void update(const std::string& stage, long done, long total);
+  // A message on its own line (the progress line is cleared and redrawn after it).
+  void warn(const std::string& message);
+  // Ends the current line (a newline if something was drawn).
+  void finish();
+  Progress sink();  // a callback that updates this line (this object must outlive it)
+  bool enabled() const { return enabled_; }
+
+ private:
+  void draw();
+  std::ostream& os_;
+  bool enabled_;
+  bool drawn_ = false;
+  std::string stage_, line_;
+  long done_ = 0, total_ = 0;
+  std::chrono::steady_clock::time_point start_, stage_start_, last_draw_;
+};
+
+// "on" | "off" | "auto" (auto: on when `is_terminal`); throws InputError naming `option` otherwise.
+bool progress_enabled(const std::string& mode, bool is_terminal, const std::string& option = "--progress");
+
+}  // namespace seahop
