@@ -3,6 +3,9 @@
 // 64-point boundary with the nested-Jet Hessian instead of the chain-rule one, with glibc's default
 // allocator settings and with MUMPS' automatic ordering instead of QAMD; and accuracy per second of the OCP boundary against dense sampling of the family.
 // After the runs the ratios are printed, with the Ipopt iterations, and the accuracy table.
+#include <sys/resource.h>
+#include <sys/time.h>
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -14,6 +17,7 @@
 
 #include "seahop/models/params.h"
 #include "seahop/models/simulator.h"
+#include "seahop/ocp/mesh_refinement.h"
 #include "seahop/ocp/stance_ocp.h"
 #include "seahop/reach/boundary.h"
 #include "seahop/reach/families.h"
@@ -59,6 +63,8 @@ void boundary64(benchmark::State& state, HessianMode h, const std::string& name,
   BoundaryOptions o;
   o.points = 64;
   o.probe = false;
+  o.accuracy.mode = MeshMode::uniform;  // the fixed 32-interval mesh, no estimate: the solver comparisons
+  o.accuracy.estimate = false;
   o.ocp.solver.hessian = h;
   o.ocp.chain_rule_hessian = eval == HessianEval::chain_rule;
   o.ocp.solver.mumps_pivot_order = mumps_pivot_order;
@@ -147,6 +153,8 @@ const Region& reference_region() {
     BoundaryOptions o;
     o.points = 128;
     o.probe = false;
+    o.accuracy.mode = MeshMode::uniform;
+    o.accuracy.estimate = false;
     return trace_boundary(preset("initial"), o).region;
   }();
   return r;
@@ -179,6 +187,8 @@ void BM_Accuracy_OcpBoundary(benchmark::State& state) {
   BoundaryOptions o;
   o.points = static_cast<int>(state.range(0));
   o.probe = false;
+  o.accuracy.mode = MeshMode::uniform;
+  o.accuracy.estimate = false;
   Region r;
   const auto t0 = std::chrono::steady_clock::now();
   for (auto _ : state) r = trace_boundary(preset("initial"), o).region;
@@ -186,6 +196,51 @@ void BM_Accuracy_OcpBoundary(benchmark::State& state) {
   record_accuracy(state, "OCP boundary, " + std::to_string(o.points) + " rays", secs, r);
 }
 BENCHMARK(BM_Accuracy_OcpBoundary)->Arg(8)->Arg(16)->Arg(32)->Arg(64)->Unit(benchmark::kSecond)->Iterations(1);
+
+// The true boundary at a stated accuracy (64 rays, probes on, as `reach --method ocp --trace rays
+// --refine off`): the default adaptive mesh at tol 1e-5 on 1 and 2 worker processes, the uniform mesh that
+// reaches the same accuracy (256 intervals, its estimate below 1e-5), and the fixed 32-interval mesh of
+// earlier versions (no estimate). CPU time includes the workers' (the machine may be shared).
+double cpu_seconds() {
+  double t = 0;
+  for (int who : {RUSAGE_SELF, RUSAGE_CHILDREN}) {
+    rusage u{};
+    getrusage(who, &u);
+    t += u.ru_utime.tv_sec + u.ru_stime.tv_sec + 1e-6 * (u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+  }
+  return t;
+}
+std::map<std::string, std::pair<double, double>> g_true;  // name -> (cpu s, max error estimate)
+void true_boundary(benchmark::State& state, MeshMode mode, int intervals, bool estimate, int threads,
+                   const std::string& name) {
+  BoundaryOptions o;
+  o.points = 64;
+  o.accuracy.mode = mode;
+  o.accuracy.estimate = estimate;
+  o.ocp.intervals = intervals;
+  o.threads = threads;
+  double n = 0, iters = 0, err = 0;
+  const auto t0 = std::chrono::steady_clock::now();
+  const double c0 = cpu_seconds();
+  for (auto _ : state) {
+    const BoundaryResult b = trace_boundary(preset("initial"), o);
+    iters += b.iterations;
+    err = b.accuracy.max_error_estimate;
+    ++n;
+  }
+  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  state.counters["max_error_estimate"] = err;
+  g_results[name] = {secs / n, iters / n, 0};
+  g_true[name] = {(cpu_seconds() - c0) / n, err};
+}
+void BM_TrueBoundary_Adaptive1(benchmark::State& st) { true_boundary(st, MeshMode::adaptive, 32, true, 1, "adaptive_1"); }
+void BM_TrueBoundary_Adaptive2(benchmark::State& st) { true_boundary(st, MeshMode::adaptive, 32, true, 2, "adaptive_2"); }
+void BM_TrueBoundary_Uniform256(benchmark::State& st) { true_boundary(st, MeshMode::uniform, 256, true, 2, "uniform_256"); }
+void BM_TrueBoundary_Uniform32(benchmark::State& st) { true_boundary(st, MeshMode::uniform, 32, false, 1, "uniform_32"); }
+BENCHMARK(BM_TrueBoundary_Adaptive1)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK(BM_TrueBoundary_Adaptive2)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK(BM_TrueBoundary_Uniform256)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK(BM_TrueBoundary_Uniform32)->Unit(benchmark::kSecond)->Iterations(1);
 
 void print_ratio(const char* what, const std::string& a, const std::string& b) {
   if (!g_results.count(a) || !g_results.count(b)) return;
@@ -209,6 +264,14 @@ int main(int argc, char** argv) {
   print_ratio("64-point boundary: default / retained heap", "boundary_default_allocator", "boundary_exact");
   print_ratio("64-point boundary: automatic / QAMD ordering", "boundary_auto_ordering", "boundary_exact");
   print_ratio("64-point boundary (exact) / 41x41 accel family", "boundary_exact", "family_41");
+  std::printf("\nTrue boundary, 64 rays with probes (wall s, CPU s incl. workers, max error estimate):\n");
+  for (const char* k : {"adaptive_1", "adaptive_2", "uniform_256", "uniform_32"})
+    if (g_true.count(k))
+      std::printf("  %-12s wall %8.2f  cpu %8.2f  max_error_estimate %.3g\n", k, g_results[k].seconds, g_true[k].first,
+                  g_true[k].second);
+  print_ratio("adaptive tol 1e-5: 1 / 2 workers", "adaptive_1", "adaptive_2");
+  print_ratio("uniform 256 (same accuracy, 2 workers) / adaptive (2)", "uniform_256", "adaptive_2");
+  print_ratio("adaptive (2 workers) / uniform 32 (fixed, 1)", "adaptive_2", "uniform_32");
   std::printf("\nAccuracy per second (reference: the 128-ray OCP boundary, area %.6f):\n", reference_region().area());
   std::printf("%-34s %10s %12s %11s\n", "method", "time [s]", "Hausdorff", "area ratio");
   for (const Accuracy& a : g_accuracy)
