@@ -20,6 +20,8 @@ int main(int argc, char** argv) {
   o.points = 16;      // a coarse boundary: a few seconds
   o.ocp.intervals = 24;
   o.probe = false;
+  o.accuracy.tol = 1e-4;  // every vertex refined until its estimated error is below 0.1 mm, mm/s
+  o.threads = 2;          // worker processes (the vertices do not depend on it)
   const BoundaryResult b = trace_boundary(p, o);
   if (b.status != "ok") {
     std::cerr << "boundary: " << b.status << "\n";
