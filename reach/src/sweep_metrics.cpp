@@ -253,6 +253,11 @@ class OcpAreaMetric : public MetricBase {
     trace_ = o.choice("trace", "both", {"rays", "sweep", "both"});
     o_.points = o.integer("points", 64, 3, 4096);
     o_.ocp.intervals = o.integer("intervals", 32, 4, 1000);
+    o_.accuracy.tol = o.number("tol", 1e-5);
+    if (!(o_.accuracy.tol > 0 && o_.accuracy.tol < 1))
+      throw InputError(o.where("tol") + ": expected a number in (0, 1) [m, m/s]");
+    const std::string mesh = o.choice("mesh", "adaptive", {"adaptive", "uniform"});
+    o_.accuracy.mode = ocp::parse_mesh_mode(mesh, o.where("mesh"));
     const std::string scheme = o.choice("scheme", "hermite-simpson", {"hermite-simpson", "trapezoid"});
     o_.ocp.scheme = ocp::parse_scheme(scheme, o.where("scheme"));
     const std::string hessian = o.choice("hessian", "exact", {"exact", "lbfgs"});
@@ -265,7 +270,8 @@ class OcpAreaMetric : public MetricBase {
     columns_ = {name_ + ".area"};
     if (trace_ == "both") columns_.push_back(name_ + ".area_sweep");
     options_ = {{"limits", limits}, {"spring_limit", o_.ocp.spring_limit ? "on" : "off"}, {"trace", trace_},
-                {"points", o_.points}, {"intervals", o_.ocp.intervals}, {"scheme", scheme}, {"hessian", hessian},
+                {"points", o_.points}, {"intervals", o_.ocp.intervals}, {"tol", o_.accuracy.tol}, {"mesh", mesh},
+                {"scheme", scheme}, {"hessian", hessian},
                 {"probe", o_.probe ? "on" : "off"}, {"compare_grid", {grid_.n_t0, grid_.n_A}},
                 {"refine", refine_ ? "on" : "off"}, {"refine_budget", o_.refine_budget}};
   }
