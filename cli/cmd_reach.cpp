@@ -204,7 +204,7 @@ void add_reach_command(CLI::App& app) {
     for (const auto& [method, options] : *owned)
       if (method != args->method)
         for (const CLI::Option* o : options)
-          if (o->count() > 0)
+          if (o->count() > 0 && o->get_name() != "--threads")  // --threads: sample and ocp both use it
             throw InputError(o->get_name() + " belongs to --method " + method + "; it has no effect with --method " +
                              args->method + " (leave it out, or run --method " + method + ")");
     for (const auto& m : reach_methods())
