@@ -6,11 +6,17 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <thread>
+
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
 
 #include "common.h"
 #include "option_checks.h"
 #include "seahop/models/errors.h"
 #include "seahop/models/io.h"
+#include "seahop/models/progress.h"
 #include "seahop/reach/boundary.h"
 #include "seahop/reach/boundary_compare.h"
 #include "seahop/reach/families.h"
@@ -32,8 +38,20 @@ struct OcpArgs {
   std::string refine = "on";
   int refine_budget = 64;
   std::string trajectory_dir;
+  double tol = 1e-5;
+  std::string mesh = "adaptive";
+  std::string progress = "auto";
 };
 thread_local OcpArgs g_ocp;  // per thread and reset per app: the Python module runs commands in threads
+thread_local CLI::App* g_reach_cmd = nullptr;  // to read the shared --threads option of `reach`
+
+// `reach --threads` (added by the sampled method; read here whichever registered first): worker processes.
+int ocp_threads() {
+  const CLI::Option* opt = g_reach_cmd ? g_reach_cmd->get_option_no_throw("--threads") : nullptr;
+  const int n = opt && opt->count() > 0 ? opt->as<int>() : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  if (n < 1 || n > 256) throw InputError("--threads: expected 1..256");
+  return n;
+}
 
 // The optimal motion of each vertex at the mesh knots (boundary.json) and each vertex's stance as CSV
 // (--trajectory DIR); angles in degrees (docs/model.md §7).
@@ -114,6 +132,10 @@ std::vector<MotionClass> admissible_families(ocp::ActuatorLimits l) {
 
 void add_reach_ocp_options(CLI::App* cmd) {
   g_ocp = OcpArgs{};
+  g_reach_cmd = cmd;
+  cmd->add_option("--progress", g_ocp.progress,
+                  "[ocp] progress line on stderr: on|off|auto (auto: on when stderr is a terminal)")
+      ->capture_default_str();
   cmd->add_option("--limits", g_ocp.limits, "[ocp] limit set on L_a(t): accel|ramp|unit")->capture_default_str();
   cmd->add_option("--trace", g_ocp.trace,
                   "[ocp] rays (ray shooting from an interior point), sweep (min and max apex height per apex "
@@ -123,7 +145,17 @@ void add_reach_ocp_options(CLI::App* cmd) {
   cmd->add_option("--points", g_ocp.points, "[ocp] boundary rays (plus the 4 extremes)")->capture_default_str();
   cmd->add_option("--trajectory", g_ocp.trajectory_dir, "[ocp] also write each vertex's optimal stance as "
                                                         "DIR/vertex_NNN.csv");
-  cmd->add_option("--intervals", g_ocp.intervals, "[ocp] collocation intervals")->capture_default_str();
+  cmd->add_option("--intervals", g_ocp.intervals,
+                  "[ocp] collocation intervals (the fixed mesh with --mesh uniform, the starting mesh otherwise)")
+      ->capture_default_str();
+  cmd->add_option("--tol", g_ocp.tol,
+                  "[ocp] accuracy [m, m/s]: the mesh is refined until every vertex's estimated discretisation "
+                  "error is below it")
+      ->capture_default_str();
+  cmd->add_option("--mesh", g_ocp.mesh,
+                  "[ocp] adaptive (refine the intervals holding a switch of the motion until --tol) or uniform "
+                  "(the fixed mesh of --intervals, its error estimated)")
+      ->capture_default_str();
   cmd->add_option("--scheme", g_ocp.scheme, "[ocp] hermite-simpson|trapezoid")->capture_default_str();
   cmd->add_option("--hessian", g_ocp.hessian, "[ocp] exact|lbfgs")->capture_default_str();
   cmd->add_option("--probe", g_ocp.probe, "[ocp] star-shapedness probe per ray: on|off")->capture_default_str();
@@ -151,6 +183,9 @@ void run_reach_ocp(const ReachArgs& a) {
   if (g_ocp.intervals < 4 || g_ocp.intervals > 1000) throw InputError("--intervals: expected 4..1000");
   o.points = g_ocp.points;
   o.ocp.intervals = g_ocp.intervals;
+  if (!(g_ocp.tol > 0) || !(g_ocp.tol < 1)) throw InputError("--tol: expected a number in (0, 1) [m, m/s]");
+  o.accuracy.tol = g_ocp.tol;
+  o.accuracy.mode = ocp::parse_mesh_mode(g_ocp.mesh, "--mesh");
   o.ocp.scheme = ocp::parse_scheme(g_ocp.scheme, "--scheme");
   if (g_ocp.hessian != "exact" && g_ocp.hessian != "lbfgs")
     throw InputError("--hessian '" + g_ocp.hessian + "': expected exact or lbfgs");
@@ -162,6 +197,9 @@ void run_reach_ocp(const ReachArgs& a) {
   const bool refine = parse_on_off(g_ocp.refine, "--refine");
   if (g_ocp.refine_budget < 0 || g_ocp.refine_budget > 100000) throw InputError("--refine-budget: expected 0..100000");
   FamilyGrid grid = parse_compare_grid(g_ocp.compare_grid);
+  o.threads = ocp_threads();
+  ProgressLine line(std::cerr, progress_enabled(g_ocp.progress, isatty(STDERR_FILENO) != 0, "--progress"));
+  o.progress = line.sink();
   check_output_dir(a.out);
 
   // The sampled families with the same (or stricter) limits, from the same apex and touchdown angle: their
@@ -210,7 +248,8 @@ void run_reach_ocp(const ReachArgs& a) {
   j["spring_limit"] = o.ocp.spring_limit ? "on" : "off";
   j["alpha_td_deg"] = o.alpha_td * 180 / M_PI;
   j["apex_in"] = {{"xdot", o.xdot}, {"y", o.y}};
-  j["options"] = {{"trace", g_ocp.trace}, {"points", o.points}, {"intervals", o.ocp.intervals}, {"scheme", ocp::to_string(o.ocp.scheme)},
+  j["options"] = {{"trace", g_ocp.trace}, {"points", o.points}, {"intervals", o.ocp.intervals},
+                  {"tol", o.accuracy.tol}, {"mesh", ocp::to_string(o.accuracy.mode)}, {"threads", o.threads}, {"scheme", ocp::to_string(o.ocp.scheme)},
                   {"hessian", g_ocp.hessian}, {"probe", o.probe}, {"compare_grid", {grid.n_t0, grid.n_A}},
                   {"refine", refine}, {"refine_budget", o.refine_budget}};
 
@@ -248,6 +287,12 @@ void run_reach_ocp(const ReachArgs& a) {
     j["boundary"].erase("vertex_motions");
     if (j.contains("sweep")) j["sweep"].erase("solves");
   }
+  line.finish();
+  // Warnings and a status other than ok on stderr too (the JSON keeps them all).
+  for (const std::string& w : b.warnings) std::cerr << "warning: " << w << "\n";
+  if (g_ocp.trace == "both")
+    for (const std::string& w : sweep.warnings) std::cerr << "warning (sweep): " << w << "\n";
+  if (b.status != "ok") std::cerr << "status: " << b.status << "\n";
   write_text_file(a.out, "boundary.svg", plot.render(820, 620));
   write_json_result(j, a.out, "boundary.json", a.json);
   if (!a.json)

@@ -11,6 +11,7 @@
 
 #include "seahop/models/io.h"
 #include "seahop/models/simulator.h"
+#include "boundary_parallel.h"
 #include "boundary_solve.h"
 
 namespace seahop {
@@ -23,18 +24,6 @@ using ocp::StanceTrajectory;
 
 namespace {
 
-// The ray from c at angle th in the scaled plane: on the ray, beyond c, as far as possible.
-ApexGoal ray_goal(Point2 c, std::array<double, 2> s, double th) {
-  const double ct = std::cos(th), st = std::sin(th);
-  ApexGoal g;
-  g.rows.push_back({{0, -st / s[0], ct / s[1]}, -st * c.first / s[0] + ct * c.second / s[1],
-                    -st * c.first / s[0] + ct * c.second / s[1]});
-  const double along0 = ct * c.first / s[0] + st * c.second / s[1];
-  g.rows.push_back({{0, ct / s[0], st / s[1]}, along0, ocp::kInf});
-  g.minimise = {0, -ct / s[0], -st / s[1]};
-  return g;
-}
-
 double scaled_angle(Point2 c, std::array<double, 2> s, double xdot, double y) {
   return std::atan2((y - c.second) / s[1], (xdot - c.first) / s[0]);
 }
@@ -43,6 +32,10 @@ double scaled_angle(Point2 c, std::array<double, 2> s, double xdot, double y) {
 // the angles it makes with the tangents at b and c (estimated by the secants a-c and b-d), over 8. Exact to
 // leading order for a circular arc, and it vanishes as the chord shrinks, so bisection converges.
 constexpr double kChordShare = 0.05;
+// Parallel work units of the base trace: uniform rays in warm-started chains of kChain, sag rays kBatch at a
+// time. Fixed numbers, so that the vertices do not depend on the thread count.
+constexpr int kChain = 4;
+constexpr int kBatch = 4;
 
 double sag_estimate(const std::array<double, 3>& a, const std::array<double, 3>& b, const std::array<double, 3>& c,
                     const std::array<double, 3>& d) {
@@ -58,6 +51,17 @@ double sag_estimate(const std::array<double, 3>& a, const std::array<double, 3>&
 }
 
 }  // namespace
+
+ApexGoal ray_goal(Point2 c, std::array<double, 2> s, double th) {
+  const double ct = std::cos(th), st = std::sin(th);
+  ApexGoal g;
+  g.rows.push_back({{0, -st / s[0], ct / s[1]}, -st * c.first / s[0] + ct * c.second / s[1],
+                    -st * c.first / s[0] + ct * c.second / s[1]});
+  const double along0 = ct * c.first / s[0] + st * c.second / s[1];
+  g.rows.push_back({{0, ct / s[0], st / s[1]}, along0, ocp::kInf});
+  g.minimise = {0, -ct / s[0], -st / s[1]};
+  return g;
+}
 
 BoundaryResult trace_boundary(const Params& p, const BoundaryOptions& o) {
   const auto t_start = std::chrono::steady_clock::now();
@@ -115,20 +119,19 @@ BoundaryResult trace_boundary(const Params& p, const BoundaryOptions& o) {
     double angle;  // in [th0, th0 + 2 pi)
     std::array<double, 3> apex;
     StanceTrajectory motion;
+    double error;  // estimated discretisation error (NaN: none)
   };
+  const Accuracy vertex_accuracy{&o.accuracy, ocp::ErrorMeasure::apex_distance};
+  const bool adaptive = o.accuracy.mode == ocp::MeshMode::adaptive;
   std::vector<Vertex> found;
   int ray_index = 0;
-  // One ray; warm-started from `near` (a neighbouring vertex's motion), then the other guesses.
-  // With a target (refinement), a vertex that stops short of the target by more than refine_tol is a local
-  // optimum strictly dominated along its ray by a reachable apex: it is reported, not inserted.
-  bool last_short = false;
-  Region current;  // the polygon before a refinement ray
-  auto shoot = [&](double th, const std::vector<const StanceTrajectory*>& near,
-                   const Point2* target = nullptr) -> bool {
-    last_short = false;
+  // The solve of one ray, warm-started from `near` (neighbouring vertices' motions), then the other guesses.
+  // It depends only on its arguments and the fixed start of the trace (extremes, centre), so that a batch of
+  // rays can run in worker processes in any order (boundary_parallel.h).
+  auto solve_ray = [&](double th, const std::vector<StanceTrajectory>& near) -> Attempted {
     std::vector<Guess> guesses;
-    for (const StanceTrajectory* n : near)
-      if (n && !n->empty()) guesses.push_back({"neighbour", *n, true});
+    for (const StanceTrajectory& n : near)
+      if (!n.empty()) guesses.push_back({"neighbour", n, true});
     const Attempted* nearest = nullptr;
     double best = INFINITY;
     for (const Attempted* e : good) {
@@ -139,12 +142,54 @@ BoundaryResult trace_boundary(const Params& p, const BoundaryOptions& o) {
     guesses.push_back({"extreme " + std::to_string(nearest->record.index), nearest->solution.trajectory});
     guesses.push_back(passive);
     guesses.insert(guesses.end(), family.begin(), family.end());
+    return solve_with_retries(ocp, ray_goal(r.center, r.scale, th), guesses, o.max_attempts, vertex_accuracy);
+  };
+  // Star-shapedness probe of a vertex: the middle of the segment centre -> vertex must be reachable too.
+  struct Probe {
+    int index;
+    double angle;
+    std::array<double, 3> apex;
+    StanceTrajectory motion;
+  };
+  auto solve_probe = [&](const Probe& q) {
+    const double px = cx + 0.5 * (q.apex[1] - cx), py = cy + 0.5 * (q.apex[2] - cy);
+    Attempted pr = solve_with_retries(ocp, point_goal(px, py), {{"ray solution", q.motion, true}, passive}, 2);
+    pr.record.role = "probe";
+    pr.record.index = q.index;
+    pr.record.angle = q.angle;
+    return pr;
+  };
+  auto account_probe = [&](const Attempted& pr) {
+    account(r, pr.record);
+    if (!pr.record.ok)
+      r.warnings.push_back("not star-shaped: ray " + std::to_string(pr.record.index) + " leaves the region between "
+                           "the centre and its boundary point (probe at half radius: " + pr.record.status + ")");
+  };
+  std::vector<Probe> pending_probes;  // of the base rays, solved as one batch after them
+  bool defer_probes = true;
+  // One ray (solved here, or `presolved` in a batch), accounted and inserted.
+  // With a target (refinement), a vertex that stops short of the target by more than refine_tol is a local
+  // optimum strictly dominated along its ray by a reachable apex: it is reported, not inserted.
+  bool last_short = false;
+  Region current;  // the polygon before a refinement ray
+  auto shoot = [&](double th, const std::vector<const StanceTrajectory*>& near, const Point2* target = nullptr,
+                   Attempted* presolved = nullptr) -> bool {
+    last_short = false;
     const int i = ray_index++;
-    Attempted a = solve_with_retries(ocp, ray_goal(r.center, r.scale, th), guesses, o.max_attempts);
+    Attempted a;
+    if (presolved) {
+      a = std::move(*presolved);
+    } else {
+      std::vector<StanceTrajectory> motions;
+      for (const StanceTrajectory* n : near)
+        if (n) motions.push_back(*n);
+      a = solve_ray(th, motions);
+    }
     a.record.role = target ? "refine" : "ray";
     a.record.index = i;
     a.record.angle = th;
     account(r, a.record);
+    note_unestimated(r, a.record);
     if (!a.record.ok) {
       ++r.failed_rays;
       r.warnings.push_back(std::string(target ? "refinement ray " : "ray ") + std::to_string(i) + " failed after " +
@@ -156,10 +201,12 @@ BoundaryResult trace_boundary(const Params& p, const BoundaryOptions& o) {
       // cannot switch inside an interval; the rate and travel bounds are conservative Bernstein bounds), so a
       // ray through a reachable target can stop short of it. Then the ray is re-solved on finer meshes
       // (2x, 4x intervals), warm-started from the coarser solution; the farthest verified vertex is kept.
+      // (An adaptive mesh is already refined to tol: then the ray is reported short as it stands.)
       auto shortfall = [&](const std::array<double, 3>& apex) {
         return std::hypot(target->first - cx, target->second - cy) - std::hypot(apex[1] - cx, apex[2] - cy);
       };
       for (int factor : {2, 4}) {
+        if (adaptive) break;
         if (shortfall(a.solution.apex) <= o.refine_tol) break;
         ocp::StanceOcpOptions fo = o.ocp;
         fo.intervals = o.ocp.intervals * factor;
@@ -168,7 +215,7 @@ BoundaryResult trace_boundary(const Params& p, const BoundaryOptions& o) {
             fine, ray_goal(r.center, r.scale, th),
             {{"coarser mesh solution", a.solution.trajectory, true},
              {"passive", fine.passive_guess()}},
-            2);
+            2, vertex_accuracy);
         f.record.role = "refine";
         f.record.index = i;
         f.record.angle = th;
@@ -189,44 +236,67 @@ BoundaryResult trace_boundary(const Params& p, const BoundaryOptions& o) {
         if (!extends) return false;
       }
     }
-    // 4. Star-shapedness probe: the middle of the segment centre -> vertex must be reachable too.
+    // 4. Star-shapedness probe (a batch for the base rays, here for refinement rays).
     if (o.probe) {
-      const double px = cx + 0.5 * (a.solution.apex[1] - cx), py = cy + 0.5 * (a.solution.apex[2] - cy);
-      Attempted pr = solve_with_retries(ocp, point_goal(px, py),
-                                        {{"ray solution", a.solution.trajectory, true}, passive}, 2);
-      pr.record.role = "probe";
-      pr.record.index = i;
-      pr.record.angle = th;
-      account(r, pr.record);
-      if (!pr.record.ok)
-        r.warnings.push_back("not star-shaped: ray " + std::to_string(i) + " leaves the region between the centre "
-                             "and its boundary point (probe at half radius: " + pr.record.status + ")");
+      Probe q{i, th, a.solution.apex, a.solution.trajectory};
+      if (defer_probes)
+        pending_probes.push_back(std::move(q));
+      else
+        account_probe(solve_probe(q));
     }
-    found.push_back({th, a.solution.apex, std::move(a.solution.trajectory)});
+    found.push_back({th, a.solution.apex, std::move(a.solution.trajectory), a.record.error_estimate});
     return true;
   };
   auto by_angle = [&] {
     std::stable_sort(found.begin(), found.end(), [](const Vertex& a, const Vertex& b) { return a.angle < b.angle; });
   };
 
-  // Half the rays uniformly in angle, each warm-started from the previous one ...
+  // Half the rays uniformly in angle, in chains of kChain, each ray warm-started from the previous one of
+  // its chain (the first chain from the max-speed extreme, the others from their nearest extreme). The
+  // chains are independent, so they run in parallel; their length does not depend on the thread count.
   const int P0 = std::min(P, std::max(8, P / 2));
-  for (int i = 0; i < P0; ++i)
-    shoot(th0 + 2.0 * M_PI * i / P0, {found.empty() ? &first->solution.trajectory : &found.back().motion});
+  const int chains = (P0 + kChain - 1) / kChain;
+  long rays_done = 0;
+  auto ray_progress = [&](long add) {
+    rays_done += add;
+    report(o.progress, "boundary rays", rays_done, P);
+  };
+  auto chain = [&](int c) {
+    Results out;
+    StanceTrajectory prev = c == 0 ? first->solution.trajectory : StanceTrajectory{};
+    for (int i = c * kChain; i < std::min(P0, (c + 1) * kChain); ++i) {
+      Attempted a = solve_ray(th0 + 2.0 * M_PI * i / P0, prev.empty() ? std::vector<StanceTrajectory>{}
+                                                                      : std::vector<StanceTrajectory>{prev});
+      if (a.record.ok) prev = a.solution.trajectory;
+      out.push_back(std::move(a));
+    }
+    return out;
+  };
+  std::vector<Results> base = run_batch(chains, o.threads, chain, [&](int, int) { ray_progress(0); });
+  for (int c = 0, i = 0; c < chains; ++c)
+    for (Attempted& a : base[c]) {
+      shoot(th0 + 2.0 * M_PI * i++ / P0, {}, nullptr, &a);
+      ray_progress(1);
+    }
+  base.clear();
   // ... plus the four extremes, which are boundary points too (the region is pointed at its extreme heights,
   // where uniform rays would cut the tip off) ...
   for (const Attempted* e : good) {
     double th = scaled_angle(r.center, r.scale, e->solution.apex[1], e->solution.apex[2]);
     th = th0 + std::fmod(std::fmod(th - th0, 2.0 * M_PI) + 2.0 * M_PI, 2.0 * M_PI);
-    found.push_back({th, e->solution.apex, e->solution.trajectory});
+    found.push_back({th, e->solution.apex, e->solution.trajectory, e->record.error_estimate});
   }
   by_angle();
-  // ... and the other half where the polygon is least accurate: the gap with the largest estimated sag.
+  // ... and the other half where the polygon is least accurate: the gaps with the largest estimated sag,
+  // kBatch at a time (solved in parallel, each warm-started from the two vertices bracketing it).
   std::vector<double> exhausted;  // mid-angles whose ray failed: not tried twice
-  for (int extra = P0; extra < P && found.size() >= 3; ++extra) {
+  for (int extra = P0; extra < P && found.size() >= 3;) {
     const size_t n = found.size();
-    double worst = -1, th_mid = 0;
-    size_t gap = 0;
+    struct Gap {
+      double sag, mid;
+      size_t at;
+    };
+    std::vector<Gap> gaps;
     for (size_t i = 0; i < n; ++i) {
       const Vertex &a = found[(i + n - 1) % n], &b = found[i], &c = found[(i + 1) % n], &d = found[(i + 2) % n];
       // The sag estimate misses bulges that the neighbours do not show; a small share of the chord length
@@ -237,15 +307,31 @@ BoundaryResult trace_boundary(const Params& p, const BoundaryOptions& o) {
       const double mid = 0.5 * (b.angle + hi);
       bool tried = false;
       for (double e : exhausted) tried = tried || std::abs(e - mid) < 1e-12;
-      if (!tried && sag > worst) worst = sag, th_mid = mid, gap = i;
+      if (!tried) gaps.push_back({sag, mid, i});
     }
-    if (worst < 0) break;
-    const Vertex& b = found[gap];
-    const Vertex& c = found[(gap + 1) % n];
-    const StanceTrajectory mb = b.motion, mc = c.motion;
-    const double th = th_mid >= th0 + 2.0 * M_PI ? th_mid - 2.0 * M_PI : th_mid;
-    if (!shoot(th, {&mb, &mc})) exhausted.push_back(th_mid);
+    if (gaps.empty()) break;
+    std::stable_sort(gaps.begin(), gaps.end(), [](const Gap& a, const Gap& b) { return a.sag > b.sag; });
+    gaps.resize(std::min<size_t>({gaps.size(), static_cast<size_t>(kBatch), static_cast<size_t>(P - extra)}));
+    auto angle_of = [&](const Gap& g) { return g.mid >= th0 + 2.0 * M_PI ? g.mid - 2.0 * M_PI : g.mid; };
+    std::vector<Results> solved = run_batch(static_cast<int>(gaps.size()), o.threads, [&](int k) {
+      const Gap& g = gaps[k];
+      return Results{solve_ray(angle_of(g), {found[g.at].motion, found[(g.at + 1) % n].motion})};
+    });
+    for (size_t k = 0; k < gaps.size(); ++k) {
+      if (!shoot(angle_of(gaps[k]), {}, nullptr, &solved[k][0])) exhausted.push_back(gaps[k].mid);
+      ray_progress(1);
+      ++extra;
+    }
     by_angle();
+  }
+  // The base rays' probes, one batch.
+  {
+    std::vector<Results> probes = run_batch(static_cast<int>(pending_probes.size()), o.threads,
+                                            [&](int k) { return Results{solve_probe(pending_probes[k])}; },
+                                            [&](int done, int total) { report(o.progress, "probes", done, total); });
+    for (Results& pr : probes) account_probe(pr[0]);
+    pending_probes.clear();
+    defer_probes = false;
   }
 
   // 5. Targeted refinement: a ray through every reachable target that the polygon leaves outside.
@@ -289,13 +375,16 @@ BoundaryResult trace_boundary(const Params& p, const BoundaryOptions& o) {
       for (int step = 0; step < o.propagate_steps && step + 2 < static_cast<int>(n); ++step) {
         const size_t j = (from + n + dir) % n;
         Attempted a = solve_with_retries(ocp, ray_goal(r.center, r.scale, found[j].angle),
-                                         {{"propagated neighbour", found[from].motion, true}}, 1);
+                                         {{"propagated neighbour", found[from].motion, true}}, 1,
+                                         vertex_accuracy);
         a.record.role = "propagate";
         a.record.index = static_cast<int>(j);
         a.record.angle = found[j].angle;
         account(r, a.record);
         if (!a.record.ok || radius(a.solution.apex) <= radius(found[j].apex) + 1e-6) break;
+        note_unestimated(r, a.record);
         found[j].apex = a.solution.apex;
+        found[j].error = a.record.error_estimate;
         found[j].motion = std::move(a.solution.trajectory);
         ++r.refinement.propagated;
         from = j;
@@ -365,11 +454,13 @@ BoundaryResult trace_boundary(const Params& p, const BoundaryOptions& o) {
   // 6. The polygon, in angle order.
   std::vector<std::array<double, 3>> apexes;
   std::vector<StanceTrajectory> motions;
+  std::vector<double> errors;
   for (Vertex& v : found) {
     apexes.push_back(v.apex);
     motions.push_back(std::move(v.motion));
+    errors.push_back(v.error);
   }
-  set_polygon(r, apexes, std::move(motions),
+  set_polygon(r, apexes, std::move(motions), errors,
               "the region is not star-shaped from the centre, or a ray found a local optimum");
   r.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
   return r;
@@ -437,6 +528,10 @@ nlohmann::json to_json(const BoundarySolve& s) {
   j["apex_error"] = finite_or_null(s.apex_error);
   j["limit_violation"] = finite_or_null(s.limit_violation);
   j["constraint_violation"] = finite_or_null(s.constraint_violation);
+  j["error_estimate"] = finite_or_null(s.error_estimate);
+  j["intervals"] = s.intervals;
+  j["mesh_refinements"] = s.refinements;
+  j["refine_solves"] = s.refine_solves;
   return j;
 }
 
@@ -446,11 +541,21 @@ nlohmann::json to_json(const BoundaryResult& r) {
   j["status"] = r.status;
   nlohmann::json verts = nlohmann::json::array();
   for (const auto& [x, y] : r.vertices) verts.push_back({finite_or_null(x), finite_or_null(y)});
-  j["boundary"] = {{"vertices", verts}, {"area", finite_or_null(r.area)},
+  nlohmann::json errs = nlohmann::json::array();
+  for (double e : r.vertex_error) errs.push_back(finite_or_null(e));
+  j["boundary"] = {{"vertices", verts}, {"error_estimate", errs}, {"area", finite_or_null(r.area)},
                    {"polygon_status", to_string(r.region.status())},
                    {"vertex_order", r.trace == "sweep" ? "xdot_mps, y_m: min-speed extreme, highest apexes by rising "
                                                          "speed, max-speed extreme, lowest by falling speed"
                                                        : "xdot_mps, y_m by ray angle"}};
+  const BoundaryAccuracy& acc = r.accuracy;
+  j["accuracy"] = {{"tol", acc.tol},
+                   {"max_error_estimate", finite_or_null(acc.max_error_estimate)},
+                   {"method", acc.method},
+                   {"estimated", acc.estimated},
+                   {"intervals_min", r.vertices.empty() ? 0 : acc.intervals_min},
+                   {"intervals_max", acc.intervals_max},
+                   {"refinements", acc.refinements}};
   j["center"] = {{"xdot", finite_or_null(r.center.first)}, {"y", finite_or_null(r.center.second)}};
   j["scale"] = {{"xdot", r.scale[0]}, {"y", r.scale[1]}};
   nlohmann::json solves = nlohmann::json::array();
