@@ -64,10 +64,17 @@ std::string strip_utf8_bom(const std::string& text) {
   return text.rfind("\xEF\xBB\xBF", 0) == 0 ? text.substr(3) : text;
 }
 
-std::vector<YamlEntry> read_yaml_mapping(const std::string& path, const std::string& what) {
+namespace {
+// fit.json and the other results are JSON: say which file chains instead of failing on their first non-number.
+void reject_json_result(const std::string& path, const std::string& what) {
   if (path.size() >= 5 && path.compare(path.size() - 5, 5, ".json") == 0)
     throw InputError(printable(path, 200) + ": a JSON result is not a parameter file: --config expects YAML of " +
                      what + " (after `seahop sysid fit`, pass DIR/fitted.yaml, written next to fit.json)");
+}
+}  // namespace
+
+std::vector<YamlEntry> read_yaml_mapping(const std::string& path, const std::string& what) {
+  reject_json_result(path, what);
   return parse_yaml_mapping(read_input_file(path, "YAML file"), path, what);
 }
 
@@ -96,6 +103,7 @@ void apply_yaml_entry(const YamlEntry& e, const std::function<void()>& apply) {
 }
 
 Params load_config(const std::string& path, const Params& base) {
+  reject_json_result(path, "parameter keys to numbers");
   return parse_config(read_input_file(path, "YAML file"), path, base);
 }
 

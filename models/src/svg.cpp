@@ -246,16 +246,27 @@ std::pair<double, double> SvgPlot::data_x_range() const {
   return {lo, hi};
 }
 
+namespace {
+// Clip-path ids are unique within one SVG document and the same for the same figure, however many figures
+// this thread drew before (the Python module draws many in one process): numbered from 1 per document.
+thread_local int t_clip_counter = 0;
+thread_local bool t_in_document = false;
+}  // namespace
+
 std::string SvgPlot::render(double width, double height) const {
+  const int base = t_in_document ? t_clip_counter : 0;
   // Where the legend or caption would hide data, make room above the data for them (at most twice).
   double covered = 0;
+  t_clip_counter = base;
   std::string svg = render_with(width, height, 0.0, &covered);
   for (double headroom : {0.25, 0.6}) {
     if (covered == 0) break;
     double c = 0;
+    t_clip_counter = base;
     std::string more = render_with(width, height, headroom, &c);
     if (c < covered) svg = std::move(more), covered = c;
   }
+  t_clip_counter = base + 1;
   return svg;
 }
 
@@ -329,8 +340,7 @@ std::string SvgPlot::render_with(double width, double height, double headroom, d
     << esc(y_label_) << "</text>\n";
 
   // Data, clipped to the frame. Pixel positions of everything drawn are kept for the legend placement.
-  static int clip_counter = 0;
-  const std::string clip = "frame" + std::to_string(++clip_counter);
+  const std::string clip = "frame" + std::to_string(++t_clip_counter);
   o << "<clipPath id=\"" << clip << "\"><rect x=\"" << px(ml) << "\" y=\"" << px(mt) << "\" width=\"" << px(W)
     << "\" height=\"" << px(H) << "\"/></clipPath>\n<g clip-path=\"url(#" << clip << ")\">\n";
   std::vector<Point2> drawn;
@@ -504,10 +514,13 @@ std::string svg_document(std::vector<SvgPlot> panels, double width, double panel
   std::ostringstream o;
   o << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << width << "\" height=\""
     << panel_height * panels.size() << "\">\n";
+  t_in_document = true;
+  t_clip_counter = 0;
   for (size_t i = 0; i < panels.size(); ++i) {
     std::string inner = panels[i].render(width, panel_height);
     o << "<g transform=\"translate(0," << panel_height * i << ")\">\n" << inner << "</g>\n";
   }
+  t_in_document = false;
   o << "</svg>\n";
   return o.str();
 }

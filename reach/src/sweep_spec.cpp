@@ -148,7 +148,11 @@ std::vector<SweepDesign> sweep_designs(const SweepSpec& s) {
         const std::string& key = s.axes[k].key;
         const bool is_param = key != "apex_xdot" && key != "apex_y" && key != "alpha_td";
         if (!is_param || (key == "precompression") != (pass == 1)) continue;
-        set_param(d.p, key, d.values[k]);
+        try {  // set_param checks the key's range: name the design it belongs to
+          set_param(d.p, key, d.values[k]);
+        } catch (const InputError& e) {
+          throw InputError(design_label(s, d) + ": parameters: " + e.what());
+        }
       }
     for (size_t k = 0; k < s.axes.size(); ++k) {
       if (s.axes[k].key == "apex_xdot") d.xdot = d.values[k];
@@ -312,7 +316,13 @@ SweepSpec load_sweep_spec(const std::string& path) {
       if (msg.find("'" + a.key + "'") != std::string::npos || msg.rfind(a.key + ":", 0) == 0) return a.line;
     return s.axes.front().line;
   };
-  for (const SweepDesign& d : sweep_designs(s)) {
+  std::vector<SweepDesign> designs;
+  try {
+    designs = sweep_designs(s);
+  } catch (const InputError& e) {
+    throw InputError(path + ":" + std::to_string(line_for(e.what())) + ": vary: " + e.what());
+  }
+  for (const SweepDesign& d : designs) {
     try {
       validate(d.p, "parameters");
       if (!(d.y > 0)) throw InputError("apex_y: expected an apex height > 0");

@@ -66,7 +66,7 @@ TEST(CliChain, HopperBValuesInTheWrongUnitAreRejectedWithTheirRange) {
   const CliResult r = run_seahop("hopper-b limits --set pitch=5");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("pitch"), std::string::npos);
-  EXPECT_NE(r.err.find("0.05"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("[0.0001, 0.1] m/rev"), std::string::npos) << r.err;  // the validated range
   EXPECT_EQ(run_seahop("hopper-b limits --set pitch=0.005").code, 0);
   EXPECT_EQ(run_seahop("hopper-b limits --set L0=460").code, 2);
 }

@@ -99,4 +99,4 @@ def test_sysid_fit_equals_cli(tmp):
     assert py["solver"]["status"] == "converged"
     assert abs(py["k"]["value"] - truth["k"]) < 5 * py["k"]["sigma"] + 0.01 * truth["k"]
     assert_same(without_times(py), without_times(cli))
-    assert sorted(p.name for p in (tmp / "fit").iterdir()) == ["fit.json", "fit.svg"]
+    assert sorted(p.name for p in (tmp / "fit").iterdir()) == ["fit.json", "fit.svg", "fitted.yaml"]
