@@ -6,18 +6,12 @@
 
 #include "seahop/models/config.h"
 #include "seahop/models/errors.h"
+#include "../support/input_error_message.h"
 
 using namespace seahop;
 
 namespace {
-std::string message_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+using test_support::message_of;
 std::string write_tmp(const std::string& name, const std::string& text) {
   const std::string path = ::testing::TempDir() + name;
   std::ofstream(path) << text;

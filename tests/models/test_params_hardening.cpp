@@ -16,18 +16,12 @@
 #include "seahop/models/hopper_b_params.h"
 #include "seahop/models/hopper_b_step.h"
 #include "seahop/models/validate.h"
+#include "../support/input_error_message.h"
 
 using namespace seahop;
 
 namespace {
-std::string message_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+using test_support::message_of;
 }  // namespace
 
 TEST(Hardening, EveryParameterHasABoundedRange) {

@@ -14,19 +14,13 @@
 #include "seahop/sysid/drop_log.h"
 #include "seahop/sysid/fit.h"
 #include "seahop/sysid/simulate.h"
+#include "../support/input_error_message.h"
 
 using namespace seahop;
 using namespace seahop::sysid;
 
 namespace {
-std::string message_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+using test_support::message_of;
 
 std::vector<DropLog> small_logs() {
   SimulateOptions o;
