@@ -217,13 +217,14 @@ TEST(CliSweep, KilledMpiRunResumesToTheSameCsv) {
 
 TEST(CliSweep, SigintFromOutsideLosesOnlyDesignsInFlight) {
   const std::string d = fresh_dir("sigint");
-  // Enough designs that the run is still going when the signal comes.
+  // Enough work that the run is still going when the signal comes (the signal follows the third design; the
+  // whole run takes about 0.75 s on one thread here, the signal comes after about 30 ms).
   const std::string spec = write(d + "/spec.yaml", R"(preset: initial
 vary:
-  k: {from: 1500, to: 2500, steps: 30}
+  k: {from: 1500, to: 2500, steps: 200}
 metrics: [neutral_alpha_td, family_area]
 options:
-  family_area: {grid: 9x9, motion: accel}
+  family_area: {grid: 21x21, motion: accel}
 )");
   const std::string out = d + "/run";
   const std::string cmd = kBin + " sweep " + spec + " --out " + out + " --no-time --threads 1 & pid=$!; "
