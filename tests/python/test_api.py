@@ -101,7 +101,7 @@ def test_two_threads_run_reach_concurrently():
 
     def long_call():
         window["start"] = time.perf_counter()
-        seahop.reach(method="sample", motion="all", grid="25x25", threads=1)
+        seahop.reach(method="sample", motion="all", grid="61x61", threads=1)  # 0.8 s here
         window["end"] = time.perf_counter()
 
     done = []
