@@ -22,7 +22,12 @@ std::unique_ptr<CLI::App> make_app() {
 void run_command(CLI::App& app, const std::vector<std::string>& args, OutputSession& session) {
   ScopedOutputSession scope(session);
   std::vector<std::string> reversed(args.rbegin(), args.rend());  // CLI11 takes them last first
-  app.parse(reversed);
+  try {
+    app.parse(reversed);
+  } catch (...) {
+    session.end_progress();  // the error message starts on a line of its own
+    throw;
+  }
   session.commit();
 }
 

@@ -27,6 +27,7 @@ struct DeadbeatArgs {
   double tol = 1e-9, bisect_tol = 1e-4, search_limit = 0.5;
   std::string out;
   bool json = false;
+  std::string progress = "auto";
 };
 
 bool parse_on_off(const std::string& v, const std::string& option) {
@@ -110,6 +111,7 @@ void add_deadbeat_command(CLI::App& app) {
   cmd->add_option("--search-limit", args->search_limit, "largest |dh| searched [m]")->capture_default_str();
   cmd->add_option("--out", args->out, "also write DIR/deadbeat.json and DIR/deadbeat.svg");
   cmd->add_flag("--json", args->json, "print the result as JSON");
+  add_progress_option(cmd, &args->progress);
   cmd->callback([args, cmd] {
     const Params p = args->params.resolve();
     const auto target = parse_apex(args->target, "--target");
@@ -139,6 +141,7 @@ void add_deadbeat_command(CLI::App& app) {
     if (!(args->search_limit > 0 && args->search_limit <= 5)) throw InputError("--search-limit: expected (0, 5] m");
     topt.search_limit = args->search_limit;
     topt.search_step = std::min(topt.search_step, topt.search_limit);
+    topt.progress = output().progress(args->progress);
 
     if (ocp_mode) {
       DeadbeatOcpOptions oo;

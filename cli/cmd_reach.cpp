@@ -140,7 +140,8 @@ void run_sample(const ReachArgs& a) {
   const Params p = a.params.resolve();
   const auto [no_limit, limit] = parse_spring_limit(a.spring_limit);
   const auto motions = parse_motions(g_sample.motion);
-  const FamilyGrid grid = parse_grid(p, g_sample);
+  FamilyGrid grid = parse_grid(p, g_sample);
+  grid.progress = output().progress(a.progress);
   const ApexStart start = resolve_start(p, a);
   check_output_dir(a.out);
 
@@ -187,6 +188,7 @@ void add_reach_command(CLI::App& app) {
                                             "boundary.csv (vertices) next to a summary JSON")->capture_default_str();
   cmd->add_flag("--summary", args->summary, "areas, statuses and counts only: no point lists, vertices or per-solve "
                                             "records (for big grids)");
+  add_progress_option(cmd, &args->progress);
   // Which options each method added: one given to another method is an error, not silently ignored.
   auto owned = std::make_shared<std::vector<std::pair<std::string, std::vector<const CLI::Option*>>>>();
   for (const auto& m : reach_methods()) {
@@ -226,12 +228,16 @@ void add_precompression_command(CLI::App& app) {
   cmd->add_option("--threads", grid->threads, "worker threads")->capture_default_str();
   cmd->add_option("--out", args->out, "output folder")->capture_default_str();
   cmd->add_flag("--json", args->json, "also print the JSON result on stdout");
+  add_progress_option(cmd, &args->progress);
   cmd->callback([args, values, motion, grid] {
     const Params base = args->params.resolve();
     const auto pcs = parse_list_in(*values, "--values", 0, {-10.0, 10.0, "m"});
     const MotionClass drawn = parse_motion_class(*motion);
     const auto a = parse_apex(args->apex, "--apex");
     parse_grid(base, *grid);  // the grid's size is checked before any work, not at the first value
+    const Progress progress = output().progress(args->progress);
+    const long families = 3 * static_cast<long>(pcs.size());  // one sampled family per value and class
+    long families_done = 0;
     nlohmann::json j;
     j["preset"] = args->params.preset;
     j["apex_in"] = {{"xdot", a[0]}, {"y", a[1]}};
@@ -248,6 +254,7 @@ void add_precompression_command(CLI::App& app) {
       if (!n.ok) {
         v["status"] = "no_neutral_angle";
         v["alpha_td_deg"] = nullptr;
+        report(progress, "families", families_done += 3, families);
         plot.note("p = " + std::to_string(100 * pc).substr(0, 4) + " cm: no neutral touchdown angle");
         j["values"].push_back(v);
         continue;
@@ -258,6 +265,7 @@ void add_precompression_command(CLI::App& app) {
       const FamilyGrid g = parse_grid(p, *grid);
       for (MotionClass m : {MotionClass::unit, MotionClass::ramp, MotionClass::accel}) {
         const FamilyRegions f = family_regions(p, start, m, g);
+        report(progress, "families", ++families_done, families);
         v["areas"][to_string(m)] = {{"no_limit", f.concave[0].area()}, {"limit", f.concave[1].area()}};
         if (m == drawn) {
           draw_precompression(plot, index, pc, f.concave[0], f.concave[1]);

@@ -40,7 +40,6 @@ struct OcpArgs {
   std::string trajectory_dir;
   double tol = 1e-5;
   std::string mesh = "adaptive";
-  std::string progress = "auto";
 };
 thread_local OcpArgs g_ocp;  // per thread and reset per app: the Python module runs commands in threads
 thread_local CLI::App* g_reach_cmd = nullptr;  // to read the shared --threads option of `reach`
@@ -133,9 +132,6 @@ std::vector<MotionClass> admissible_families(ocp::ActuatorLimits l) {
 void add_reach_ocp_options(CLI::App* cmd) {
   g_ocp = OcpArgs{};
   g_reach_cmd = cmd;
-  cmd->add_option("--progress", g_ocp.progress,
-                  "[ocp] progress line on stderr: on|off|auto (auto: on when stderr is a terminal)")
-      ->capture_default_str();
   cmd->add_option("--limits", g_ocp.limits, "[ocp] limit set on L_a(t): accel|ramp|unit")->capture_default_str();
   cmd->add_option("--trace", g_ocp.trace,
                   "[ocp] rays (ray shooting from an interior point), sweep (min and max apex height per apex "
@@ -198,8 +194,7 @@ void run_reach_ocp(const ReachArgs& a) {
   if (g_ocp.refine_budget < 0 || g_ocp.refine_budget > 100000) throw InputError("--refine-budget: expected 0..100000");
   FamilyGrid grid = parse_compare_grid(g_ocp.compare_grid);
   o.threads = ocp_threads();
-  ProgressLine line(std::cerr, progress_enabled(g_ocp.progress, isatty(STDERR_FILENO) != 0, "--progress"));
-  o.progress = line.sink();
+  o.progress = output().progress(a.progress);
   check_output_dir(a.out);
 
   // The sampled families with the same (or stricter) limits, from the same apex and touchdown angle: their
@@ -287,7 +282,7 @@ void run_reach_ocp(const ReachArgs& a) {
     j["boundary"].erase("vertex_motions");
     if (j.contains("sweep")) j["sweep"].erase("solves");
   }
-  line.finish();
+  output().end_progress();
   // Warnings and a status other than ok on stderr too (the JSON keeps them all).
   for (const std::string& w : b.warnings) std::cerr << "warning: " << w << "\n";
   if (g_ocp.trace == "both")

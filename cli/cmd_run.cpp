@@ -23,6 +23,7 @@ struct RunArgs {
   std::string spring_limit = "on";
   std::string out;
   bool json = false;
+  std::string progress = "auto";
 };
 
 void add_run_command(CLI::App& app) {
@@ -43,6 +44,7 @@ void add_run_command(CLI::App& app) {
   cmd->add_option("--spring-limit", args->spring_limit, "spring-travel limit L_k >= Lk_min on every hop: on|off")->capture_default_str();
   cmd->add_option("--out", args->out, "output folder")->required();
   cmd->add_flag("--json", args->json, "also print run.json");
+  add_progress_option(cmd, &args->progress);
   cmd->callback([args] {
     const Params p = args->params.resolve();
     const auto target = parse_apex(args->target, "--target");
@@ -69,7 +71,7 @@ void add_run_command(CLI::App& app) {
     } else {
       throw InputError("give --terrain FILE.csv or --random-terrain SIGMA");
     }
-    const RunResult run = run_terrain(p, heights, target[0], target[1], opt);
+    const RunResult run = run_terrain(p, heights, target[0], target[1], opt, output().progress(args->progress));
     nlohmann::json j;
     j["status"] = run.status;
     j["message"] = run.message;

@@ -32,6 +32,7 @@ void install_signal_handlers() {
 // Rank 0 or the only process: journal, run, files. `remote` is null for the threads engine.
 int coordinate(const SweepCommandOptions& o, const SweepSpec& spec, const std::vector<SweepDesign>& designs,
                RemoteWorkers* remote, int threads) {
+  const Progress progress = output().progress(o.progress);  // checks the mode before anything is written
   ensure_directory(o.out);
   SweepJournal journal(o.out, spec, static_cast<int>(designs.size()), o.resume);
   const int n = static_cast<int>(designs.size());
@@ -40,17 +41,16 @@ int coordinate(const SweepCommandOptions& o, const SweepSpec& spec, const std::v
   // Tests: SEAHOP_SWEEP_TEST_SIGNAL_AFTER=K sends this process SIGTERM after K designs of this run.
   int signal_after = -1;
   if (const char* t = std::getenv("SEAHOP_SWEEP_TEST_SIGNAL_AFTER")) signal_after = std::atoi(t);
-  const bool tty = ::isatty(2);
   SweepRunOptions run;
   run.threads = threads;
   run.on_start = test_worker_exit(0);
   run.interrupted = interrupted;
   run.on_result = [&](int done, int total, const SweepResult&) {
-    if (tty) std::cerr << "\rdesigns done: " << done << " / " << total << std::flush;
+    report(progress, "designs", done, total);
     if (signal_after >= 0 && done - already == signal_after) std::raise(SIGTERM);
   };
   const std::vector<SweepResult> results = run_sweep(spec, designs, journal, run, remote);
-  if (tty) std::cerr << "\n";
+  output().end_progress();
   if (interrupted()) {
     int done = 0;
     for (const auto& r : results) done += r.index >= 0;
@@ -87,6 +87,7 @@ void add_sweep_command(CLI::App& app) {
   cmd->add_flag("--no-time", *no_time,
                 "leave the time_s column out of sweep.csv (then the file is byte-for-byte reproducible across runs and engines)");
   auto dry_run = std::make_shared<bool>(false);
+  add_progress_option(cmd, &o->progress);
   cmd->add_flag("--dry-run", *dry_run, "check the spec and every design, print the designs and columns, compute nothing");
   cmd->add_option("--engine", o->engine, "auto (MPI when started by mpirun/srun, else threads), threads or mpi")
       ->capture_default_str();

@@ -22,6 +22,7 @@ struct SymmetryArgs {
   int samples = 41;
   std::string out;
   bool json = false;
+  std::string progress = "auto";
 };
 
 // "NxM" -> {N, M}, each >= 1.
@@ -63,6 +64,7 @@ void add_symmetry_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--out", args->out, "output folder: symmetry.json, symmetry_fig7.svg, symmetry_fig8.svg")->required();
   cmd->add_flag("--json", args->json, "also print symmetry.json to stdout");
+  add_progress_option(cmd, &args->progress);
   cmd->callback([args] {
     const Params p = args->params.resolve();
     SymmetryGrid grid;
@@ -89,7 +91,7 @@ void add_symmetry_command(CLI::App& app) {
     if (args->samples < 2 || args->samples > 10000) throw InputError("--samples: expected 2..10000");
     opt.curve_samples = args->samples;
 
-    const SymmetrySummary s = symmetry_grid(p, grid, opt);
+    const SymmetrySummary s = symmetry_grid(p, grid, opt, output().progress(args->progress));
     nlohmann::json j = to_json(s, grid, opt);
     j["preset"] = args->params.preset;
     j["parameters"] = to_json(p);

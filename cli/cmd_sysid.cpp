@@ -29,6 +29,7 @@ struct FitArgs {
   std::string manifest, out = ".";
   bool json = false;
   std::string covariance = "per-log";
+  std::string progress = "auto";
   sysid::FitOptions opt;
 };
 
@@ -81,6 +82,7 @@ void run_fit(const FitArgs& a) {
   else if (a.covariance == "white") opt.covariance = sysid::FitOptions::Covariance::white;
   else throw InputError("--covariance '" + a.covariance + "': expected per-log or white");
   const std::vector<sysid::DropLog> logs = sysid::read_manifest(a.manifest);
+  opt.progress = output().progress(a.progress);
   const sysid::FitResult r = sysid::fit_drops(logs, opt);
   const nlohmann::json j = sysid::to_json(r);
   if (opt.covariance == sysid::FitOptions::Covariance::per_log_robust && r.covariance_model == "white")
@@ -143,6 +145,7 @@ void add_sysid_commands(CLI::App& app) {
                   "starting base mass [kg] in [0.01, 1e4] when k and M are not separable")
       ->capture_default_str();
   fit->add_option("--out", fa->out, "output folder for fit.json, fitted.yaml (a --config file) and fit.svg")->capture_default_str();
+  add_progress_option(fit, &fa->progress);
   fit->callback([fa] { run_fit(*fa); });
 }
 

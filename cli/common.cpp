@@ -30,6 +30,12 @@ void add_registered_commands(CLI::App& app) {
   for (auto adder : registry()) adder(app);
 }
 
+void add_progress_option(CLI::App* cmd, std::string* mode) {
+  cmd->add_option("--progress", *mode, "progress line on stderr (done/total, elapsed, ETA): on|off|auto (auto: on "
+                                       "when stderr is a terminal)")
+      ->capture_default_str();
+}
+
 void ParamOptions::add_to(CLI::App* cmd) {
   std::string presets;
   for (const auto& n : preset_names()) presets += (presets.empty() ? "" : "|") + n;

@@ -20,6 +20,10 @@ struct ParamOptions {
   Params resolve() const;  // throws InputError naming the key
 };
 
+// --progress on|off|auto (default auto: on when stderr is a terminal) into *mode; the command passes it to
+// output().progress(mode) for its sink.
+void add_progress_option(CLI::App* cmd, std::string* mode);
+
 // "a,b,c" -> numbers; throws InputError naming the option and the expected count (0 = any).
 std::vector<double> parse_list(const std::string& text, const std::string& option, size_t expected = 0);
 
@@ -42,6 +46,7 @@ struct ReachArgs {
   bool json = false;
   std::string format = "json";  // json | csv: also the points/vertices as CSV
   bool summary = false;         // areas and statuses only, no point lists
+  std::string progress = "auto";
 };
 using ReachOptionsAdder = void (*)(CLI::App* reach_cmd);
 using ReachRunner = void (*)(const ReachArgs& args);

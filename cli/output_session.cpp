@@ -114,7 +114,21 @@ void OutputSession::stage(const std::string& dir, const std::string& name, const
   files_.push_back({final_path, staged.string()});
 }
 
+Progress OutputSession::progress(const std::string& mode, const std::string& option) {
+  const bool on = progress_enabled(mode, ::isatty(STDERR_FILENO) != 0, option);
+  if (mode == "off") return {};
+  if (progress_callback_) return progress_callback_;
+  if (!on) return {};
+  if (!progress_line_) progress_line_ = std::make_unique<ProgressLine>(std::cerr, true);
+  return progress_line_->sink();
+}
+
+void OutputSession::end_progress() {
+  if (progress_line_) progress_line_->finish();
+}
+
 void OutputSession::commit() {
+  end_progress();
   if (!write_files_ || files_.empty()) {
     discard();
     return;
@@ -174,6 +188,7 @@ void OutputSession::commit() {
 }
 
 void OutputSession::discard() {
+  end_progress();
   for (auto& [key, f] : folders_) {
     std::error_code ec;
     fs::remove_all(f.staging, ec);

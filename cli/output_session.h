@@ -15,6 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include "seahop/models/errors.h"
+#include "seahop/models/progress.h"
 
 namespace seahop::cli {
 
@@ -55,6 +56,16 @@ class OutputSession {
 
   bool writes_files() const { return write_files_; }
 
+  // The progress sink of this command run, for a `--progress on|off|auto` option. With a callback installed
+  // (the Python module's progress=f) that callback, unless the mode is off; otherwise one updating line on
+  // the process's stderr when the mode enables it (auto: stderr is a terminal), ended before the command's
+  // own messages are printed. Throws InputError naming `option` for another mode. The library calls the
+  // sink on the command's own thread only.
+  Progress progress(const std::string& mode, const std::string& option = "--progress");
+  void set_progress_callback(Progress callback) { progress_callback_ = std::move(callback); }
+  // Ends the progress line, if one was drawn (commit and discard do it too).
+  void end_progress();
+
  private:
   struct Staged {
     std::string final_path, staged_path;
@@ -72,6 +83,8 @@ class OutputSession {
   nlohmann::json result_;
   bool has_result_ = false;
   std::ostringstream text_, note_;
+  Progress progress_callback_;
+  std::unique_ptr<ProgressLine> progress_line_;
 };
 
 // The session of the calling thread. main() and the Python module install one per command run; without

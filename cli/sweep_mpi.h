@@ -17,6 +17,7 @@ struct SweepCommandOptions {
   bool time_column = true;
   std::string engine = "auto";
   double worker_timeout_s = 30;
+  std::string progress = "auto";  // --progress on|off|auto
 };
 
 // Tests: SEAHOP_SWEEP_TEST_WORKER_EXIT=RANK:INDEX makes a worker of that rank (0: the local workers of the

@@ -92,12 +92,12 @@ py::dict apex_batch(const std::string& preset, const std::string& config, const 
       for (size_t k = 1; k < nt; ++k) pool.emplace_back(work);
       work();
     } else {
-      // The calling thread reports instead of working: progress(done, total) about every 0.2 s and at the
+      // The calling thread reports instead of working: progress(done, total, "apex_batch") about every 0.2 s and at the
       // end, with the GIL held only for the call. An exception from the callback stops the batch.
       for (size_t k = 0; k < nt; ++k) pool.emplace_back(work);
       auto report = [&](size_t d) {
         py::gil_scoped_acquire gil;
-        progress(d, n);
+        progress(d, n, "apex_batch");
       };
       try {
         for (int tick = 0; running > 0; ++tick) {

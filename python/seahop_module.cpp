@@ -54,19 +54,37 @@ PYBIND11_MODULE(_seahop, m) {
         "help)");
   m.def(
       "run",
-      [](const std::vector<std::string>& args, bool write_files) {
+      [](const std::vector<std::string>& args, bool write_files, py::object progress) {
         std::string result = "null";
-        py::gil_scoped_release nogil;  // commands run for seconds to hours; other Python threads go on
-        std::unique_lock<std::mutex> one_at_a_time(ocp_solves, std::defer_lock);
-        if (solves_ocps(args)) one_at_a_time.lock();
-        const auto app = seahop::cli::make_app();
+        // The command's progress, called on this thread with the GIL taken for the call. A callback that
+        // raises is not called again, and its exception is raised once the command has returned (the
+        // library's worker threads cannot be abandoned halfway).
+        std::unique_ptr<py::error_already_set> raised;
         seahop::cli::OutputSession session(write_files);
-        seahop::cli::run_command(*app, args, session);
+        if (!progress.is_none())
+          session.set_progress_callback([&](const std::string& stage, long done, long total) {
+            py::gil_scoped_acquire gil;
+            if (raised) return;
+            try {
+              progress(done, total, stage);
+            } catch (py::error_already_set& e) {
+              raised = std::make_unique<py::error_already_set>(std::move(e));
+            }
+          });
+        {
+          py::gil_scoped_release nogil;  // commands run for seconds to hours; other Python threads go on
+          std::unique_lock<std::mutex> one_at_a_time(ocp_solves, std::defer_lock);
+          if (solves_ocps(args)) one_at_a_time.lock();
+          const auto app = seahop::cli::make_app();
+          seahop::cli::run_command(*app, args, session);
+        }
+        if (raised) throw std::move(*raised);
         if (session.has_result()) result = session.result().dump();
         return result;
       },
-      py::arg("args"), py::arg("write_files"),
+      py::arg("args"), py::arg("write_files"), py::arg("progress") = py::none(),
       "Runs `seahop ARGS...`; returns its JSON result as text ('null' if it has none). Files are written (all "
-      "together, once the command has succeeded) only if write_files.");
+      "together, once the command has succeeded) only if write_files. progress: None, or f(done, total, stage) "
+      "called as the command goes (with --progress on).");
   add_apex_batch(m);
 }

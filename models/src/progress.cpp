@@ -27,16 +27,15 @@ ProgressLine::~ProgressLine() { finish(); }
 void ProgressLine::update(const std::string& stage, long done, long total) {
   if (!enabled_) return;
   const auto now = std::chrono::steady_clock::now();
-  if (stage != stage_) {
-    if (drawn_) os_ << "\n";
-    drawn_ = false;
+  const bool new_stage = stage != stage_;
+  if (new_stage) {  // the same line goes on with the next stage (its ETA from its own rate)
     stage_ = stage;
     stage_start_ = now;
   }
   done_ = done;
   total_ = total;
-  // At most ten redraws a second, but always the last one of a stage.
-  if (drawn_ && done < total && now - last_draw_ < std::chrono::milliseconds(100)) return;
+  // At most ten redraws a second, but always a stage's first and last.
+  if (drawn_ && !new_stage && done < total && now - last_draw_ < std::chrono::milliseconds(100)) return;
   last_draw_ = now;
   draw();
 }

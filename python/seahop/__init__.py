@@ -19,7 +19,10 @@ given, all together once the command has succeeded. Lists of numbers in the resu
 trajectories) are numpy arrays (JSON null -> NaN), a list of records (the sampled points)
 a dict of column arrays: see ``from_json``. Bad input raises ValueError with the message the command
 line prints; an output that cannot be written raises OSError; numerical failures are statuses in the
-result. The calls release the GIL, so Python threads run commands concurrently.
+result. The calls release the GIL, so Python threads run commands concurrently. Progress is off by
+default; ``progress=f`` (for the commands with a ``--progress`` option) calls ``f(done, total, stage)`` as
+the command goes, on the calling thread; ``progress="on"`` draws the command line's progress line on
+stderr. An exception raised by ``f`` is raised once the command has returned.
 
 ``seahop.apex_batch(t0=..., amp=..., threads=0, ...)`` is the vectorised apex step over arrays.
 ``seahop.from_json(obj)`` applies the array conversion to JSON that the command line wrote.
@@ -150,12 +153,19 @@ class _Command:
         args = list(self.path)
         write_files = False
         temp = None
+        callback = None
+        # Progress is off unless asked for: progress=f calls f(done, total, stage); "on" draws the
+        # command line's progress line on stderr.
+        if "progress" in self.options and given.get("progress") is None:
+            given["progress"] = "off"
         for key, v in given.items():
             o = self.options.get(key)
             if o is None or key == "json":
                 raise TypeError("%s() got an unexpected keyword argument '%s'" % (self.name, key))
             if v is None:
                 continue
+            if key == "progress" and callable(v):
+                callback, v = v, "on"
             flag = "--" + o["name"]
             if o["positional"]:
                 args.append(_text(v))
@@ -183,12 +193,12 @@ class _Command:
             args += ["--out", "."]
         if self.has_json:
             args.append("--json")
-        return args, write_files, temp
+        return args, write_files, temp, callback
 
     def __call__(self, *positional, **kwargs):
-        args, write_files, temp = self.args(positional, kwargs)
+        args, write_files, temp, callback = self.args(positional, kwargs)
         try:
-            result = _seahop.run(args, write_files)
+            result = _seahop.run(args, write_files, callback)
         finally:
             if temp is not None:
                 temp.cleanup()
@@ -224,8 +234,8 @@ def apex_batch(t0, amp, threads=0, progress=None, **kwargs):
     rtol), with its defaults. ``threads=0`` uses every core. Returns a dict of arrays of the broadcast shape:
     ``x``, ``xdot``, ``y`` (next apex; NaN unless the status is ok), ``min_spring_length`` and ``status``
     (strings, as ``apex()["status"]``), and ``alpha_td_deg``. Equals a loop of ``seahop.apex`` exactly.
-    Progress is off by default; ``progress=f`` calls ``f(done, total)`` about every 0.2 s and at the end (an
-    exception raised by ``f`` stops the batch and propagates)."""
+    Progress is off by default; ``progress=f`` calls ``f(done, total, "apex_batch")`` about every 0.2 s and at
+    the end (an exception raised by ``f`` stops the batch and propagates)."""
     cmd = _COMMANDS["apex"]
     allowed = {"preset", "config", "set", "apex", "alpha_td", "motion", "rtol"}
     for k in kwargs:

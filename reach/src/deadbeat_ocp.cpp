@@ -91,6 +91,7 @@ OcpTolerance terrain_tolerance_ocp(const Params& p, double xt, double yt, const 
     if (flat.status == DeadbeatStatus::ok) warm.push_back(flat.trajectory);
     t.grid.push_back({dh, deadbeat_ocp_for_dh(p, t.alpha_td, xt, yt, dh, opt, warm)});
     ++t.solves;
+    report(topt.progress, "dh grid", i + 1, topt.grid_count);
   }
   t.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
   return t;

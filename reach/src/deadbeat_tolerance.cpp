@@ -71,12 +71,14 @@ TerrainTolerance terrain_tolerance(const Params& p, double xt, double yt, const 
   int i0 = 0;
   for (int i = 0; i < n; ++i)
     if (std::fabs(t.grid[i].dh) < std::fabs(t.grid[i0].dh)) i0 = i;
+  long grid_done = 0;
   for (int dir : {+1, -1}) {
     std::vector<Hint> hints;
     if (flat.status == DeadbeatStatus::ok) hints.push_back({flat.t0, flat.A});
     for (int i = dir > 0 ? i0 : i0 - 1; i >= 0 && i < n; i += dir) {
       t.grid[i].cmd = deadbeat_for_dh(p, t.alpha_td, xt, yt, t.grid[i].dh, opt, hints);
       t.simulations += t.grid[i].cmd.simulations;
+      report(topt.progress, "dh grid", ++grid_done, n);
       if (t.grid[i].cmd.status == DeadbeatStatus::ok) hints = {{t.grid[i].cmd.t0, t.grid[i].cmd.A}, hints.back()};
     }
   }

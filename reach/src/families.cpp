@@ -18,8 +18,12 @@ double passive_stance_time(const Params& p, const ApexStart& start) {
   return r.status == StepStatus::ok ? r.stance_time : NAN;
 }
 
-std::vector<FamilyPoint> sample_family(const Params& p, const ApexStart& start, MotionClass motion,
-                                       const FamilyGrid& grid) {
+namespace {
+
+// The nodes of one class; grid.progress hears "sampling" with `offset` + the nodes done of `total` (the
+// nodes of every class sampled in one call), from the calling thread only.
+std::vector<FamilyPoint> sample_nodes(const Params& p, const ApexStart& start, MotionClass motion,
+                                      const FamilyGrid& grid, long offset, long total) {
   if (grid.n_t0 < 1 || grid.n_A < 1) throw InputError("grid: expected at least 1x1 nodes");
   double t0_max = grid.t0_max;
   if (t0_max < 0) t0_max = passive_stance_time(p, start);
@@ -30,11 +34,12 @@ std::vector<FamilyPoint> sample_family(const Params& p, const ApexStart& start, 
   auto lin = [](double a, double b, int i, int m) { return m == 1 ? a : a + (b - a) * i / (m - 1); };
   // Nodes differ in cost (late starts end early, large steps take more steps): threads take chunks of
   // nodes from a shared counter instead of fixed halves, so none idles while another still works.
-  std::atomic<int> next{0};
+  std::atomic<int> next{0}, finished{0};
   constexpr int kChunk = 8;
-  auto work = [&]() {
+  auto work = [&](bool reports) {
     for (int begin; (begin = next.fetch_add(kChunk)) < n;) {
-      for (int k = begin; k < std::min(begin + kChunk, n); ++k) {
+      const int end = std::min(begin + kChunk, n);
+      for (int k = begin; k < end; ++k) {
         FamilyPoint& q = pts[k];
         q.t0 = lin(grid.t0_min, t0_max, k / grid.n_A, grid.n_t0);
         q.A = lin(grid.A_min, grid.A_max, k % grid.n_A, grid.n_A);
@@ -47,14 +52,25 @@ std::vector<FamilyPoint> sample_family(const Params& p, const ApexStart& start, 
         q.min_spring_length = r.min_spring_length;
         q.bottomed_out = r.bottomed_out;
       }
+      const int done = finished.fetch_add(end - begin) + (end - begin);
+      if (reports) report(grid.progress, "sampling", offset + done, total);
     }
   };
   const int threads = std::max(1, std::min(grid.threads, n));
   std::vector<std::thread> pool;
-  for (int i = 1; i < threads; ++i) pool.emplace_back(work);
-  work();  // the calling thread works too
+  for (int i = 1; i < threads; ++i) pool.emplace_back(work, false);
+  work(true);  // the calling thread works too, and is the one that reports
   for (auto& t : pool) t.join();
+  report(grid.progress, "sampling", offset + n, total);
   return pts;
+}
+
+}  // namespace
+
+std::vector<FamilyPoint> sample_family(const Params& p, const ApexStart& start, MotionClass motion,
+                                       const FamilyGrid& grid) {
+  const long n = long(grid.n_t0) * grid.n_A;
+  return sample_nodes(p, start, motion, grid, 0, n);
 }
 
 std::vector<Point2> admitted_apexes(const std::vector<FamilyPoint>& pts, bool spring_limit) {
@@ -82,17 +98,23 @@ void build_hulls(FamilyRegions& f, int lim) {
 std::vector<FamilyRegions> family_regions(const Params& p, const ApexStart& start,
                                           const std::vector<MotionClass>& motions, const FamilyGrid& grid) {
   std::vector<FamilyRegions> out;
-  for (MotionClass m : motions) out.push_back({m, sample_family(p, start, m, grid), {}, {}});
+  const long n = long(grid.n_t0) * grid.n_A, total = n * long(motions.size());
+  for (MotionClass m : motions) out.push_back({m, sample_nodes(p, start, m, grid, n * long(out.size()), total), {}, {}});
   // The hulls (two per class) are independent: spread them over the threads too.
   const int tasks = 2 * static_cast<int>(out.size());
-  std::atomic<int> next{0};
-  auto work = [&] {
-    for (int k; (k = next.fetch_add(1)) < tasks;) build_hulls(out[k / 2], k % 2);
+  std::atomic<int> next{0}, finished{0};
+  auto work = [&](bool reports) {
+    for (int k; (k = next.fetch_add(1)) < tasks;) {
+      build_hulls(out[k / 2], k % 2);
+      const int done = finished.fetch_add(1) + 1;
+      if (reports) report(grid.progress, "hulls", done, tasks);
+    }
   };
   std::vector<std::thread> pool;
-  for (int i = 1; i < std::min(grid.threads, tasks); ++i) pool.emplace_back(work);
-  work();
+  for (int i = 1; i < std::min(grid.threads, tasks); ++i) pool.emplace_back(work, false);
+  work(true);
   for (auto& t : pool) t.join();
+  report(grid.progress, "hulls", tasks, tasks);
   return out;
 }
 

@@ -9,7 +9,7 @@
 namespace seahop {
 
 RunResult run_terrain(const Params& p, const std::vector<double>& heights, double xt, double yt,
-                      const DeadbeatOptions& opt) {
+                      const DeadbeatOptions& opt, const Progress& progress) {
   RunResult run;
   run.xdot_target = xt;
   run.y_target = yt;
@@ -45,6 +45,7 @@ RunResult run_terrain(const Params& p, const std::vector<double>& heights, doubl
       h.foot_x = X + td.x_com_from_apex - mu_b * p.L0 * std::cos(alpha);
     }
     h.cmd = deadbeat_command(p, h.xdot_in, h.y_in, alpha, xt, yt, opt, hints);
+    report(progress, "hops", static_cast<long>(i) + 1, static_cast<long>(heights.size()));
     if (h.cmd.status != DeadbeatStatus::ok) {
       run.status = "beyond_reachable_set";
       std::ostringstream m;

@@ -18,6 +18,23 @@
 namespace seahop::sysid {
 namespace {
 
+// Ceres' iterations as progress: iterations done of at most max_num_iterations (Ceres calls it on the
+// thread that called Solve).
+class ProgressCallback : public ceres::IterationCallback {
+ public:
+  ProgressCallback(const Progress& p, std::string stage, int max_iterations)
+      : progress_(p), stage_(std::move(stage)), max_(max_iterations) {}
+  ceres::CallbackReturnType operator()(const ceres::IterationSummary& s) override {
+    report(progress_, stage_, std::min<long>(s.iteration, max_), max_);
+    return ceres::SOLVER_CONTINUE;
+  }
+
+ private:
+  const Progress& progress_;
+  std::string stage_;
+  long max_;
+};
+
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // Ceres reports a rank-deficient Jacobian through glog at ERROR level; the result carries it as a status,
@@ -261,10 +278,15 @@ FitResult fit_drops(const std::vector<DropLog>& logs, const FitOptions& opt) {
     so.parameter_tolerance = 1e-12;
     so.logging_type = ceres::SILENT;
     so.minimizer_progress_to_stdout = false;
+    const char* stage_name = stage == 0 ? "fit" : "fit, quantised";
+    ProgressCallback progress(opt.progress, stage_name, opt.max_iterations);
+    if (opt.progress) so.callbacks.push_back(&progress);
     const auto t0 = std::chrono::steady_clock::now();
     ceres::Solve(so, problem.get(), &summary);
     r.time += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    r.iterations += std::max(0, int(summary.iterations.size()) - 1);
+    const int stage_iterations = std::max(0, int(summary.iterations.size()) - 1);
+    r.iterations += stage_iterations;
+    report(opt.progress, stage_name, stage_iterations, stage_iterations);  // it may end before max_iterations
     // A stage that failed (e.g. "Residual and Jacobian evaluation failed") must not be hidden by the next
     // stage converging from where it stopped.
     if (summary.termination_type != ceres::CONVERGENCE && summary.termination_type != ceres::NO_CONVERGENCE) break;

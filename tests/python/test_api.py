@@ -140,17 +140,50 @@ def test_two_threads_running_ocp_commands_do_not_crash_and_agree():
 def test_apex_batch_progress_callback():
     t0, amp = np.meshgrid(np.linspace(0, 0.2, 30), np.linspace(-0.1, 0.1, 30))
     calls = []
-    b = seahop.apex_batch(t0=t0, amp=amp, motion="accel", threads=2, progress=lambda d, n: calls.append((d, n)))
-    assert calls and calls[-1] == (900, 900) and all(n == 900 for _, n in calls)
-    assert [d for d, _ in calls] == sorted(d for d, _ in calls)  # never backwards
+    b = seahop.apex_batch(t0=t0, amp=amp, motion="accel", threads=2, progress=lambda d, n, stage: calls.append((d, n, stage)))
+    assert calls and calls[-1] == (900, 900, "apex_batch") and all(n == 900 for _, n, _ in calls)
+    assert [d for d, _, _ in calls] == sorted(d for d, _, _ in calls)  # never backwards
     plain = seahop.apex_batch(t0=t0, amp=amp, motion="accel", threads=2)
     assert np.array_equal(plain["xdot"], b["xdot"], equal_nan=True)
 
     class Stop(Exception):
         pass
 
-    def stop(d, n):
+    def stop(d, n, stage):
         raise Stop()
 
     with pytest.raises(Stop):
         seahop.apex_batch(t0=t0, amp=amp, motion="accel", threads=2, progress=stop)
+
+
+def test_command_progress_callback():
+    # The commands' progress reaches a Python callback as (done, total, stage), on the calling thread, done
+    # never above total and ending at total; the result is the same as without a callback (off by default).
+    calls = []
+    main = threading.get_ident()
+    r = seahop.reach(grid="21x21", motion="accel", threads=2,
+                     progress=lambda d, n, stage: calls.append((d, n, stage, threading.get_ident())))
+    stages = [c[2] for c in calls]
+    assert "sampling" in stages and stages[-1] == "hulls"
+    sampling = [(d, n) for d, n, st, _ in calls if st == "sampling"]
+    assert sampling[-1] == (441, 441) and all(0 < d <= n == 441 for d, n in sampling)
+    assert [d for d, _ in sampling] == sorted(d for d, _ in sampling)
+    assert all(c[3] == main for c in calls)
+    plain = seahop.reach(grid="21x21", motion="accel", threads=2)
+    assert np.array_equal(plain["families"]["accel"]["limit"]["concave_hull"],
+                          r["families"]["accel"]["limit"]["concave_hull"])
+
+    seen = []
+    seahop.deadbeat(progress=lambda d, n, stage: seen.append(stage))
+    assert {"dh_max search", "dh_min search", "dh grid"} <= set(seen)
+
+    class Stop(Exception):
+        pass
+
+    def stop(d, n, stage):
+        raise Stop()
+
+    with pytest.raises(Stop):  # raised once the command has returned
+        seahop.symmetry(progress=stop)
+    with pytest.raises(ValueError, match="--progress"):
+        seahop.reach(grid="5x5", progress="sometimes")

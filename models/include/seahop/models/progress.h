@@ -6,7 +6,8 @@
 //   report(progress, "rays", done, total);
 //
 // ProgressLine is the CLI's sink: one line on a terminal stream, rewritten in place ("\r"), with
-// done/total, the elapsed time and an ETA from the rate so far; a new stage starts a new line. Warnings go
+// the stage, done/total, the elapsed time and an ETA from the stage's rate so far; the next stage goes on in
+// the same line. Warnings go
 // through warn(), which clears the line first so that they are not garbled.
 #include <chrono>
 #include <functional>
@@ -15,7 +16,8 @@
 
 namespace seahop {
 
-// done of total work units of the named stage have finished (total may grow between calls).
+// done of total work units of the named stage have finished (total may grow between calls). The library
+// calls it on the thread that called the library function, never from its worker threads.
 using Progress = std::function<void(const std::string& stage, long done, long total)>;
 
 inline void report(const Progress& p, const std::string& stage, long done, long total) {

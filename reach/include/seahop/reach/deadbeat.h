@@ -15,6 +15,7 @@
 
 #include "seahop/models/actuator.h"
 #include "seahop/models/params.h"
+#include "seahop/models/progress.h"
 #include "seahop/models/simulator.h"
 
 namespace seahop {
@@ -66,6 +67,7 @@ struct ToleranceOptions {
   double search_limit = 0.5;  // |dh| searched at most [m]
   double grid_lo = -0.15, grid_hi = 0.15;  // the reported dh grid [m]
   int grid_count = 31;
+  Progress progress;  // optional: "dh_max search", "dh_min search" (solves), "dh grid" (nodes)
 };
 
 struct ToleranceEntry {

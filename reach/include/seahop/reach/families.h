@@ -10,6 +10,7 @@
 
 #include "seahop/models/actuator.h"
 #include "seahop/models/params.h"
+#include "seahop/models/progress.h"
 #include "seahop/models/simulator.h"
 #include "seahop/reach/region.h"
 
@@ -27,6 +28,7 @@ struct FamilyGrid {
   double t0_min = 0, t0_max = -1;
   double A_min = -0.1, A_max = 0.1;  // amplitude range [m]
   int threads = 1;                   // grid nodes are independent: split across threads
+  Progress progress;                 // optional: "sampling" nodes done of total, then "hulls"
 };
 
 struct FamilyPoint {

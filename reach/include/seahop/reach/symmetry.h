@@ -17,6 +17,7 @@
 
 #include "seahop/models/dynamics.h"
 #include "seahop/models/params.h"
+#include "seahop/models/progress.h"
 
 namespace seahop {
 
@@ -103,7 +104,9 @@ struct SymmetrySummary {
   double La_jump_min = 0, La_jump_max = 0;                // over the feasible set [m]
 };
 
-SymmetrySummary symmetry_grid(const Params& p, const SymmetryGrid& grid, const SymmetryOptions& opt = {});
+// `progress` hears "starts" done of the grid's.
+SymmetrySummary symmetry_grid(const Params& p, const SymmetryGrid& grid, const SymmetryOptions& opt = {},
+                              const Progress& progress = {});
 
 // Dense samples (t_i, L_a,i, L_a',i) of the law from TD to TO (equal steps in alpha), for re-simulation as
 // an ActuatorProfile::hermite. The first sample is at t = 0 with the jumped value L_a(0+).

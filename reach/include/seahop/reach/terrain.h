@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "seahop/models/params.h"
+#include "seahop/models/progress.h"
 #include "seahop/models/svg.h"
 #include "seahop/reach/deadbeat.h"
 
@@ -45,8 +46,9 @@ struct RunResult {
   double fail_x = 0;                 // world x of the apex before the failed hop [m]
 };
 
+// `progress` hears "hops" done of the heights given.
 RunResult run_terrain(const Params& p, const std::vector<double>& heights, double xt, double yt,
-                      const DeadbeatOptions& opt);
+                      const DeadbeatOptions& opt, const Progress& progress = {});
 
 // CSV per hop: hop,ground_m,dh_m,apex_in_xdot_mps,apex_in_y_m,t0_s,A_m,status,apex_x_m,apex_xdot_mps,
 // apex_y_m,residual,min_spring_length_m,foot_x_m (empty fields where a failed hop has no value).

@@ -13,6 +13,7 @@
 #include <Eigen/Core>
 #include <nlohmann/json_fwd.hpp>
 
+#include "seahop/models/progress.h"
 #include "seahop/sysid/drop_log.h"
 
 namespace seahop::sysid {
@@ -39,6 +40,8 @@ struct FitOptions {
   double g = 9.81;            // [m/s^2]
   double nominal_mass = 8.0;  // starting base mass [kg] when the added masses cannot separate k and M
   bool verbose = false;       // let Ceres' glog messages through (otherwise the result carries them)
+  // Optional: "fit" (then "fit, quantised" for the second stage) iterations done of at most max_iterations.
+  Progress progress;
 };
 // Throws InputError naming the option (--noise, --huber, --quantization, --max-iterations, --nominal-mass,
 // --g) for a value outside its physically meaningful range.
