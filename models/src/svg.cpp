@@ -103,6 +103,18 @@ std::vector<Tick> log_ticks(double lo, double hi) {
   return t;
 }
 
+// "#rrggbb" mixed with white: what the colour at fill opacity `a` looks like over a white page, as an
+// opaque colour. Other colour texts are returned as they are.
+std::string tint(const std::string& color, double a) {
+  unsigned r, g, b;
+  if (color.size() != 7 || color[0] != '#' || std::sscanf(color.c_str() + 1, "%2x%2x%2x", &r, &g, &b) != 3) return color;
+  a = std::clamp(a, 0.0, 1.0);
+  auto mix = [&](unsigned c) { return static_cast<unsigned>(std::lround(255 - a * (255.0 - c))); };
+  char buf[8];
+  std::snprintf(buf, sizeof buf, "#%02x%02x%02x", mix(r), mix(g), mix(b));
+  return buf;
+}
+
 std::string marker_svg(Marker m, double x, double y, double r, const std::string& color, double opacity) {
   std::ostringstream o;
   const std::string fill = "fill=\"" + color + "\" fill-opacity=\"" + px(opacity) + "\"";
@@ -344,6 +356,38 @@ std::string SvgPlot::render_with(double width, double height, double headroom, d
   o << "<clipPath id=\"" << clip << "\"><rect x=\"" << px(ml) << "\" y=\"" << px(mt) << "\" width=\"" << px(W)
     << "\" height=\"" << px(H) << "\"/></clipPath>\n<g clip-path=\"url(#" << clip << ")\">\n";
   std::vector<Point2> drawn;
+  // Region fills first, as opaque tints (the colour mixed with white by the fill opacity), largest area
+  // first: where regions overlap the smaller one's tint shows, never a mix of two colours (translucent fills
+  // over each other turn muddy). Every outline is drawn afterwards, on top of all fills.
+  struct Fill {
+    double area;
+    std::string points, tint;
+  };
+  std::vector<Fill> fills;
+  for (const auto& s : series_) {
+    if (s.kind != Series::Polygon || !(s.style.opacity > 0)) continue;
+    std::ostringstream path;
+    std::vector<Point2> px_pts;
+    for (const auto& p : s.pts) {
+      const double X = SX(tx(p.first)), Y = SY(ty(p.second));
+      if (!std::isfinite(X) || !std::isfinite(Y)) continue;
+      px_pts.emplace_back(X, Y);
+      path << px(X) << "," << px(Y) << " ";
+    }
+    double area = 0;
+    for (size_t i = 0; i < px_pts.size(); ++i) {
+      const auto& a1 = px_pts[i];
+      const auto& a2 = px_pts[(i + 1) % px_pts.size()];
+      area += a1.first * a2.second - a2.first * a1.second;
+    }
+    if (px_pts.size() >= 3) fills.push_back({std::fabs(area) / 2, path.str(), tint(s.style.color, s.style.opacity)});
+  }
+  std::stable_sort(fills.begin(), fills.end(), [](const Fill& a, const Fill& b) { return a.area > b.area; });
+  if (!fills.empty()) {
+    o << "<g class=\"fills\">\n";
+    for (const Fill& f : fills) o << "<polygon points=\"" << f.points << "\" fill=\"" << f.tint << "\" stroke=\"none\"/>\n";
+    o << "</g>\n";
+  }
   for (const auto& s : series_) {
     const Style& st = s.style;
     // Each labelled series in its own group, so a test can match legend entries to series.
@@ -394,9 +438,9 @@ std::string SvgPlot::render_with(double width, double height, double headroom, d
       }
       std::ostringstream path;
       for (const auto& q : run) path << px(q.first) << "," << px(q.second) << " ";
-      if (s.kind == Series::Polygon)
-        o << "<polygon points=\"" << path.str() << "\" fill=\"" << st.color << "\" fill-opacity=\"" << st.opacity
-          << "\" stroke=\"" << st.color << "\" stroke-width=\"" << px(st.width) << "\"" << dash_attr(st) << "/>\n";
+      if (s.kind == Series::Polygon)  // the outline (its fill is in the fills layer)
+        o << "<polygon points=\"" << path.str() << "\" fill=\"none\" stroke=\"" << st.color << "\" stroke-width=\""
+          << px(st.width) << "\"" << dash_attr(st) << "/>\n";
       else
         o << "<polyline points=\"" << path.str() << "\" fill=\"none\" stroke=\"" << st.color << "\" stroke-width=\""
           << px(st.width) << "\" stroke-opacity=\"" << st.opacity << "\" stroke-linejoin=\"round\"" << dash_attr(st)
@@ -456,7 +500,7 @@ std::string SvgPlot::render_with(double width, double height, double headroom, d
       switch (s.kind) {
         case Series::Polygon:
           o << "<rect x=\"" << px(cx) << "\" y=\"" << px(cy - 5) << "\" width=\"" << px(swatch - 4)
-            << "\" height=\"10\" fill=\"" << st.color << "\" fill-opacity=\"" << std::min(1.0, st.opacity * 1.5)
+            << "\" height=\"10\" fill=\"" << (st.opacity > 0 ? tint(st.color, st.opacity) : "none")
             << "\" stroke=\"" << st.color << "\" stroke-width=\"" << px(std::max(1.2, st.width)) << "\""
             << dash_attr(st) << "/>";
           break;

@@ -71,7 +71,7 @@ void draw_family(SvgPlot& plot, const FamilyRegions& f, const std::string& color
       }
     }
   }
-  if (limit) draw_region(plot, f.concave[1], color, 0.10, label + " (spring limit)", false);
+  if (limit) draw_region(plot, f.concave[1], color, 0.16, label + " (spring limit)", false);
 }
 
 void draw_precompression(SvgPlot& plot, size_t index, double precompression, const Region& no_limit,

@@ -124,3 +124,25 @@ TEST(Svg, XMarkersAndReferenceLinesAreDrawnAndListed) {
   EXPECT_FALSE(overlap)
       << "caption over the legend";
 }
+
+TEST(Svg, OverlappingFillsAreOpaqueTintsLargestFirstUnderEveryOutline) {
+  // A small square inside a big one, the small one added first: the fills layer draws the big one first,
+  // both as opaque colours (the tint of the colour at its opacity over white), and both outlines come later
+  // without a fill, so the overlap shows the small one's tint, not a mix.
+  SvgPlot p("t", "x", "y");
+  const std::vector<Point2> small{{0.4, 0.4}, {0.6, 0.4}, {0.6, 0.6}, {0.4, 0.6}};
+  const std::vector<Point2> big{{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+  p.polygon(small, "#0072b2", 0.2, "small").polygon(big, "#d55e00", 0.2, "big");
+  const std::string svg = p.render(400, 300);
+  const size_t layer = svg.find("<g class=\"fills\">");
+  ASSERT_NE(layer, std::string::npos);
+  const std::string fills = svg.substr(layer, svg.find("</g>", layer) - layer);
+  // 0.2 of #d55e00 over white: 255 - 0.2 (255 - c) per channel = #f7dfcc; of #0072b2: #cce3f0.
+  const size_t big_fill = fills.find("fill=\"#f7dfcc\""), small_fill = fills.find("fill=\"#cce3f0\"");
+  ASSERT_NE(big_fill, std::string::npos) << fills;
+  ASSERT_NE(small_fill, std::string::npos) << fills;
+  EXPECT_LT(big_fill, small_fill);
+  EXPECT_EQ(svg.find("fill-opacity=\"0.2\""), std::string::npos);  // nothing translucent is stacked
+  EXPECT_GT(svg.find("stroke=\"#0072b2\""), layer);                  // outlines after the fills
+  EXPECT_GT(svg.find("stroke=\"#d55e00\""), layer);
+}
