@@ -25,12 +25,12 @@ std::string seahop_binary() {
 
 const char* const kSampled = R"(preset: initial
 vary:
-  k: {from: 1500, to: 2500, steps: 6}
-  precompression: {from: 0.0, to: 0.06, steps: 6}
+  k: {from: 1500, to: 2500, steps: 8}
+  precompression: {from: 0.0, to: 0.06, steps: 8}
 metrics: [neutral_alpha_td, min_precompression_passive, family_area]
 options:
-  family_area: {grid: 15x15}
-)";
+  family_area: {grid: 41x41}
+)";  // several seconds on one thread, so that start-up (mpirun's ~0.5 s above all) does not set the ratio
 
 // Eight designs whose boundaries cost different amounts (the actuator speed changes the region's size).
 const char* const kOcp = R"(preset: initial
@@ -41,7 +41,7 @@ options:
   ocp_area: {points: 8, intervals: 12, trace: rays, refine: off, probe: off}
 )";
 
-int designs_of(const std::string& name) { return name == "sampled" ? 36 : 8; }
+int designs_of(const std::string& name) { return name == "sampled" ? 64 : 8; }
 
 // Sum of the designs' time_s (the last CSV column): worker-seconds spent inside designs.
 double design_seconds(const std::string& csv_path) {

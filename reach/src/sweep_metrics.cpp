@@ -267,7 +267,8 @@ class OcpAreaMetric : public MetricBase {
     refine_ = o.on_off("refine", true);
     o_.refine_budget = o.integer("refine_budget", 64, 0, 100000);
     o.check_all_known(name_);
-    columns_ = {name_ + ".area"};
+    // The boundary's own accuracy: the largest estimated discretisation error of its vertices [m, m/s].
+    columns_ = {name_ + ".area", name_ + ".max_error_estimate"};
     if (trace_ == "both") columns_.push_back(name_ + ".area_sweep");
     options_ = {{"limits", limits}, {"spring_limit", o_.ocp.spring_limit ? "on" : "off"}, {"trace", trace_},
                 {"points", o_.points}, {"intervals", o_.ocp.intervals}, {"tol", o_.accuracy.tol}, {"mesh", mesh},
@@ -301,7 +302,9 @@ class OcpAreaMetric : public MetricBase {
     r.status = b.status;
     if (b.status != "ok") return r;
     set(r, 0, b.area);
-    if (trace_ == "both") set(r, 1, sweep.area);
+    if (std::isfinite(b.accuracy.max_error_estimate)) r.values[1] = b.accuracy.max_error_estimate;
+    else r.status = "no_error_estimate";  // the area stands; some vertex has no estimate (docs/ocp.md)
+    if (trace_ == "both") set(r, 2, sweep.area);
     return r;
   }
   bool thread_safe() const override { return false; }

@@ -144,9 +144,10 @@ TEST(CliSweep, OcpCsvIsByteIdenticalOnThreadsAndMpiAndSurvivesADyingWorkerProces
   const std::string t1 = run_sweep(spec, d + "/t1", "", "--no-time --threads 1");
   const auto rows = parse_csv(t1);
   ASSERT_EQ(rows.size(), 3u);
-  EXPECT_EQ(rows[0], (std::vector<std::string>{"v_max", "ocp_area.area", "status"}));
+  EXPECT_EQ(rows[0], (std::vector<std::string>{"v_max", "ocp_area.area", "ocp_area.max_error_estimate", "status"}));
   for (size_t r = 1; r < rows.size(); ++r) {
-    EXPECT_EQ(rows[r][2], "ok");
+    EXPECT_EQ(rows[r][3], "ok");
+    EXPECT_GT(std::strtod(rows[r][2].c_str(), nullptr), 0.0);  // the uniform 12-interval mesh is far from exact
     EXPECT_GT(std::strtod(rows[r][1].c_str(), nullptr), 0.01);
   }
   // A faster actuator reaches more next apexes.
@@ -273,6 +274,8 @@ options:
                            "/ro --json");
   EXPECT_EQ(csv_value(csv, "k", "2000", "ocp_area.area"), ocp["boundary"]["area"].get<double>());
   EXPECT_EQ(csv_value(csv, "k", "2000", "ocp_area.area_sweep"), ocp["sweep"]["boundary"]["area"].get<double>());
+  EXPECT_EQ(csv_value(csv, "k", "2000", "ocp_area.max_error_estimate"),
+            ocp["accuracy"]["max_error_estimate"].get<double>());
 
   const std::string b = write(d + "/b.yaml", R"(preset: new
 vary:
@@ -377,7 +380,7 @@ options:
   EXPECT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.out.find("180 designs"), std::string::npos) << r.out;
   for (const char* c : {" k ", " precompression ", " v_max ", " family_area.accel.limit ", " family_area.unit.no_limit ",
-                        " ocp_area.area ", " ocp_area.area_sweep ", " deadbeat_dh.dh_min ", " deadbeat_dh.dh_max ",
+                        " ocp_area.area ", " ocp_area.max_error_estimate ", " ocp_area.area_sweep ", " deadbeat_dh.dh_min ", " deadbeat_dh.dh_max ",
                         " status time_s"})
     EXPECT_NE(r.out.find(c), std::string::npos) << c << "\n" << r.out;
 }
