@@ -38,8 +38,8 @@ vary:
   v_max: {from: 0.3, to: 1.2, steps: 8, scale: log}
 metrics: [ocp_area]
 options:
-  ocp_area: {points: 8, intervals: 12, trace: rays, refine: off, probe: off}
-)";
+  ocp_area: {points: 8, intervals: 12, mesh: uniform, trace: rays, refine: off, probe: off}
+)";  // a fixed coarse mesh: seconds per design (the engine is measured, not the boundary's accuracy)
 
 int designs_of(const std::string& name) { return name == "sampled" ? 64 : 8; }
 

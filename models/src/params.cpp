@@ -48,6 +48,12 @@ std::string known_keys() {
 
 }  // namespace
 
+const char* param_unit(const std::string& key) {
+  for (const auto& f : kFields)
+    if (key == f.key) return f.range.unit;
+  return key == "precompression" ? kPrecompressionRange.unit : "";
+}
+
 const std::vector<std::string>& preset_names() {
   static const std::vector<std::string> names{"initial", "new", "symmetry", "hopper-b"};
   return names;

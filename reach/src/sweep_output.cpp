@@ -65,6 +65,32 @@ size_t position(const std::vector<double>& sorted, double v) {
   return std::lower_bound(sorted.begin(), sorted.end(), v) - sorted.begin();
 }
 
+// Axis label of a varied key, with its unit.
+std::string key_label(const std::string& key) {
+  std::string unit = key == "apex_xdot" ? "m/s" : key == "apex_y" ? "m" : key == "alpha_td" ? "deg" : param_unit(key);
+  return unit.empty() ? key : key + " [" + unit + "]";
+}
+
+// A metric column with its unit (docs/sweep.md lists them).
+std::string column_label(const std::string& c) {
+  auto starts = [&](const char* p) { return c.rfind(p, 0) == 0; };
+  const char* unit = starts("neutral_alpha_td")                                          ? "deg"
+                     : starts("family_area.") || c == "ocp_area.area" || c == "ocp_area.area_sweep" ? "m^2/s"
+                     : c == "ocp_area.max_error_estimate"                                ? "m, m/s"
+                     : c == "min_precompression_passive" || starts("deadbeat_dh.") ||
+                               c == "passive_bottoms_out.min_spring_length"
+                         ? "m"
+                         : "";
+  return *unit ? c + " [" + unit + "]" : c;
+}
+
+// A colour-key value: three significant digits.
+std::string key_value(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3g", v);
+  return buf;
+}
+
 struct Picture {
   std::string file;
   std::vector<SvgPlot> panels;
@@ -74,7 +100,7 @@ struct Picture {
 SvgPlot heat_map(const SweepSpec& s, const std::vector<SweepDesign>& designs, const std::vector<SweepResult>& results,
                  const std::string& metric, const std::string& column, size_t a, size_t b, const std::string& fixed) {
   const SweepAxis &A = s.axes[a], &B = s.axes[b];
-  SvgPlot plot(column + (fixed.empty() ? "" : " (" + fixed + ")"), A.key, B.key);
+  SvgPlot plot(column_label(column) + (fixed.empty() ? "" : " (" + fixed + ")"), key_label(A.key), key_label(B.key));
   plot.log_x(A.log_scale).log_y(B.log_scale);
   const auto xs = sorted_distinct(A.values), ys = sorted_distinct(B.values);
   const auto ex = edges(xs, A.log_scale), ey = edges(ys, B.log_scale);
@@ -102,14 +128,15 @@ SvgPlot heat_map(const SweepSpec& s, const std::vector<SweepDesign>& designs, co
   // (an invisible point widens the x range).
   const Point2 corner{ex.front(), ey.front()};
   if (std::isfinite(lo) && hi == lo)
-    plot.polygon({corner, corner, corner}, colour(0.5), 1.0, shortest_number(lo));  // one value: one swatch
+    plot.polygon({corner, corner, corner}, colour(0.5), 1.0, key_value(lo));  // one value: one swatch
   else if (std::isfinite(lo))
     for (int q = 4; q >= 0; --q) {
       const double v = lo + (hi - lo) * q / 4.0;
-      plot.polygon({corner, corner, corner}, colour(q / 4.0), 1.0, shortest_number(std::round(v * 1e6) / 1e6));
+      plot.polygon({corner, corner, corner}, colour(q / 4.0), 1.0, key_value(v));
     }
   if (any_failed) plot.polygon({corner, corner, corner}, "#bbbbbb", 1.0, "failed (see status)");
-  const double xr = A.log_scale ? ex.back() * std::pow(ex.back() / ex.front(), 0.45) : ex.back() + 0.45 * (ex.back() - ex.front());
+  const double room = any_failed ? 0.4 : 0.28;  // of the cells' width, for the key's box
+  const double xr = A.log_scale ? ex.back() * std::pow(ex.back() / ex.front(), room) : ex.back() + room * (ex.back() - ex.front());
   plot.points({{xr, ey.front()}}, "#ffffff", 0.0);
   return plot;
 }
@@ -123,7 +150,7 @@ SvgPlot line_plot(const SweepSpec& s, const std::vector<SweepDesign>& designs, c
     for (size_t k = 1; k < s.axes.size(); ++k) note += (k > 1 ? ", " : "") + s.axes[k].key;
     note += " vary with " + A.key + ")";
   }
-  SvgPlot plot(column + note, A.key, column);
+  SvgPlot plot(column_label(column) + note, key_label(A.key), column_label(column));
   plot.log_x(A.log_scale);
   std::vector<Point2> ok, failed;
   double lo = INFINITY;

@@ -138,6 +138,31 @@ TEST(CliSweep, SampledCsvIsByteIdenticalOnThreadsAndMpi) {
   EXPECT_EQ(run_sweep(spec, d + "/m3", mpirun(3), "--no-time --threads 1"), t1);
 }
 
+// scripts/sweep.slurm under a stand-in `srun` (Slurm itself is not here): the srun branch hands the job to
+// mpirun with the job's task count, the CSV is the threads engine's, and a resubmission finds the journal and
+// resumes (computing nothing: the designs are all done).
+TEST(CliSweep, SlurmScriptRunsTheSweepAndResumesOnResubmission) {
+  if (!have_mpirun()) GTEST_SKIP() << "mpirun not installed";
+  const std::string d = fresh_dir("slurm");
+  const std::string spec = write(d + "/spec.yaml", kSampledSpec);
+  sh("mkdir -p " + d + "/bin");
+  write(d + "/bin/srun", "#!/bin/bash\n"
+                         "if [ \"$1\" = --mpi=list ]; then echo 'MPI plugin types are...'; echo pmix; exit 0; fi\n"
+                         "[ \"$1\" = --mpi=pmix ] || exit 9\n"
+                         "shift\n"
+                         "exec timeout -k 5 240 mpirun -n \"$SLURM_NTASKS\" --oversubscribe \"$@\"\n");
+  sh("chmod +x " + d + "/bin/srun");
+  const std::string job = "PATH=" + d + "/bin:$PATH SLURM_NTASKS=2 SLURM_CPUS_PER_TASK=1 SEAHOP=" + kBin +
+                          " bash " SEAHOP_TEST_DATA "/../../scripts/sweep.slurm " + spec + " " + d + "/out";
+  std::string log;
+  ASSERT_EQ(sh(job, &log), 0) << log;
+  const std::string first = slurp(d + "/out/sweep.csv");
+  EXPECT_EQ(strip_last_column(first), run_sweep(spec, d + "/t1", "", "--no-time --threads 1"));
+  ASSERT_EQ(sh(job, &log), 0) << log;
+  EXPECT_NE(log.find("resuming: 9 of 9 designs"), std::string::npos) << log;
+  EXPECT_EQ(slurp(d + "/out/sweep.csv"), first);  // nothing recomputed: even the times are the journal's
+}
+
 TEST(CliSweep, OcpCsvIsByteIdenticalOnThreadsAndMpiAndSurvivesADyingWorkerProcess) {
   const std::string d = fresh_dir("ocp");
   const std::string spec = write(d + "/spec.yaml", kOcpSpec);

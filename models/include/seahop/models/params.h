@@ -42,6 +42,8 @@ std::string param_key_help();
 // value outside the key's range (non-finite values included).
 void set_param(Params& p, const std::string& key, double value);
 double get_param(const Params& p, const std::string& key);
+// The SI unit of a parameter key ("kg", "N/m", "m", ...; "" for an unknown key), for labels.
+const char* param_unit(const std::string& key);
 
 // Throws InputError naming the first offending key: non-positive masses/stiffness/lengths, L_f >= L0,
 // La_min > La_max, Lk_min >= L_kmax, NaN, ... `where` prefixes the message (a file name, "--set", ...).
