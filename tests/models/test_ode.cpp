@@ -1,7 +1,9 @@
 // The integrators and their dense output against exact solutions (harmonic oscillator), and their bounded work.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "seahop/models/dop853.h"
 #include "seahop/models/ode.h"
@@ -149,4 +151,59 @@ TEST(Dopri5, StepBudgetAndNonFiniteEndTheRun) {
   auto nan_rhs = [](double, const V2&) { return V2(NAN, 0); };
   EXPECT_EQ(dopri5<2>(nan_rhs, 0.0, V2(1, 0), 1.0, opt, [](const DenseStep<2>&) { return false; }).status,
             OdeStatus::not_finite);
+}
+
+// The step control both integrators share. The steps that land on t_end are never slivers: where two steps of at
+// most h are left, two equal ones are taken. For every t_end on a fine grid, the last step is at least a third
+// of the step before it (a full step then the remainder would leave last steps down to nothing), and the
+// step carried to a following run (h_next) is not shrunk by the landing.
+template <class Integrate>
+void expect_no_sliver_steps(Integrate&& integrate) {
+  for (int j = 0; j <= 40; ++j) {
+    const double t_end = 1.0 + 0.01 * j;
+    std::vector<double> h;
+    const OdeRun run = integrate(t_end, [&](double step) { h.push_back(step); });
+    ASSERT_EQ(run.status, OdeStatus::reached_end);
+    ASSERT_GE(h.size(), 3u) << t_end;
+    const double h_max = *std::max_element(h.begin(), h.end());
+    EXPECT_GE(h.back(), h[h.size() - 2] / 3) << t_end;
+    EXPECT_GE(run.h_next, 0.5 * h_max) << t_end;
+  }
+}
+
+TEST(StepControl, LandingOnTheEndTakesNoSliverStep) {
+  const double w = 16.0;
+  auto f = [&](double, const V2& y) { return V2(y[1], -w * w * y[0]); };
+  OdeOptions opt;
+  opt.rtol = 1e-8;
+  opt.atol = 1e-10;
+  expect_no_sliver_steps([&](double t_end, auto&& take) {
+    return dop853<2>(f, 0.0, V2(1, 0), t_end, opt, [&](const auto& d) { return take(d.h), false; });
+  });
+  expect_no_sliver_steps([&](double t_end, auto&& take) {
+    return dopri5<2>(f, 0.0, V2(1, 0), t_end, opt, [&](const DenseStep<2>& d) { return take(d.h), false; });
+  });
+}
+
+// After a stop both integrators report the step the controller would take next: the step the same run takes
+// after that point when it is not stopped.
+TEST(StepControl, StepAfterAStopIsTheNextStepOfTheRun) {
+  const double w = 16.0;
+  auto f = [&](double, const V2& y) { return V2(y[1], -w * w * y[0]); };
+  OdeOptions opt;
+  opt.rtol = 1e-8;
+  opt.atol = 1e-10;
+  for (int stop_at : {1, 3}) {
+    std::vector<double> h853, h5;
+    dop853<2>(f, 0.0, V2(1, 0), 10.0, opt, [&](const auto& d) { return h853.push_back(d.h), false; });
+    dopri5<2>(f, 0.0, V2(1, 0), 10.0, opt, [&](const DenseStep<2>& d) { return h5.push_back(d.h), false; });
+    int n = 0;
+    const OdeRun a = dop853<2>(f, 0.0, V2(1, 0), 10.0, opt, [&](const auto&) { return ++n == stop_at; });
+    n = 0;
+    const OdeRun b = dopri5<2>(f, 0.0, V2(1, 0), 10.0, opt, [&](const DenseStep<2>&) { return ++n == stop_at; });
+    EXPECT_EQ(a.status, OdeStatus::stopped);
+    EXPECT_EQ(b.status, OdeStatus::stopped);
+    EXPECT_EQ(a.h_next, h853[stop_at]);
+    EXPECT_EQ(b.h_next, h5[stop_at]);
+  }
 }

@@ -222,14 +222,20 @@ TEST(SimulatorStatus, NoFlightWhenTakeOffIsStillFalling) {
 
 TEST(SimulatorStatus, MotionAfterTakeOffEqualsThePassiveMap) {
   const Params p = preset("initial");
-  const StepResult passive = apex_step(p, 1.0, 0.7, deg(100), ActuatorProfile::none());
-  const StepResult late = apex_step(p, 1.0, 0.7, deg(100), ActuatorProfile::accelerated_step(passive.stance_time + 0.01, 0.1, p.v_max, p.a_max));
+  // The integration stops at the later breakpoint, which shapes the steps before it (the last ones are sized
+  // to land on it) in one run and not in the other: two different step sequences, each accurate to about its
+  // tolerance. Integrated at rtol 1e-12, both are accurate far below the bounds asserted here.
+  StepOptions tight;
+  tight.rtol = 1e-12;
+  tight.atol = 1e-14;
+  const StepResult passive = apex_step(p, 1.0, 0.7, deg(100), ActuatorProfile::none(), tight);
+  const StepResult late = apex_step(p, 1.0, 0.7, deg(100),
+                                    ActuatorProfile::accelerated_step(passive.stance_time + 0.01, 0.1, p.v_max, p.a_max),
+                                    tight);
   ASSERT_EQ(late.status, StepStatus::ok);
   // The motion never acts: no work, no actuator travel at take-off, exactly.
   EXPECT_EQ(late.actuator_work, 0.0);
   EXPECT_EQ(late.La_takeoff, 0.0);
-  // The integration stops at the later breakpoint, which cuts the step holding the take-off short in one run
-  // and not in the other; the two agree to a tenth of the relative tolerance (1e-10), far below its accuracy.
   EXPECT_NEAR(late.stance_time, passive.stance_time, 1e-13);
   EXPECT_NEAR(late.x, passive.x, 1e-11);
   EXPECT_NEAR(late.xdot, passive.xdot, 1e-11);

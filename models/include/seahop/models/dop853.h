@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <type_traits>
 
 #include <Eigen/Core>
@@ -149,9 +150,9 @@ OdeRun dop853(F&& f, double t0, const Eigen::Matrix<double, N, 1>& y0, double t_
   std::array<Vec, 16> k;       // stages 0-11, the derivative at the step's end (12) and the extension's 13-15
   std::array<double, 16> w{};  // the quadrature's integrand at the same points
   auto rhs = [&](double t, const Vec& y, double& wq) { return dop853_detail::call(f, t, y, wq); };
-  double t = t0, q = 0;
-  Vec y = y0, y_new, err5, err3;
-  k[0] = rhs(t, y, w[0]);
+  double q = 0;
+  Vec y = y0;
+  k[0] = rhs(t0, y, w[0]);
   int& evals = run.evaluations;
   evals = 1;
   if (!y.allFinite() || !k[0].allFinite() || !std::isfinite(w[0])) {
@@ -167,16 +168,15 @@ OdeRun dop853(F&& f, double t0, const Eigen::Matrix<double, N, 1>& y0, double t_
     const double d0 = y.cwiseQuotient(sc).norm(), d1 = k[0].cwiseQuotient(sc).norm();
     const double h0 = std::min(d0 < 1e-5 || d1 < 1e-5 ? 1e-6 : 0.01 * d0 / d1, h_max);
     double w1;
-    const Vec f1 = rhs(t + h0, (y + h0 * k[0]).eval(), w1);
+    const Vec f1 = rhs(t0 + h0, (y + h0 * k[0]).eval(), w1);
     ++evals;
     const double d2 = (f1 - k[0]).cwiseQuotient(sc).norm() / h0;
     const double dm = std::max(d1, d2);
     const double h1 = dm <= 1e-15 ? std::max(1e-6, h0 * 1e-3) : std::pow(0.01 / dm, 0.125);
     h = std::min({100 * h0, h1, h_max});
   }
-  while (t < t_end) {
-    bool last = false;
-    if (!detail::begin_step(t, t_end, opt, h, last, run)) return run;
+  Vec y_new, err5, err3;
+  auto trial = [&](double t, double h) {
     k[1] = rhs(t + 0.05260015195876773 * h, (y + h * (0.05260015195876773 * k[0])).eval(), w[1]);
     k[2] = rhs(t + 0.0789002279381516 * h, ((y + h * (0.0197250569845379 * k[0])) + (0.0591751709536137 * h) *
         k[1]).eval(), w[2]);
@@ -224,40 +224,22 @@ OdeRun dop853(F&& f, double t0, const Eigen::Matrix<double, N, 1>& y0, double t_
     }
     const double den = s5 + 0.01 * s3;
     const double err = den > 0 ? std::fabs(h) * s5 / std::sqrt(den * n_err) : 0.0;
-    if (!std::isfinite(err) || !y_new.allFinite()) {  // an overflowing trial step: try a shorter one
-      h *= 0.2;
-      continue;
-    }
-    // h_new = h * 0.9 err^(-1/8), growth limited to [1/3, 6]; err^(1/8) by three square roots.
-    const double root8 = std::sqrt(std::sqrt(std::sqrt(err)));
-    if (err <= 1.0) {
-      k[12] = rhs(t + h, y_new, w[12]);
-      ++evals;
-      const double q_new = q + h * dop853_detail::weighted(dop853_detail::kB, w, 12);
-      const double fac = std::clamp(0.9 / std::max(root8, 1e-30), 1.0 / 3, 6.0);
-      const Dop853Dense<N, Rhs> dense(f, t, h, y, y_new, q, q_new, k, w, evals);
-      const double h_taken = h;
-      h = std::min(h * fac, h_max);
-      if (on_step(dense)) {
-        run.status = OdeStatus::stopped;
-        run.h_next = h;
-        return run;
-      }
-      t = last ? t_end : t + h_taken;
-      y = y_new;
-      q = q_new;
-      k[0] = k[12];  // first same as last
-      w[0] = w[12];
-      if (!k[0].allFinite() || !std::isfinite(q)) {
-        run.status = OdeStatus::not_finite;
-        run.h_next = h;
-        return run;
-      }
-    } else {
-      h *= std::clamp(0.9 / root8, 0.2, 1.0);
-    }
-  }
-  run.h_next = h;
+    return y_new.allFinite() ? err : std::numeric_limits<double>::quiet_NaN();
+  };
+  // 0.9 err^(-1/8), err^(1/8) by three square roots.
+  auto factor = [](double err) { return 0.9 / std::max(std::sqrt(std::sqrt(std::sqrt(err))), 1e-30); };
+  auto accept = [&](double t, double h) {
+    k[12] = rhs(t + h, y_new, w[12]);
+    ++evals;
+    const double q_new = q + h * dop853_detail::weighted(dop853_detail::kB, w, 12);
+    if (on_step(Dop853Dense<N, Rhs>(f, t, h, y, y_new, q, q_new, k, w, evals))) return OdeStatus::stopped;
+    y = y_new;
+    q = q_new;
+    k[0] = k[12];  // first same as last
+    w[0] = w[12];
+    return k[0].allFinite() && std::isfinite(q) ? OdeStatus::reached_end : OdeStatus::not_finite;
+  };
+  detail::drive(t0, t_end, h, h_max, opt, {1.0 / 3, 6.0}, run, trial, factor, accept);
   return run;
 }
 

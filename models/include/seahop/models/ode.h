@@ -6,6 +6,7 @@
 // event lies inside it; see roots.h.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include <Eigen/Core>
 
@@ -49,21 +50,65 @@ struct OdeRun {
 };
 
 namespace detail {
-// The start of every step attempt, shared by the integrators: land exactly on t_end (no sliver step), and end
-// the run (false, status set) once the budget is spent or h no longer moves t (below a few ulps of t).
+// The start of every step attempt: land exactly on t_end, and where two steps of at most h are left, take two
+// equal ones (a full step would leave a sliver before t_end: a whole step's work for a tiny advance, and the
+// next run would start from that tiny step); end the run (false, status set) once the budget is spent or h
+// no longer moves t (below a few ulps of t).
 inline bool begin_step(double t, double t_end, const OdeOptions& opt, double& h, bool& last, OdeRun& run) {
-  if (t + 1.01 * h >= t_end) {
-    h = t_end - t;
+  const double rest = t_end - t;
+  if (rest <= 1.01 * h) {
+    h = rest;
     last = true;
+  } else if (rest <= 2.02 * h) {
+    h = 0.5 * rest;
   }
   const bool too_small = !last && !(h > 8 * 2.2e-16 * std::max(1.0, std::fabs(t)));
   if (run.steps >= opt.max_steps || too_small) {
     run.status = run.steps >= opt.max_steps ? OdeStatus::step_budget : OdeStatus::step_underflow;
-    run.h_next = h;
     return false;
   }
   ++run.steps;
   return true;
+}
+
+// Limits of the step-size factor after an accepted step; a rejected one shrinks by [0.2, 1].
+struct StepGrowth {
+  double min, max;
+};
+
+// The accept/reject loop both integrators share. `trial(t, h)` makes a trial step from the current state and
+// returns its error norm (<= 1: acceptable; not finite: the trial overflowed, retried 5 times shorter);
+// `factor(err)` is the method's raw step-size factor, 0.9 err^(-1/(order+1)); `accept(t, h)` commits
+// the trial, shows it to the caller and returns reached_end to go on, or stopped / not_finite to end the
+// run there. h_next is always the step the controller would take next, also after a stop; a step shortened to
+// land on t_end does not shrink it.
+template <class Trial, class Factor, class Accept>
+void drive(double t, double t_end, double h, double h_max, const OdeOptions& opt, StepGrowth growth, OdeRun& run,
+           Trial&& trial, Factor&& factor, Accept&& accept) {
+  while (t < t_end) {
+    bool last = false;
+    double h_try = h;
+    if (!begin_step(t, t_end, opt, h_try, last, run)) break;
+    const double err = trial(t, h_try);
+    if (!std::isfinite(err)) {
+      h = 0.2 * h_try;
+      continue;
+    }
+    const double fac = factor(err);
+    if (!(err <= 1.0)) {
+      h = h_try * std::clamp(fac, 0.2, 1.0);
+      continue;
+    }
+    const double grown = std::min(h_try * std::clamp(fac, growth.min, growth.max), h_max);
+    h = grown >= h_try ? std::max(grown, h) : grown;
+    const OdeStatus s = accept(t, h_try);
+    if (s != OdeStatus::reached_end) {
+      run.status = s;
+      break;
+    }
+    t = last ? t_end : t + h_try;
+  }
+  run.h_next = h;
 }
 }  // namespace detail
 
@@ -127,27 +172,25 @@ OdeRun dopri5(F&& f, double t0, const Eigen::Matrix<double, N, 1>& y0, double t_
   run.h_next = opt.h_initial;
   if (!(span > 0)) return run;
   const int n_err = opt.error_dims > 0 && opt.error_dims < N ? opt.error_dims : N;
-  double t = t0;
   Vec y = y0;
-  Vec k1 = f(t, y);
+  Vec k1 = f(t0, y);
   int& evals = run.evaluations;
   evals = 1;
   if (!y.allFinite() || !k1.allFinite()) {
     run.status = OdeStatus::not_finite;
     return run;
   }
-  double h = opt.h_initial > 0 ? opt.h_initial : 0.01 * std::pow(opt.rtol, 0.2);
+  const double h = opt.h_initial > 0 ? opt.h_initial : 0.01 * std::pow(opt.rtol, 0.2);
   const double h_max = opt.h_max > 0 ? opt.h_max : span;
-  while (t < t_end) {
-    bool last = false;
-    if (!detail::begin_step(t, t_end, opt, h, last, run)) return run;
-    const Vec k2 = f(t + c2 * h, y + h * (a21 * k1));
-    const Vec k3 = f(t + c3 * h, y + h * (a31 * k1 + a32 * k2));
-    const Vec k4 = f(t + c4 * h, y + h * (a41 * k1 + a42 * k2 + a43 * k3));
-    const Vec k5 = f(t + c5 * h, y + h * (a51 * k1 + a52 * k2 + a53 * k3 + a54 * k4));
-    const Vec k6 = f(t + h, y + h * (a61 * k1 + a62 * k2 + a63 * k3 + a64 * k4 + a65 * k5));
-    const Vec y_new = y + h * (a71 * k1 + a73 * k3 + a74 * k4 + a75 * k5 + a76 * k6);
-    const Vec k7 = f(t + h, y_new);
+  Vec k2, k3, k4, k5, k6, k7, y_new;
+  auto trial = [&](double t, double h) {
+    k2 = f(t + c2 * h, y + h * (a21 * k1));
+    k3 = f(t + c3 * h, y + h * (a31 * k1 + a32 * k2));
+    k4 = f(t + c4 * h, y + h * (a41 * k1 + a42 * k2 + a43 * k3));
+    k5 = f(t + c5 * h, y + h * (a51 * k1 + a52 * k2 + a53 * k3 + a54 * k4));
+    k6 = f(t + h, y + h * (a61 * k1 + a62 * k2 + a63 * k3 + a64 * k4 + a65 * k5));
+    y_new = y + h * (a71 * k1 + a73 * k3 + a74 * k4 + a75 * k5 + a76 * k6);
+    k7 = f(t + h, y_new);
     evals += 6;
     const Vec err = h * (e1 * k1 + e3 * k3 + e4 * k4 + e5 * k5 + e6 * k6 + e7 * k7);
     // Error scale per component: atol + rtol * (|y| + h |y'|). The derivative term keeps the relative
@@ -155,32 +198,20 @@ OdeRun dopri5(F&& f, double t0, const Eigen::Matrix<double, N, 1>& y0, double t_
     const Vec scale =
         (opt.atol + opt.rtol * (y.cwiseAbs().cwiseMax(y_new.cwiseAbs()) + h * k1.cwiseAbs()).array()).matrix();
     const double e2 = err.cwiseQuotient(scale).head(n_err).squaredNorm() / n_err;
-    if (!std::isfinite(e2) || !y_new.allFinite()) {  // an overflowing trial step: try a shorter one
-      h *= 0.2;
-      continue;
-    }
-    // Elementary control, safety 0.9, growth limited to [0.2, 5]: h_new = h * 0.9 * e^(-1/5), with
-    // e^(-1/5) = (e^2)^(-1/10). A heuristic factor needs no double precision: single-precision pow is
-    // several times cheaper and still deterministic.
-    const double fac =
-        std::clamp(0.9 * static_cast<double>(std::pow(static_cast<float>(std::max(e2, 1e-30)), -0.1f)), 0.2, 5.0);
-    if (e2 <= 1.0) {
-      const DenseStep<N> dense(t, h, y, y_new, k1, k3, k4, k5, k6, k7);
-      const double h_taken = h;
-      h = std::min(h * fac, h_max);
-      if (on_step(dense)) {
-        run.status = OdeStatus::stopped;
-        run.h_next = h_taken;
-        return run;
-      }
-      t = last ? t_end : t + h_taken;
-      y = y_new;
-      k1 = k7;  // first same as last
-    } else {
-      h *= std::min(fac, 1.0);
-    }
-  }
-  run.h_next = h;
+    return y_new.allFinite() ? e2 : std::numeric_limits<double>::quiet_NaN();
+  };
+  // 0.9 e^(-1/5), with e^(-1/5) = (e^2)^(-1/10). A heuristic factor needs no double precision:
+  // single-precision pow is several times cheaper and still deterministic.
+  auto factor = [](double e2) {
+    return 0.9 * static_cast<double>(std::pow(static_cast<float>(std::max(e2, 1e-30)), -0.1f));
+  };
+  auto accept = [&](double t, double h) {
+    if (on_step(DenseStep<N>(t, h, y, y_new, k1, k3, k4, k5, k6, k7))) return OdeStatus::stopped;
+    y = y_new;
+    k1 = k7;  // first same as last
+    return OdeStatus::reached_end;
+  };
+  detail::drive(t0, t_end, h, h_max, opt, {0.2, 5.0}, run, trial, factor, accept);
   return run;
 }
 
