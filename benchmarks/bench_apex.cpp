@@ -1,8 +1,9 @@
 // One apex-to-apex map (the accelerated step below, one core): seahop's event-located DOP853 on the Cartesian
 // stance against the same map built from Boost.Odeint's controlled runge_kutta_dopri5 (with its dense output)
-// and runge_kutta_fehlberg78, at the same accuracy. "Same accuracy" is measured, not assumed: each Odeint
-// stepper gets the loosest tolerance from which on its next apex stays within 1e-9 of a 1e-13 reference, and
-// seahop runs with its default options, whose error is printed next to theirs.
+// and runge_kutta_fehlberg78, at the same accuracy. "Same accuracy" is measured, not assumed: every method,
+// seahop included, gets by the same search the loosest tolerance from which on its next apex stays within 1e-9
+// of a 1e-13 reference. (seahop's library default, rtol 1e-10, is ten times more accurate than that target, as
+// the test suite needs; it is timed too and printed for information, it does not enter the ratio.)
 // Goal: seahop in at most a third of the time of the faster Odeint stepper. The last line reads
 //   ratio seahop / odeint_best = X (seahop T1 us, odeint_best T2 us, stepper NAME)
 // CPU time per map, the minimum over repetitions (--benchmark_repetitions=N) on a shared machine.
@@ -154,16 +155,31 @@ double apex_error(double x, double xdot, double y) {
 }
 double apex_error(const OdeintApex& a) { return apex_error(a.apex[0], a.apex[1], a.apex[2]); }
 
+seahop::StepOptions seahop_options(double rtol) {
+  seahop::StepOptions o;
+  o.rtol = rtol;
+  o.atol = 1e-2 * rtol;
+  return o;
+}
+double seahop_error(double rtol) {
+  const seahop::StepResult r = seahop::apex_step(kParams, kXdot, kY, kAlpha, kMotion, seahop_options(rtol));
+  return r.status == seahop::StepStatus::ok ? apex_error(r.x, r.xdot, r.y) : NAN;
+}
+
 // The loosest rtol (atol = rtol / 100) on a grid of quarter decades from which on every tighter one down to
-// 1e-13 keeps the next apex within kTarget of the reference.
-double tuned_rtol(Stepper which, bool cartesian) {
+// 1e-13 keeps the next apex within kTarget of the reference. The same search for every method, seahop included.
+template <class ErrorAt>
+double tuned_rtol(ErrorAt&& error_at) {
   double best = NAN;
   for (int k = 28; k >= 0; --k) {  // 1e-13 up to 1e-6
     const double rtol = std::pow(10.0, -6.0 - 0.25 * k);
-    if (!(apex_error(odeint_apex(which, rtol, cartesian)) <= kTarget)) break;
+    if (!(error_at(rtol) <= kTarget)) break;
     best = rtol;
   }
   return best;
+}
+double tuned_rtol(Stepper which, bool cartesian) {
+  return tuned_rtol([&](double rtol) { return apex_error(odeint_apex(which, rtol, cartesian)); });
 }
 
 struct Entry {
@@ -200,7 +216,10 @@ int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
 
-  const seahop::StepResult seahop_run = seahop::apex_step(kParams, kXdot, kY, kAlpha, kMotion);
+  const seahop::StepResult seahop_default = seahop::apex_step(kParams, kXdot, kY, kAlpha, kMotion);
+  const double seahop_rtol = tuned_rtol(seahop_error);
+  const seahop::StepOptions seahop_tuned = seahop_options(seahop_rtol);
+  const seahop::StepResult seahop_run = seahop::apex_step(kParams, kXdot, kY, kAlpha, kMotion, seahop_tuned);
   const OdeintApex cross = odeint_apex(Stepper::fehlberg78, 1e-13, false);
   std::printf("reference: seahop at rtol 1e-13; Odeint fehlberg78 at rtol 1e-13 agrees to %.2g\n", apex_error(cross));
 
@@ -211,7 +230,13 @@ int main(int argc, char** argv) {
                                     (cartesian ? "_cartesian" : "_polar"),
                                 s, cartesian, tuned_rtol(s, cartesian)});
 
-  benchmark::RegisterBenchmark("seahop_apex_map", [](benchmark::State& st) {
+  benchmark::RegisterBenchmark("seahop_apex_map", [seahop_tuned](benchmark::State& st) {
+    for (auto _ : st) {
+      seahop::StepResult r = seahop::apex_step(kParams, kXdot, kY, kAlpha, kMotion, seahop_tuned);
+      benchmark::DoNotOptimize(r.y);
+    }
+  });
+  benchmark::RegisterBenchmark("seahop_apex_map_default", [](benchmark::State& st) {
     for (auto _ : st) {
       seahop::StepResult r = seahop::apex_step(kParams, kXdot, kY, kAlpha, kMotion);
       benchmark::DoNotOptimize(r.y);
@@ -230,9 +255,11 @@ int main(int argc, char** argv) {
 
   const double t_seahop = reporter.us("seahop_apex_map");
   std::printf("\n%-28s %-14s %-12s %-12s %s\n", "method", "rtol", "rhs_evals", "apex_error", "cpu_us");
+  std::printf("%-28s %-14.3g %-12d %-12.2g %.3g\n", "seahop (tuned rtol)", seahop_rtol,
+              seahop_run.rhs_evaluations, apex_error(seahop_run.x, seahop_run.xdot, seahop_run.y), t_seahop);
   std::printf("%-28s %-14.3g %-12d %-12.2g %.3g\n", "seahop (default options)", seahop::StepOptions{}.rtol,
-              seahop_run.rhs_evaluations,
-              apex_error(seahop_run.x, seahop_run.xdot, seahop_run.y), t_seahop);
+              seahop_default.rhs_evaluations, apex_error(seahop_default.x, seahop_default.xdot, seahop_default.y),
+              reporter.us("seahop_apex_map_default"));
   const Entry* best = nullptr;
   for (const Entry& e : odeint_entries) {
     const OdeintApex a = odeint_apex(e.stepper, e.rtol, e.cartesian);
@@ -245,7 +272,7 @@ int main(int argc, char** argv) {
   for (const Entry& e : odeint_entries)
     if (e.cartesian && (!best_cart || reporter.us(e.label) < reporter.us(best_cart->label))) best_cart = &e;
   const bool seahop_accurate = apex_error(seahop_run.x, seahop_run.xdot, seahop_run.y) <= kTarget;
-  std::printf("seahop's default reaches the %.0e target: %s\n", kTarget, seahop_accurate ? "yes" : "NO");
+  std::printf("seahop at its tuned rtol reaches the %.0e target: %s\n", kTarget, seahop_accurate ? "yes" : "NO");
   if (best_cart)
     std::printf("for comparison, Odeint on seahop's Cartesian form: ratio seahop / %s = %.3f\n",
                 best_cart->label.c_str(), t_seahop / reporter.us(best_cart->label));
