@@ -1,9 +1,12 @@
 #include "seahop/reach/families.h"
 
-#include <cmath>
 #include <algorithm>
 #include <atomic>
+#include <cmath>
+#include <exception>
 #include <thread>
+#include <utility>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -20,57 +23,86 @@ double passive_stance_time(const Params& p, const ApexStart& start) {
 
 namespace {
 
-// The nodes of one class; grid.progress hears "sampling" with `offset` + the nodes done of `total` (the
-// nodes of every class sampled in one call), from the calling thread only.
-std::vector<FamilyPoint> sample_nodes(const Params& p, const ApexStart& start, MotionClass motion,
-                                      const FamilyGrid& grid, long offset, long total) {
-  if (grid.n_t0 < 1 || grid.n_A < 1) throw InputError("grid: expected at least 1x1 nodes");
-  double t0_max = grid.t0_max;
-  if (t0_max < 0) t0_max = passive_stance_time(p, start);
-  if (!std::isfinite(t0_max))
-    throw InputError("--t0-range: the passive step fails at this apex start, so there is no default range");
-  const int n = grid.n_t0 * grid.n_A;
-  std::vector<FamilyPoint> pts(n);
-  auto lin = [](double a, double b, int i, int m) { return m == 1 ? a : a + (b - a) * i / (m - 1); };
-  // Nodes differ in cost (late starts end early, large steps take more steps): threads take chunks of
-  // nodes from a shared counter instead of fixed halves, so none idles while another still works.
-  std::atomic<int> next{0}, finished{0};
-  constexpr int kChunk = 8;
-  auto work = [&](bool reports) {
-    for (int begin; (begin = next.fetch_add(kChunk)) < n;) {
-      const int end = std::min(begin + kChunk, n);
-      for (int k = begin; k < end; ++k) {
-        FamilyPoint& q = pts[k];
-        q.t0 = lin(grid.t0_min, t0_max, k / grid.n_A, grid.n_t0);
-        q.A = lin(grid.A_min, grid.A_max, k % grid.n_A, grid.n_A);
-        const StepResult r =
-            apex_step(p, start.xdot, start.y, start.alpha_td, ActuatorProfile::step(motion, q.t0, q.A, p.v_max, p.a_max));
-        q.status = r.status;
-        q.x = r.x;
-        q.xdot = r.xdot;
-        q.y = r.y;
-        q.min_spring_length = r.min_spring_length;
-        q.bottomed_out = r.bottomed_out;
-      }
-      const int done = finished.fetch_add(end - begin) + (end - begin);
-      if (reports) report(grid.progress, "sampling", offset + done, total);
+// The grid nodes of one family: sized and ranged up front, each node then simulated on its own.
+struct FamilySampler {
+  FamilySampler(const Params& p, const ApexStart& start, MotionClass motion, const FamilyGrid& grid)
+      : p(p), start(start), motion(motion), grid(grid), t0_max(grid.t0_max) {
+    if (grid.n_t0 < 1 || grid.n_A < 1) throw InputError("grid: expected at least 1x1 nodes");
+    if (t0_max < 0) t0_max = passive_stance_time(p, start);
+    if (!std::isfinite(t0_max))
+      throw InputError("--t0-range: the passive step fails at this apex start, so there is no default range");
+    pts.resize(grid.n_t0 * grid.n_A);
+  }
+  int size() const { return static_cast<int>(pts.size()); }
+  void node(int k) {
+    auto lin = [](double a, double b, int i, int m) { return m == 1 ? a : a + (b - a) * i / (m - 1); };
+    FamilyPoint& q = pts[k];
+    q.t0 = lin(grid.t0_min, t0_max, k / grid.n_A, grid.n_t0);
+    q.A = lin(grid.A_min, grid.A_max, k % grid.n_A, grid.n_A);
+    const StepResult r =
+        apex_step(p, start.xdot, start.y, start.alpha_td, ActuatorProfile::step(motion, q.t0, q.A, p.v_max, p.a_max));
+    q.status = r.status;
+    q.x = r.x;
+    q.xdot = r.xdot;
+    q.y = r.y;
+    q.min_spring_length = r.min_spring_length;
+    q.bottomed_out = r.bottomed_out;
+  }
+  const Params& p;
+  const ApexStart& start;
+  MotionClass motion;
+  const FamilyGrid& grid;
+  double t0_max;
+  std::vector<FamilyPoint> pts;
+};
+
+// Nodes differ in cost (late starts end early, large steps take more steps): threads take chunks of nodes
+// from a shared counter instead of fixed halves, so none idles while another still works.
+constexpr int kChunk = 8;
+
+// Runs work(i) for i = 0 .. n-1 on `threads` threads, the calling one included, each taking the next i from a
+// shared counter. `on_caller()` runs on the calling thread after each of its items (progress is reported from
+// there only); should it throw, the workers take no more items, and it is rethrown once they are joined.
+template <class Work, class OnCaller>
+void run_pool(int n, int threads, Work&& work, OnCaller&& on_caller) {
+  std::atomic<int> next{0};
+  std::atomic<bool> stop{false};
+  auto loop = [&](bool caller) {
+    for (int i; !stop && (i = next.fetch_add(1)) < n;) {
+      work(i);
+      if (caller) on_caller();
     }
   };
-  const int threads = std::max(1, std::min(grid.threads, n));
   std::vector<std::thread> pool;
-  for (int i = 1; i < threads; ++i) pool.emplace_back(work, false);
-  work(true);  // the calling thread works too, and is the one that reports
+  for (int i = 1; i < std::max(1, std::min(threads, n)); ++i) pool.emplace_back(loop, false);
+  std::exception_ptr error;
+  try {
+    loop(true);
+  } catch (...) {
+    error = std::current_exception();
+    stop = true;
+  }
   for (auto& t : pool) t.join();
-  report(grid.progress, "sampling", offset + n, total);
-  return pts;
+  if (error) std::rethrow_exception(error);
 }
 
 }  // namespace
 
 std::vector<FamilyPoint> sample_family(const Params& p, const ApexStart& start, MotionClass motion,
                                        const FamilyGrid& grid) {
-  const long n = long(grid.n_t0) * grid.n_A;
-  return sample_nodes(p, start, motion, grid, 0, n);
+  FamilySampler s(p, start, motion, grid);
+  const int n = s.size(), chunks = (n + kChunk - 1) / kChunk;
+  std::atomic<int> finished{0};
+  run_pool(
+      chunks, grid.threads,
+      [&](int c) {
+        const int begin = c * kChunk, end = std::min(begin + kChunk, n);
+        for (int k = begin; k < end; ++k) s.node(k);
+        finished += end - begin;
+      },
+      [&] { report(grid.progress, "sampling", finished, n); });
+  report(grid.progress, "sampling", n, n);
+  return std::move(s.pts);
 }
 
 std::vector<Point2> admitted_apexes(const std::vector<FamilyPoint>& pts, bool spring_limit) {
@@ -95,26 +127,52 @@ void build_hulls(FamilyRegions& f, int lim) {
 
 }  // namespace
 
+// One pool of work for all classes. With the sampling so cheap, the concave hulls are a third of the work: built
+// only after all sampling, their few large pieces left threads idle. Here the thread that finishes a class's
+// last chunk builds that class's hulls at once, while the others go on sampling; the chunks of the last two
+// classes are interleaved so that both finish near the end and their hulls are built side by side.
+// grid.progress hears "sampling" (nodes done of all classes' nodes) while the pool runs, then "hulls".
 std::vector<FamilyRegions> family_regions(const Params& p, const ApexStart& start,
                                           const std::vector<MotionClass>& motions, const FamilyGrid& grid) {
-  std::vector<FamilyRegions> out;
-  const long n = long(grid.n_t0) * grid.n_A, total = n * long(motions.size());
-  for (MotionClass m : motions) out.push_back({m, sample_nodes(p, start, m, grid, n * long(out.size()), total), {}, {}});
-  // The hulls (two per class) are independent: spread them over the threads too.
-  const int tasks = 2 * static_cast<int>(out.size());
-  std::atomic<int> next{0}, finished{0};
-  auto work = [&](bool reports) {
-    for (int k; (k = next.fetch_add(1)) < tasks;) {
-      build_hulls(out[k / 2], k % 2);
-      const int done = finished.fetch_add(1) + 1;
-      if (reports) report(grid.progress, "hulls", done, tasks);
-    }
-  };
-  std::vector<std::thread> pool;
-  for (int i = 1; i < std::min(grid.threads, tasks); ++i) pool.emplace_back(work, false);
-  work(true);
-  for (auto& t : pool) t.join();
-  report(grid.progress, "hulls", tasks, tasks);
+  std::vector<FamilySampler> samplers;
+  samplers.reserve(motions.size());
+  for (MotionClass m : motions) samplers.emplace_back(p, start, m, grid);
+  const int classes = static_cast<int>(motions.size());
+  // The order of the chunks: (class, first node), classes one after the other, the last two interleaved.
+  std::vector<std::pair<int, int>> chunks;
+  const int interleave_from = std::max(0, classes - 2);
+  for (int c = 0; c < interleave_from; ++c)
+    for (int b = 0; b < samplers[c].size(); b += kChunk) chunks.push_back({c, b});
+  int interleaved_size = 0;
+  for (int c = interleave_from; c < classes; ++c) interleaved_size = std::max(interleaved_size, samplers[c].size());
+  for (int b = 0; b < interleaved_size; b += kChunk)
+    for (int c = interleave_from; c < classes; ++c)
+      if (b < samplers[c].size()) chunks.push_back({c, b});
+  std::vector<FamilyRegions> out(motions.size());
+  std::vector<std::atomic<int>> chunks_left(motions.size());
+  long total = 0;
+  for (int c = 0; c < classes; ++c) {
+    chunks_left[c] = (samplers[c].size() + kChunk - 1) / kChunk;
+    total += samplers[c].size();
+  }
+  std::atomic<long> finished{0};
+  run_pool(
+      static_cast<int>(chunks.size()), grid.threads,
+      [&](int i) {
+        const auto [c, begin] = chunks[i];
+        FamilySampler& s = samplers[c];
+        const int end = std::min(begin + kChunk, s.size());
+        for (int k = begin; k < end; ++k) s.node(k);
+        finished += end - begin;
+        if (chunks_left[c].fetch_sub(1) == 1) {  // this class is sampled: its hulls now
+          out[c] = {motions[c], std::move(s.pts), {}, {}};
+          build_hulls(out[c], 0);
+          build_hulls(out[c], 1);
+        }
+      },
+      [&] { report(grid.progress, "sampling", finished, total); });
+  report(grid.progress, "sampling", total, total);
+  report(grid.progress, "hulls", 2L * classes, 2L * classes);
   return out;
 }
 

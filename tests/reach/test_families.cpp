@@ -134,14 +134,18 @@ TEST(Families, MotionStartingAfterTakeOffEqualsThePassiveMap) {
   const StepResult passive = apex_step(p, s.xdot, s.y, s.alpha_td, ActuatorProfile::none());
   FamilyGrid g = coarse();
   g.t0_max = 1.5 * T;
+  // The integration stops at the motion's start, which shapes the last steps before it (they are sized to land
+  // on it): the late map and the passive one are two step sequences of the same equations, each accurate to
+  // ~1e-10 at the default tolerance. They agree to that, ten times below the 1e-9 every apex is held to.
   for (MotionClass m : {MotionClass::unit, MotionClass::ramp, MotionClass::accel}) {
     int late = 0;
     for (const auto& q : sample_family(p, s, m, g))
       if (q.t0 > T) {
         ++late;
-        EXPECT_EQ(q.xdot, passive.xdot);
-        EXPECT_EQ(q.y, passive.y);
-        EXPECT_EQ(q.x, passive.x);
+        EXPECT_EQ(q.status, StepStatus::ok);
+        EXPECT_NEAR(q.xdot, passive.xdot, 1e-10);
+        EXPECT_NEAR(q.y, passive.y, 1e-10);
+        EXPECT_NEAR(q.x, passive.x, 1e-10);
       }
     EXPECT_GT(late, 0);
   }
