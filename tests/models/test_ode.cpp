@@ -171,12 +171,18 @@ void expect_no_sliver_steps(Integrate&& integrate) {
   }
 }
 
-TEST(StepControl, LandingOnTheEndTakesNoSliverStep) {
-  const double w = 16.0;
-  auto f = [&](double, const V2& y) { return V2(y[1], -w * w * y[0]); };
+// The oscillator of the step-control tests, at a tolerance that takes a few dozen steps per period.
+const auto oscillator = [](double, const V2& y) { return V2(y[1], -256.0 * y[0]); };
+OdeOptions step_control_options() {
   OdeOptions opt;
   opt.rtol = 1e-8;
   opt.atol = 1e-10;
+  return opt;
+}
+
+TEST(StepControl, LandingOnTheEndTakesNoSliverStep) {
+  const auto f = oscillator;
+  const OdeOptions opt = step_control_options();
   expect_no_sliver_steps([&](double t_end, auto&& take) {
     return dop853<2>(f, 0.0, V2(1, 0), t_end, opt, [&](const auto& d) { return take(d.h), false; });
   });
@@ -188,11 +194,8 @@ TEST(StepControl, LandingOnTheEndTakesNoSliverStep) {
 // After a stop both integrators report the step the controller would take next: the step the same run takes
 // after that point when it is not stopped.
 TEST(StepControl, StepAfterAStopIsTheNextStepOfTheRun) {
-  const double w = 16.0;
-  auto f = [&](double, const V2& y) { return V2(y[1], -w * w * y[0]); };
-  OdeOptions opt;
-  opt.rtol = 1e-8;
-  opt.atol = 1e-10;
+  const auto f = oscillator;
+  const OdeOptions opt = step_control_options();
   for (int stop_at : {1, 3}) {
     std::vector<double> h853, h5;
     dop853<2>(f, 0.0, V2(1, 0), 10.0, opt, [&](const auto& d) { return h853.push_back(d.h), false; });
