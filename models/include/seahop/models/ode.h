@@ -77,7 +77,7 @@ struct StepGrowth {
 };
 
 // The accept/reject loop both integrators share. `trial(t, h)` makes a trial step from the current state and
-// returns its error norm (<= 1: acceptable; not finite: the trial overflowed, retried 5 times shorter);
+// returns its error norm (<= 1: acceptable; not finite: the trial overflowed, retried with a 5x shorter step);
 // `factor(err)` is the method's raw step-size factor, 0.9 err^(-1/(order+1)); `accept(t, h)` commits
 // the trial, shows it to the caller and returns reached_end to go on, or stopped / not_finite to end the
 // run there. h_next is always the step the controller would take next, also after a stop; a step shortened to
