@@ -37,6 +37,7 @@ struct OcpArgs {
   std::string step_length = "on";
   std::string refine = "on";
   int refine_budget = 64;
+  double arc_tol = 1e-3;
   std::string trajectory_dir;
   double tol = 1e-5;
   std::string mesh = "adaptive";
@@ -162,6 +163,10 @@ void add_reach_ocp_options(CLI::App* cmd) {
   cmd->add_option("--refine", g_ocp.refine,
                   "[ocp] extra rays through compare-grid family points left outside the boundary: on|off")
       ->capture_default_str();
+  cmd->add_option("--arc-tol", g_ocp.arc_tol,
+                  "[ocp] with --trace both: a vertex of one tracer farther than this from the other's polygon "
+                  "[m, m/s] is part of an uncertain arc (the polygons' chords, not the mesh, set the floor)")
+      ->capture_default_str();
   cmd->add_option("--refine-budget", g_ocp.refine_budget, "[ocp] extra refinement rays at most")
       ->capture_default_str();
 }
@@ -192,6 +197,10 @@ void run_reach_ocp(const ReachArgs& a) {
   const bool step_length = parse_on_off(g_ocp.step_length, "--step-length");
   const bool refine = parse_on_off(g_ocp.refine, "--refine");
   if (g_ocp.refine_budget < 0 || g_ocp.refine_budget > 100000) throw InputError("--refine-budget: expected 0..100000");
+  if (!(g_ocp.arc_tol > 0) || !(g_ocp.arc_tol < 1)) throw InputError("--arc-tol: expected a number in (0, 1) [m, m/s]");
+  if (g_ocp.trace != "both" && g_reach_cmd && g_reach_cmd->count("--arc-tol") > 0)
+    throw InputError("--arc-tol belongs to --trace both (it compares the two tracers); it has no effect with --trace " +
+                     g_ocp.trace);
   FamilyGrid grid = parse_compare_grid(g_ocp.compare_grid);
   o.threads = ocp_threads();
   o.progress = output().progress(a.progress);
@@ -235,6 +244,13 @@ void run_reach_ocp(const ReachArgs& a) {
                         {"rays_not_in_sweep_area", finite_or_null(c.a_not_in_b_area)},
                         {"sweep_not_in_rays_area", finite_or_null(c.b_not_in_a_area)},
                         {"hausdorff", finite_or_null(c.hausdorff_distance)}};
+    // Where the tracers still disagree (several branches of local optima, as with unit limits): reported,
+    // and the status says so.
+    const std::vector<UncertainArc> arcs = uncertain_arcs(b, sweep, g_ocp.arc_tol);
+    j["uncertain_arcs"] = nlohmann::json::array();
+    for (const UncertainArc& arc : arcs) j["uncertain_arcs"].push_back(to_json(arc));
+    j["cross_check"]["arc_tol"] = g_ocp.arc_tol;
+    if (!arcs.empty() && b.status == "ok") j["status"] = "ok_with_uncertain_arcs";
   }
   j["preset"] = a.params.preset;
   j["parameters"] = to_json(p);
@@ -246,7 +262,7 @@ void run_reach_ocp(const ReachArgs& a) {
   j["options"] = {{"trace", g_ocp.trace}, {"points", o.points}, {"intervals", o.ocp.intervals},
                   {"tol", o.accuracy.tol}, {"mesh", ocp::to_string(o.accuracy.mode)}, {"threads", o.threads}, {"scheme", ocp::to_string(o.ocp.scheme)},
                   {"hessian", g_ocp.hessian}, {"probe", o.probe}, {"compare_grid", {grid.n_t0, grid.n_A}},
-                  {"refine", refine}, {"refine_budget", o.refine_budget}};
+                  {"refine", refine}, {"refine_budget", o.refine_budget}, {"arc_tol", g_ocp.arc_tol}};
 
   SvgPlot plot = apex_plot("True " + ocp::to_string(o.ocp.limits) + "-limits boundary (OCP) vs sampled families (" +
                            a.params.preset + " set, spring limit " + (o.ocp.spring_limit ? "on" : "off") + ")");
@@ -287,7 +303,6 @@ void run_reach_ocp(const ReachArgs& a) {
   for (const std::string& w : b.warnings) std::cerr << "warning: " << w << "\n";
   if (g_ocp.trace == "both")
     for (const std::string& w : sweep.warnings) std::cerr << "warning (sweep): " << w << "\n";
-  if (b.status != "ok") std::cerr << "status: " << b.status << "\n";
   write_text_file(a.out, "boundary.svg", plot.render(820, 620));
   write_json_result(j, a.out, "boundary.json", a.json);
   if (!a.json)

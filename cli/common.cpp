@@ -98,6 +98,13 @@ void write_json_result(const nlohmann::json& result, const std::string& dir, con
                        bool also_stdout) {
   nlohmann::json j = result;
   add_provenance(j);  // seahop_version, git_commit, command_line (models/provenance.h)
+  // A result that is not plainly a success says so on stderr too, not only inside the JSON (which --json
+  // or a script may never show to a person).
+  if (j.contains("status") && j["status"].is_string()) {
+    const std::string st = j["status"];
+    if (st != "ok" && st != "completed" && st != "converged")
+      output().note_once("status: " + st);
+  }
   output().set_result(j);
   if (!dir.empty()) output().stage(dir, name, dump_json(j));
   if (also_stdout) output().text() << dump_json(j);

@@ -7,6 +7,7 @@
 //  - the Python module can run the very same command in-process and get the result as a dict, with files
 //    written only when the caller asked for them.
 #include <map>
+#include <set>
 #include <memory>
 #include <sstream>
 #include <string>
@@ -51,6 +52,10 @@ class OutputSession {
   // about files that were never written).
   std::ostream& text() { return text_; }
   std::ostream& note() { return note_; }
+  // A line for stderr, once per run however often it is asked for (a result written and also printed).
+  void note_once(const std::string& line) {
+    if (noted_.insert(line).second) note_ << line << "\n";
+  }
   std::string take_text() { return take(text_); }
   std::string take_note() { return take(note_); }
 
@@ -83,6 +88,7 @@ class OutputSession {
   nlohmann::json result_;
   bool has_result_ = false;
   std::ostringstream text_, note_;
+  std::set<std::string> noted_;
   Progress progress_callback_;
   std::unique_ptr<ProgressLine> progress_line_;
 };
