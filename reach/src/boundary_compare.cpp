@@ -57,4 +57,59 @@ nlohmann::json to_json(const FamilyComparison& c) {
           {"area_ratio", finite_or_null(c.area_ratio)}};
 }
 
+namespace {
+
+// The runs of `own`'s vertices farther than tol from `other`'s boundary, cyclic (a run through the first
+// vertex is one run).
+void arcs_of(const std::string& tracer, const BoundaryResult& own, const BoundaryResult& other, double tol,
+             std::vector<UncertainArc>* out) {
+  const auto& v = own.vertices;
+  const int n = static_cast<int>(v.size());
+  if (n == 0 || other.region.empty()) return;
+  std::vector<double> d(n);
+  for (int i = 0; i < n; ++i) d[i] = other.region.distance_to_boundary(v[i].first, v[i].second);
+  int start = 0;  // begin scanning just after a vertex within tol, so that no run is split at the seam
+  while (start < n && d[start] > tol) ++start;
+  if (start == n) start = 0;  // every vertex is off: one run of all
+  for (int k = 1; k <= n; ++k) {
+    const int i = (start + k) % n;
+    if (!(d[i] > tol)) continue;
+    UncertainArc a;
+    a.tracer = tracer;
+    a.xdot_min = a.xdot_max = v[i].first;
+    a.y_min = a.y_max = v[i].second;
+    int outside = 0;
+    for (; k <= n && d[(start + k) % n] > tol; ++k) {
+      const int j = (start + k) % n;
+      a.xdot_min = std::min(a.xdot_min, v[j].first);
+      a.xdot_max = std::max(a.xdot_max, v[j].first);
+      a.y_min = std::min(a.y_min, v[j].second);
+      a.y_max = std::max(a.y_max, v[j].second);
+      a.gap = std::max(a.gap, d[j]);
+      outside += !other.region.contains(v[j].first, v[j].second);
+      ++a.vertices;
+    }
+    a.beyond = 2 * outside > a.vertices;
+    out->push_back(a);
+  }
+}
+
+}  // namespace
+
+std::vector<UncertainArc> uncertain_arcs(const BoundaryResult& rays, const BoundaryResult& sweep, double tol) {
+  std::vector<UncertainArc> arcs;
+  arcs_of("rays", rays, sweep, tol, &arcs);
+  arcs_of("sweep", sweep, rays, tol, &arcs);
+  return arcs;
+}
+
+nlohmann::json to_json(const UncertainArc& a) {
+  return {{"tracer", a.tracer},
+          {"xdot_range", {a.xdot_min, a.xdot_max}},
+          {"y_range", {a.y_min, a.y_max}},
+          {"gap", finite_or_null(a.gap)},
+          {"vertices", a.vertices},
+          {"beyond_other", a.beyond}};
+}
+
 }  // namespace seahop

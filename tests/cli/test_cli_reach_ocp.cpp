@@ -84,6 +84,19 @@ TEST(CliReachOcp, TraceBothWritesTheSweepAndACrossCheck) {
   const double ar = j["cross_check"]["area_rays"], as = j["cross_check"]["area_sweep"];
   EXPECT_NEAR(ar / as, 1.0, 0.05);
   EXPECT_TRUE(j["sweep_check"]["monotone_in_xdot"].get<bool>());
+  // Uncertain arcs are always listed with --trace both, and the status says whether there are any.
+  ASSERT_TRUE(j["uncertain_arcs"].is_array());
+  EXPECT_EQ(j["status"], j["uncertain_arcs"].empty() ? "ok" : "ok_with_uncertain_arcs");
+  EXPECT_EQ(j["cross_check"]["arc_tol"], 1e-3);
+  // An arc tolerance far above any disagreement leaves none; --arc-tol without --trace both is an error.
+  const CliResult wide = run_seahop(
+      "reach --method ocp --trace both --points 12 --intervals 16 --limits accel --preset initial "
+      "--spring-limit off --compare-grid 9x9 --step-length off --probe off --mesh uniform --arc-tol 0.5 --json --out " + dir + "_wide");
+  ASSERT_EQ(wide.code, 0) << wide.err;
+  const auto w = nlohmann::json::parse(wide.out);
+  EXPECT_TRUE(w["uncertain_arcs"].empty());
+  EXPECT_EQ(w["status"], "ok");
+  EXPECT_EQ(run_seahop("reach --method ocp --trace rays --arc-tol 0.01 --out " + dir + "_bad").code, 2);
 }
 
 TEST(CliReachOcp, BadInputExitsWithCode2) {

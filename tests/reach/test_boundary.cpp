@@ -308,4 +308,51 @@ TEST(Boundary, EmptySetIsAStatusWithReasons) {
 }
 
 }  // namespace
+// Two tracers' polygons that agree except where one bulges out: one arc, of the bulging tracer, beyond the
+// other polygon, with the bulge's height as its gap; the other tracer's vertices near the bulge lie inside
+// the bulging polygon but farther than tol from its boundary, so they form an arc too (not beyond).
+TEST(UncertainArcs, ABulgeIsOneArcOfEachTracer) {
+  BoundaryResult rays, sweep;
+  // A unit square traced with 4 vertices per side.
+  std::vector<Point2> square;
+  for (int i = 0; i < 4; ++i) square.push_back({i / 4.0, 0.0});
+  for (int i = 0; i < 4; ++i) square.push_back({1.0, i / 4.0});
+  for (int i = 0; i < 4; ++i) square.push_back({1.0 - i / 4.0, 1.0});
+  for (int i = 0; i < 4; ++i) square.push_back({0.0, 1.0 - i / 4.0});
+  sweep.vertices = square;
+  sweep.vertices.erase(sweep.vertices.begin() + 10);  // the sweep has no vertex at (0.5, 1): same square
+  sweep.region = Region::from_polygon(square);
+  rays.vertices = square;
+  rays.vertices[10].second = 1.2;  // (0.5, 1.0) raised: the rays reach 0.2 higher there
+  rays.region = Region::from_polygon(rays.vertices);
+  const auto arcs = uncertain_arcs(rays, sweep, 1e-3);
+  ASSERT_EQ(arcs.size(), 1u);  // the sweep's (0.25, 1) and (0.75, 1) are the bulge's ends: on the rays' boundary
+  EXPECT_EQ(arcs[0].tracer, "rays");
+  EXPECT_EQ(arcs[0].vertices, 1);
+  EXPECT_TRUE(arcs[0].beyond);
+  EXPECT_NEAR(arcs[0].gap, 0.2, 1e-12);
+  EXPECT_DOUBLE_EQ(arcs[0].xdot_min, 0.5);
+  EXPECT_DOUBLE_EQ(arcs[0].y_max, 1.2);
+  // The sweep's vertex (0.5, 1) is inside the rays' polygon, 0.2 * 0.25 / hypot(0.25, 0.2) from the bulge's sides.
+  sweep.vertices.insert(sweep.vertices.begin() + 10, {0.5, 1.0});
+  const auto both = uncertain_arcs(rays, sweep, 1e-3);
+  ASSERT_EQ(both.size(), 2u);
+  EXPECT_EQ(both[1].tracer, "sweep");
+  EXPECT_FALSE(both[1].beyond);
+  EXPECT_NEAR(both[1].gap, 0.05 / std::hypot(0.25, 0.2), 1e-12);
+  // Agreement within tol: no arcs, whichever way round; a run through the first vertex stays one run.
+  EXPECT_TRUE(uncertain_arcs(sweep, sweep, 1e-3).empty());
+  BoundaryResult shifted = sweep;
+  const int last = static_cast<int>(shifted.vertices.size()) - 1;  // (0, 0.25), (0, 0), (0.25, 0) moved out
+  shifted.vertices[last].first -= 0.1;
+  shifted.vertices[0] = {-0.1, -0.1};
+  shifted.vertices[1].second -= 0.1;
+  shifted.region = Region::from_polygon(shifted.vertices);
+  const auto seam = uncertain_arcs(shifted, sweep, 1e-3);
+  ASSERT_GE(seam.size(), 1u);
+  EXPECT_EQ(seam[0].tracer, "rays");
+  EXPECT_EQ(seam[0].vertices, 3);
+  EXPECT_TRUE(seam[0].beyond);
+}
+
 }  // namespace seahop

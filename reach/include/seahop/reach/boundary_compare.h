@@ -34,4 +34,18 @@ FamilyComparison compare_with_family(const Params& p, const BoundaryOptions& o, 
 
 nlohmann::json to_json(const FamilyComparison& c);
 
+// Where the two tracers (rays and sweep lines) disagree by more than tol: each run of consecutive vertices
+// (cyclic, in the polygon's order) of one tracer that lie farther than tol from the other's boundary. `beyond`
+// says whether the run lies outside the other's polygon (this tracer found states the other missed: the
+// other stopped in a local optimum there) or inside it (this tracer fell short).
+struct UncertainArc {
+  std::string tracer;  // "rays" | "sweep": whose vertices these are
+  double xdot_min = 0, xdot_max = 0, y_min = 0, y_max = 0;  // the run's extent [m/s], [m]
+  double gap = 0;      // largest distance of a run vertex to the other tracer's boundary [apex units]
+  int vertices = 0;
+  bool beyond = false;
+};
+std::vector<UncertainArc> uncertain_arcs(const BoundaryResult& rays, const BoundaryResult& sweep, double tol);
+nlohmann::json to_json(const UncertainArc& a);
+
 }  // namespace seahop
