@@ -1,17 +1,7 @@
 #pragma once
-// Parallel solves for the boundary tracers, in worker processes.
-//
-// Why processes, not threads: Ipopt 3.11 and Debian's MUMPS are not safe to call from several threads at
-// once (MUMPS keeps Fortran state and its sequential MPI stub is global; Ipopt only became thread-safe in
-// later versions, and Ipopt 3.14 still serialises MUMPS calls for that reason). Serialising only MUMPS would
-// serialise the factorisations, which are most of the time. So each batch of independent solves is
-// forked: worker w of W runs tasks w, w + W, ... on a copy-on-write image of the parent (the problem, the
-// guesses), and sends each result back through a pipe, bit for bit (doubles as raw bytes).
-//
-// Why the results do not depend on the number of workers: a task depends only on its inputs, which the
-// parent fixes before the batch (never on another task of the batch or on completion order), and the
-// parent uses the results in task order. One worker runs the tasks in the parent process itself; the
-// arithmetic is the same.
+// Parallel solves for the boundary tracers: batches of forked worker processes (forked_batch.h says why
+// processes and why the results do not depend on their number), each task's Attempted solves sent back bit
+// for bit.
 #include <functional>
 #include <string>
 #include <vector>
@@ -23,9 +13,9 @@ namespace seahop::boundary_detail {
 // A task's results: one or more solves (a chain of warm-started rays is one task).
 using Results = std::vector<Attempted>;
 
-// Runs task(0..n-1) on `workers` processes (1: in this process) and returns the results in task order.
-// on_done(done, n) is called in this process after each finished task (progress). A worker that dies is
-// replaced by running its remaining tasks here.
+// Runs task(0..n-1) on `workers` processes (1: in this process) and returns the results in task order
+// (run_forked_batch through serialise/deserialise). on_done(done, n) is called in this process after each
+// finished task (progress). A worker that dies: the tasks it did not deliver run here.
 std::vector<Results> run_batch(int n, int workers, const std::function<Results(int)>& task,
                                const std::function<void(int, int)>& on_done = {});
 
