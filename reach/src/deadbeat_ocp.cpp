@@ -1,5 +1,6 @@
 #include "seahop/reach/deadbeat_ocp.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -7,6 +8,7 @@
 
 #include "seahop/models/io.h"
 #include "seahop/reach/deadbeat_edge.h"
+#include "forked_batch.h"
 
 namespace seahop {
 
@@ -64,6 +66,56 @@ DeadbeatOcpResult deadbeat_ocp_for_dh(const Params& p, double alpha_td, double x
   return res;
 }
 
+namespace {
+
+// Bit-exact bytes of a task's result (forked_batch.h): a grid node's solve, or an edge search.
+template <class IO>
+void result_fields(IO& io, DeadbeatOcpResult& r) {
+  io.raw(r.status);
+  io.str(r.solver_status);
+  io.raw(r.residual);
+  io.raw(r.duration);
+  io.raw(r.attempts);
+  io.raw(r.iterations);
+  io.raw(r.time_s);
+  detail::trajectory_fields(io, r.trajectory);
+}
+
+struct EdgeSearch {
+  DhEdge edge;
+  int solves = 0;
+};
+
+template <class IO>
+void edge_fields(IO& io, EdgeSearch& e) {
+  io.raw(e.edge.dh);
+  io.raw(e.edge.bracket);
+  io.raw(e.edge.beyond);
+  io.raw(e.edge.at_limit);
+  io.raw(e.solves);
+}
+
+// The edge in direction dir from dh = 0, each solve continuing from the last reachable dh's solution.
+EdgeSearch search_edge(const Params& p, double alpha_td, double xt, double yt, const DeadbeatOcpOptions& opt,
+                       const ocp::StanceTrajectory& flat, const ToleranceOptions& topt, double dir) {
+  EdgeSearch e;
+  ocp::StanceTrajectory last = flat;
+  auto solve = [&](double dh) {
+    const DeadbeatOcpResult r = deadbeat_ocp_for_dh(p, alpha_td, xt, yt, dh, opt, {last});
+    ++e.solves;
+    if (r.status == DeadbeatStatus::ok) last = r.trajectory;
+    return r.status;
+  };
+  e.edge = find_dh_edge(solve, topt, dir);
+  return e;
+}
+
+double grid_dh(const ToleranceOptions& topt, int i) {
+  return topt.grid_count > 1 ? topt.grid_lo + (topt.grid_hi - topt.grid_lo) * i / (topt.grid_count - 1) : topt.grid_lo;
+}
+
+}  // namespace
+
 OcpTolerance terrain_tolerance_ocp(const Params& p, double xt, double yt, const DeadbeatOcpOptions& opt,
                                    const ToleranceOptions& topt) {
   const auto t_start = std::chrono::steady_clock::now();
@@ -72,26 +124,45 @@ OcpTolerance terrain_tolerance_ocp(const Params& p, double xt, double yt, const 
   const DeadbeatOcpResult flat = deadbeat_ocp_for_dh(p, t.alpha_td, xt, yt, 0.0, opt);
   ++t.solves;
   t.status = flat.status;
-  if (flat.status == DeadbeatStatus::ok) {
-    for (double dir : {+1.0, -1.0}) {
-      ocp::StanceTrajectory last = flat.trajectory;
-      auto solve = [&](double dh) {
-        const DeadbeatOcpResult r = deadbeat_ocp_for_dh(p, t.alpha_td, xt, yt, dh, opt, {last});
-        ++t.solves;
-        if (r.status == DeadbeatStatus::ok) last = r.trajectory;
-        return r.status;
-      };
-      set_edge(t, find_dh_edge(solve, topt, dir), dir);
+  // One batch of independent tasks, all inputs fixed here (the flat-ground solution): 0 and 1 the two edge
+  // searches (when dh = 0 is reachable), then the grid nodes; the results are used in task order, so the
+  // result is the same for any number of workers. The edge searches are the longest tasks: first.
+  const int n_edges = flat.status == DeadbeatStatus::ok ? 2 : 0;
+  const int n = n_edges + topt.grid_count;
+  const bool forked = std::min(opt.threads, n) > 1;
+  ToleranceOptions task_topt = topt;  // a task in a worker process must not report: the parent does
+  if (forked) task_topt.progress = nullptr;
+  std::vector<ocp::StanceTrajectory> grid_warm;
+  if (flat.status == DeadbeatStatus::ok) grid_warm.push_back(flat.trajectory);
+  auto task = [&](int i) {
+    detail::ByteWriter w;
+    if (i < n_edges) {
+      EdgeSearch e = search_edge(p, t.alpha_td, xt, yt, opt, flat.trajectory, task_topt, i == 0 ? +1.0 : -1.0);
+      edge_fields(w, e);
+    } else {
+      const int k = i - n_edges;
+      DeadbeatOcpResult r = deadbeat_ocp_for_dh(p, t.alpha_td, xt, yt, grid_dh(topt, k), opt, grid_warm);
+      result_fields(w, r);
+      report(task_topt.progress, "dh grid", k + 1, topt.grid_count);
     }
-  }
-  for (int i = 0; i < topt.grid_count; ++i) {
-    const double dh = topt.grid_count > 1 ? topt.grid_lo + (topt.grid_hi - topt.grid_lo) * i / (topt.grid_count - 1)
-                                          : topt.grid_lo;
-    std::vector<ocp::StanceTrajectory> warm;
-    if (flat.status == DeadbeatStatus::ok) warm.push_back(flat.trajectory);
-    t.grid.push_back({dh, deadbeat_ocp_for_dh(p, t.alpha_td, xt, yt, dh, opt, warm)});
-    ++t.solves;
-    report(topt.progress, "dh grid", i + 1, topt.grid_count);
+    return std::move(w.out);
+  };
+  const std::vector<std::string> bytes = detail::run_forked_batch(n, opt.threads, task, [&](int done, int total) {
+    if (forked) report(topt.progress, "dh solves", done, total);
+  });
+  for (int i = 0; i < n; ++i) {
+    detail::ByteReader r{bytes[i]};
+    if (i < n_edges) {
+      EdgeSearch e;
+      edge_fields(r, e);
+      set_edge(t, e.edge, i == 0 ? +1.0 : -1.0);
+      t.solves += e.solves;
+    } else {
+      OcpToleranceEntry g{grid_dh(topt, i - n_edges), {}};
+      result_fields(r, g.result);
+      t.grid.push_back(std::move(g));
+      ++t.solves;
+    }
   }
   t.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
   return t;
