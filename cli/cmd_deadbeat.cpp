@@ -1,6 +1,8 @@
 // `seahop deadbeat`: terrain tolerance of the deadbeat controller (largest unsensed drop and rise).
+#include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <thread>
 
 #include "commands.h"
 #include "common.h"
@@ -22,6 +24,7 @@ struct DeadbeatArgs {
   std::string spring_limit = "on";
   std::string limits = "accel";
   int intervals = 32;
+  int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));  // results do not depend on it
   std::string dh_range = "-0.15,0.15";
   int dh_count = 31;
   double tol = 1e-9, bisect_tol = 1e-4, search_limit = 0.5;
@@ -103,6 +106,9 @@ void add_deadbeat_command(CLI::App& app) {
                   "target as end constraint)")->capture_default_str();
   cmd->add_option("--limits", args->limits, "with --motion ocp: the limit set unit|ramp|accel (docs/model.md §2)")->capture_default_str();
   cmd->add_option("--intervals", args->intervals, "with --motion ocp: collocation intervals")->capture_default_str();
+  cmd->add_option("--threads", args->threads,
+                  "with --motion ocp: worker processes (default: all cores; the result does not depend on it)")
+      ->capture_default_str();
   cmd->add_option("--spring-limit", args->spring_limit, "on|off: commands must keep L_k >= Lk_min")->capture_default_str();
   cmd->add_option("--dh-range", args->dh_range, "grid of dh LO,HI [m]")->capture_default_str();
   cmd->add_option("--dh-count", args->dh_count, "grid nodes")->capture_default_str();
@@ -121,7 +127,7 @@ void add_deadbeat_command(CLI::App& app) {
       throw InputError("--motion '" + args->motion + "': expected unit, ramp, accel or ocp");
     const bool ocp_mode = args->motion == "ocp";
     if (!ocp_mode)
-      for (const char* name : {"--limits", "--intervals"})
+      for (const char* name : {"--limits", "--intervals", "--threads"})
         if (cmd->count(name) > 0)
           throw InputError(std::string(name) + " belongs to --motion ocp; it has no effect with --motion " + args->motion);
     opt.motion = ocp_mode ? MotionClass::accel : parse_motion_class(args->motion);
@@ -149,6 +155,8 @@ void add_deadbeat_command(CLI::App& app) {
       oo.ocp.spring_limit = opt.spring_limit;
       if (args->intervals < 4 || args->intervals > 400) throw InputError("--intervals: expected 4..400");
       oo.ocp.intervals = args->intervals;
+      if (args->threads < 1 || args->threads > 256) throw InputError("--threads: expected 1..256");
+      oo.threads = args->threads;
       topt.search_step = std::min(0.01, topt.search_limit);  // each step is an OCP solve
       const OcpTolerance t = terrain_tolerance_ocp(p, target[0], target[1], oo, topt);
       nlohmann::json j = to_json(t, oo, topt);
