@@ -29,7 +29,7 @@ const std::string kSmall =
     "--bisect-tol 2e-3 --json";
 
 TEST(CliDeadbeatOcp, JsonIdenticalOnOneAndTwoThreads) {
-  const CliResult one = run_seahop(kSmall + " --threads 1");
+  const CliResult one = run_seahop(kSmall + " --threads 1 --progress on");
   ASSERT_EQ(one.code, 0) << one.err;
   const CliResult two = run_seahop(kSmall + " --threads 2 --progress on");
   ASSERT_EQ(two.code, 0) << two.err;
@@ -39,7 +39,11 @@ TEST(CliDeadbeatOcp, JsonIdenticalOnOneAndTwoThreads) {
   EXPECT_TRUE(a["grid"][0].contains("time_s"));  // what without_times drops is there
   EXPECT_NE(a["command_line"], b["command_line"]);
   EXPECT_EQ(without_times(a), without_times(b));  // every edge, bracket, status, residual, iteration count
-  // With workers the parent reports the tasks: 2 edge searches + 4 grid nodes.
+  // One worker: the stages of the search as they run; with workers the parent reports the tasks (2 edge
+  // searches + 4 grid nodes).
+  for (const char* stage : {"dh_max search", "dh_min search", "dh grid 4/4"})
+    EXPECT_NE(one.err.find(stage), std::string::npos) << one.err;
+  EXPECT_EQ(one.err.find("dh solves"), std::string::npos) << one.err;
   EXPECT_NE(two.err.find("dh solves 6/6"), std::string::npos) << two.err;
 }
 
