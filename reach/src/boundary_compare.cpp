@@ -59,27 +59,57 @@ nlohmann::json to_json(const FamilyComparison& c) {
 
 namespace {
 
-// The runs of `own`'s vertices farther than tol from `other`'s boundary, cyclic (a run through the first
-// vertex is one run).
+// How far the polygon through `ring` may lie from the curve it samples near p, from its own shape: the
+// nearest edge, of length L, joins vertices where the polygon turns by t1 and t2; a circular arc through them
+// with the turning angle (t1 + t2) / 2 over this chord lies L (t1 + t2) / 16 beyond the chord (sag = L t / 8).
+// Twice that is allowed, so that a coarse polygon's corner cuts are not taken for disagreements.
+double sag_allowance(const std::vector<Point2>& ring, const Point2& p) {
+  const int n = static_cast<int>(ring.size());
+  if (n < 3) return 0;
+  auto at = [&](int i) { return ring[((i % n) + n) % n]; };
+  auto turn = [&](int i) {
+    const Point2 a = at(i - 1), b = at(i), c = at(i + 1);
+    const double ux = b.first - a.first, uy = b.second - a.second, vx = c.first - b.first, vy = c.second - b.second;
+    return std::atan2(std::fabs(ux * vy - uy * vx), ux * vx + uy * vy);
+  };
+  int best = 0;
+  double best_d = INFINITY;
+  for (int i = 0; i < n; ++i) {
+    const Point2 a = at(i), b = at(i + 1);
+    const double ex = b.first - a.first, ey = b.second - a.second, len2 = ex * ex + ey * ey;
+    const double t = len2 > 0 ? std::clamp(((p.first - a.first) * ex + (p.second - a.second) * ey) / len2, 0.0, 1.0) : 0.0;
+    const double d = std::hypot(a.first + t * ex - p.first, a.second + t * ey - p.second);
+    if (d < best_d) best_d = d, best = i;
+  }
+  const Point2 a = at(best), b = at(best + 1);
+  return 2 * std::hypot(b.first - a.first, b.second - a.second) * (turn(best) + turn(best + 1)) / 16;
+}
+
+// The runs of `own`'s vertices farther than tol (plus the other polygon's chord-sag allowance there) from
+// `other`'s boundary, cyclic (a run through the first vertex is one run).
 void arcs_of(const std::string& tracer, const BoundaryResult& own, const BoundaryResult& other, double tol,
              std::vector<UncertainArc>* out) {
   const auto& v = own.vertices;
   const int n = static_cast<int>(v.size());
   if (n == 0 || other.region.empty()) return;
   std::vector<double> d(n);
-  for (int i = 0; i < n; ++i) d[i] = other.region.distance_to_boundary(v[i].first, v[i].second);
-  int start = 0;  // begin scanning just after a vertex within tol, so that no run is split at the seam
-  while (start < n && d[start] > tol) ++start;
+  std::vector<bool> off(n);
+  for (int i = 0; i < n; ++i) {
+    d[i] = other.region.distance_to_boundary(v[i].first, v[i].second);
+    off[i] = d[i] > tol + sag_allowance(other.vertices, v[i]);
+  }
+  int start = 0;  // begin scanning just after a vertex that agrees, so that no run is split at the seam
+  while (start < n && off[start]) ++start;
   if (start == n) start = 0;  // every vertex is off: one run of all
   for (int k = 1; k <= n; ++k) {
     const int i = (start + k) % n;
-    if (!(d[i] > tol)) continue;
+    if (!off[i]) continue;
     UncertainArc a;
     a.tracer = tracer;
     a.xdot_min = a.xdot_max = v[i].first;
     a.y_min = a.y_max = v[i].second;
     int outside = 0;
-    for (; k <= n && d[(start + k) % n] > tol; ++k) {
+    for (; k <= n && off[(start + k) % n]; ++k) {
       const int j = (start + k) % n;
       a.xdot_min = std::min(a.xdot_min, v[j].first);
       a.xdot_max = std::max(a.xdot_max, v[j].first);

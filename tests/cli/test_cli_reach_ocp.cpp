@@ -25,7 +25,9 @@ TEST(CliReachOcp, BoundaryJsonLayout) {
   EXPECT_EQ(j["method"], "ocp");
   EXPECT_EQ(j["limits"], "accel");
   EXPECT_EQ(j["spring_limit"], "off");
-  EXPECT_EQ(j["status"], "ok");
+  // Every solve succeeded; at 8 points the two tracers' coarse polygons may still differ (uncertain arcs).
+  ASSERT_TRUE(j["uncertain_arcs"].is_array());
+  EXPECT_EQ(j["status"], j["uncertain_arcs"].empty() ? "ok" : "ok_with_uncertain_arcs");
   ASSERT_TRUE(j["boundary"]["vertices"].is_array());
   EXPECT_GE(j["boundary"]["vertices"].size(), 8u);  // the rays plus the extremes they did not hit
   EXPECT_EQ(j["boundary"]["vertices"][0].size(), 2u);
