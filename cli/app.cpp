@@ -5,6 +5,8 @@
 #include <CLI/CLI.hpp>
 
 #include "commands.h"
+#include "seahop/models/errors.h"
+#include "seahop/models/validate.h"
 
 namespace seahop::cli {
 
@@ -19,7 +21,25 @@ std::unique_ptr<CLI::App> make_app() {
   return app;
 }
 
+namespace {
+
+// CLI11 alone would say "A subcommand is required" (or name the word as an extra argument); every caller of
+// run_command (the command line, the Python module) gets the same message instead.
+void check_command_name(const CLI::App& app, const std::vector<std::string>& args) {
+  if (args.empty() || args[0].empty() || args[0][0] == '-') return;
+  std::string known;
+  for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; })) {
+    if (sub->get_name() == args[0]) return;
+    known += (known.empty() ? "" : ", ") + sub->get_name();
+  }
+  throw InputError("unknown command '" + printable(args[0]) + "' (expected one of: " + known +
+                   "; see seahop --help)");
+}
+
+}  // namespace
+
 void run_command(CLI::App& app, const std::vector<std::string>& args, OutputSession& session) {
+  check_command_name(app, args);
   ScopedOutputSession scope(session);
   std::vector<std::string> reversed(args.rbegin(), args.rend());  // CLI11 takes them last first
   try {

@@ -19,7 +19,8 @@ namespace seahop::cli {
 std::unique_ptr<CLI::App> make_app();
 
 // Runs `seahop ARGS...` (ARGS without the program name) with `session` as the calling thread's output
-// session, then commits the command's files. Throws what the command throws: CLI::Error for the command
+// session, then commits the command's files. An unknown command name is an InputError
+// ("unknown command 'X' (expected one of: ...)"). Throws what the command throws: CLI::Error for the command
 // line (help and version included), InputError (OutputError), std::exception.
 void run_command(CLI::App& app, const std::vector<std::string>& args, OutputSession& session);
 

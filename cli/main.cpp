@@ -11,19 +11,6 @@
 int main(int argc, char** argv) {
   const auto app = seahop::cli::make_app();
   seahop::ocp::retain_freed_heap_memory();  // Ipopt/MUMPS reallocate every iteration (ipopt_solver.h)
-  if (argc > 1 && argv[1][0] != '-') {  // CLI11 alone would say "A subcommand is required"
-    std::string known;
-    bool found = false;
-    for (const CLI::App* sub : app->get_subcommands([](const CLI::App*) { return true; })) {
-      known += (known.empty() ? "" : ", ") + sub->get_name();
-      found = found || sub->get_name() == argv[1];
-    }
-    if (!found) {
-      std::cerr << "seahop: unknown command '" << seahop::printable(argv[1]) << "' (expected one of: " << known
-                << "; see seahop --help)\n";
-      return 2;
-    }
-  }
   seahop::cli::OutputSession session;  // the command's files appear when it has returned, all or none
   try {
     seahop::cli::run_command(*app, std::vector<std::string>(argv + 1, argv + argc), session);

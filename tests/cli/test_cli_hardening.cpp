@@ -9,9 +9,12 @@
 #include <filesystem>
 #include <fstream>
 #include <regex>
+#include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include "app.h"
 #include "cli_run.h"
+#include "seahop/models/errors.h"
 
 namespace {
 namespace fs = std::filesystem;
@@ -106,6 +109,23 @@ TEST(CliHardening, InputPathExceptionsAreExit2NamingTheFile) {
   write(d + "/file", "x");
   expect_input_error("apex --trajectory " + d + "/file/x.csv", {"--trajectory", "does not exist"});
   expect_input_error("bogus", {"unknown command 'bogus'", "apex"});
+}
+
+// The library's dispatch (what the Python module calls) names an unknown command itself, like the binary.
+TEST(CliHardening, RunCommandNamesAnUnknownCommandForEveryCaller) {
+  const auto app = seahop::cli::make_app();
+  seahop::cli::OutputSession session(false);
+  try {
+    seahop::cli::run_command(*app, {"bogus\x01", "--out", "x"}, session);
+    FAIL() << "an unknown command ran";
+  } catch (const seahop::InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("unknown command 'bogus\\x01'"), std::string::npos) << what;
+    EXPECT_NE(what.find("apex"), std::string::npos) << what;
+    EXPECT_NE(what.find("hopper-b"), std::string::npos) << what;
+  }
+  // A known command passes the check and reaches CLI11 (here: its help).
+  EXPECT_THROW(seahop::cli::run_command(*seahop::cli::make_app(), {"apex", "--help"}, session), CLI::CallForHelp);
 }
 
 TEST(CliHardening, HopperBNeverWritesNonFiniteUnderOk) {
