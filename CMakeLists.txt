@@ -12,6 +12,14 @@ option(SEAHOP_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(SEAHOP_BUILD_BENCHMARKS "Build the Google Benchmark executables" ON)
 option(SEAHOP_BUILD_EXAMPLES "Build the example programs" ON)
 option(SEAHOP_PYTHON "Build the Python module (pybind11)" ON)
+# CI's second pass (scripts/sanitize.sh): everything under GCC's AddressSanitizer (leaks included) and
+# UndefinedBehaviorSanitizer, every UB report fatal. The install test is left out of such a tree: it builds a
+# downstream project against the installed libraries, which would need the sanitizer runtime too.
+option(SEAHOP_SANITIZE "Build with -fsanitize=address,undefined (UB reports fatal)" OFF)
+if(SEAHOP_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 include(GNUInstallDirs)
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)

@@ -1,17 +1,19 @@
 #!/usr/bin/env bash
-# The test suite under GCC's AddressSanitizer and UndefinedBehaviorSanitizer, in build-asan/ (-O1: about half
-# the run time of -O0 with the same findings; benchmarks and examples are left out of that build, the
-# examples' code is covered by the Release pass). Run from the repository root after scripts/install-deps.sh.
+# The C++ test suite under GCC's AddressSanitizer (leak detection on) and UndefinedBehaviorSanitizer (every
+# report fatal), in build-asan/: CI's second pass (.ci/run). Run from the repository root after
+# scripts/install-deps.sh.
+#  -O1 -g1: the sanitizers' findings with line numbers in the reports, at a fraction of -O0's test time and of
+#           -g's compile time.
+#  Left out of this tree: the benchmarks (timings, not behaviour), the Python module and its tests (the
+#  interpreter and numpy are not instrumented, so ASan would have to be preloaded into a foreign process) and
+#  the install test (it builds a downstream project that would need the sanitizer runtime too).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-# -fno-sanitize=vptr: CGAL 5.5's arrangement iterators (region_boolean.cpp) downcast in a way the vptr check
-# reports inside CGAL's own headers; every other UBSan check stays on and fatal.
-san="-fsanitize=address,undefined -fno-sanitize=vptr -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
-cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" \
-  -DCMAKE_CXX_FLAGS="$san" -DCMAKE_EXE_LINKER_FLAGS="$san" -DCMAKE_SHARED_LINKER_FLAGS="$san" \
-  -DSEAHOP_BUILD_BENCHMARKS=OFF -DSEAHOP_BUILD_EXAMPLES=OFF -DSEAHOP_PYTHON=OFF
+cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
+  -DSEAHOP_SANITIZE=ON -DSEAHOP_BUILD_BENCHMARKS=OFF -DSEAHOP_PYTHON=OFF
 cmake --build build-asan -j2
-# detect_leaks: MUMPS/Ipopt allocations that outlive main are suppressed in .ci/lsan.supp.
+# Leak suppressions (.ci/lsan.supp) are for third-party allocations only, never seahop's own.
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
-LSAN_OPTIONS=suppressions="$PWD/.ci/lsan.supp" UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-  ctest --test-dir build-asan -j2 --output-on-failure ${SEAHOP_ASAN_EXCLUDE:+-E "$SEAHOP_ASAN_EXCLUDE"}
+LSAN_OPTIONS=suppressions="$PWD/.ci/lsan.supp":print_suppressions=0 \
+UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+  ctest --test-dir build-asan -j2 --output-on-failure

@@ -9,4 +9,6 @@ endforeach()
 if(SEAHOP_PYTHON)
   add_subdirectory(python)
 endif()
-add_subdirectory(install)
+if(NOT SEAHOP_SANITIZE)  # see SEAHOP_SANITIZE in the top-level CMakeLists.txt
+  add_subdirectory(install)
+endif()
