@@ -25,23 +25,23 @@ std::string seahop_binary() {
 
 const char* const kSampled = R"(preset: initial
 vary:
-  k: {from: 1500, to: 2500, steps: 8}
+  k: {from: 1500, to: 2500, steps: 10}
   precompression: {from: 0.0, to: 0.06, steps: 8}
 metrics: [neutral_alpha_td, min_precompression_passive, family_area]
 options:
-  family_area: {grid: 41x41}
-)";  // several seconds on one thread, so that start-up (mpirun's ~0.5 s above all) does not set the ratio
+  family_area: {grid: 81x81}
+)";  // about 10 s on one thread, so that start-up (mpirun's ~0.5 s above all) does not set the ratio
 
-// Eight designs whose boundaries cost different amounts (the actuator speed changes the region's size).
+// 24 designs whose boundaries cost different amounts (the actuator speed changes the region's size).
 const char* const kOcp = R"(preset: initial
 vary:
-  v_max: {from: 0.3, to: 1.2, steps: 8, scale: log}
+  v_max: {from: 0.3, to: 1.2, steps: 24, scale: log}
 metrics: [ocp_area]
 options:
   ocp_area: {points: 8, intervals: 12, mesh: uniform, trace: rays, refine: off, probe: off}
 )";  // a fixed coarse mesh: seconds per design (the engine is measured, not the boundary's accuracy)
 
-int designs_of(const std::string& name) { return name == "sampled" ? 64 : 8; }
+int designs_of(const std::string& name) { return name == "sampled" ? 80 : 24; }
 
 // Sum of the designs' time_s (the last CSV column): worker-seconds spent inside designs.
 double design_seconds(const std::string& csv_path) {
