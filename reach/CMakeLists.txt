@@ -11,3 +11,11 @@ target_link_libraries(seahop_reach PUBLIC seahop::models PRIVATE CGAL::CGAL)
 if(TARGET seahop_ocp)
   target_link_libraries(seahop_reach PUBLIC seahop_ocp)
 endif()
+# Under the sanitizers: CGAL 5.5's arrangement iterators (Arrangement_2_iterators.h, used by the Boolean
+# operations here) downcast the halfedge structure's base pointers to the derived Face type, which UBSan's
+# vptr check reports ("downcast of address ... which does not point to an object of type 'Face'") on valid
+# input. That check is left out for this one file of third-party header code; every other check stays, and
+# the vptr check stays on everywhere else.
+if(SEAHOP_SANITIZE)
+  set_source_files_properties(src/region_boolean.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize=vptr)
+endif()
