@@ -8,7 +8,6 @@
 #include <iostream>
 #include <thread>
 
-#include <unistd.h>
 
 #include <CLI/CLI.hpp>
 
@@ -16,7 +15,6 @@
 #include "option_checks.h"
 #include "seahop/models/errors.h"
 #include "seahop/models/io.h"
-#include "seahop/models/progress.h"
 #include "seahop/reach/boundary.h"
 #include "seahop/reach/boundary_compare.h"
 #include "seahop/reach/families.h"

@@ -1,6 +1,5 @@
 // `seahop sweep SPEC.yaml --out DIR`: a design sweep over the parameter space on all cores of one machine
 // (threads) or a cluster (mpirun/srun), resumable from its journal.
-#include <unistd.h>
 
 #include <csignal>
 #include <iostream>
