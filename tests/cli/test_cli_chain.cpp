@@ -110,7 +110,7 @@ TEST(CliChain, RegionCsvAndSummary) {
 TEST(CliChain, BoundaryCarriesEachVertexMotion) {
   const std::string d = out_dir("boundary_export");
   const CliResult r = run_seahop("reach --method ocp --preset new --limits accel --points 6 --intervals 12 --trace rays "
-                                 "--compare-grid 5x5 --step-length off --refine off --trajectory " + d + "/traj --out " + d);
+                                 "--compare-grid 5x5 --step-length off --refine off --mesh uniform --trajectory " + d + "/traj --out " + d);
   ASSERT_EQ(r.code, 0) << r.err;
   const auto j = read_json(d + "/boundary.json");
   const auto& v = j["boundary"]["vertices"];
@@ -126,7 +126,7 @@ TEST(CliChain, BoundaryCarriesEachVertexMotion) {
     EXPECT_EQ(csv.rfind("t_s,L_m,Ldot_mps,alpha_deg,alphadot_degps,La_m,dLa_mps\n", 0), 0u);
   }
   ASSERT_EQ(run_seahop("reach --method ocp --preset new --limits accel --points 6 --intervals 12 --trace rays "
-                       "--compare-grid 5x5 --step-length off --refine off --format csv --out " + d + "/csv").code, 0);
+                       "--compare-grid 5x5 --step-length off --refine off --mesh uniform --format csv --out " + d + "/csv").code, 0);
   const std::string csv = slurp(d + "/csv/boundary.csv");
   EXPECT_EQ(csv.rfind("index,xdot_mps,y_m,x_m,stance_duration_s\n", 0), 0u);
   EXPECT_FALSE(read_json(d + "/csv/boundary.json").contains("solves"));

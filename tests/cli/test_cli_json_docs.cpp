@@ -106,7 +106,7 @@ TEST(CliJsonDocs, EveryWrittenKeyIsDocumentedAndEveryDocumentedKeyWritten) {
   run("precompression --values 0.04,0.06 --grid 5x5 --out " + d + "/pc");
   files["precompression.json"] = parse_file(d + "/pc/precompression.json");
   run("reach --method ocp --points 8 --intervals 16 --limits accel --preset new --spring-limit off "
-      "--compare-grid 9x9 --step-length off --out " + d + "/ocp");
+      "--compare-grid 9x9 --step-length off --tol 1e-3 --out " + d + "/ocp");
   files["boundary.json"] = parse_file(d + "/ocp/boundary.json");
   run("deadbeat --preset new --dh-count 3 --dh-range -0.02,0.02 --out " + d + "/db");
   files["deadbeat.json"] = parse_file(d + "/db/deadbeat.json");

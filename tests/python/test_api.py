@@ -120,7 +120,7 @@ def test_two_threads_running_ocp_commands_do_not_crash_and_agree():
     """OCP solves are not re-entrant (sequential MUMPS): the module runs them one at a time, so two threads
     calling reach --method ocp get the sequential result instead of a crash of the interpreter."""
     kw = dict(method="ocp", points=6, intervals=12, limits="accel", preset="new", spring_limit=False,
-              compare_grid="7x7", step_length=False, trace="rays", probe=False, refine=False)
+              compare_grid="7x7", step_length=False, trace="rays", probe=False, refine=False, mesh="uniform")
     ref = seahop.reach(**kw)
     results = [None, None]
 

@@ -53,7 +53,7 @@ def test_reach_sample_equals_cli_and_writes_the_same_files(tmp):
 def test_reach_small_ocp_equals_cli():
     opts = ["--method", "ocp", "--points", "6", "--intervals", "12", "--limits", "accel", "--preset", "new",
             "--spring-limit", "off", "--compare-grid", "7x7", "--step-length", "off", "--trace", "rays",
-            "--probe", "off", "--refine", "off"]
+            "--probe", "off", "--refine", "off", "--mesh", "uniform"]
     code, _, err = run_cli("reach", *opts, "--out", "/dev/null/never", "--json")
     assert code == 2  # an output folder below a file: refused before any work
     with tempfile.TemporaryDirectory() as d:
@@ -61,7 +61,7 @@ def test_reach_small_ocp_equals_cli():
         assert code == 0, err
         cli = seahop.from_json(json.loads(out))
     py = seahop.reach(method="ocp", points=6, intervals=12, limits="accel", preset="new", spring_limit=False,
-                      compare_grid="7x7", step_length=False, trace="rays", probe=False, refine=False)
+                      compare_grid="7x7", step_length=False, trace="rays", probe=False, refine=False, mesh="uniform")
     assert py["status"] == cli["status"]
     assert isinstance(py["boundary"]["vertices"], np.ndarray) and py["boundary"]["vertices"].shape[1] == 2
     # Everything but the wall-clock times of the solves.
