@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <vector>
 
 #include "seahop/models/dop853.h"
@@ -12,13 +13,36 @@
 using namespace seahop;
 using V2 = Eigen::Matrix<double, 2, 1>;
 
+namespace {
+// Every test goes through these three instantiations of the integrators, with type-erased right-hand sides and
+// observers: a lambda per call instantiates the whole step driver (12 stages of Eigen expressions) again, which
+// made this file the slowest of the build, by far under the sanitizers.
+using Rhs = std::function<V2(double, const V2&)>;
+using RhsQ = std::function<V2(double, const V2&, double&)>;  // with the quadrature's integrand
+using Step5 = DenseStep<2>;
+using Step853 = Dop853Dense<2, const Rhs>;
+using Step853Q = Dop853Dense<2, const RhsQ>;
+
+OdeRun run5(const Rhs& f, V2 y0, double t_end, const OdeOptions& opt, const std::function<bool(const Step5&)>& on_step) {
+  return dopri5<2>(f, 0.0, y0, t_end, opt, on_step);
+}
+OdeRun run853(const Rhs& f, V2 y0, double t_end, const OdeOptions& opt,
+              const std::function<bool(const Step853&)>& on_step) {
+  return dop853<2>(f, 0.0, y0, t_end, opt, on_step);
+}
+OdeRun run853q(const RhsQ& f, V2 y0, double t_end, const OdeOptions& opt,
+               const std::function<bool(const Step853Q&)>& on_step) {
+  return dop853<2>(f, 0.0, y0, t_end, opt, on_step);
+}
+}  // namespace
+
 TEST(Dopri5, HarmonicOscillatorEndpointAndDenseOutput) {
   const double w = 16.0;
   auto f = [&](double, const V2& y) { return V2(y[1], -w * w * y[0]); };
   OdeOptions opt;
   double max_err = 0, max_dense = 0;
   V2 y_end;
-  dopri5<2>(f, 0.0, V2(1, 0), 1.0, opt, [&](const DenseStep<2>& d) {
+  run5(f, V2(1, 0), 1.0, opt, [&](const Step5& d) {
     const V2& y = d.y1();
     y_end = y;
     max_err = std::max(max_err, std::fabs(y[0] - std::cos(w * d.t1())));
@@ -42,7 +66,7 @@ TEST(Dopri5, GlobalErrorFollowsTheTolerance) {
     opt.rtol = tol;
     opt.atol = tol * 1e-2;
     V2 y_end;
-    dopri5<2>(f, 0.0, V2(1, 0), 10.0, opt, [&](const DenseStep<2>& d) {
+    run5(f, V2(1, 0), 10.0, opt, [&](const Step5& d) {
       const V2& y = d.y1();
       y_end = y;
       return false;
@@ -70,7 +94,7 @@ TEST(Dop853, HarmonicOscillatorStepsDenseOutputAndQuadrature) {
   OdeOptions opt;
   double max_err = 0, max_dense = 0, max_quad = 0;
   V2 y_end;
-  const OdeRun run = dop853<2>(f, 0.0, V2(1, 0), 1.0, opt, [&](const auto& d) {
+  const OdeRun run = run853q(f, V2(1, 0), 1.0, opt, [&](const Step853Q& d) {
     y_end = d.y1();
     max_err = std::max(max_err, std::fabs(d.y1()[0] - std::cos(w * d.t1())));
     max_quad = std::max(max_quad, std::fabs(d.q1() - std::sin(w * d.t1()) / w));
@@ -87,9 +111,9 @@ TEST(Dop853, HarmonicOscillatorStepsDenseOutputAndQuadrature) {
   EXPECT_LT(max_quad, 1e-10);
   EXPECT_NEAR(y_end[0], std::cos(w), 1e-9);
   // An 8th-order pair: far fewer steps than Dormand-Prince 5(4) at the same tolerance.
-  const OdeRun run5 = dopri5<2>([&](double, const V2& y) { return V2(y[1], -w * w * y[0]); }, 0.0, V2(1, 0), 1.0,
-                                opt, [](const DenseStep<2>&) { return false; });
-  EXPECT_LT(run.steps * 3, run5.steps);
+  const OdeRun r5 = run5([&](double, const V2& y) { return V2(y[1], -w * w * y[0]); }, V2(1, 0), 1.0,
+                     opt, [](const Step5&) { return false; });
+  EXPECT_LT(run.steps * 3, r5.steps);
 }
 
 TEST(Dop853, GlobalErrorFollowsTheToleranceAtEighthOrder) {
@@ -101,7 +125,7 @@ TEST(Dop853, GlobalErrorFollowsTheToleranceAtEighthOrder) {
     opt.rtol = tol;
     opt.atol = tol * 1e-2;
     V2 y_end;
-    const OdeRun run = dop853<2>(f, 0.0, V2(1, 0), 10.0, opt, [&](const auto& d) {
+    const OdeRun run = run853(f, V2(1, 0), 10.0, opt, [&](const Step853& d) {
       y_end = d.y1();
       return false;
     });
@@ -121,7 +145,7 @@ TEST(Dop853, StepBudgetEndsTheRun) {
   auto f = [](double, const V2& y) { return V2(y[1], -1e6 * y[0]); };  // 160 periods in 1 s
   OdeOptions opt;
   opt.max_steps = 50;
-  const OdeRun run = dop853<2>(f, 0.0, V2(1, 0), 1.0, opt, [](const auto&) { return false; });
+  const OdeRun run = run853(f, V2(1, 0), 1.0, opt, [](const Step853&) { return false; });
   EXPECT_EQ(run.status, OdeStatus::step_budget);
   EXPECT_TRUE(run.failed());
   EXPECT_EQ(run.steps, 50);
@@ -131,12 +155,12 @@ TEST(Dop853, StepBudgetEndsTheRun) {
 TEST(Dop853, NonFiniteStateIsAStatus) {
   OdeOptions opt;
   auto nan_rhs = [](double, const V2&) { return V2(NAN, 0); };
-  const OdeRun a = dop853<2>(nan_rhs, 0.0, V2(1, 0), 1.0, opt, [](const auto&) { return false; });
+  const OdeRun a = run853(nan_rhs, V2(1, 0), 1.0, opt, [](const Step853&) { return false; });
   EXPECT_EQ(a.status, OdeStatus::not_finite);
   EXPECT_EQ(a.steps, 0);
   // A finite start that overflows: every trial step is rejected, the step shrinks, the run ends.
   auto blow_up = [](double, const V2& y) { return V2(1e300 * y[0] * y[0], 0); };
-  const OdeRun b = dop853<2>(blow_up, 0.0, V2(1e10, 0), 1.0, opt, [](const auto&) { return false; });
+  const OdeRun b = run853(blow_up, V2(1e10, 0), 1.0, opt, [](const Step853&) { return false; });
   EXPECT_TRUE(b.failed());
   EXPECT_LE(b.steps, opt.max_steps);
 }
@@ -145,11 +169,11 @@ TEST(Dopri5, StepBudgetAndNonFiniteEndTheRun) {
   OdeOptions opt;
   opt.max_steps = 30;
   auto stiff = [](double, const V2& y) { return V2(y[1], -1e6 * y[0]); };
-  const OdeRun run = dopri5<2>(stiff, 0.0, V2(1, 0), 1.0, opt, [](const DenseStep<2>&) { return false; });
+  const OdeRun run = run5(stiff, V2(1, 0), 1.0, opt, [](const Step5&) { return false; });
   EXPECT_EQ(run.status, OdeStatus::step_budget);
   EXPECT_EQ(run.steps, 30);
   auto nan_rhs = [](double, const V2&) { return V2(NAN, 0); };
-  EXPECT_EQ(dopri5<2>(nan_rhs, 0.0, V2(1, 0), 1.0, opt, [](const DenseStep<2>&) { return false; }).status,
+  EXPECT_EQ(run5(nan_rhs, V2(1, 0), 1.0, opt, [](const Step5&) { return false; }).status,
             OdeStatus::not_finite);
 }
 
@@ -184,10 +208,10 @@ TEST(StepControl, LandingOnTheEndTakesNoSliverStep) {
   const auto f = oscillator;
   const OdeOptions opt = step_control_options();
   expect_no_sliver_steps([&](double t_end, auto&& take) {
-    return dop853<2>(f, 0.0, V2(1, 0), t_end, opt, [&](const auto& d) { return take(d.h), false; });
+    return run853(f, V2(1, 0), t_end, opt, [&](const Step853& d) { return take(d.h), false; });
   });
   expect_no_sliver_steps([&](double t_end, auto&& take) {
-    return dopri5<2>(f, 0.0, V2(1, 0), t_end, opt, [&](const DenseStep<2>& d) { return take(d.h), false; });
+    return run5(f, V2(1, 0), t_end, opt, [&](const Step5& d) { return take(d.h), false; });
   });
 }
 
@@ -198,12 +222,12 @@ TEST(StepControl, StepAfterAStopIsTheNextStepOfTheRun) {
   const OdeOptions opt = step_control_options();
   for (int stop_at : {1, 3}) {
     std::vector<double> h853, h5;
-    dop853<2>(f, 0.0, V2(1, 0), 10.0, opt, [&](const auto& d) { return h853.push_back(d.h), false; });
-    dopri5<2>(f, 0.0, V2(1, 0), 10.0, opt, [&](const DenseStep<2>& d) { return h5.push_back(d.h), false; });
+    run853(f, V2(1, 0), 10.0, opt, [&](const Step853& d) { return h853.push_back(d.h), false; });
+    run5(f, V2(1, 0), 10.0, opt, [&](const Step5& d) { return h5.push_back(d.h), false; });
     int n = 0;
-    const OdeRun a = dop853<2>(f, 0.0, V2(1, 0), 10.0, opt, [&](const auto&) { return ++n == stop_at; });
+    const OdeRun a = run853(f, V2(1, 0), 10.0, opt, [&](const Step853&) { return ++n == stop_at; });
     n = 0;
-    const OdeRun b = dopri5<2>(f, 0.0, V2(1, 0), 10.0, opt, [&](const DenseStep<2>&) { return ++n == stop_at; });
+    const OdeRun b = run5(f, V2(1, 0), 10.0, opt, [&](const Step5&) { return ++n == stop_at; });
     EXPECT_EQ(a.status, OdeStatus::stopped);
     EXPECT_EQ(b.status, OdeStatus::stopped);
     EXPECT_EQ(a.h_next, h853[stop_at]);
