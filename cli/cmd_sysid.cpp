@@ -92,12 +92,15 @@ void run_fit(const FitArgs& a) {
   // fitted.yaml only for a converged fit: a file that --config reads must not carry a failed estimate.
   if (r.status == sysid::FitStatus::converged)
     write_text_file(a.out, "fitted.yaml", sysid::fitted_yaml(r, a.opt.g));
-  else if (std::filesystem::remove(a.out + "/fitted.yaml") || true)
+  else {  // and an earlier converged fit's fitted.yaml must not stand beside this fit.json
+    output().retire(a.out, "fitted.yaml");
     cli_stderr() << "fitted.yaml not written: fit status " << to_string(r.status) << "\n";
+  }
   write_json_result(j, a.out, "fit.json", a.json);
   if (!a.json)
     cli_stderr() << "fit " << to_string(r.status) << ", covariance " << to_string(r.covariance_status) << ": k = "
-              << r.k.value << " N/m, M = " << r.mass.value << " kg; wrote " << a.out << "/fit.json, fitted.yaml and fit.svg\n";
+              << r.k.value << " N/m, M = " << r.mass.value << " kg; wrote " << a.out << "/fit.json, "
+                 << (r.status == sysid::FitStatus::converged ? "fitted.yaml and " : "") << "fit.svg\n";
 }
 
 void add_sysid_commands(CLI::App& app) {

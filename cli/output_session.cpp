@@ -109,9 +109,23 @@ void OutputSession::stage(const std::string& dir, const std::string& name, const
     if (!out) throw OutputError("cannot write " + shown + " (staged as " + staged.string() + ")");
   }
   const std::string final_path = (normalised(dir) / name).string();
-  for (const Staged& s : files_)
-    if (s.final_path == final_path) return;  // written again: the staged file was replaced
+  for (Staged& s : files_)
+    if (s.final_path == final_path) {  // written again: the staged file was replaced
+      s.retire = false;
+      return;
+    }
   files_.push_back({final_path, staged.string()});
+}
+
+void OutputSession::retire(const std::string& dir, const std::string& name) {
+  if (!write_files_) return;
+  const std::string final_path = (normalised(dir) / name).string();
+  for (Staged& s : files_)
+    if (s.final_path == final_path) {
+      s.retire = true;
+      return;
+    }
+  files_.push_back({final_path, (fs::path(folder_for(dir).staging) / name).string(), true});
 }
 
 Progress OutputSession::progress(const std::string& mode, const std::string& option) {
@@ -142,6 +156,7 @@ void OutputSession::commit() {
   for (const Staged& s : files_) {
     const fs::path final_path(s.final_path), staged(s.staged_path);
     std::error_code ec;
+    if (s.retire && !fs::is_regular_file(fs::symlink_status(final_path, ec))) continue;  // nothing to remove
     if (!make_dirs(final_path.parent_path(), &created, ec)) {
       failed = final_path.parent_path().string();
       reason = ec.message();
@@ -162,6 +177,10 @@ void OutputSession::commit() {
         reason = ec.message();
         break;
       }
+    }
+    if (s.retire) {  // the earlier file, if any, now waits as the backup: restored on failure, else dropped
+      moved.push_back({final_path, backup});
+      continue;
     }
     fs::rename(staged, final_path, ec);
     if (ec) {

@@ -36,6 +36,9 @@ class OutputSession {
 
   // Stages DIR/NAME. The content goes to disk at once (into the staging folder), so memory stays small.
   void stage(const std::string& dir, const std::string& name, const std::string& content);
+  // DIR/NAME, an earlier output that this run's outputs would contradict, is removed by commit() with the
+  // rest (all or nothing: a failed commit puts it back). Staging the same name later writes it instead.
+  void retire(const std::string& dir, const std::string& name);
   // Moves every staged file into place, creating the output folders. All or nothing: if any move fails,
   // the moved ones are put back, the replaced ones restored and the created folders removed, then it
   // throws OutputError naming the path.
@@ -74,6 +77,7 @@ class OutputSession {
  private:
   struct Staged {
     std::string final_path, staged_path;
+    bool retire = false;  // remove final_path instead of writing it
   };
   struct Folder {
     std::string staging;                // where its files wait

@@ -129,3 +129,58 @@ TEST(OutputSession, AnUncommittedSessionLeavesNothing) {
   }
   EXPECT_TRUE(names(root).empty());
 }
+
+// retire(): an earlier output that the new ones contradict (sysid fit's fitted.yaml after a fit that did not
+// converge) goes with the commit, all or nothing.
+TEST(OutputSession, RetiredFileGoesWithTheCommitAndComesBackOnFailure) {
+  using seahop::cli::OutputSession;
+  const fs::path root = fresh_dir("retire");
+  write(root / "fitted.yaml", "old fit");
+  write(root / "fit.json", "old json");
+  fs::create_directories(root / "fit.svg");  // in the way: this commit fails
+  {
+    OutputSession s;
+    s.stage(root.string(), "fit.json", "new json");
+    s.retire(root.string(), "fitted.yaml");
+    s.stage(root.string(), "fit.svg", "new svg");
+    EXPECT_THROW(s.commit(), seahop::cli::OutputError);
+  }
+  EXPECT_EQ(slurp((root / "fitted.yaml").string()), "old fit");  // put back with the rest
+  EXPECT_EQ(slurp((root / "fit.json").string()), "old json");
+  EXPECT_EQ(names(root), (std::vector<std::string>{"fit.json", "fit.svg", "fitted.yaml"}));
+
+  fs::remove_all(root / "fit.svg");
+  {
+    OutputSession s;
+    s.stage(root.string(), "fit.json", "new json");
+    s.retire(root.string(), "fitted.yaml");
+    s.retire(root.string(), "never_written.yaml");  // nothing there: nothing to do
+    s.commit();
+  }
+  EXPECT_EQ(slurp((root / "fit.json").string()), "new json");
+  EXPECT_EQ(names(root), std::vector<std::string>{"fit.json"});
+
+  {
+    OutputSession s;  // retired, then written after all: the new file stands
+    s.retire(root.string(), "fitted.yaml");
+    s.stage(root.string(), "fitted.yaml", "new fit");
+    s.commit();
+  }
+  EXPECT_EQ(slurp((root / "fitted.yaml").string()), "new fit");
+}
+
+// The same through the command: a fit that stops short of convergence removes the earlier fitted.yaml (a chain
+// must not run on it beside a fit.json that says no_convergence), and says so.
+TEST(CliOutput, UnconvergedFitRetiresTheEarlierFittedYaml) {
+  const fs::path root = fresh_dir("fit");
+  const std::string d = root.string();
+  ASSERT_EQ(run_seahop("sysid simulate --drops 2 --added-masses 0,1.5 --duration 1.5 --seed 3 --out " + d + "/drops").code, 0);
+  ASSERT_EQ(run_seahop("sysid fit " + d + "/drops/manifest.yaml --out " + d + "/fit").code, 0);
+  ASSERT_EQ(names(root / "fit"), (std::vector<std::string>{"fit.json", "fit.svg", "fitted.yaml"}));
+  const CliResult r = run_seahop("sysid fit " + d + "/drops/manifest.yaml --max-iterations 1 --out " + d + "/fit");
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("fitted.yaml not written: fit status no_convergence"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("fitted.yaml and"), std::string::npos) << r.err;
+  EXPECT_EQ(names(root / "fit"), (std::vector<std::string>{"fit.json", "fit.svg"}));
+  EXPECT_NE(slurp(d + "/fit/fit.json").find("\"status\": \"no_convergence\""), std::string::npos);
+}
