@@ -26,22 +26,23 @@ std::string seahop_binary() {
 const char* const kSampled = R"(preset: initial
 vary:
   k: {from: 1500, to: 2500, steps: 10}
-  precompression: {from: 0.0, to: 0.06, steps: 8}
+  precompression: {from: 0.0, to: 0.06, steps: 24}
 metrics: [neutral_alpha_td, min_precompression_passive, family_area]
 options:
   family_area: {grid: 81x81}
-)";  // about 10 s on one thread, so that start-up (mpirun's ~0.5 s above all) does not set the ratio
+)";  // about 30 s on one thread: mpirun's fixed start-up (~0.65 s) is then a few per cent, as in real sweeps
 
-// 24 designs whose boundaries cost different amounts (the actuator speed changes the region's size).
+// 72 designs whose boundaries cost different amounts (the actuator speed changes the region's size): enough
+// that the last design in flight leaves a worker idle for a small part of the run only.
 const char* const kOcp = R"(preset: initial
 vary:
-  v_max: {from: 0.3, to: 1.2, steps: 24, scale: log}
+  v_max: {from: 0.3, to: 1.2, steps: 72, scale: log}
 metrics: [ocp_area]
 options:
   ocp_area: {points: 8, intervals: 12, mesh: uniform, trace: rays, refine: off, probe: off}
 )";  // a fixed coarse mesh: seconds per design (the engine is measured, not the boundary's accuracy)
 
-int designs_of(const std::string& name) { return name == "sampled" ? 80 : 24; }
+int designs_of(const std::string& name) { return name == "sampled" ? 240 : 72; }
 
 // Sum of the designs' time_s (the last CSV column): worker-seconds spent inside designs.
 double design_seconds(const std::string& csv_path) {
@@ -74,6 +75,9 @@ void sweep(benchmark::State& state, const std::string& name, const std::string& 
     wall += t;
   }
   state.counters["busy_fraction"] = busy / (wall * workers);
+  // The designs' own cost per run: more on two workers than on one means they slow each other down (shared
+  // cache and memory bandwidth), which no hand-out can win back.
+  state.counters["design_s"] = busy / static_cast<double>(state.iterations());
   state.counters["designs_per_s"] = benchmark::Counter(designs_of(name), benchmark::Counter::kIsIterationInvariantRate);
 }
 
@@ -90,7 +94,7 @@ void BM_sweep_ocp_threads1(benchmark::State& s) { sweep(s, "ocp", "", 1, 1); }
 void BM_sweep_ocp_threads2(benchmark::State& s) { sweep(s, "ocp", "", 2, 2); }
 void BM_sweep_ocp_mpi2(benchmark::State& s) { sweep(s, "ocp", kMpirun, 1, 2); }
 
-#define SWEEP_BENCH(fn) BENCHMARK(fn)->Unit(benchmark::kSecond)->UseManualTime()->Iterations(2)
+#define SWEEP_BENCH(fn) BENCHMARK(fn)->Unit(benchmark::kSecond)->UseManualTime()->Iterations(1)
 SWEEP_BENCH(BM_sweep_sampled_threads1);
 SWEEP_BENCH(BM_sweep_sampled_threads2);
 SWEEP_BENCH(BM_sweep_sampled_mpi2);
@@ -100,7 +104,7 @@ SWEEP_BENCH(BM_sweep_ocp_mpi2);
 
 }  // namespace
 
-SEAHOP_BENCHMARK_MAIN_WITH_RATIOS({{"BM_sweep_sampled_threads1/iterations:2/manual_time", "BM_sweep_sampled_threads2/iterations:2/manual_time"},
-                                   {"BM_sweep_sampled_mpi2/iterations:2/manual_time", "BM_sweep_sampled_threads2/iterations:2/manual_time"},
-                                   {"BM_sweep_ocp_threads1/iterations:2/manual_time", "BM_sweep_ocp_threads2/iterations:2/manual_time"},
-                                   {"BM_sweep_ocp_mpi2/iterations:2/manual_time", "BM_sweep_ocp_threads2/iterations:2/manual_time"}})
+SEAHOP_BENCHMARK_MAIN_WITH_RATIOS({{"BM_sweep_sampled_threads1/iterations:1/manual_time", "BM_sweep_sampled_threads2/iterations:1/manual_time"},
+                                   {"BM_sweep_sampled_mpi2/iterations:1/manual_time", "BM_sweep_sampled_threads2/iterations:1/manual_time"},
+                                   {"BM_sweep_ocp_threads1/iterations:1/manual_time", "BM_sweep_ocp_threads2/iterations:1/manual_time"},
+                                   {"BM_sweep_ocp_mpi2/iterations:1/manual_time", "BM_sweep_ocp_threads2/iterations:1/manual_time"}})
