@@ -308,6 +308,7 @@ Summary solve(const Nlp& nlp, const SolverOptions& opt, std::vector<double>* x, 
       o->SetNumericValue("mu_init", opt.mu_init);
       o->SetNumericValue("bound_push", 1e-6);
       o->SetNumericValue("bound_frac", 1e-6);
+      if (!warm && opt.bound_mult_init_mu_based) o->SetStringValue("bound_mult_init_method", "mu-based");
     }
     if (warm) {  // primal-dual warm start from a neighbouring solution
       o->SetStringValue("warm_start_init_point", "yes");

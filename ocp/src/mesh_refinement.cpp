@@ -66,13 +66,42 @@ std::vector<bool> transition_intervals(const StanceTrajectory& t, const Params& 
   return flag;
 }
 
+std::vector<bool> switch_intervals(const StanceTrajectory& t, const Params& p) {
+  std::vector<bool> flag = transition_intervals(t, p);
+  if (t.limits == ActuatorLimits::ramp) return flag;  // its limited quantity, L_a', is a state: no jumps
+  const double range = t.limits == ActuatorLimits::accel ? 2 * p.a_max : p.La_max - p.La_min;
+  // A control that jumps at a knot switches there on this mesh, but the true switch lies anywhere within
+  // the two intervals around it, and their bisection may keep it on the same knot: neither mesh resolves
+  // it, and their optimum agree while both are off (the initial set's max-speed extreme: 4.5e-6 with an
+  // estimate of 1.4e-6). So both intervals count as holding the switch.
+  for (int k = 1; k < t.intervals(); ++k)
+    if (std::abs(t.u[k][0] - t.u[k - 1][1]) > kSwitchShare * range) flag[k - 1] = flag[k] = true;
+  return flag;
+}
+
 RefinedSolution refine_to_tolerance(const StanceOcp& ocp, const ApexGoal& goal, const StanceSolution& coarse,
                                     const AccuracyOptions& acc, ErrorMeasure measure) {
   RefinedSolution r;
   r.solution = coarse;
   r.mesh = ocp.mesh();
+  // A re-solve on a nested mesh starts from the previous optimum resampled onto it, which is optimal but
+  // for the split switch intervals: a small initial barrier (with bound multipliers on its central path)
+  // keeps Ipopt from first walking away from it (with the warm default 1e-4 the re-solves took 15-40
+  // iterations, about half of that now). 1e-8 was faster still, but the initial set's unit-limits
+  // min-speed optimum then stopped 1.3e-7 off (test MeshRefinement.EstimateBoundsTheErrorInitialUnit).
+  // Should a re-solve fail (the switching structure moved), the ordinary warm start is tried as well.
+  SolverOptions near = ocp.options().solver;
+  near.mu_init = acc.resolve_mu_init;
+  near.bound_mult_init_mu_based = true;
   auto finer = [&](const std::vector<double>& tau, const StanceTrajectory& from) {
-    StanceSolution s = ocp.on_mesh(tau).solve(goal, from, true);
+    const StanceOcp fine = ocp.on_mesh(tau);
+    StanceSolution s = fine.solve(goal, from, true, &near);
+    if (!s.ok()) {
+      ++r.solves;
+      r.iterations += s.summary.iterations;
+      r.time_s += s.summary.time_s;
+      s = fine.solve(goal, from, true);
+    }
     ++r.solves;
     r.iterations += s.summary.iterations;
     r.time_s += s.summary.time_s;
@@ -96,6 +125,23 @@ RefinedSolution refine_to_tolerance(const StanceOcp& ocp, const ApexGoal& goal, 
   StanceSolution cur = coarse;
   std::vector<double> mesh = r.mesh;
   double previous = INFINITY;
+  // The starting mesh is far from tol wherever the coarse optimum switches (the first comparison, starting
+  // mesh against its bisection, never converged), so its switch intervals are split first_split times at
+  // once: one solve and its bisection then usually suffice. A switch that moved to a neighbouring interval
+  // shows in the estimate, and the rounds below go on from there.
+  int first_split = acc.first_split;
+  if (first_split > 1) {
+    const std::vector<bool> flag = switch_intervals(coarse.trajectory, ocp.params());
+    if (std::find(flag.begin(), flag.end(), true) != flag.end()) {
+      const std::vector<double> split = split_intervals(mesh, flag, first_split);
+      StanceSolution c = finer(split, coarse.trajectory);
+      if (c.ok()) {
+        mesh = split;
+        cur = std::move(c);
+        ++r.refinements;
+      }
+    }
+  }
   for (int round = 0;; ++round) {
     const std::vector<double> fine_mesh = bisect_all(mesh);
     StanceSolution f = finer(fine_mesh, cur.trajectory);

@@ -186,6 +186,22 @@ StanceTrajectory resample(const StanceTrajectory& g, const std::vector<double>& 
 
 }  // namespace
 
+StanceTrajectory blend(const StanceTrajectory& a, const StanceTrajectory& b, double f) {
+  if (a.empty() || b.empty() || a.limits != b.limits) return a;
+  std::vector<double> tau = a.tau;
+  if (tau.empty())
+    for (int k = 0; k <= a.intervals(); ++k) tau.push_back(double(k) / a.intervals());
+  StanceTrajectory r = resample(a, tau);
+  const StanceTrajectory c = resample(b, tau);
+  r.duration = lerp(a.duration, b.duration, f);
+  for (size_t k = 0; k < r.z.size(); ++k)
+    for (int i = 0; i < 6; ++i) r.z[k][i] = lerp(r.z[k][i], c.z[k][i], f);
+  for (size_t k = 0; k < r.u.size(); ++k)
+    for (int s = 0; s < 2; ++s) r.u[k][s] = lerp(r.u[k][s], c.u[k][s], f);
+  r.duals = {};
+  return r;
+}
+
 StanceOcp::StanceOcp(const Params& p, double xdot, double y, double alpha_td, const StanceOcpOptions& o)
     : p_(p), xdot_(xdot), y_(y), alpha_td_(alpha_td), opt_(o) {
   if (o.mesh.empty() && o.intervals < 2)
@@ -388,7 +404,8 @@ std::array<double, 4> StanceOcp::apex_of(const StanceTrajectory& t) const {
   return {a[0], a[1], a[2], a[3]};
 }
 
-StanceSolution StanceOcp::solve(const ApexGoal& goal, const StanceTrajectory& guess_in, bool warm_start) const {
+StanceSolution StanceOcp::solve(const ApexGoal& goal, const StanceTrajectory& guess_in, bool warm_start,
+                                const SolverOptions* solver) const {
   StanceSolution sol;
   if (!td_.ok) {
     sol.summary.status = SolveStatus::infeasible;
@@ -407,7 +424,7 @@ StanceSolution StanceOcp::solve(const ApexGoal& goal, const StanceTrajectory& gu
   double time_s = 0;
   for (int round = 0;; ++round) {
     const Nlp nlp = build_nlp(goal, start, margin);
-    SolverOptions so = opt_.solver;
+    SolverOptions so = solver ? *solver : opt_.solver;
     so.warm_start = so.warm_start || warm_start || round > 0;
     std::vector<double> x;
     Multipliers duals;

@@ -27,6 +27,20 @@ TEST(MeshRefinement, TransitionIntervalsAreWhereTheAccelerationSwitches) {
   EXPECT_EQ(transition_intervals(t, p), (std::vector<bool>{false, true, false, false}));
 }
 
+TEST(MeshRefinement, SwitchIntervalsIncludeAJumpPinnedToAKnot) {
+  const Params p = preset("initial");
+  StanceTrajectory t;
+  t.limits = ActuatorLimits::accel;
+  t.z.assign(6, {});
+  // bang, jump to cruise at knot 2 (both intervals around it), switch inside interval 3, bang
+  t.u = {{p.a_max, p.a_max}, {p.a_max, p.a_max}, {0, 0}, {0, -p.a_max}, {-p.a_max, -p.a_max}};
+  EXPECT_EQ(transition_intervals(t, p), (std::vector<bool>{false, false, false, true, false}));
+  EXPECT_EQ(switch_intervals(t, p), (std::vector<bool>{false, true, true, true, false}));
+  t.limits = ActuatorLimits::ramp;  // L_a' is a state: no jumps at knots
+  t.u = {{0, 0}, {0, 0}, {0, 0}, {0, 0}, {0, 0}};
+  EXPECT_EQ(switch_intervals(t, p), transition_intervals(t, p));
+}
+
 // An extreme optimum (objective 1: apex speed, 2: apex height; sign -1: max, +1: min) refined to tol = 1e-5 from 32
 // intervals, against the same problem solved on uniform meshes of 512 and 1024 intervals (warm from the
 // refined motion). The references have an error of their own, bounded by Richardson's difference of the

@@ -42,6 +42,9 @@ struct SolverOptions {
   double bound_relax_factor = 1e-10;  // Ipopt's default 1e-8 would let a_max = 60 be exceeded by 6e-7
   bool warm_start = false;              // smaller initial barrier for an initial guess near the solution
   double mu_init = 1e-4;                // barrier when warm_start
+  // Without multipliers to start from: bound multipliers mu_init / slack (on the central path of a start
+  // near the optimum) instead of Ipopt's constant 1.
+  bool bound_mult_init_mu_based = false;
 };
 
 enum class SolveStatus {

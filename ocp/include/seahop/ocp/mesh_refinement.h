@@ -34,6 +34,8 @@ struct AccuracyOptions {
   int max_refinements = 10;   // adaptive rounds at most
   int max_intervals = 1024;   // no mesh finer than this
   int split = 4;              // a transition interval is split into this many equal parts per round
+  int first_split = 4;        // ... and the starting mesh's switch intervals into this many (1: as above)
+  double resolve_mu_init = 1e-6;  // Ipopt's initial barrier for re-solves on a nested mesh
 };
 
 // How the error of an optimum is measured (both bound the distance of the optimum to the true boundary).
@@ -70,5 +72,8 @@ std::vector<double> split_intervals(const std::vector<double>& tau, const std::v
 // Intervals over which the highest-order limited quantity sweeps more than 5 % of its range, i.e. where the
 // motion switches inside the interval: L_a'' (accel), L_a' (ramp), L_a (unit limits).
 std::vector<bool> transition_intervals(const StanceTrajectory& t, const Params& p);
+// ... and, for accel and unit limits, the two intervals around a knot where the control jumps by as much
+// (a switch that the mesh pinned to that knot).
+std::vector<bool> switch_intervals(const StanceTrajectory& t, const Params& p);
 
 }  // namespace seahop::ocp

@@ -155,7 +155,9 @@ class StanceOcp {
   // Solves from a guess (resampled to this mesh if it has another number of intervals), then re-simulates.
   // Never throws for numerical trouble: see Summary::status and Verification.
   // warm_start: the guess is close to the solution (a neighbouring boundary point): start with a small barrier.
-  StanceSolution solve(const ApexGoal& goal, const StanceTrajectory& guess, bool warm_start = false) const;
+  // solver: options for this solve instead of options().solver (e.g. a re-solve's smaller barrier).
+  StanceSolution solve(const ApexGoal& goal, const StanceTrajectory& guess, bool warm_start = false,
+                       const SolverOptions* solver = nullptr) const;
 
   // The NLP this problem solves, for tests and benchmarks (spring bound tightened by margin).
   Nlp build_nlp(const ApexGoal& goal, const StanceTrajectory& guess, double spring_margin = 0) const;
@@ -170,6 +172,10 @@ class StanceOcp {
   Touchdown td_;
   std::vector<double> tau_;
 };
+
+// (1 - f) a + f b, knot by knot on a's mesh (b resampled onto it), duration likewise; no multipliers. A guess
+// for a point between two solved apexes (a probe halfway between the centre and a vertex).
+StanceTrajectory blend(const StanceTrajectory& a, const StanceTrajectory& b, double f);
 
 // The motion the simulator replays: the cubic Hermite through the knots (t_k, L_a,k, L_a',k); for unit
 // limits the piecewise-linear control, each jump replayed over kJumpDuration.
