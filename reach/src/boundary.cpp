@@ -100,12 +100,14 @@ BoundaryResult trace_boundary(const Params& p, const BoundaryOptions& o) {
   if (good.size() < 4) r.warnings.push_back("only " + std::to_string(good.size()) + " of 4 extremes solved");
 
   // 2. Is the centre reachable? (The rays are only meaningful from an interior point.)
+  StanceTrajectory center_motion;
   {
     std::vector<Guess> guesses{passive};
     for (const Attempted* e : good) guesses.push_back({"extreme " + std::to_string(e->record.index), e->solution.trajectory});
     Attempted a = solve_with_retries(ocp, point_goal(cx, cy), guesses, o.max_attempts);
     a.record.role = "center";
     account(r, a.record);
+    if (a.record.ok) center_motion = a.solution.trajectory;
     if (!a.record.ok)
       r.warnings.push_back("the centre (" + std::to_string(cx) + ", " + std::to_string(cy) +
                            ") is not reachable: the region is not star-shaped from it (or not convex)");
@@ -120,6 +122,10 @@ BoundaryResult trace_boundary(const Params& p, const BoundaryOptions& o) {
     std::array<double, 3> apex;
     StanceTrajectory motion;
     double error;  // estimated discretisation error (NaN: none)
+    std::array<double, 3> coarse;  // its optimum on the starting mesh
+    int ray = -1;     // ray index (-1: an extreme)
+    int record = -1;  // its solve record in r.solves while not yet refined (-1: refined, or an extreme)
+    StanceSolution pending;  // the starting-mesh optimum awaiting refinement (record >= 0)
   };
   const Accuracy vertex_accuracy{&o.accuracy, ocp::ErrorMeasure::apex_distance};
   const bool adaptive = o.accuracy.mode == ocp::MeshMode::adaptive;
@@ -128,7 +134,8 @@ BoundaryResult trace_boundary(const Params& p, const BoundaryOptions& o) {
   // The solve of one ray, warm-started from `near` (neighbouring vertices' motions), then the other guesses.
   // It depends only on its arguments and the fixed start of the trace (extremes, centre), so that a batch of
   // rays can run in worker processes in any order (boundary_parallel.h).
-  auto solve_ray = [&](double th, const std::vector<StanceTrajectory>& near) -> Attempted {
+  // refine = false leaves the optimum on the starting mesh (refined later, in one batch).
+  auto solve_ray = [&](double th, const std::vector<StanceTrajectory>& near, bool refine = true) -> Attempted {
     std::vector<Guess> guesses;
     for (const StanceTrajectory& n : near)
       if (!n.empty()) guesses.push_back({"neighbour", n, true});
@@ -142,7 +149,8 @@ BoundaryResult trace_boundary(const Params& p, const BoundaryOptions& o) {
     guesses.push_back({"extreme " + std::to_string(nearest->record.index), nearest->solution.trajectory});
     guesses.push_back(passive);
     guesses.insert(guesses.end(), family.begin(), family.end());
-    return solve_with_retries(ocp, ray_goal(r.center, r.scale, th), guesses, o.max_attempts, vertex_accuracy);
+    return solve_with_retries(ocp, ray_goal(r.center, r.scale, th), guesses, o.max_attempts,
+                              refine ? vertex_accuracy : Accuracy{});
   };
   // Star-shapedness probe of a vertex: the middle of the segment centre -> vertex must be reachable too.
   struct Probe {
@@ -153,7 +161,13 @@ BoundaryResult trace_boundary(const Params& p, const BoundaryOptions& o) {
   };
   auto solve_probe = [&](const Probe& q) {
     const double px = cx + 0.5 * (q.apex[1] - cx), py = cy + 0.5 * (q.apex[2] - cy);
-    Attempted pr = solve_with_retries(ocp, point_goal(px, py), {{"ray solution", q.motion, true}, passive}, 2);
+    // First from the motion halfway between the centre's and the vertex's: the apex map is smooth, so it
+    // lands near the probe point (from the vertex's own motion a probe took 25 iterations).
+    std::vector<Guess> guesses;
+    if (!center_motion.empty()) guesses.push_back({"halfway motion", ocp::blend(center_motion, q.motion, 0.5), true});
+    guesses.push_back({"ray solution", q.motion, true});
+    guesses.push_back(passive);
+    Attempted pr = solve_with_retries(ocp, point_goal(px, py), guesses, center_motion.empty() ? 2 : 3);
     pr.record.role = "probe";
     pr.record.index = q.index;
     pr.record.angle = q.angle;
@@ -188,8 +202,11 @@ BoundaryResult trace_boundary(const Params& p, const BoundaryOptions& o) {
     a.record.role = target ? "refine" : "ray";
     a.record.index = i;
     a.record.angle = th;
+    // A base ray solved on the starting mesh only is refined with the others after the base trace.
+    const bool unrefined = adaptive && a.record.ok && a.record.refinements == 0 && std::isnan(a.record.error_estimate);
+    const int record_at = static_cast<int>(r.solves.size());
     account(r, a.record);
-    note_unestimated(r, a.record);
+    if (!unrefined) note_unestimated(r, a.record);
     if (!a.record.ok) {
       ++r.failed_rays;
       r.warnings.push_back(std::string(target ? "refinement ray " : "ray ") + std::to_string(i) + " failed after " +
@@ -244,7 +261,12 @@ BoundaryResult trace_boundary(const Params& p, const BoundaryOptions& o) {
       else
         account_probe(solve_probe(q));
     }
-    found.push_back({th, a.solution.apex, std::move(a.solution.trajectory), a.record.error_estimate});
+    Vertex v{th, a.solution.apex, a.solution.trajectory, a.record.error_estimate, a.coarse_apex, i, -1, {}};
+    if (unrefined && !target) {
+      v.record = record_at;
+      v.pending = std::move(a.solution);
+    }
+    found.push_back(std::move(v));
     return true;
   };
   auto by_angle = [&] {
@@ -265,8 +287,9 @@ BoundaryResult trace_boundary(const Params& p, const BoundaryOptions& o) {
     Results out;
     StanceTrajectory prev = c == 0 ? first->solution.trajectory : StanceTrajectory{};
     for (int i = c * kChain; i < std::min(P0, (c + 1) * kChain); ++i) {
-      Attempted a = solve_ray(th0 + 2.0 * M_PI * i / P0, prev.empty() ? std::vector<StanceTrajectory>{}
-                                                                      : std::vector<StanceTrajectory>{prev});
+      Attempted a = solve_ray(th0 + 2.0 * M_PI * i / P0,
+                              prev.empty() ? std::vector<StanceTrajectory>{} : std::vector<StanceTrajectory>{prev},
+                              !adaptive);
       if (a.record.ok) prev = a.solution.trajectory;
       out.push_back(std::move(a));
     }
@@ -284,7 +307,7 @@ BoundaryResult trace_boundary(const Params& p, const BoundaryOptions& o) {
   for (const Attempted* e : good) {
     double th = scaled_angle(r.center, r.scale, e->solution.apex[1], e->solution.apex[2]);
     th = th0 + std::fmod(std::fmod(th - th0, 2.0 * M_PI) + 2.0 * M_PI, 2.0 * M_PI);
-    found.push_back({th, e->solution.apex, e->solution.trajectory, e->record.error_estimate});
+    found.push_back({th, e->solution.apex, e->solution.trajectory, e->record.error_estimate, e->coarse_apex, -1, -1, {}});
   }
   by_angle();
   // ... and the other half where the polygon is least accurate: the gaps with the largest estimated sag,
@@ -315,13 +338,43 @@ BoundaryResult trace_boundary(const Params& p, const BoundaryOptions& o) {
     auto angle_of = [&](const Gap& g) { return g.mid >= th0 + 2.0 * M_PI ? g.mid - 2.0 * M_PI : g.mid; };
     std::vector<Results> solved = run_batch(static_cast<int>(gaps.size()), o.threads, [&](int k) {
       const Gap& g = gaps[k];
-      return Results{solve_ray(angle_of(g), {found[g.at].motion, found[(g.at + 1) % n].motion})};
+      return Results{solve_ray(angle_of(g), {found[g.at].motion, found[(g.at + 1) % n].motion}, !adaptive)};
     });
     for (size_t k = 0; k < gaps.size(); ++k) {
       if (!shoot(angle_of(gaps[k]), {}, nullptr, &solved[k][0])) exhausted.push_back(gaps[k].mid);
       ray_progress(1);
       ++extra;
     }
+    by_angle();
+  }
+  // The base rays' vertices to tol, one batch: each refinement depends only on its own optimum, and as the
+  // last stage of the base trace it keeps every worker busy (the chains before it warm-start each other on
+  // the starting mesh, where a solve is several times cheaper).
+  {
+    std::vector<size_t> todo;
+    for (size_t k = 0; k < found.size(); ++k)
+      if (found[k].record >= 0) todo.push_back(k);
+    std::vector<Results> refined = run_batch(static_cast<int>(todo.size()), o.threads, [&](int k) {
+      const Vertex& v = found[todo[k]];
+      Attempted a{r.solves[v.record], v.pending, v.coarse};
+      refine_attempt(ocp, ray_goal(r.center, r.scale, v.angle), a, vertex_accuracy);
+      return Results{std::move(a)};
+    }, [&](int done, int total) { report(o.progress, "refining rays", done, total); });
+    for (size_t k = 0; k < todo.size(); ++k) {
+      Vertex& v = found[todo[k]];
+      Attempted& a = refined[k][0];
+      r.iterations += a.record.iterations - r.solves[v.record].iterations;
+      r.solves[v.record] = a.record;
+      note_unestimated(r, a.record);
+      v.apex = a.solution.apex;
+      v.error = a.record.error_estimate;
+      v.motion = std::move(a.solution.trajectory);
+      v.record = -1;
+      v.pending = {};
+      for (Probe& q : pending_probes)
+        if (q.index == v.ray) q.apex = v.apex, q.motion = v.motion;
+    }
+    recount_verification(r);
     by_angle();
   }
   // The base rays' probes, one batch.
@@ -374,18 +427,23 @@ BoundaryResult trace_boundary(const Params& p, const BoundaryOptions& o) {
       size_t from = idx;
       for (int step = 0; step < o.propagate_steps && step + 2 < static_cast<int>(n); ++step) {
         const size_t j = (from + n + dir) % n;
-        Attempted a = solve_with_retries(ocp, ray_goal(r.center, r.scale, found[j].angle),
-                                         {{"propagated neighbour", found[from].motion, true}}, 1,
-                                         vertex_accuracy);
+        // On the starting mesh first, against the neighbour's optimum there: only a better branch is refined
+        // (most tries do not improve, and a refined try costs several solves on finer meshes).
+        const ApexGoal goal = ray_goal(r.center, r.scale, found[j].angle);
+        Attempted a = solve_with_retries(ocp, goal, {{"propagated neighbour", found[from].motion, true}}, 1);
+        const bool better = a.record.ok && (!adaptive || std::isnan(found[j].coarse[1]) ||
+                                            radius(a.coarse_apex) > radius(found[j].coarse) + 1e-6);
+        if (better) refine_attempt(ocp, goal, a, vertex_accuracy);
         a.record.role = "propagate";
         a.record.index = static_cast<int>(j);
         a.record.angle = found[j].angle;
         account(r, a.record);
-        if (!a.record.ok || radius(a.solution.apex) <= radius(found[j].apex) + 1e-6) break;
+        if (!better || radius(a.solution.apex) <= radius(found[j].apex) + 1e-6) break;
         note_unestimated(r, a.record);
         found[j].apex = a.solution.apex;
         found[j].error = a.record.error_estimate;
         found[j].motion = std::move(a.solution.trajectory);
+        found[j].coarse = a.coarse_apex;
         ++r.refinement.propagated;
         from = j;
       }

@@ -52,6 +52,7 @@ void fields(IO& io, A& a) {
   io.raw(v.min_spring_length);
   io.raw(v.stance_time);
   io.raw(v.violation);
+  io.raw(a.coarse_apex);
 }
 
 }  // namespace

@@ -66,17 +66,13 @@ Attempted solve_with_retries(const StanceOcp& ocp, const ApexGoal& goal, const s
     }
   }
   a.record.intervals = ocp.intervals();
-  if (a.record.ok && accuracy.options) {
-    ocp::RefinedSolution f = ocp::refine_to_tolerance(ocp, goal, a.solution, *accuracy.options, accuracy.measure);
-    a.record.iterations += f.iterations;
-    a.record.time_s += f.time_s;
-    a.record.refine_solves = f.solves;
-    a.record.refinements = f.refinements;
-    a.record.error_estimate = f.error_estimate;
-    a.record.intervals = static_cast<int>(f.mesh.size()) - 1;
-    a.record.accuracy_note = f.message;
-    a.solution = std::move(f.solution);
-  }
+  a.coarse_apex = a.solution.apex;
+  set_outcome(a);
+  if (accuracy.options) refine_attempt(ocp, goal, a, accuracy);
+  return a;
+}
+
+void set_outcome(Attempted& a) {
   const StanceSolution& s = a.solution;
   if (!s.trajectory.empty()) {
     a.record.apex = s.apex;
@@ -86,7 +82,20 @@ Attempted solve_with_retries(const StanceOcp& ocp, const ApexGoal& goal, const s
       a.record.limit_violation = s.verification.violation.max();
     }
   }
-  return a;
+}
+
+void refine_attempt(const StanceOcp& ocp, const ApexGoal& goal, Attempted& a, Accuracy accuracy) {
+  if (!a.record.ok || !accuracy.options || a.record.refinements > 0 || !std::isnan(a.record.error_estimate)) return;
+  ocp::RefinedSolution f = ocp::refine_to_tolerance(ocp, goal, a.solution, *accuracy.options, accuracy.measure);
+  a.record.iterations += f.iterations;
+  a.record.time_s += f.time_s;
+  a.record.refine_solves = f.solves;
+  a.record.refinements = f.refinements;
+  a.record.error_estimate = f.error_estimate;
+  a.record.intervals = static_cast<int>(f.mesh.size()) - 1;
+  a.record.accuracy_note = f.message;
+  a.solution = std::move(f.solution);
+  set_outcome(a);
 }
 
 ApexGoal extreme_goal(int i) {
@@ -111,6 +120,15 @@ void account(BoundaryResult& r, const BoundarySolve& s) {
     r.max_limit_violation = std::max(r.max_limit_violation, s.limit_violation);
   }
   r.solves.push_back(s);
+}
+
+void recount_verification(BoundaryResult& r) {
+  r.max_apex_error = r.max_limit_violation = 0;
+  for (const BoundarySolve& s : r.solves)
+    if (s.ok) {
+      r.max_apex_error = std::max(r.max_apex_error, s.apex_error);
+      r.max_limit_violation = std::max(r.max_limit_violation, s.limit_violation);
+    }
 }
 
 void note_unestimated(BoundaryResult& r, const BoundarySolve& s) {

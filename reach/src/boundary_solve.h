@@ -2,6 +2,7 @@
 // Shared by the two boundary tracers (boundary.cpp: rays, boundary_sweep.cpp: epsilon-constraint sweep):
 // initial guesses, one optimisation with retries from other guesses, the apex goals and the bookkeeping.
 #include <array>
+#include <cmath>
 #include <memory>
 #include <string>
 #include <vector>
@@ -27,6 +28,9 @@ std::vector<Guess> family_guesses(const ocp::StanceOcp& ocp, const Params& p, oc
 struct Attempted {
   BoundarySolve record;
   ocp::StanceSolution solution;
+  // The accepted optimum's apex on the starting mesh, before any refinement: comparing two solves of one
+  // goal on that mesh decides which one is better without refining both.
+  std::array<double, 3> coarse_apex{NAN, NAN, NAN};
 };
 
 // How an accepted optimum is brought to the stated accuracy (mesh_refinement.h); null: not at all (probes,
@@ -42,6 +46,12 @@ struct Accuracy {
 Attempted solve_with_retries(const ocp::StanceOcp& ocp, const ocp::ApexGoal& goal, const std::vector<Guess>& guesses,
                              int max_attempts, Accuracy accuracy = {});
 
+// Refines an accepted, not yet refined optimum of `goal` on `ocp`'s mesh as `accuracy` says (see above); the
+// record's apex, verification and accuracy fields follow. Depends only on its arguments, so that a batch
+// of such refinements can run in worker processes.
+void refine_attempt(const ocp::StanceOcp& ocp, const ocp::ApexGoal& goal, Attempted& a, Accuracy accuracy);
+// The record's apex and verification fields from a.solution.
+void set_outcome(Attempted& a);
 // 0: max xdot, 1: max y, 2: min xdot, 3: min y.
 ocp::ApexGoal extreme_goal(int i);
 // Feasibility: the apex (xdot, y) exactly.
@@ -79,6 +89,8 @@ std::vector<size_t> distinct_vertices(const std::vector<std::array<double, 3>>& 
 
 // Adds a solve record to the result (iterations, and the verification maxima of accepted solves).
 void account(BoundaryResult& r, const BoundarySolve& s);
+// The verification maxima again from r.solves (after records were replaced by their refined solves).
+void recount_verification(BoundaryResult& r);
 // A warning for an accepted vertex whose refinement stopped short of the tolerance.
 void note_unestimated(BoundaryResult& r, const BoundarySolve& s);
 

@@ -69,6 +69,11 @@ BoundaryResult sweep_boundary(const Params& p, const BoundaryOptions& o, int lin
   r.sweep_lines.resize(M);
   // The two chains are independent (one parallel batch of two).
   auto speed = [&](int j) { return xlo + (xhi - xlo) * 0.5 * (1 - std::cos(M_PI * (j + 1) / (M + 1))); };
+  // With the adaptive mesh the chains stay on the starting mesh (each line warm-started from the previous
+  // one with its multipliers, a few iterations) and every line is refined afterwards, independently, in
+  // one batch of 2M tasks: two serial chains of refinements would leave all but two workers idle.
+  const bool adaptive = o.accuracy.mode == ocp::MeshMode::adaptive;
+  const Accuracy line_accuracy{&o.accuracy, ocp::ErrorMeasure::objective};
   auto chain = [&](int side) {
     const double sign = side == 0 ? -1.0 : 1.0;
     Results out;
@@ -81,7 +86,7 @@ BoundaryResult sweep_boundary(const Params& p, const BoundaryOptions& o, int lin
       guesses.push_back(passive);
       guesses.insert(guesses.end(), family.begin(), family.end());
       Attempted a = solve_with_retries(ocp, height_at_speed(c, sign), guesses, o.max_attempts,
-                                       {&o.accuracy, ocp::ErrorMeasure::objective});
+                                       adaptive ? Accuracy{} : line_accuracy);
       a.record.role = side == 0 ? "sweep_max" : "sweep_min";
       a.record.index = j;
       if (a.record.ok) prev = a.solution.trajectory;
@@ -92,6 +97,14 @@ BoundaryResult sweep_boundary(const Params& p, const BoundaryOptions& o, int lin
   std::vector<Results> chains = run_batch(2, o.threads, chain, [&](int done, int) {
     report(o.progress, "sweep lines", done * M, 2 * M);
   });
+  if (adaptive) {
+    std::vector<Results> refined = run_batch(2 * M, o.threads, [&](int k) {
+      Attempted a = chains[k / M][k % M];
+      refine_attempt(ocp, height_at_speed(speed(k % M), k < M ? -1.0 : 1.0), a, line_accuracy);
+      return Results{std::move(a)};
+    }, [&](int done, int total) { report(o.progress, "refining sweep lines", done, total); });
+    for (int k = 0; k < 2 * M; ++k) chains[k / M][k % M] = std::move(refined[k][0]);
+  }
   std::vector<Attempted>& top = chains[0];
   std::vector<Attempted>& bottom = chains[1];
   for (int side = 0; side < 2; ++side)
@@ -122,11 +135,15 @@ BoundaryResult sweep_boundary(const Params& p, const BoundaryOptions& o, int lin
     std::vector<Results> probes = run_batch(static_cast<int>(probed.size()), o.threads, [&](int k) {
       const int j = probed[k];
       const SweepLine& line = r.sweep_lines[j];
+      // First from the motion halfway between the line's lowest and highest: it lands near the middle.
+      const StanceTrajectory& hi = top[j].solution.trajectory;
+      const StanceTrajectory& lo = bottom[j].solution.trajectory;
       Attempted pr = solve_with_retries(ocp, point_goal(line.xdot, 0.5 * (line.y_min + line.y_max)),
-                                        {{"highest at this speed", top[j].solution.trajectory, true},
-                                         {"lowest at this speed", bottom[j].solution.trajectory, true},
+                                        {{"halfway motion", ocp::blend(hi, lo, 0.5), true},
+                                         {"highest at this speed", hi, true},
+                                         {"lowest at this speed", lo, true},
                                          passive},
-                                        3);
+                                        4);
       pr.record.role = "sweep_probe";
       pr.record.index = j;
       return Results{std::move(pr)};
