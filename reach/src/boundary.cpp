@@ -180,25 +180,15 @@ BoundaryResult trace_boundary(const Params& p, const BoundaryOptions& o) {
                            "the centre and its boundary point (probe at half radius: " + pr.record.status + ")");
   };
   std::vector<Probe> pending_probes;  // of the base rays, solved as one batch after them
-  bool defer_probes = true;
-  // One ray (solved here, or `presolved` in a batch), accounted and inserted.
+  // One ray (solved in a batch), accounted and inserted.
   // With a target (refinement), a vertex that stops short of the target by more than refine_tol is a local
   // optimum strictly dominated along its ray by a reachable apex: it is reported, not inserted.
   bool last_short = false;
   Region current;  // the polygon before a refinement ray
-  auto shoot = [&](double th, const std::vector<const StanceTrajectory*>& near, const Point2* target = nullptr,
-                   Attempted* presolved = nullptr) -> bool {
+  auto shoot = [&](double th, Attempted&& solved, const Point2* target = nullptr) -> bool {
     last_short = false;
     const int i = ray_index++;
-    Attempted a;
-    if (presolved) {
-      a = std::move(*presolved);
-    } else {
-      std::vector<StanceTrajectory> motions;
-      for (const StanceTrajectory* n : near)
-        if (n) motions.push_back(*n);
-      a = solve_ray(th, motions);
-    }
+    Attempted a = std::move(solved);
     a.record.role = target ? "refine" : "ray";
     a.record.index = i;
     a.record.angle = th;
@@ -253,14 +243,8 @@ BoundaryResult trace_boundary(const Params& p, const BoundaryOptions& o) {
         if (!extends) return false;
       }
     }
-    // 4. Star-shapedness probe (a batch for the base rays, here for refinement rays).
-    if (o.probe) {
-      Probe q{i, th, a.solution.apex, a.solution.trajectory};
-      if (defer_probes)
-        pending_probes.push_back(std::move(q));
-      else
-        account_probe(solve_probe(q));
-    }
+    // 4. Star-shapedness probe (solved in batches: solve_pending_probes).
+    if (o.probe) pending_probes.push_back({i, th, a.solution.apex, a.solution.trajectory});
     Vertex v{th, a.solution.apex, a.solution.trajectory, a.record.error_estimate, a.coarse_apex, i, -1, {}};
     if (unrefined && !target) {
       v.record = record_at;
@@ -298,7 +282,7 @@ BoundaryResult trace_boundary(const Params& p, const BoundaryOptions& o) {
   std::vector<Results> base = run_batch(chains, o.threads, chain, [&](int, int) { ray_progress(0); });
   for (int c = 0, i = 0; c < chains; ++c)
     for (Attempted& a : base[c]) {
-      shoot(th0 + 2.0 * M_PI * i++ / P0, {}, nullptr, &a);
+      shoot(th0 + 2.0 * M_PI * i++ / P0, std::move(a));
       ray_progress(1);
     }
   base.clear();
@@ -341,7 +325,7 @@ BoundaryResult trace_boundary(const Params& p, const BoundaryOptions& o) {
       return Results{solve_ray(angle_of(g), {found[g.at].motion, found[(g.at + 1) % n].motion}, !adaptive)};
     });
     for (size_t k = 0; k < gaps.size(); ++k) {
-      if (!shoot(angle_of(gaps[k]), {}, nullptr, &solved[k][0])) exhausted.push_back(gaps[k].mid);
+      if (!shoot(angle_of(gaps[k]), std::move(solved[k][0]))) exhausted.push_back(gaps[k].mid);
       ray_progress(1);
       ++extra;
     }
@@ -377,15 +361,15 @@ BoundaryResult trace_boundary(const Params& p, const BoundaryOptions& o) {
     recount_verification(r);
     by_angle();
   }
-  // The base rays' probes, one batch.
-  {
+  // The probes of the base rays (and later of each refinement round): one batch.
+  auto solve_pending_probes = [&] {
     std::vector<Results> probes = run_batch(static_cast<int>(pending_probes.size()), o.threads,
                                             [&](int k) { return Results{solve_probe(pending_probes[k])}; },
                                             [&](int done, int total) { report(o.progress, "probes", done, total); });
     for (Results& pr : probes) account_probe(pr[0]);
     pending_probes.clear();
-    defer_probes = false;
-  }
+  };
+  solve_pending_probes();
 
   // 5. Targeted refinement: a ray through every reachable target that the polygon leaves outside.
   BoundaryRefinement& rf = r.refinement;
@@ -418,35 +402,57 @@ BoundaryResult trace_boundary(const Params& p, const BoundaryOptions& o) {
   auto radius = [&](const std::array<double, 3>& a) {
     return std::hypot((a[1] - cx) / r.scale[0], (a[2] - cy) / r.scale[1]);
   };
-  auto propagate = [&](double th_new) {
+  auto index_of = [&](double th) {
     size_t idx = 0;
-    while (idx < found.size() && found[idx].angle != th_new) ++idx;
+    while (idx < found.size() && found[idx].angle != th) ++idx;
+    return idx;
+  };
+  auto propagation_try = [&](size_t from, size_t j) {
+    return solve_with_retries(ocp, ray_goal(r.center, r.scale, found[j].angle),
+                              {{"propagated neighbour", found[from].motion, true}}, 1);
+  };
+  // Moves outward from vertex `from` in direction dir, starting with the try `a` at its neighbour j.
+  auto propagate_chain = [&](size_t from, size_t j, int dir, Attempted a) {
     const size_t n = found.size();
-    if (idx == n) return;
-    for (int dir : {-1, +1}) {
-      size_t from = idx;
-      for (int step = 0; step < o.propagate_steps && step + 2 < static_cast<int>(n); ++step) {
-        const size_t j = (from + n + dir) % n;
-        // On the starting mesh first, against the neighbour's optimum there: only a better branch is refined
-        // (most tries do not improve, and a refined try costs several solves on finer meshes).
-        const ApexGoal goal = ray_goal(r.center, r.scale, found[j].angle);
-        Attempted a = solve_with_retries(ocp, goal, {{"propagated neighbour", found[from].motion, true}}, 1);
-        const bool better = a.record.ok && (!adaptive || std::isnan(found[j].coarse[1]) ||
-                                            radius(a.coarse_apex) > radius(found[j].coarse) + 1e-6);
-        if (better) refine_attempt(ocp, goal, a, vertex_accuracy);
-        a.record.role = "propagate";
-        a.record.index = static_cast<int>(j);
-        a.record.angle = found[j].angle;
-        account(r, a.record);
-        if (!better || radius(a.solution.apex) <= radius(found[j].apex) + 1e-6) break;
-        note_unestimated(r, a.record);
-        found[j].apex = a.solution.apex;
-        found[j].error = a.record.error_estimate;
-        found[j].motion = std::move(a.solution.trajectory);
-        found[j].coarse = a.coarse_apex;
-        ++r.refinement.propagated;
-        from = j;
-      }
+    for (int step = 0;;) {
+      // The try is on the starting mesh, compared with the neighbour's optimum there: only a better branch
+      // is refined (most tries do not improve, and a refined try costs several solves on finer meshes).
+      const bool better = a.record.ok && (!adaptive || std::isnan(found[j].coarse[1]) ||
+                                          radius(a.coarse_apex) > radius(found[j].coarse) + 1e-6);
+      if (better) refine_attempt(ocp, ray_goal(r.center, r.scale, found[j].angle), a, vertex_accuracy);
+      a.record.role = "propagate";
+      a.record.index = static_cast<int>(j);
+      a.record.angle = found[j].angle;
+      account(r, a.record);
+      if (!better || radius(a.solution.apex) <= radius(found[j].apex) + 1e-6) return;
+      note_unestimated(r, a.record);
+      found[j].apex = a.solution.apex;
+      found[j].error = a.record.error_estimate;
+      found[j].motion = std::move(a.solution.trajectory);
+      found[j].coarse = a.coarse_apex;
+      ++r.refinement.propagated;
+      from = j;
+      if (++step >= o.propagate_steps || step + 2 >= static_cast<int>(n)) return;
+      j = (from + n + dir) % n;
+      a = propagation_try(from, j);
+    }
+  };
+  // The first step from each new vertex to each side is one parallel batch (most stop there); a chain
+  // that improves goes on serially.
+  auto propagate = [&](const std::vector<double>& angles) {
+    const size_t n = found.size();
+    if (o.propagate_steps < 1 || n < 3) return;
+    std::vector<std::pair<size_t, int>> steps;  // (from, dir)
+    for (double th : angles)
+      if (index_of(th) < n)
+        for (int dir : {-1, +1}) steps.emplace_back(index_of(th), dir);
+    std::vector<Results> first = run_batch(static_cast<int>(steps.size()), o.threads, [&](int k) {
+      const auto [from, dir] = steps[k];
+      return Results{propagation_try(from, (from + n + dir) % n)};
+    });
+    for (size_t k = 0; k < steps.size(); ++k) {
+      const auto [from, dir] = steps[k];
+      propagate_chain(from, (from + n + dir) % n, dir, std::move(first[k][0]));
     }
   };
   if (!o.refine_targets.empty() && found.size() >= 3) {
@@ -463,43 +469,67 @@ BoundaryResult trace_boundary(const Params& p, const BoundaryOptions& o) {
       }
       if (out.empty()) break;
       std::stable_sort(out.begin(), out.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
-      bool shot = false;
+      // One ray per polygon gap and round (the worst target there), solved as one parallel batch: every ray
+      // depends only on the polygon at the start of the round. Targets a new vertex covers are skipped
+      // in the next round.
+      struct Pick {
+        size_t q;
+        double th;
+        size_t hi;  // the first vertex at or past th: the gap is (hi - 1, hi)
+      };
+      std::vector<Pick> picks;
       for (const auto& [d0, q] : out) {
         const Point2& t = o.refine_targets[q];
-        if (outside(reg, t) <= o.refine_tol) continue;  // covered by a vertex inserted this round
         double th = scaled_angle(r.center, r.scale, t.first, t.second);
         th = th0 + std::fmod(std::fmod(th - th0, 2.0 * M_PI) + 2.0 * M_PI, 2.0 * M_PI);
         bool again = false;
         for (double e : tried) again = again || std::abs(e - th) < 1e-9;
+        for (const Pick& k : picks) again = again || std::abs(k.th - th) < 1e-9;
         if (again) continue;
-        if (rf.rays >= o.refine_budget) {
-          rf.budget_exhausted = true;
-          break;
-        }
-        // Warm start from the two vertices bracketing the ray.
         const size_t n = found.size();
         size_t hi = 0;
         while (hi < n && found[hi].angle < th) ++hi;
-        const StanceTrajectory mb = found[(hi + n - 1) % n].motion, mc = found[hi % n].motion;
-        tried.push_back(th);
+        hi %= n;
+        if (std::any_of(picks.begin(), picks.end(), [&](const Pick& k) { return k.hi == hi; })) continue;
+        if (rf.rays + static_cast<int>(picks.size()) >= o.refine_budget) {
+          rf.budget_exhausted = true;
+          break;
+        }
+        picks.push_back({q, th, hi});
+      }
+      if (picks.empty()) break;
+      auto ray_angle = [&](double th) { return th >= th0 + 2.0 * M_PI ? th - 2.0 * M_PI : th; };
+      std::vector<Results> solved = run_batch(static_cast<int>(picks.size()), o.threads, [&](int k) {
+        const Pick& pk = picks[k];
+        const size_t n = found.size();
+        // Warm start from the target's own motion (a sweep vertex), then the two vertices bracketing the ray.
+        std::vector<StanceTrajectory> near;
+        if (pk.q < o.refine_motions.size() && !o.refine_motions[pk.q].empty()) near.push_back(o.refine_motions[pk.q]);
+        near.push_back(found[(pk.hi + n - 1) % n].motion);
+        near.push_back(found[pk.hi].motion);
+        return Results{solve_ray(ray_angle(pk.th), near)};
+      }, [&](int done, int total) { report(o.progress, "refinement rays", done, total); });
+      std::vector<double> added;
+      for (size_t k = 0; k < picks.size(); ++k) {
+        tried.push_back(picks[k].th);
         ++rf.rays;
-        shot = true;
-        const double th_ray = th >= th0 + 2.0 * M_PI ? th - 2.0 * M_PI : th;
         current = reg;
-        const StanceTrajectory* own = q < o.refine_motions.size() ? &o.refine_motions[q] : nullptr;
-        const bool added = own && !own->empty() ? shoot(th_ray, {own, &mb, &mc}, &t) : shoot(th_ray, {&mb, &mc}, &t);
+        const bool ok = shoot(ray_angle(picks[k].th), std::move(solved[k][0]), &o.refine_targets[picks[k].q]);
         if (last_short) ++rf.short_rays;
-        if (added) {
+        if (ok) {
           by_angle();
-          propagate(th_ray);
+          added.push_back(ray_angle(picks[k].th));
           reg = polygon();
-          if (reg.status() != RegionStatus::ok) break;
         } else if (!last_short) {
           ++rf.failed_rays;
         }
       }
+      solved.clear();
+      propagate(added);
+      solve_pending_probes();
+      reg = polygon();
       ++rf.rounds;
-      if (!shot) break;
+      if (reg.status() != RegionStatus::ok) break;
     }
     rf.extra_solves = static_cast<int>(r.solves.size() - solves_before);
     count_outside(reg, rf.outside_after, rf.max_outside_after);
