@@ -116,6 +116,52 @@ TEST(BoundaryThreads, OneAndTwoWorkersGiveIdenticalVertices) {
   }
 }
 
+// The adaptive mesh's batches (coarse chains, then every vertex refined in one batch; refinement rays one
+// per gap and round, their probes and first propagation steps) on 1 and 2 workers: the same vertices, error
+// estimates and solve records, bit for bit.
+TEST(BoundaryThreads, AdaptiveMeshAndRefinementRoundsGiveIdenticalVertices) {
+  const Params p = preset("initial");
+  BoundaryOptions o;
+  o.points = 8;
+  o.probe = true;
+  o.accuracy.tol = 1e-5;
+  ApexStart start;
+  start.xdot = o.xdot;
+  start.y = o.y;
+  start.alpha_td = neutral_touchdown_angle(p, o.xdot, o.y).alpha_td;
+  o.alpha_td = start.alpha_td;
+  FamilyGrid g;
+  g.n_t0 = 5;
+  g.n_A = 5;
+  o.refine_targets = admitted_apexes(sample_family(p, start, MotionClass::accel, g), false);
+  o.refine_budget = 6;
+  std::vector<BoundaryResult> rays, sweeps;
+  for (int threads : {1, 2}) {
+    o.threads = threads;
+    rays.push_back(trace_boundary(p, o));
+    sweeps.push_back(sweep_boundary(p, o, 3));
+  }
+  EXPECT_GT(rays[0].refinement.rays, 0);
+  for (const auto* pair : {&rays, &sweeps}) {
+    const BoundaryResult &a = (*pair)[0], &b = (*pair)[1];
+    ASSERT_EQ(a.status, "ok");
+    ASSERT_EQ(a.vertices.size(), b.vertices.size());
+    for (size_t i = 0; i < a.vertices.size(); ++i) {
+      EXPECT_EQ(a.vertices[i], b.vertices[i]) << a.trace << " vertex " << i;
+      EXPECT_EQ(a.vertex_error[i], b.vertex_error[i]);
+      EXPECT_LE(a.vertex_error[i], o.accuracy.tol);
+      EXPECT_EQ(a.ray_motions[i].intervals(), b.ray_motions[i].intervals());
+    }
+    ASSERT_EQ(a.solves.size(), b.solves.size());
+    for (size_t i = 0; i < a.solves.size(); ++i) {
+      EXPECT_EQ(a.solves[i].role, b.solves[i].role);
+      EXPECT_EQ(a.solves[i].iterations, b.solves[i].iterations);
+      EXPECT_EQ(a.solves[i].apex, b.solves[i].apex);
+    }
+    EXPECT_EQ(a.warnings, b.warnings);
+  }
+}
+
 // Vertical extent [lo, hi] of a polygon on the line xdot = c (edge crossings).
 std::pair<double, double> extent_at(const std::vector<Point2>& ring, double c) {
   double lo = INFINITY, hi = -INFINITY;
