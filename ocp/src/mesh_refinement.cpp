@@ -93,10 +93,12 @@ RefinedSolution refine_to_tolerance(const StanceOcp& ocp, const ApexGoal& goal, 
   SolverOptions near = ocp.options().solver;
   near.mu_init = acc.resolve_mu_init;
   near.bound_mult_init_mu_based = true;
+  // (The uniform mode's one estimate solve keeps the ordinary warm start, as its estimates were measured.)
+  const bool small_barrier = acc.mode == MeshMode::adaptive;
   auto finer = [&](const std::vector<double>& tau, const StanceTrajectory& from) {
     const StanceOcp fine = ocp.on_mesh(tau);
-    StanceSolution s = fine.solve(goal, from, true, &near);
-    if (!s.ok()) {
+    StanceSolution s = fine.solve(goal, from, true, small_barrier ? &near : nullptr);
+    if (!s.ok() && small_barrier) {
       ++r.solves;
       r.iterations += s.summary.iterations;
       r.time_s += s.summary.time_s;
@@ -133,7 +135,7 @@ RefinedSolution refine_to_tolerance(const StanceOcp& ocp, const ApexGoal& goal, 
   if (first_split > 1) {
     const std::vector<bool> flag = switch_intervals(coarse.trajectory, ocp.params());
     if (std::find(flag.begin(), flag.end(), true) != flag.end()) {
-      const std::vector<double> split = split_intervals(mesh, flag, first_split);
+      const std::vector<double> split = split_intervals(mesh, flag, acc.first_split);
       StanceSolution c = finer(split, coarse.trajectory);
       if (c.ok()) {
         mesh = split;

@@ -179,7 +179,7 @@ BoundaryResult trace_boundary(const Params& p, const BoundaryOptions& o) {
       r.warnings.push_back("not star-shaped: ray " + std::to_string(pr.record.index) + " leaves the region between "
                            "the centre and its boundary point (probe at half radius: " + pr.record.status + ")");
   };
-  std::vector<Probe> pending_probes;  // of the base rays, solved as one batch after them
+  std::vector<Probe> pending_probes;  // solved as one batch after the base rays and after each refinement round
   // One ray (solved in a batch), accounted and inserted.
   // With a target (refinement), a vertex that stops short of the target by more than refine_tol is a local
   // optimum strictly dominated along its ray by a reachable apex: it is reported, not inserted.
