@@ -43,8 +43,9 @@ struct BoundaryOptions {
   // Targeted refinement: apexes known to be reachable under the same limits (e.g. the admitted points of
   // the sampled families of these limits). After the base trace, every target outside the polygon by more
   // than refine_tol gets a ray of its own (from the centre through it, warm-started from the bracketing
-  // vertices); the new verified vertices are inserted and the check repeated, for at most refine_rounds
-  // rounds and refine_budget extra rays. A vertex so found is an optimum verified by re-simulation like any
+  // vertices; per round one ray per polygon gap, the worst target there, solved as one batch); the new
+  // verified vertices are inserted and the check repeated, for at most refine_rounds rounds and
+  // refine_budget extra rays. A vertex so found is an optimum verified by re-simulation like any
   // other: the polygon stays the OCP boundary, not a hull of the targets.
   std::vector<Point2> refine_targets;
   // Optional, parallel to refine_targets: a motion that reaches each target (e.g. the sweep's vertex
@@ -54,10 +55,11 @@ struct BoundaryOptions {
   int refine_budget = 64;       // extra rays at most (each also probed when `probe`)
   int refine_rounds = 6;
   // Branch propagation after each refinement vertex: neighbours re-solved from its motion, at most this
-  // many per side (each an extra solve).
+  // many per side (each an extra solve on the starting mesh; refined only where it reaches farther there).
   int propagate_steps = 8;
-  // Worker processes for the independent solves (extremes, ray chains, sag-ray batches, probes, the sweep's
-  // two chains and its probes); the vertices do not depend on it (docs/ocp.md, "Every core").
+  // Worker processes for the independent solves (extremes, ray chains, sag-ray batches, the refinement of
+  // every vertex to tol, probes, the sweep's two chains and its probes, refinement rounds); the vertices
+  // do not depend on it (docs/ocp.md, "Every core").
   int threads = 1;
   Progress progress;  // optional: stage, done, total
 };
