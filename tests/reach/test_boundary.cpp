@@ -27,6 +27,23 @@ BoundaryOptions coarse(ocp::ActuatorLimits lim, bool spring_limit) {
   return o;
 }
 
+// The boundary's apex at the neutral touchdown angle (set in `o` too) and the accelerated family sampled from
+// there on an n x n grid.
+ApexStart neutral_start(const Params& p, BoundaryOptions& o) {
+  ApexStart start;
+  start.xdot = o.xdot;
+  start.y = o.y;
+  start.alpha_td = neutral_touchdown_angle(p, o.xdot, o.y).alpha_td;
+  o.alpha_td = start.alpha_td;
+  return start;
+}
+std::vector<FamilyPoint> accel_family(const Params& p, const ApexStart& start, int n) {
+  FamilyGrid g;
+  g.n_t0 = n;
+  g.n_A = n;
+  return sample_family(p, start, MotionClass::accel, g);
+}
+
 TEST(Boundary, AcceleratedFamilyLiesInsideTheAcceleratedLimitsBoundary) {
   const Params p = preset("initial");
   const BoundaryOptions o = coarse(ocp::ActuatorLimits::accel, false);
@@ -83,6 +100,29 @@ TEST(BoundaryAccuracy, EveryVertexIsRefinedBelowTolAndResimulatesTo1e6) {
   EXPECT_GE(vertices, 7);
 }
 
+// The same boundary from 1 and 2 workers: every vertex, its error estimate, every solve record and warning, bit
+// for bit.
+void expect_identical(const BoundaryResult& a, const BoundaryResult& b) {
+  ASSERT_EQ(a.vertices.size(), b.vertices.size());
+  for (size_t i = 0; i < a.vertices.size(); ++i) {
+    EXPECT_EQ(a.vertices[i], b.vertices[i]) << a.trace << " vertex " << i;
+    EXPECT_EQ(a.ray_apex[i][0], b.ray_apex[i][0]);
+  }
+  ASSERT_EQ(a.vertex_error.size(), b.vertex_error.size());
+  for (size_t i = 0; i < a.vertex_error.size(); ++i)  // NaN (no estimate) on both sides counts as equal
+    if (!std::isnan(a.vertex_error[i]) || !std::isnan(b.vertex_error[i])) {
+      EXPECT_EQ(a.vertex_error[i], b.vertex_error[i]) << a.trace << " vertex " << i;
+    }
+  ASSERT_EQ(a.solves.size(), b.solves.size());
+  for (size_t i = 0; i < a.solves.size(); ++i) {
+    EXPECT_EQ(a.solves[i].role, b.solves[i].role);
+    EXPECT_EQ(a.solves[i].iterations, b.solves[i].iterations);
+    EXPECT_EQ(a.solves[i].failed_attempts, b.solves[i].failed_attempts);
+    EXPECT_EQ(a.solves[i].apex, b.solves[i].apex);
+  }
+  EXPECT_EQ(a.warnings, b.warnings);
+}
+
 // Worker processes: the ray chains, the sag-ray batch, the probes and the sweep's chains run in 2 processes,
 // their results come back through pipes; the vertices are the same bit for bit as on 1 (in this process).
 TEST(BoundaryThreads, OneAndTwoWorkersGiveIdenticalVertices) {
@@ -102,17 +142,7 @@ TEST(BoundaryThreads, OneAndTwoWorkersGiveIdenticalVertices) {
     ASSERT_EQ(a.status, "ok");
     ASSERT_EQ(a.vertices.size(), b.vertices.size());
     EXPECT_GE(a.vertices.size(), 8u);
-    for (size_t i = 0; i < a.vertices.size(); ++i) {
-      EXPECT_EQ(a.vertices[i], b.vertices[i]) << a.trace << " vertex " << i;
-      EXPECT_EQ(a.ray_apex[i][0], b.ray_apex[i][0]);
-    }
-    ASSERT_EQ(a.solves.size(), b.solves.size());
-    for (size_t i = 0; i < a.solves.size(); ++i) {
-      EXPECT_EQ(a.solves[i].role, b.solves[i].role);
-      EXPECT_EQ(a.solves[i].iterations, b.solves[i].iterations);
-      EXPECT_EQ(a.solves[i].failed_attempts, b.solves[i].failed_attempts);
-    }
-    EXPECT_EQ(a.warnings, b.warnings);
+    expect_identical(a, b);
   }
 }
 
@@ -125,15 +155,8 @@ TEST(BoundaryThreads, AdaptiveMeshAndRefinementRoundsGiveIdenticalVertices) {
   o.points = 8;
   o.probe = true;
   o.accuracy.tol = 1e-5;
-  ApexStart start;
-  start.xdot = o.xdot;
-  start.y = o.y;
-  start.alpha_td = neutral_touchdown_angle(p, o.xdot, o.y).alpha_td;
-  o.alpha_td = start.alpha_td;
-  FamilyGrid g;
-  g.n_t0 = 5;
-  g.n_A = 5;
-  o.refine_targets = admitted_apexes(sample_family(p, start, MotionClass::accel, g), false);
+  const ApexStart start = neutral_start(p, o);
+  o.refine_targets = admitted_apexes(accel_family(p, start, 5), false);
   o.refine_budget = 6;
   std::vector<BoundaryResult> rays, sweeps;
   for (int threads : {1, 2}) {
@@ -146,19 +169,11 @@ TEST(BoundaryThreads, AdaptiveMeshAndRefinementRoundsGiveIdenticalVertices) {
     const BoundaryResult &a = (*pair)[0], &b = (*pair)[1];
     ASSERT_EQ(a.status, "ok");
     ASSERT_EQ(a.vertices.size(), b.vertices.size());
+    expect_identical(a, b);
     for (size_t i = 0; i < a.vertices.size(); ++i) {
-      EXPECT_EQ(a.vertices[i], b.vertices[i]) << a.trace << " vertex " << i;
-      EXPECT_EQ(a.vertex_error[i], b.vertex_error[i]);
       EXPECT_LE(a.vertex_error[i], o.accuracy.tol);
       EXPECT_EQ(a.ray_motions[i].intervals(), b.ray_motions[i].intervals());
     }
-    ASSERT_EQ(a.solves.size(), b.solves.size());
-    for (size_t i = 0; i < a.solves.size(); ++i) {
-      EXPECT_EQ(a.solves[i].role, b.solves[i].role);
-      EXPECT_EQ(a.solves[i].iterations, b.solves[i].iterations);
-      EXPECT_EQ(a.solves[i].apex, b.solves[i].apex);
-    }
-    EXPECT_EQ(a.warnings, b.warnings);
   }
 }
 
@@ -284,15 +299,8 @@ TEST(Boundary, RefinementRaysCoverTheReachableFamilyPoints) {
   BoundaryOptions o = coarse(ocp::ActuatorLimits::accel, false);
   o.points = 16;
   o.ocp.intervals = 16;
-  ApexStart start;
-  start.xdot = o.xdot;
-  start.y = o.y;
-  start.alpha_td = neutral_touchdown_angle(p, o.xdot, o.y).alpha_td;
-  o.alpha_td = start.alpha_td;
-  FamilyGrid g;
-  g.n_t0 = 9;
-  g.n_A = 9;
-  const std::vector<FamilyPoint> pts = sample_family(p, start, MotionClass::accel, g);
+  const ApexStart start = neutral_start(p, o);
+  const std::vector<FamilyPoint> pts = accel_family(p, start, 9);
   o.refine_targets = admitted_apexes(pts, false);
   const BoundaryResult b = trace_boundary(p, o);
   ASSERT_EQ(b.status, "ok");
