@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The C++ test suite under GCC's AddressSanitizer (leak detection on) and UndefinedBehaviorSanitizer (every
-# report fatal), in build-asan/: CI's second pass (.ci/run). Run from the repository root after
+# report fatal; the null and alignment checks off, see docs/input_ranges.md), in build-asan/. Run from the repository root after
 # scripts/install-deps.sh.
 #  -O1 -g1: the sanitizers' findings with line numbers in the reports, at a fraction of -O0's test time and of
 #           -g's compile time.
