@@ -16,6 +16,9 @@
 #define MPICH_SKIP_MPICXX 1
 #include <mpi.h>
 #include <unistd.h>
+#if defined(__SANITIZE_ADDRESS__)
+#include <sanitizer/lsan_interface.h>
+#endif
 
 #include <chrono>
 #include <cstdio>
@@ -78,6 +81,32 @@ void check_mumps_stubs() {
   if (own && global && own != global)
     throw std::runtime_error("this seahop sends MUMPS's sequential MPI stubs (mpi_comm_rank_) to the MPI library: "
                              "do not link Open MPI's Fortran bindings");
+}
+
+// Open MPI keeps what MPI_Init and MPI_Finalize allocate (its plugins' state) until exit, and unloads the plugins
+// before LeakSanitizer looks: their blocks are reported with stacks that end in "<unknown module>", which no
+// suppression by library name matches. In a sanitizer build the allocations made inside these two calls, on
+// this thread, are therefore not leak-checked; everything seahop allocates between them still is.
+#if defined(__SANITIZE_ADDRESS__)
+struct MpiOwnAllocations {
+  MpiOwnAllocations() { __lsan_disable(); }
+  ~MpiOwnAllocations() { __lsan_enable(); }
+};
+#else
+struct MpiOwnAllocations {
+  ~MpiOwnAllocations() {}  // (a guard object, not an unused variable)
+};
+#endif
+
+void init_mpi() {
+  const MpiOwnAllocations own;
+  int provided = 0;
+  MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided);  // only this thread calls MPI
+}
+
+void finalize_mpi() {
+  const MpiOwnAllocations own;
+  PMPI_Finalize();
 }
 
 int comm_rank() {
@@ -241,8 +270,7 @@ int work(const SweepSpec& spec, const std::vector<SweepDesign>& designs, int thr
 int run_sweep_mpi(const SweepCommandOptions& o, const SweepSpec& spec, const std::vector<SweepDesign>& designs,
                   const std::function<int(RemoteWorkers*, int)>& coordinate, const std::function<bool()>& interrupted) {
   check_mumps_stubs();
-  int provided = 0;
-  MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided);  // only this thread calls MPI
+  init_mpi();
   int size = 1;
   MPI_Comm_size(MPI_COMM_WORLD, &size);
   const int rank = comm_rank();
@@ -260,7 +288,7 @@ int run_sweep_mpi(const SweepCommandOptions& o, const SweepSpec& spec, const std
   if (rank != 0) {
     const int code = work(spec, designs, threads, rank, interrupted);
     if (code == kSkipFinalize) end_without_finalize(0);
-    PMPI_Finalize();
+    finalize_mpi();
     return code;
   }
   MpiWorkers remote(size, o.worker_timeout_s);
@@ -270,14 +298,14 @@ int run_sweep_mpi(const SweepCommandOptions& o, const SweepSpec& spec, const std
   } catch (...) {
     remote.finish();  // the workers must not wait for designs that never come
     if (remote.lost_any()) throw;  // (the exception ends the process without MPI_Finalize)
-    PMPI_Finalize();
+    finalize_mpi();
     throw;
   }
   if (remote.lost_any()) {
     commit_output_before_exit();  // main() would move the files into place, but the process ends here
     end_without_finalize(code);
   }
-  PMPI_Finalize();
+  finalize_mpi();
   return code;
 }
 
