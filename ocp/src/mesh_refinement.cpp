@@ -97,16 +97,14 @@ RefinedSolution refine_to_tolerance(const StanceOcp& ocp, const ApexGoal& goal, 
   const bool small_barrier = acc.mode == MeshMode::adaptive;
   auto finer = [&](const std::vector<double>& tau, const StanceTrajectory& from) {
     const StanceOcp fine = ocp.on_mesh(tau);
-    StanceSolution s = fine.solve(goal, from, true, small_barrier ? &near : nullptr);
-    if (!s.ok() && small_barrier) {
+    auto counted = [&](StanceSolution s) {
       ++r.solves;
       r.iterations += s.summary.iterations;
       r.time_s += s.summary.time_s;
-      s = fine.solve(goal, from, true);
-    }
-    ++r.solves;
-    r.iterations += s.summary.iterations;
-    r.time_s += s.summary.time_s;
+      return s;
+    };
+    StanceSolution s = counted(fine.solve(goal, from, true, small_barrier ? &near : nullptr));
+    if (!s.ok() && small_barrier) s = counted(fine.solve(goal, from, true));
     return s;
   };
   auto failed = [](const StanceSolution& s) {
@@ -131,8 +129,7 @@ RefinedSolution refine_to_tolerance(const StanceOcp& ocp, const ApexGoal& goal, 
   // mesh against its bisection, never converged), so its switch intervals are split first_split times at
   // once: one solve and its bisection then usually suffice. A switch that moved to a neighbouring interval
   // shows in the estimate, and the rounds below go on from there.
-  int first_split = acc.first_split;
-  if (first_split > 1) {
+  if (acc.first_split > 1) {
     const std::vector<bool> flag = switch_intervals(coarse.trajectory, ocp.params());
     if (std::find(flag.begin(), flag.end(), true) != flag.end()) {
       const std::vector<double> split = split_intervals(mesh, flag, acc.first_split);

@@ -195,9 +195,9 @@ StanceTrajectory blend(const StanceTrajectory& a, const StanceTrajectory& b, dou
   const StanceTrajectory c = resample(b, tau);
   r.duration = lerp(a.duration, b.duration, f);
   for (size_t k = 0; k < r.z.size(); ++k)
-    for (int i = 0; i < 6; ++i) r.z[k][i] = lerp(r.z[k][i], c.z[k][i], f);
+    for (size_t i = 0; i < r.z[k].size(); ++i) r.z[k][i] = lerp(r.z[k][i], c.z[k][i], f);
   for (size_t k = 0; k < r.u.size(); ++k)
-    for (int s = 0; s < 2; ++s) r.u[k][s] = lerp(r.u[k][s], c.u[k][s], f);
+    for (size_t s = 0; s < r.u[k].size(); ++s) r.u[k][s] = lerp(r.u[k][s], c.u[k][s], f);
   r.duals = {};
   return r;
 }

@@ -193,7 +193,7 @@ BoundaryResult trace_boundary(const Params& p, const BoundaryOptions& o) {
     a.record.index = i;
     a.record.angle = th;
     // A base ray solved on the starting mesh only is refined with the others after the base trace.
-    const bool unrefined = adaptive && a.record.ok && a.record.refinements == 0 && std::isnan(a.record.error_estimate);
+    const bool unrefined = adaptive && awaits_refinement(a.record);
     const int record_at = static_cast<int>(r.solves.size());
     account(r, a.record);
     if (!unrefined) note_unestimated(r, a.record);
@@ -294,6 +294,8 @@ BoundaryResult trace_boundary(const Params& p, const BoundaryOptions& o) {
     found.push_back({th, e->solution.apex, e->solution.trajectory, e->record.error_estimate, e->coarse_apex, -1, -1, {}});
   }
   by_angle();
+  // Angles are kept in [th0, th0 + 2 pi) to sort the vertices; a ray is shot at the plain angle.
+  auto ray_angle = [&](double th) { return th >= th0 + 2.0 * M_PI ? th - 2.0 * M_PI : th; };
   // ... and the other half where the polygon is least accurate: the gaps with the largest estimated sag,
   // kBatch at a time (solved in parallel, each warm-started from the two vertices bracketing it).
   std::vector<double> exhausted;  // mid-angles whose ray failed: not tried twice
@@ -319,13 +321,12 @@ BoundaryResult trace_boundary(const Params& p, const BoundaryOptions& o) {
     if (gaps.empty()) break;
     std::stable_sort(gaps.begin(), gaps.end(), [](const Gap& a, const Gap& b) { return a.sag > b.sag; });
     gaps.resize(std::min<size_t>({gaps.size(), static_cast<size_t>(kBatch), static_cast<size_t>(P - extra)}));
-    auto angle_of = [&](const Gap& g) { return g.mid >= th0 + 2.0 * M_PI ? g.mid - 2.0 * M_PI : g.mid; };
     std::vector<Results> solved = run_batch(static_cast<int>(gaps.size()), o.threads, [&](int k) {
       const Gap& g = gaps[k];
-      return Results{solve_ray(angle_of(g), {found[g.at].motion, found[(g.at + 1) % n].motion}, !adaptive)};
+      return Results{solve_ray(ray_angle(g.mid), {found[g.at].motion, found[(g.at + 1) % n].motion}, !adaptive)};
     });
     for (size_t k = 0; k < gaps.size(); ++k) {
-      if (!shoot(angle_of(gaps[k]), std::move(solved[k][0]))) exhausted.push_back(gaps[k].mid);
+      if (!shoot(ray_angle(gaps[k].mid), std::move(solved[k][0]))) exhausted.push_back(gaps[k].mid);
       ray_progress(1);
       ++extra;
     }
@@ -498,7 +499,6 @@ BoundaryResult trace_boundary(const Params& p, const BoundaryOptions& o) {
         picks.push_back({q, th, hi});
       }
       if (picks.empty()) break;
-      auto ray_angle = [&](double th) { return th >= th0 + 2.0 * M_PI ? th - 2.0 * M_PI : th; };
       std::vector<Results> solved = run_batch(static_cast<int>(picks.size()), o.threads, [&](int k) {
         const Pick& pk = picks[k];
         const size_t n = found.size();

@@ -72,6 +72,8 @@ Attempted solve_with_retries(const StanceOcp& ocp, const ApexGoal& goal, const s
   return a;
 }
 
+bool awaits_refinement(const BoundarySolve& s) { return s.ok && s.refinements == 0 && std::isnan(s.error_estimate); }
+
 void set_outcome(Attempted& a) {
   const StanceSolution& s = a.solution;
   if (!s.trajectory.empty()) {
@@ -85,7 +87,7 @@ void set_outcome(Attempted& a) {
 }
 
 void refine_attempt(const StanceOcp& ocp, const ApexGoal& goal, Attempted& a, Accuracy accuracy) {
-  if (!a.record.ok || !accuracy.options || a.record.refinements > 0 || !std::isnan(a.record.error_estimate)) return;
+  if (!accuracy.options || !awaits_refinement(a.record)) return;
   ocp::RefinedSolution f = ocp::refine_to_tolerance(ocp, goal, a.solution, *accuracy.options, accuracy.measure);
   a.record.iterations += f.iterations;
   a.record.time_s += f.time_s;

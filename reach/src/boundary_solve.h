@@ -52,6 +52,8 @@ Attempted solve_with_retries(const ocp::StanceOcp& ocp, const ocp::ApexGoal& goa
 void refine_attempt(const ocp::StanceOcp& ocp, const ocp::ApexGoal& goal, Attempted& a, Accuracy accuracy);
 // The record's apex and verification fields from a.solution.
 void set_outcome(Attempted& a);
+// An accepted optimum that no refinement has touched yet (no rounds, no estimate).
+bool awaits_refinement(const BoundarySolve& s);
 // 0: max xdot, 1: max y, 2: min xdot, 3: min y.
 ocp::ApexGoal extreme_goal(int i);
 // Feasibility: the apex (xdot, y) exactly.
