@@ -293,7 +293,10 @@ Summary solve(const Nlp& nlp, const SolverOptions& opt, std::vector<double>* x, 
     o->SetStringValue("sb", "yes");  // no banner
     o->SetIntegerValue("print_level", opt.print_level);
     o->SetStringValue("linear_solver", opt.linear_solver);
-    if (opt.linear_solver == "mumps") o->SetIntegerValue("mumps_pivot_order", opt.mumps_pivot_order);
+    if (opt.linear_solver == "mumps") {
+      o->SetIntegerValue("mumps_pivot_order", opt.mumps_pivot_order);
+      o->SetIntegerValue("mumps_mem_percent", opt.mumps_mem_percent);
+    }
     o->SetNumericValue("tol", opt.tol);
     o->SetNumericValue("constr_viol_tol", opt.constr_viol_tol);
     o->SetNumericValue("acceptable_tol", opt.acceptable_tol);

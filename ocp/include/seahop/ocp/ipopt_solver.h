@@ -32,6 +32,11 @@ struct SolverOptions {
   // matrix are dense; QAMD needs 14 % fewer instructions per boundary than MUMPS' automatic choice (7)
   // with the same iterates (callgrind, 16-ray boundary).
   int mumps_pivot_order = 6;
+  // MUMPS workspace beyond its own estimate, in per cent (Ipopt mumps_mem_percent, default 1000). 20 gives
+  // the same iterates and boundaries (byte-identical JSON on a 16-ray boundary) in 14 % less memory; Ipopt
+  // doubles it and refactorises should MUMPS ever ask for more. Under AddressSanitizer, whose allocator
+  // maps every block above 128 KB afresh, it cuts a boundary's system time by about a quarter.
+  int mumps_mem_percent = 20;
   int print_level = 0;                  // 0: silent (the banner is suppressed too)
   std::string nlp_scaling = "gradient-based";  // Ipopt nlp_scaling_method
   // Ipopt relaxes variable bounds by bound_relax_factor (1e-8 relative) while iterating and, by default,
