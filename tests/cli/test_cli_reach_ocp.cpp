@@ -19,7 +19,7 @@ TEST(CliReachOcp, BoundaryJsonLayout) {
   const std::string dir = out_dir("reach_ocp");
   const CliResult r = run_seahop(
       "reach --method ocp --points 8 --intervals 16 --limits accel --preset new --spring-limit off "
-      "--compare-grid 9x9 --step-length off --mesh uniform --tol 1e-3 --out " + dir);
+      "--compare-grid 9x9 --step-length off --mesh uniform --tol 1e-3 --refine-budget 4 --out " + dir);
   ASSERT_EQ(r.code, 0) << r.err;
   const auto j = nlohmann::json::parse(slurp(dir + "/boundary.json"));
   EXPECT_EQ(j["method"], "ocp");
@@ -73,7 +73,7 @@ TEST(CliReachOcp, TraceBothWritesTheSweepAndACrossCheck) {
   const std::string dir = out_dir("reach_ocp_both");
   const CliResult r = run_seahop(
       "reach --method ocp --trace both --points 12 --intervals 16 --limits accel --preset initial "
-      "--spring-limit off --compare-grid 9x9 --step-length off --probe off --mesh uniform --out " + dir);
+      "--spring-limit off --compare-grid 9x9 --step-length off --probe off --refine off --mesh uniform --out " + dir);
   ASSERT_EQ(r.code, 0) << r.err;
   const auto j = nlohmann::json::parse(slurp(dir + "/boundary.json"));
   EXPECT_EQ(j["trace"], "rays");
@@ -93,7 +93,7 @@ TEST(CliReachOcp, TraceBothWritesTheSweepAndACrossCheck) {
   // An arc tolerance far above any disagreement leaves none; --arc-tol without --trace both is an error.
   const CliResult wide = run_seahop(
       "reach --method ocp --trace both --points 12 --intervals 16 --limits accel --preset initial "
-      "--spring-limit off --compare-grid 9x9 --step-length off --probe off --mesh uniform --arc-tol 0.5 --json --out " + dir + "_wide");
+      "--spring-limit off --compare-grid 9x9 --step-length off --probe off --refine off --mesh uniform --arc-tol 0.5 --json --out " + dir + "_wide");
   ASSERT_EQ(wide.code, 0) << wide.err;
   const auto w = nlohmann::json::parse(wide.out);
   EXPECT_TRUE(w["uncertain_arcs"].empty());

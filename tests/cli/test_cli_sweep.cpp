@@ -274,7 +274,7 @@ vary:
 metrics: [neutral_alpha_td, min_precompression_passive, family_area, passive_bottoms_out, ocp_area]
 options:
   family_area: {grid: 9x9}
-  ocp_area: {points: 6, intervals: 12, trace: both, probe: off, compare_grid: 5x5, mesh: uniform}
+  ocp_area: {points: 6, intervals: 12, trace: both, probe: off, refine: off, compare_grid: 5x5, mesh: uniform}
 )");
   const std::string csv = run_sweep(a, d + "/a", "", "--threads 2");
   const std::string set = " --preset initial --set k=2000 --apex 1.0,0.7 ";
@@ -295,7 +295,7 @@ options:
   EXPECT_EQ(csv_value(csv, "k", "2000", "passive_bottoms_out.bottomed_out"), apex["bottomed_out"].get<bool>() ? 1.0 : 0.0);
   EXPECT_EQ(csv_value(csv, "k", "2000", "passive_bottoms_out.min_spring_length"), apex["min_spring_length"].get<double>());
   const auto ocp = json_of("reach --method ocp" + set +
-                           "--points 6 --intervals 12 --trace both --probe off --compare-grid 5x5 --step-length off --mesh uniform --out " + d +
+                           "--points 6 --intervals 12 --trace both --probe off --refine off --compare-grid 5x5 --step-length off --mesh uniform --out " + d +
                            "/ro --json");
   EXPECT_EQ(csv_value(csv, "k", "2000", "ocp_area.area"), ocp["boundary"]["area"].get<double>());
   EXPECT_EQ(csv_value(csv, "k", "2000", "ocp_area.area_sweep"), ocp["sweep"]["boundary"]["area"].get<double>());

@@ -133,7 +133,9 @@ TEST(Dop853, GlobalErrorFollowsTheToleranceAtEighthOrder) {
     EXPECT_LT(err, 1e2 * tol) << tol;
     EXPECT_LT(err, prev) << tol;
     // Steps grow like tol^(-1/8): a hundredfold tighter tolerance costs well under twice the steps.
-    if (prev_steps > 0) EXPECT_LT(run.steps, 2 * prev_steps) << tol;
+    if (prev_steps > 0) {
+      EXPECT_LT(run.steps, 2 * prev_steps) << tol;
+    }
     prev = err;
     prev_steps = run.steps;
   }

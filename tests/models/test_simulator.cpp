@@ -282,7 +282,9 @@ TEST(SimulatorHardening, ExtremeFiniteInputsEndWithinTheStepBudget) {
       EXPECT_LE(r.integrator_steps, opt.max_steps) << c.what;
       // Each step attempt costs at most 12 evaluations, plus 4 per piece (start, first step, extension).
       EXPECT_LE(r.rhs_evaluations, 12 * r.integrator_steps + 4 * 8) << c.what;
-      if (r.status == StepStatus::ok) EXPECT_TRUE(all_finite(r)) << c.what;
+      if (r.status == StepStatus::ok) {
+        EXPECT_TRUE(all_finite(r)) << c.what;
+      }
     }
 }
 
