@@ -19,9 +19,11 @@ option(SEAHOP_SANITIZE "Build with -fsanitize=address,undefined (UB reports fata
 if(SEAHOP_SANITIZE)
   # Every UBSan check but null and alignment: with ASan in the same build, a null or misaligned SIMD access
   # faults and ASan reports it with its stack, and these two checks (one per pointer use) doubled the compile
-  # time, which is what decides whether this pass fits CI.
+  # time, which is what decides whether this pass fits CI. For the same reason ASan does not poison each
+  # local's stack slot outside its scope (use-after-scope: 16-22 % of a TU's compile time); heap, stack and
+  # global overflows, use after free and leaks are all still caught.
   add_compile_options(-fsanitize=address,undefined -fno-sanitize=null,alignment -fno-sanitize-recover=undefined
-                      -fno-omit-frame-pointer)
+                      -fno-sanitize-address-use-after-scope -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

@@ -30,4 +30,8 @@ endif()
 
 add_executable(seahop main.cpp)
 target_link_libraries(seahop PRIVATE seahop_cli seahop_cli_sweep_mpi)
+if(SEAHOP_SANITIZE)
+  target_sources(seahop PRIVATE sanitizer_keep_modules.cpp)  # why: in the file
+  target_link_options(seahop PRIVATE -Wl,--export-dynamic-symbol=dlclose)
+endif()
 install(TARGETS seahop RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

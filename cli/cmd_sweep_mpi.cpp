@@ -83,10 +83,11 @@ void check_mumps_stubs() {
                              "do not link Open MPI's Fortran bindings");
 }
 
-// Open MPI keeps what MPI_Init and MPI_Finalize allocate (its plugins' state) until exit, and unloads the plugins
-// before LeakSanitizer looks: their blocks are reported with stacks that end in "<unknown module>", which no
-// suppression by library name matches. In a sanitizer build the allocations made inside these two calls, on
-// this thread, are therefore not leak-checked; everything seahop allocates between them still is.
+// Open MPI keeps what MPI_Init and MPI_Finalize allocate until exit. Many of those blocks come from glibc
+// (asprintf and the like, called by Open MPI), and LeakSanitizer's fast unwinder stops at glibc's first frame,
+// which has no frame pointer: the stack then names no Open MPI library to suppress (.ci/lsan.supp). In a
+// sanitizer build the allocations made inside these two calls, on this thread, are therefore not
+// leak-checked; everything seahop allocates between them still is.
 #if defined(__SANITIZE_ADDRESS__)
 struct MpiOwnAllocations {
   MpiOwnAllocations() { __lsan_disable(); }

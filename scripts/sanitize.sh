@@ -13,7 +13,13 @@ cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_REL
   -DSEAHOP_SANITIZE=ON -DSEAHOP_BUILD_BENCHMARKS=OFF -DSEAHOP_PYTHON=OFF
 cmake --build build-asan -j2
 # Leak suppressions (.ci/lsan.supp) are for third-party allocations only, never seahop's own.
-ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
+#  quarantine_size_mb=16 (ASan's default: 256): Ipopt and MUMPS free and allocate large blocks every
+#  iteration, and behind the default quarantine each is a fresh mapping; the kernel's page faults took a third
+#  of a boundary's CPU time. 16 MB cut that boundary's time by a fifth. Use after free is still caught while
+#  the block is among the last 16 MB freed.
+#  Tests that say SEAHOP_SKIP_IN_SANITIZER_PASS (tests/support/sanitizer_pass.h) are skipped here, each naming
+#  the lighter tests that run its code under the sanitizers; the Release pass runs them.
+ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:quarantine_size_mb=16 \
 LSAN_OPTIONS=suppressions="$PWD/.ci/lsan.supp":print_suppressions=0 \
 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir build-asan -j2 --output-on-failure

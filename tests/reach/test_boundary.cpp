@@ -9,6 +9,7 @@
 #include "seahop/models/params.h"
 #include "seahop/reach/boundary.h"
 #include "seahop/reach/boundary_compare.h"
+#include "../support/sanitizer_pass.h"
 
 namespace seahop {
 namespace {
@@ -150,6 +151,8 @@ TEST(BoundaryThreads, OneAndTwoWorkersGiveIdenticalVertices) {
 // per gap and round, their probes and first propagation steps) on 1 and 2 workers: the same vertices, error
 // estimates and solve records, bit for bit.
 TEST(BoundaryThreads, AdaptiveMeshAndRefinementRoundsGiveIdenticalVertices) {
+  SEAHOP_SKIP_IN_SANITIZER_PASS("the worker batches run in BoundaryThreads.OneAndTwoWorkersGiveIdenticalVertices, "
+                                "the adaptive mesh in BoundaryAccuracy.*, refinement rounds in Boundary.Refinement*");
   const Params p = preset("initial");
   BoundaryOptions o;
   o.points = 8;

@@ -9,6 +9,7 @@
 
 #include "seahop/sysid/fit.h"
 #include "seahop/sysid/simulate.h"
+#include "../support/sanitizer_pass.h"
 
 namespace {
 
@@ -104,6 +105,7 @@ TEST(Fit, ExpectedRoundedReadingsGiveTheTruthBack) {
 // over six seeds: sigma(k)/k < 1 %, omega_n within 0.1 rad/s of sqrt(k/M), and the sigmas calibrated: at
 // least 90 % of the 42 estimates within 2 sigma of the truth (a Gaussian gives 95.4 %), none beyond 4.
 TEST(Fit, AcceptanceConfigurationSigmasCoverTheTruth) {
+  SEAHOP_SKIP_IN_SANITIZER_PASS("the same fit over six seeds, a statistical check; the fit runs in the other Fit tests");
   const DropTruth truth;
   int within = 0, total = 0;
   double q_sigma_sum = 0;
