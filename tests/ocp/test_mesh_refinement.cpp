@@ -48,14 +48,14 @@ TEST(MeshRefinement, SwitchIntervalsIncludeAJumpPinnedToAKnot) {
 // two; the refined optimum's true error is at least |refined - ref1024| - |ref512 - ref1024|, and that must
 // not exceed the estimate. Where the refinement converges (`converges`), that error is below tol too; where
 // it stops at max_intervals, it must say so.
-// Under the sanitizers only the unit-limit cases below run: what the others add is the cost of the 512- and
+// Under the sanitizers only the unit-limit cases run: what the others add is the cost of the 512- and
 // 1024-interval reference solves; accelerated-limit refinement runs there in BoundaryAccuracy.* and the
 // MeshRefinement tests above.
-#define SKIP_REFERENCE_SOLVES_IN_SANITIZER_PASS                                                       \
-  SEAHOP_SKIP_IN_SANITIZER_PASS("reference solves; refinement runs in the unit cases, BoundaryAccuracy.*")
-
 void expect_honest_estimate(const char* set, ActuatorLimits lim, int objective, bool converges = true,
                             double sign = -1) {
+  if (lim != ActuatorLimits::unit) {
+    SEAHOP_SKIP_IN_SANITIZER_PASS("reference solves; refinement runs in the unit cases, BoundaryAccuracy.*");
+  }
   const Params p = preset(set);
   const double xdot = 1.0, y = 0.7;
   const double alpha = neutral_touchdown_angle(p, xdot, y).alpha_td;
@@ -99,29 +99,14 @@ void expect_honest_estimate(const char* set, ActuatorLimits lim, int objective, 
   }
 }
 
-TEST(MeshRefinement, EstimateBoundsTheErrorInitialAccelSpeed) {
-  SKIP_REFERENCE_SOLVES_IN_SANITIZER_PASS;
-  expect_honest_estimate("initial", ActuatorLimits::accel, 1);
-}
-TEST(MeshRefinement, EstimateBoundsTheErrorInitialAccelHeight) {
-  SKIP_REFERENCE_SOLVES_IN_SANITIZER_PASS;
-  expect_honest_estimate("initial", ActuatorLimits::accel, 2);
-}
-TEST(MeshRefinement, EstimateBoundsTheErrorInitialRamp) {
-  SKIP_REFERENCE_SOLVES_IN_SANITIZER_PASS;
-  expect_honest_estimate("initial", ActuatorLimits::ramp, 1);
-}
+TEST(MeshRefinement, EstimateBoundsTheErrorInitialAccelSpeed) { expect_honest_estimate("initial", ActuatorLimits::accel, 1); }
+TEST(MeshRefinement, EstimateBoundsTheErrorInitialAccelHeight) { expect_honest_estimate("initial", ActuatorLimits::accel, 2); }
+TEST(MeshRefinement, EstimateBoundsTheErrorInitialRamp) { expect_honest_estimate("initial", ActuatorLimits::ramp, 1); }
 TEST(MeshRefinement, EstimateBoundsTheErrorInitialUnit) {
   expect_honest_estimate("initial", ActuatorLimits::unit, 1, true, +1);  // min speed
 }
-TEST(MeshRefinement, EstimateBoundsTheErrorNewAccel) {
-  SKIP_REFERENCE_SOLVES_IN_SANITIZER_PASS;
-  expect_honest_estimate("new", ActuatorLimits::accel, 2);
-}
-TEST(MeshRefinement, EstimateBoundsTheErrorNewRamp) {
-  SKIP_REFERENCE_SOLVES_IN_SANITIZER_PASS;
-  expect_honest_estimate("new", ActuatorLimits::ramp, 2);
-}
+TEST(MeshRefinement, EstimateBoundsTheErrorNewAccel) { expect_honest_estimate("new", ActuatorLimits::accel, 2); }
+TEST(MeshRefinement, EstimateBoundsTheErrorNewRamp) { expect_honest_estimate("new", ActuatorLimits::ramp, 2); }
 // The new set's max-speed optimum under unit limits converges at second order over the whole stance (no
 // switch to resolve): 512 intervals leave an estimate of 5e-5, and the refinement reports that it stopped.
 TEST(MeshRefinement, EstimateBoundsTheErrorNewUnitStopsAndSaysSo) {
