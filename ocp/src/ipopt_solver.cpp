@@ -296,6 +296,7 @@ Summary solve(const Nlp& nlp, const SolverOptions& opt, std::vector<double>* x, 
     if (opt.linear_solver == "mumps") {
       o->SetIntegerValue("mumps_pivot_order", opt.mumps_pivot_order);
       o->SetIntegerValue("mumps_mem_percent", opt.mumps_mem_percent);
+      o->SetIntegerValue("mumps_permuting_scaling", opt.mumps_permuting_scaling);
     }
     o->SetNumericValue("tol", opt.tol);
     o->SetNumericValue("constr_viol_tol", opt.constr_viol_tol);

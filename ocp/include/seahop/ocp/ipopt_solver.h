@@ -37,6 +37,11 @@ struct SolverOptions {
   // doubles it and refactorises should MUMPS ever ask for more. Under AddressSanitizer, whose allocator
   // maps every block above 128 KB afresh, it cuts a boundary's system time by about a quarter.
   int mumps_mem_percent = 20;
+  // MUMPS' column permutation and scaling at the analysis (Ipopt mumps_permuting_scaling, default 7: chosen
+  // by MUMPS). 0 (none) gives the same iterates and vertices; side by side on the two cores, a 16-ray
+  // boundary took 10-13 % less CPU with accelerated limits and the same with ramp limits. Ipopt's own
+  // gradient-based NLP scaling still applies.
+  int mumps_permuting_scaling = 0;
   int print_level = 0;                  // 0: silent (the banner is suppressed too)
   std::string nlp_scaling = "gradient-based";  // Ipopt nlp_scaling_method
   // Ipopt relaxes variable bounds by bound_relax_factor (1e-8 relative) while iterating and, by default,
