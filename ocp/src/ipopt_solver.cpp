@@ -302,6 +302,7 @@ Summary solve(const Nlp& nlp, const SolverOptions& opt, std::vector<double>* x, 
     o->SetNumericValue("constr_viol_tol", opt.constr_viol_tol);
     o->SetNumericValue("acceptable_tol", opt.acceptable_tol);
     o->SetIntegerValue("max_iter", opt.max_iter);
+    o->SetIntegerValue("min_refinement_steps", opt.min_refinement_steps);
     o->SetStringValue("nlp_scaling_method", opt.nlp_scaling);
     o->SetStringValue("honor_original_bounds", opt.honor_original_bounds ? "yes" : "no");
     o->SetNumericValue("bound_relax_factor", opt.bound_relax_factor);

@@ -25,6 +25,12 @@ struct SolverOptions {
   double constr_viol_tol = 1e-10;  // absolute constraint violation at convergence
   double acceptable_tol = 1e-7;
   int max_iter = 300;
+  // Iterative refinement steps per KKT solve that Ipopt takes even when the first solution's residual is
+  // already below its residual_ratio_max (1e-10); it refines further when it is not. Ipopt's default 1
+  // costs one more MUMPS solve per right-hand side, and a MUMPS solve call has a fixed cost of its own
+  // (a quarter of a boundary's time is in MUMPS' solve phase). 0: the same iterates and vertices (16-ray
+  // boundaries, accel, ramp and unit limits) in 6-9 % less CPU, measured side by side.
+  int min_refinement_steps = 0;
   double max_cpu_time_s = 30;
   std::string linear_solver = "mumps";  // set explicitly; Debian's Ipopt 3.11 ships MUMPS
   // MUMPS fill-reducing ordering (Ipopt mumps_pivot_order): 6 = QAMD, made for matrices with quasi-dense
