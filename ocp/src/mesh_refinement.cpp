@@ -79,6 +79,16 @@ std::vector<bool> switch_intervals(const StanceTrajectory& t, const Params& p) {
   return flag;
 }
 
+int first_split_for(const AccuracyOptions& acc, ActuatorLimits limits) {
+  if (acc.first_split > 0) return acc.first_split;
+  // The accelerated limits' switches are jumps of the control L_a'', which the switch intervals hold with
+  // both neighbours of a knot where it jumps; split 8x at once, one pair of solves is then below tol for
+  // most vertices (4x left most of them at 1-2e-5, a second round). Ramp limits switch in L_a', a state:
+  // 8x there under-estimated the new set's max-height error (7.5e-7 against at least 1.5e-6, test
+  // MeshRefinement.EstimateBoundsTheErrorNewRamp), so they keep 4x, as do the unit limits.
+  return limits == ActuatorLimits::accel ? 8 : 4;
+}
+
 RefinedSolution refine_to_tolerance(const StanceOcp& ocp, const ApexGoal& goal, const StanceSolution& coarse,
                                     const AccuracyOptions& acc, ErrorMeasure measure) {
   RefinedSolution r;
@@ -129,10 +139,11 @@ RefinedSolution refine_to_tolerance(const StanceOcp& ocp, const ApexGoal& goal, 
   // mesh against its bisection, never converged), so its switch intervals are split first_split times at
   // once: one solve and its bisection then usually suffice. A switch that moved to a neighbouring interval
   // shows in the estimate, and the rounds below go on from there.
-  if (acc.first_split > 1) {
+  const int first_split = first_split_for(acc, ocp.options().limits);
+  if (first_split > 1) {
     const std::vector<bool> flag = switch_intervals(coarse.trajectory, ocp.params());
     if (std::find(flag.begin(), flag.end(), true) != flag.end()) {
-      const std::vector<double> split = split_intervals(mesh, flag, acc.first_split);
+      const std::vector<double> split = split_intervals(mesh, flag, first_split);
       StanceSolution c = finer(split, coarse.trajectory);
       if (c.ok()) {
         mesh = split;

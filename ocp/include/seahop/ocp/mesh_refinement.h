@@ -34,9 +34,14 @@ struct AccuracyOptions {
   int max_refinements = 10;   // adaptive rounds at most
   int max_intervals = 1024;   // no mesh finer than this
   int split = 4;              // a transition interval is split into this many equal parts per round
-  int first_split = 4;        // ... and the starting mesh's switch intervals into this many (1: as above)
+  // ... and the starting mesh's switch intervals into this many (1: as above); 0: by limits, 8 for the
+  // accelerated limits and 4 for the others (first_split_for, docs/ocp.md "Accuracy").
+  int first_split = 0;
   double resolve_mu_init = 1e-6;  // Ipopt's initial barrier for re-solves on a nested mesh
 };
+
+// The first split of the starting mesh's switch intervals that `acc` asks for with these limits.
+int first_split_for(const AccuracyOptions& acc, ActuatorLimits limits);
 
 // How the error of an optimum is measured (both bound the distance of the optimum to the true boundary).
 enum class ErrorMeasure {
