@@ -84,8 +84,8 @@ int first_split_for(const AccuracyOptions& acc, ActuatorLimits limits) {
   // The accelerated limits' switches are jumps of the control L_a'', which the switch intervals hold with
   // both neighbours of a knot where it jumps; split 8x at once, one pair of solves is then below tol for
   // most vertices (4x left most of them at 1-2e-5, a second round), and the estimates are more honest
-  // (4x: the initial set's max-speed optimum 9e-7 off with an estimate of 3.8e-7, against extrapolated
-  // 512/1024-interval references). Ramp limits switch in L_a', a state: 8x there fails the test of the new
+  // (4x: the initial set's max-speed optimum 8e-7 off with an estimate of 3.8e-7, against the 1024/2048-
+  // interval references of the test). Ramp limits switch in L_a', a state: 8x there fails the test of the new
   // set's max-height error (MeshRefinement.EstimateBoundsTheErrorNewRamp: estimate 7.5e-7 against 1.5e-6,
   // with a doubtful 1024-interval reference), so they keep 4x, as do the unit limits.
   return limits == ActuatorLimits::accel ? 8 : 4;

@@ -43,13 +43,18 @@ TEST(MeshRefinement, SwitchIntervalsIncludeAJumpPinnedToAKnot) {
 }
 
 // An extreme optimum (objective 1: apex speed, 2: apex height; sign -1: max, +1: min) refined to tol = 1e-5 from 32
-// intervals, against the same problem solved on uniform meshes of 512 and 1024 intervals (warm from the
-// refined motion). The references have an error of their own, bounded by Richardson's difference of the
-// two; the refined optimum's true error is at least |refined - ref1024| - |ref512 - ref1024|, and that must
-// not exceed the estimate. Where the refinement converges (`converges`), that error is below tol too; where
-// it stops at max_intervals, it must say so.
-// Under the sanitizers only the unit-limit cases run: what the others add is the cost of the 512- and
-// 1024-interval reference solves; accelerated-limit refinement runs there in BoundaryAccuracy.* and the
+// intervals, against the same problem solved on two uniform meshes, N and 2N intervals (warm from the refined
+// motion). The references have an error of their own, bounded by Richardson's difference of the two; the
+// refined optimum's true error is at least |refined - ref2N| - |refN - ref2N|, and that must not exceed the
+// estimate. Where the refinement converges (`converges`), that error is below tol too; where it stops at
+// max_intervals, it must say so.
+// N = 1024 for the accelerated limits: with 512 the references' own difference (1.2e-6 on the initial set's
+// max speed) hid an estimate of 3.8e-7 for an optimum 8e-7 off (the former 4x first split); 1024/2048 shows
+// it. N = 512 for ramp and unit limits: beyond 1024 their references stop converging (the new set's ramp
+// max height falls from 1.2088517 on 512 to 1.2088240 on 1024 and 1.2086696 on 2048 intervals, below the
+// refined, re-simulated optimum 1.2088530, by growing steps: no discretisation error that shrinks).
+// Under the sanitizers only the unit-limit cases run: what the others add is the cost of the reference
+// solves; accelerated-limit refinement runs there in BoundaryAccuracy.* and the
 // MeshRefinement tests above.
 void expect_honest_estimate(const char* set, ActuatorLimits lim, int objective, bool converges = true,
                             double sign = -1) {
@@ -80,7 +85,8 @@ void expect_honest_estimate(const char* set, ActuatorLimits lim, int objective, 
     double ref[2];
     for (int q = 0; q < 2; ++q) {
       StanceOcpOptions fo = o;
-      fo.intervals = q == 0 ? 512 : 1024;
+      const int n = lim == ActuatorLimits::accel ? 1024 : 512;
+      fo.intervals = q == 0 ? n : 2 * n;
       const StanceSolution f = StanceOcp(p, xdot, y, alpha, fo).solve(goal, r.solution.trajectory, true);
       ASSERT_TRUE(f.ok()) << set << " " << objective << " on " << fo.intervals << ": " << f.summary.ipopt_status;
       ref[q] = f.apex[objective];
