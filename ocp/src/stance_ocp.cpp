@@ -49,6 +49,11 @@ void body_rhs(const T* z, const T& La, const Params& p, T* zd) {
 // z = [L, L', alpha, alpha', L_a, L_a'], u = L_a''; path output: the spring length.
 struct HopperStance {
   static constexpr int kStates = 6, kControls = 1, kPath = 1;
+  // Curved in [L, L', alpha, alpha'] only: L_a enters through the spring force, linear in it (Hooke), and
+  // the spring length; L_a' and L_a'' as the rows d L_a = L_a', d L_a' = L_a''. The Hessian's nested Jets
+  // then carry 4 inputs, not 7 (hermite_simpson_block.h); StanceOcp.ChainRuleHessianEqualsNestedJetHessian
+  // fails should that ever stop being true.
+  static constexpr int kCurvedInputs = 4;
   Params p;
   template <class T>
   void rhs(const T* z, const T* u, T* zd) const {
@@ -66,6 +71,7 @@ struct HopperStance {
 // so a unit step is represented exactly; z = [L, L', alpha, alpha'].
 struct HopperStanceDirect {
   static constexpr int kStates = 4, kControls = 1, kPath = 1;
+  static constexpr int kCurvedInputs = 4;  // as HopperStance: affine in the control L_a
   Params p;
   template <class T>
   void rhs(const T* z, const T* u, T* zd) const {

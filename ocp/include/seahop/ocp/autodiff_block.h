@@ -56,30 +56,44 @@ struct ScalarBinaryOpTraits<double, ceres::Jet<ceres::Jet<T, M>, N>, BinaryOp> {
 namespace seahop::ocp {
 
 // Value, Jacobian and every output's Hessian of a small templated map R^M -> R^R at one point (nested Jets).
-template <int R, int M>
+// K < M: the map is affine in its inputs K..M-1 (no second derivative involves them, cross terms included),
+// so the nested Jets carry only the first K (their cost grows as (K + 1)^2 per operation) and one
+// first-order pass gives the Jacobian columns of the others.
+template <int R, int M, int K = M>
 struct SecondOrder {
+  static_assert(K >= 1 && K <= M, "curved inputs: 1..M");
   std::array<double, R> value{};
   Eigen::Matrix<double, R, M> jac = Eigen::Matrix<double, R, M>::Zero();
-  std::array<Eigen::Matrix<double, M, M>, R> hess{};
+  std::array<Eigen::Matrix<double, M, M>, R> hess{};  // zero outside the leading K x K block
 
   template <class F>
   SecondOrder(const F& f, const double* pt) {
-    using J1 = ceres::Jet<double, M>;
-    using J2 = ceres::Jet<J1, M>;
+    using J1 = ceres::Jet<double, K>;
+    using J2 = ceres::Jet<J1, K>;
     std::array<J2, M> x;
     for (int i = 0; i < M; ++i) {
-      x[i].a = J1(pt[i], i);
+      x[i].a = i < K ? J1(pt[i], i) : J1(pt[i]);
       x[i].v.setConstant(J1(0.0));
-      x[i].v[i] = J1(1.0);
+      if (i < K) x[i].v[i] = J1(1.0);
     }
     std::array<J2, R> y;
     f(x.data(), y.data());
     for (int r = 0; r < R; ++r) {
       value[r] = y[r].a.a;
-      for (int i = 0; i < M; ++i) {
+      hess[r].setZero();
+      for (int i = 0; i < K; ++i) {
         jac(r, i) = y[r].a.v[i];
-        for (int j = 0; j < M; ++j) hess[r](i, j) = y[r].v[j].v[i];
+        for (int j = 0; j < K; ++j) hess[r](i, j) = y[r].v[j].v[i];
       }
+    }
+    if constexpr (K < M) {
+      using J = ceres::Jet<double, M - K>;
+      std::array<J, M> z;
+      for (int i = 0; i < M; ++i) z[i] = i < K ? J(pt[i]) : J(pt[i], i - K);
+      std::array<J, R> w;
+      f(z.data(), w.data());
+      for (int r = 0; r < R; ++r)
+        for (int i = K; i < M; ++i) jac(r, i) = w[r].v[i - K];
     }
   }
   // sum_r w[r] * Hessian of output r.

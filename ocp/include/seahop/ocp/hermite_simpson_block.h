@@ -23,12 +23,29 @@
 #include <array>
 #include <cmath>
 #include <memory>
+#include <type_traits>
 
 #include <Eigen/Core>
 
 #include "seahop/ocp/collocation.h"
 
 namespace seahop::ocp {
+
+// How many leading inputs of (z, u) the system's rhs and path functions are curved in: Sys::kCurvedInputs
+// where it declares one (they must then be affine in the rest, cross terms included: the tests compare the
+// Hessian with the nested-Jet one of the whole block), otherwise all of them.
+template <class Sys, class = void>
+struct CurvedInputs {
+  static constexpr int value = Sys::kStates + Sys::kControls;
+};
+template <class Sys>
+struct CurvedInputs<Sys, std::void_t<decltype(Sys::kCurvedInputs)>> {
+  static constexpr int value = Sys::kCurvedInputs;
+};
+template <class Sys>
+constexpr int curved_inputs() {
+  return CurvedInputs<Sys>::value;
+}
 
 class HermiteSimpsonBlockBase : public Block {
  public:
@@ -41,6 +58,7 @@ template <class Sys>
 class HermiteSimpsonBlock final : public HermiteSimpsonBlockBase {
   using Defect = HermiteSimpsonDefect<Sys>;
   static constexpr int nx = Sys::kStates, nu = Sys::kControls, np = Sys::kPath, n = nx + nu;
+  static constexpr int nc = curved_inputs<Sys>();  // rhs and path are affine in (z, u)[nc..n-1]
   static constexpr int K = Defect::kIn;
   static_assert(K == 2 * n + 1, "inputs: z_k, u0, z_k+1, u1, T");
   using VecK = Eigen::Matrix<double, K, 1>;
@@ -59,11 +77,11 @@ class HermiteSimpsonBlock final : public HermiteSimpsonBlockBase {
     const Sys& sys = ad_.functor().sys;
     const double c = ad_.functor().fraction, h = in[2 * n] * c;
     const auto rhs = [&sys](const auto* pt, auto* out) { sys.rhs(pt, pt + nx, out); };
-    const SecondOrder<nx, n> A(rhs, in), B(rhs, in + n);
+    const SecondOrder<nx, n, nc> A(rhs, in), B(rhs, in + n);
     std::array<double, n> mid;
     for (int m = 0; m < nx; ++m) mid[m] = 0.5 * (in[m] + in[n + m]) + h / 8 * (A.value[m] - B.value[m]);
     for (int j = 0; j < nu; ++j) mid[nx + j] = 0.5 * (in[nx + j] + in[n + nx + j]);
-    const SecondOrder<nx, n> C(rhs, mid.data());
+    const SecondOrder<nx, n, nc> C(rhs, mid.data());
 
     // Weights and their T-derivatives (see the header comment).
     VecX s, ds, d2s, q, dq, d2q;
@@ -92,7 +110,7 @@ class HermiteSimpsonBlock final : public HermiteSimpsonBlockBase {
     Eigen::Matrix<double, n, 1> beta = -4 * C.jac.transpose() * q;
     if constexpr (np > 0) {
       const auto path = [&sys](const auto* pt, auto* out) { sys.path(pt, pt + nx, out); };
-      const SecondOrder<np, n> G(path, mid.data());
+      const SecondOrder<np, n, nc> G(path, mid.data());
       const Eigen::Matrix<double, np, 1> mu = Eigen::Map<const Eigen::Matrix<double, np, 1>>(w + nx);
       Hpsi += G.weighted(mu);
       beta += G.jac.transpose() * mu;
