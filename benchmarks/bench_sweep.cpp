@@ -104,7 +104,15 @@ SWEEP_BENCH(BM_sweep_ocp_mpi2);
 
 }  // namespace
 
-SEAHOP_BENCHMARK_MAIN_WITH_RATIOS({{"BM_sweep_sampled_threads1/iterations:1/manual_time", "BM_sweep_sampled_threads2/iterations:1/manual_time"},
-                                   {"BM_sweep_sampled_mpi2/iterations:1/manual_time", "BM_sweep_sampled_threads2/iterations:1/manual_time"},
-                                   {"BM_sweep_ocp_threads1/iterations:1/manual_time", "BM_sweep_ocp_threads2/iterations:1/manual_time"},
-                                   {"BM_sweep_ocp_mpi2/iterations:1/manual_time", "BM_sweep_ocp_threads2/iterations:1/manual_time"}})
+// Three repetitions of each, in random order, and the ratios of their medians: this machine's speed drifts by
+// 20 % over minutes, and one run of each side by side left a ratio at the mercy of the drift (the command line's
+// --benchmark_repetitions=1 gives the single run).
+int main(int argc, char** argv) {
+  const std::string s = "/iterations:1/manual_time";
+  return seahop::bench::main_with_ratios(argc, argv,
+                                         {{"BM_sweep_sampled_threads1" + s, "BM_sweep_sampled_threads2" + s},
+                                          {"BM_sweep_sampled_mpi2" + s, "BM_sweep_sampled_threads2" + s},
+                                          {"BM_sweep_ocp_threads1" + s, "BM_sweep_ocp_threads2" + s},
+                                          {"BM_sweep_ocp_mpi2" + s, "BM_sweep_ocp_threads2" + s}},
+                                         {"--benchmark_repetitions=3", "--benchmark_enable_random_interleaving=true"});
+}
