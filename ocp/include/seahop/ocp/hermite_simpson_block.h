@@ -42,10 +42,6 @@ template <class Sys>
 struct CurvedInputs<Sys, std::void_t<decltype(Sys::kCurvedInputs)>> {
   static constexpr int value = Sys::kCurvedInputs;
 };
-template <class Sys>
-constexpr int curved_inputs() {
-  return CurvedInputs<Sys>::value;
-}
 
 class HermiteSimpsonBlockBase : public Block {
  public:
@@ -58,7 +54,7 @@ template <class Sys>
 class HermiteSimpsonBlock final : public HermiteSimpsonBlockBase {
   using Defect = HermiteSimpsonDefect<Sys>;
   static constexpr int nx = Sys::kStates, nu = Sys::kControls, np = Sys::kPath, n = nx + nu;
-  static constexpr int nc = curved_inputs<Sys>();  // rhs and path are affine in (z, u)[nc..n-1]
+  static constexpr int nc = CurvedInputs<Sys>::value;  // rhs and path are affine in (z, u)[nc..n-1]
   static constexpr int K = Defect::kIn;
   static_assert(K == 2 * n + 1, "inputs: z_k, u0, z_k+1, u1, T");
   using VecK = Eigen::Matrix<double, K, 1>;
