@@ -91,6 +91,17 @@ int first_split_for(const AccuracyOptions& acc, ActuatorLimits limits) {
   return limits == ActuatorLimits::accel ? 8 : 4;
 }
 
+double bisection_mu_init_for(const AccuracyOptions& acc, ActuatorLimits limits) {
+  if (acc.bisection_mu_init > 0) return acc.bisection_mu_init;
+  // The bisection starts from the optimum of the mesh it halves: the same first-order-hold controls, the
+  // states interpolated at the new knots. Its own optimum is near (the estimate is about that change), so
+  // Ipopt can start near the end of the barrier path: 1e-8 takes 6 % fewer iterations on the default
+  // boundary (on its largest meshes) and moves no vertex by more than 2e-10. With unit limits (jumps of L_a, several
+  // branches of local optima) the smaller barrier left the initial set's min-speed optimum 3.5e-8 beyond its
+  // estimate (MeshRefinement.EstimateBoundsTheErrorInitialUnit), so they keep resolve_mu_init.
+  return limits == ActuatorLimits::unit ? acc.resolve_mu_init : 1e-8;
+}
+
 RefinedSolution refine_to_tolerance(const StanceOcp& ocp, const ApexGoal& goal, const StanceSolution& coarse,
                                     const AccuracyOptions& acc, ErrorMeasure measure) {
   RefinedSolution r;
@@ -107,7 +118,9 @@ RefinedSolution refine_to_tolerance(const StanceOcp& ocp, const ApexGoal& goal, 
   near.bound_mult_init_mu_based = true;
   // (The uniform mode's one estimate solve keeps the ordinary warm start, as its estimates were measured.)
   const bool small_barrier = acc.mode == MeshMode::adaptive;
-  auto finer = [&](const std::vector<double>& tau, const StanceTrajectory& from) {
+  SolverOptions bisection = near;
+  bisection.mu_init = bisection_mu_init_for(acc, ocp.options().limits);
+  auto finer = [&](const std::vector<double>& tau, const StanceTrajectory& from, bool bisect = false) {
     const StanceOcp fine = ocp.on_mesh(tau);
     auto counted = [&](StanceSolution s) {
       ++r.solves;
@@ -115,7 +128,7 @@ RefinedSolution refine_to_tolerance(const StanceOcp& ocp, const ApexGoal& goal, 
       r.time_s += s.summary.time_s;
       return s;
     };
-    StanceSolution s = counted(fine.solve(goal, from, true, small_barrier ? &near : nullptr));
+    StanceSolution s = counted(fine.solve(goal, from, true, small_barrier ? (bisect ? &bisection : &near) : nullptr));
     if (!s.ok() && small_barrier) s = counted(fine.solve(goal, from, true));
     return s;
   };
@@ -156,7 +169,7 @@ RefinedSolution refine_to_tolerance(const StanceOcp& ocp, const ApexGoal& goal, 
   }
   for (int round = 0;; ++round) {
     const std::vector<double> fine_mesh = bisect_all(mesh);
-    StanceSolution f = finer(fine_mesh, cur.trajectory);
+    StanceSolution f = finer(fine_mesh, cur.trajectory, true);
     if (!f.ok()) {  // keep the last good solution, without an estimate
       r.solution = std::move(cur);
       r.mesh = mesh;

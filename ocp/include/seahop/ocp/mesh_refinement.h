@@ -38,10 +38,15 @@ struct AccuracyOptions {
   // accelerated limits and 4 for the others (first_split_for, docs/ocp.md "Accuracy").
   int first_split = 0;
   double resolve_mu_init = 1e-6;  // Ipopt's initial barrier for re-solves on a nested mesh
+  // ... and for the bisection (every interval halved) that gives the estimate; 0: by limits, 1e-8 for the
+  // accelerated and ramp limits and resolve_mu_init for the unit limits (bisection_mu_init_for).
+  double bisection_mu_init = 0;
 };
 
 // The first split of the starting mesh's switch intervals that `acc` asks for with these limits.
 int first_split_for(const AccuracyOptions& acc, ActuatorLimits limits);
+// The initial barrier of the bisection solve that `acc` asks for with these limits.
+double bisection_mu_init_for(const AccuracyOptions& acc, ActuatorLimits limits);
 
 // How the error of an optimum is measured (both bound the distance of the optimum to the true boundary).
 enum class ErrorMeasure {
