@@ -568,10 +568,10 @@ std::vector<StepLengthRange> step_length_ranges(const Params& p, const BoundaryO
                            b.center.second + 0.5 * (v.second - b.center.second));
     }
   }
-  for (const Point2& t : targets) {
-    StepLengthRange s;
-    s.xdot = t.first;
-    s.y = t.second;
+  // Two solves per target (min x, then max x), independent of each other: one parallel batch.
+  const int n_targets = static_cast<int>(targets.size());
+  std::vector<Results> solved = run_batch(2 * n_targets, o.threads, [&](int k) {
+    const Point2& t = targets[k / 2];
     // Warm start from the vertex nearest to the target.
     size_t best = 0;
     double dbest = INFINITY;
@@ -581,20 +581,25 @@ std::vector<StepLengthRange> step_length_ranges(const Params& p, const BoundaryO
       if (d < dbest) dbest = d, best = i;
     }
     std::vector<Guess> guesses{{"nearest vertex", b.ray_motions[best]}, {"passive", ocp.passive_guess()}};
+    ApexGoal g = point_goal(t.first, t.second);
+    g.minimise = {k % 2 == 0 ? 1.0 : -1.0, 0, 0};
+    return Results{solve_with_retries(ocp, g, guesses, o.max_attempts)};
+  });
+  for (int q = 0; q < n_targets; ++q) {
+    StepLengthRange s;
+    s.xdot = targets[q].first;
+    s.y = targets[q].second;
     s.apex_error = 0;
-    bool ok = true;
-    for (int sign : {+1, -1}) {  // min x, then max x
-      ApexGoal g = point_goal(t.first, t.second);
-      g.minimise = {double(sign), 0, 0};
-      Attempted a = solve_with_retries(ocp, g, guesses, o.max_attempts);
-      (sign > 0 ? s.status_min : s.status_max) = a.record.ok ? "ok" : a.record.status;
-      ok = ok && a.record.ok;
+    s.ok = true;
+    for (int side = 0; side < 2; ++side) {
+      const Attempted& a = solved[2 * q + side][0];
+      (side == 0 ? s.status_min : s.status_max) = a.record.ok ? "ok" : a.record.status;
+      s.ok = s.ok && a.record.ok;
       if (a.record.ok) {
-        (sign > 0 ? s.x_min : s.x_max) = a.solution.apex[0];
+        (side == 0 ? s.x_min : s.x_max) = a.solution.apex[0];
         s.apex_error = std::max(s.apex_error, a.record.apex_error);
       }
     }
-    s.ok = ok;
     out.push_back(s);
   }
   return out;
