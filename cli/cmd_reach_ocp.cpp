@@ -25,7 +25,7 @@ namespace {
 
 struct OcpArgs {
   std::string limits = "accel";
-  std::string trace = "both";
+  std::string trace = "auto";
   int points = 64;
   int intervals = 32;
   std::string scheme = "hermite-simpson";
@@ -134,8 +134,9 @@ void add_reach_ocp_options(CLI::App* cmd) {
   cmd->add_option("--limits", g_ocp.limits, "[ocp] limit set on L_a(t): accel|ramp|unit")->capture_default_str();
   cmd->add_option("--trace", g_ocp.trace,
                   "[ocp] rays (ray shooting from an interior point), sweep (min and max apex height per apex "
-                  "speed, --points/2 speeds) or both (the sweep first, then the rays refined through its "
-                  "vertices; boundary.json gets both and a cross-check)")
+                  "speed, --points/2 speeds), both (the sweep first, then the rays refined through its "
+                  "vertices; boundary.json gets both and a cross-check) or auto (both for unit limits, whose "
+                  "local optima have several branches; rays for accel and ramp limits)")
       ->capture_default_str();
   cmd->add_option("--points", g_ocp.points, "[ocp] boundary rays (plus the 4 extremes)")->capture_default_str();
   cmd->add_option("--trajectory", g_ocp.trajectory_dir, "[ocp] also write each vertex's optimal stance as "
@@ -162,7 +163,7 @@ void add_reach_ocp_options(CLI::App* cmd) {
                   "[ocp] extra rays through compare-grid family points left outside the boundary: on|off")
       ->capture_default_str();
   cmd->add_option("--arc-tol", g_ocp.arc_tol,
-                  "[ocp] with --trace both: a vertex of one tracer farther than this from the other's polygon "
+                  "[ocp] with --trace both (and auto on unit limits): a vertex of one tracer farther than this from the other's polygon "
                   "[m, m/s] is part of an uncertain arc (the polygons' chords, not the mesh, set the floor)")
       ->capture_default_str();
   cmd->add_option("--refine-budget", g_ocp.refine_budget, "[ocp] extra refinement rays at most")
@@ -190,14 +191,15 @@ void run_reach_ocp(const ReachArgs& a) {
     throw InputError("--hessian '" + g_ocp.hessian + "': expected exact or lbfgs");
   o.ocp.solver.hessian = g_ocp.hessian == "exact" ? ocp::HessianMode::exact : ocp::HessianMode::lbfgs;
   o.probe = parse_on_off(g_ocp.probe, "--probe");
-  if (g_ocp.trace != "rays" && g_ocp.trace != "sweep" && g_ocp.trace != "both")
-    throw InputError("--trace '" + g_ocp.trace + "': expected rays, sweep or both");
+  if (g_ocp.trace != "rays" && g_ocp.trace != "sweep" && g_ocp.trace != "both" && g_ocp.trace != "auto")
+    throw InputError("--trace '" + g_ocp.trace + "': expected rays, sweep, both or auto");
+  const std::string trace = resolve_trace(g_ocp.trace, o.ocp.limits);
   const bool step_length = parse_on_off(g_ocp.step_length, "--step-length");
   const bool refine = parse_on_off(g_ocp.refine, "--refine");
   if (g_ocp.refine_budget < 0 || g_ocp.refine_budget > 100000) throw InputError("--refine-budget: expected 0..100000");
   if (!(g_ocp.arc_tol > 0) || !(g_ocp.arc_tol < 1)) throw InputError("--arc-tol: expected a number in (0, 1) [m, m/s]");
-  if (g_ocp.trace != "both" && g_reach_cmd && g_reach_cmd->count("--arc-tol") > 0)
-    throw InputError("--arc-tol belongs to --trace both (it compares the two tracers); it has no effect with --trace " +
+  if (g_ocp.trace != "both" && g_ocp.trace != "auto" && g_reach_cmd && g_reach_cmd->count("--arc-tol") > 0)
+    throw InputError("--arc-tol belongs to --trace both or auto (it compares the two tracers); it has no effect with --trace " +
                      g_ocp.trace);
   FamilyGrid grid = parse_compare_grid(g_ocp.compare_grid);
   o.threads = ocp_threads();
@@ -220,7 +222,7 @@ void run_reach_ocp(const ReachArgs& a) {
   // of the rays: a ray that stopped in a local optimum short of a sweep vertex gets a refinement ray through
   // it, warm-started from the sweep's motion.
   BoundaryResult sweep;
-  if (g_ocp.trace == "both") {
+  if (trace == "both") {
     sweep = sweep_boundary(p, o, sweep_lines);
     if (refine) {
       o.refine_motions.resize(o.refine_targets.size());  // none for the family points
@@ -228,13 +230,13 @@ void run_reach_ocp(const ReachArgs& a) {
       o.refine_motions.insert(o.refine_motions.end(), sweep.ray_motions.begin(), sweep.ray_motions.end());
     }
   }
-  const BoundaryResult b = g_ocp.trace == "sweep" ? sweep_boundary(p, o, sweep_lines) : trace_boundary(p, o);
+  const BoundaryResult b = trace == "sweep" ? sweep_boundary(p, o, sweep_lines) : trace_boundary(p, o);
   nlohmann::json j = to_json(b);
   if (a.format != "json" && a.format != "csv") throw InputError("--format '" + a.format + "': expected json or csv");
   j["boundary"]["vertex_motions"] = vertex_motions_json(b);
   if (!g_ocp.trajectory_dir.empty()) write_vertex_trajectories(b, g_ocp.trajectory_dir);
   if (a.format == "csv") write_text_file(a.out, "boundary.csv", boundary_csv(b));
-  if (g_ocp.trace == "both") {
+  if (trace == "both") {
     j["sweep"] = to_json(sweep);
     const RegionComparison c = compare_regions(b.region, sweep.region);
     j["cross_check"] = {{"area_rays", finite_or_null(b.area)},
@@ -257,7 +259,7 @@ void run_reach_ocp(const ReachArgs& a) {
   j["spring_limit"] = o.ocp.spring_limit ? "on" : "off";
   j["alpha_td_deg"] = o.alpha_td * 180 / M_PI;
   j["apex_in"] = {{"xdot", o.xdot}, {"y", o.y}};
-  j["options"] = {{"trace", g_ocp.trace}, {"points", o.points}, {"intervals", o.ocp.intervals},
+  j["options"] = {{"trace", g_ocp.trace}, {"trace_used", trace}, {"points", o.points}, {"intervals", o.ocp.intervals},
                   {"tol", o.accuracy.tol}, {"mesh", ocp::to_string(o.accuracy.mode)}, {"threads", o.threads}, {"scheme", ocp::to_string(o.ocp.scheme)},
                   {"hessian", g_ocp.hessian}, {"probe", o.probe}, {"compare_grid", {grid.n_t0, grid.n_A}},
                   {"refine", refine}, {"refine_budget", o.refine_budget}, {"arc_tol", g_ocp.arc_tol}};
@@ -299,7 +301,7 @@ void run_reach_ocp(const ReachArgs& a) {
   output().end_progress();
   // Warnings and a status other than ok on stderr too (the JSON keeps them all).
   for (const std::string& w : b.warnings) std::cerr << "warning: " << w << "\n";
-  if (g_ocp.trace == "both")
+  if (trace == "both")
     for (const std::string& w : sweep.warnings) std::cerr << "warning (sweep): " << w << "\n";
   write_text_file(a.out, "boundary.svg", plot.render(820, 620));
   write_json_result(j, a.out, "boundary.json", a.json);

@@ -198,4 +198,9 @@ BoundaryResult sweep_boundary(const Params& p, const BoundaryOptions& o, int lin
   return r;
 }
 
+std::string resolve_trace(const std::string& trace, ocp::ActuatorLimits limits) {
+  if (trace != "auto") return trace;
+  return limits == ocp::ActuatorLimits::unit ? "both" : "rays";
+}
+
 }  // namespace seahop

@@ -240,7 +240,7 @@ class FamilyAreaMetric : public MetricBase {
   std::string amp_where_;
 };
 
-// `seahop reach --method ocp`: area of the true boundary [m^2/s] (and, with trace both, of the sweep tracer
+// `seahop reach --method ocp`: area of the true boundary [m^2/s] (and, where the trace is both, of the sweep tracer
 // that cross-checks it). The same steps as the command: sampled families of the admissible classes give the
 // refinement targets, the sweep runs first and feeds its vertices to the rays.
 class OcpAreaMetric : public MetricBase {
@@ -250,7 +250,8 @@ class OcpAreaMetric : public MetricBase {
     const std::string limits = o.choice("limits", "accel", {"accel", "ramp", "unit"});
     o_.ocp.limits = ocp::parse_limits(limits, o.where("limits"));
     o_.ocp.spring_limit = o.on_off("spring_limit", false);
-    trace_ = o.choice("trace", "both", {"rays", "sweep", "both"});
+    const std::string trace = o.choice("trace", "auto", {"rays", "sweep", "both", "auto"});
+    trace_ = resolve_trace(trace, o_.ocp.limits);
     o_.points = o.integer("points", 64, 3, 4096);
     o_.ocp.intervals = o.integer("intervals", 32, 4, 1000);
     o_.accuracy.tol = o.number("tol", 1e-5);
@@ -270,7 +271,7 @@ class OcpAreaMetric : public MetricBase {
     // The boundary's own accuracy: the largest estimated discretisation error of its vertices [m, m/s].
     columns_ = {name_ + ".area", name_ + ".max_error_estimate"};
     if (trace_ == "both") columns_.push_back(name_ + ".area_sweep");
-    options_ = {{"limits", limits}, {"spring_limit", o_.ocp.spring_limit ? "on" : "off"}, {"trace", trace_},
+    options_ = {{"limits", limits}, {"spring_limit", o_.ocp.spring_limit ? "on" : "off"}, {"trace", trace},
                 {"points", o_.points}, {"intervals", o_.ocp.intervals}, {"tol", o_.accuracy.tol}, {"mesh", mesh},
                 {"scheme", scheme}, {"hessian", hessian},
                 {"probe", o_.probe ? "on" : "off"}, {"compare_grid", {grid_.n_t0, grid_.n_A}},

@@ -25,9 +25,11 @@ TEST(CliReachOcp, BoundaryJsonLayout) {
   EXPECT_EQ(j["method"], "ocp");
   EXPECT_EQ(j["limits"], "accel");
   EXPECT_EQ(j["spring_limit"], "off");
-  // Every solve succeeded; at 8 points the two tracers' coarse polygons may still differ (uncertain arcs).
-  ASSERT_TRUE(j["uncertain_arcs"].is_array());
-  EXPECT_EQ(j["status"], j["uncertain_arcs"].empty() ? "ok" : "ok_with_uncertain_arcs");
+  // Every solve succeeded. The default --trace auto runs the rays alone with accelerated limits: no sweep,
+  // no cross-check (TraceBothWritesTheSweepAndACrossCheck has those).
+  EXPECT_EQ(j["status"], "ok");
+  EXPECT_EQ(j["options"]["trace_used"], "rays");
+  EXPECT_FALSE(j.contains("uncertain_arcs"));
   ASSERT_TRUE(j["boundary"]["vertices"].is_array());
   EXPECT_GE(j["boundary"]["vertices"].size(), 8u);  // the rays plus the extremes they did not hit
   EXPECT_EQ(j["boundary"]["vertices"][0].size(), 2u);
@@ -99,6 +101,30 @@ TEST(CliReachOcp, TraceBothWritesTheSweepAndACrossCheck) {
   EXPECT_TRUE(w["uncertain_arcs"].empty());
   EXPECT_EQ(w["status"], "ok");
   EXPECT_EQ(run_seahop("reach --method ocp --trace rays --arc-tol 0.01 --out " + dir + "_bad").code, 2);
+}
+
+// The default --trace auto: the rays alone for accelerated (and ramp) limits, both tracers for unit limits,
+// whose local optima have several branches; options says what was asked for and what ran.
+TEST(CliReachOcp, TraceAutoRunsBothTracersForUnitLimitsOnly) {
+  const std::string common = "reach --method ocp --points 6 --intervals 12 --preset initial --spring-limit off "
+                             "--compare-grid 5x5 --step-length off --probe off --refine off --mesh uniform --json ";
+  const CliResult accel = run_seahop(common + "--limits accel --out " + out_dir("reach_ocp_auto_accel"));
+  ASSERT_EQ(accel.code, 0) << accel.err;
+  const auto a = nlohmann::json::parse(accel.out);
+  EXPECT_EQ(a["options"]["trace"], "auto");
+  EXPECT_EQ(a["options"]["trace_used"], "rays");
+  EXPECT_FALSE(a.contains("sweep"));
+  EXPECT_FALSE(a.contains("cross_check"));
+  const CliResult unit = run_seahop(common + "--limits unit --out " + out_dir("reach_ocp_auto_unit"));
+  ASSERT_EQ(unit.code, 0) << unit.err;
+  const auto u = nlohmann::json::parse(unit.out);
+  EXPECT_EQ(u["options"]["trace_used"], "both");
+  ASSERT_TRUE(u.contains("sweep"));
+  EXPECT_EQ(u["sweep"]["sweep_lines"].size(), 3u);
+  EXPECT_TRUE(u["cross_check"]["hausdorff"].is_number());
+  EXPECT_TRUE(u["uncertain_arcs"].is_array());
+  // --arc-tol is accepted with auto (it applies where auto runs both tracers).
+  EXPECT_EQ(run_seahop(common + "--limits accel --arc-tol 0.01 --out " + out_dir("reach_ocp_auto_arc")).code, 0);
 }
 
 TEST(CliReachOcp, BadInputExitsWithCode2) {

@@ -398,7 +398,7 @@ vary:
 combine: product
 metrics: [neutral_alpha_td, min_precompression_passive, family_area, ocp_area, deadbeat_dh]
 options:
-  ocp_area: {limits: accel, spring_limit: on}
+  ocp_area: {limits: accel, spring_limit: on, trace: both}
   deadbeat_dh: {motion: accel, spring_limit: on, target: [1.0, 0.7]}
 )");
   const CliResult r = run_seahop("sweep " + spec + " --dry-run");
@@ -408,6 +408,15 @@ options:
                         " ocp_area.area ", " ocp_area.max_error_estimate ", " ocp_area.area_sweep ", " deadbeat_dh.dh_min ", " deadbeat_dh.dh_max ",
                         " status time_s"})
     EXPECT_NE(r.out.find(c), std::string::npos) << c << "\n" << r.out;
+  // The default trace (auto) has the sweep's area column where it runs both tracers: unit limits only.
+  for (const char* limits : {"accel", "unit"}) {
+    const std::string auto_spec = write(d + "/auto_" + limits + ".yaml",
+                                        std::string("preset: initial\nvary: {k: [2000]}\nmetrics: [ocp_area]\n"
+                                                    "options:\n  ocp_area: {limits: ") + limits + "}\n");
+    const CliResult a = run_seahop("sweep " + auto_spec + " --dry-run");
+    EXPECT_EQ(a.code, 0) << a.err;
+    EXPECT_EQ(a.out.find(" ocp_area.area_sweep ") != std::string::npos, std::string(limits) == "unit") << a.out;
+  }
 }
 
 TEST(CliSweep, PicturesHeatMapForTwoKeysLinePlotForOneAndPairsForMore) {

@@ -166,6 +166,14 @@ ocp::ApexGoal ray_goal(Point2 c, std::array<double, 2> s, double th);
 // line cuts the region twice (reported as a gap and a warning). refine_targets are not used.
 BoundaryResult sweep_boundary(const Params& p, const BoundaryOptions& o, int lines);
 
+// Which tracers `--trace auto` (the default) runs for a limit set: "both" for the unit limits, "rays" for the
+// accelerated and ramp limits; any other `trace` ("rays", "sweep", "both") is returned as it is. The unit
+// limits' optimal L_a(t) is a sequence of jumps with several branches of local optima, and there the sweep's
+// vertices, fed to the rays as targets, lift them onto better branches (docs/ocp.md, the twelve cases); with
+// the accelerated and ramp limits the two tracers agree, the sweep adds vertices but no states beyond the
+// rays' boundary, and it costs two thirds of the time.
+std::string resolve_trace(const std::string& trace, ocp::ActuatorLimits limits);
+
 // Apex speeds c at which the vertical line xdot = c cuts a simple polygon in more than one interval (one c
 // per stretch between consecutive distinct vertex speeds); empty for a polygon monotone in xdot.
 std::vector<double> sweep_lines_cutting_twice(const std::vector<Point2>& ring);
