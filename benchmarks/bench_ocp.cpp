@@ -198,9 +198,10 @@ void BM_Accuracy_OcpBoundary(benchmark::State& state) {
 BENCHMARK(BM_Accuracy_OcpBoundary)->Arg(8)->Arg(16)->Arg(32)->Arg(64)->Unit(benchmark::kSecond)->Iterations(1);
 
 // The true boundary at a stated accuracy (64 rays, probes on, as `reach --method ocp --trace rays
-// --refine off`): the default adaptive mesh at tol 1e-5 on 1 and 2 worker processes, the uniform mesh that
-// reaches the same accuracy (256 intervals, its estimate below 1e-5), and the fixed 32-interval mesh of
-// earlier versions (no estimate). CPU time includes the workers' (the machine may be shared).
+// --refine off`; the rays alone are what the default `--trace auto` runs for accelerated limits): the
+// default adaptive mesh at tol 1e-5 on 1 and 2 worker processes, the uniform mesh that reaches the same
+// accuracy (256 intervals, its estimate below 1e-5), and the fixed 32-interval mesh of earlier versions (no
+// estimate). CPU time includes the workers' (the machine may be shared).
 double cpu_seconds() {
   double t = 0;
   for (int who : {RUSAGE_SELF, RUSAGE_CHILDREN}) {
