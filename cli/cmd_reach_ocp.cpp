@@ -163,8 +163,9 @@ void add_reach_ocp_options(CLI::App* cmd) {
                   "[ocp] extra rays through compare-grid family points left outside the boundary: on|off")
       ->capture_default_str();
   cmd->add_option("--arc-tol", g_ocp.arc_tol,
-                  "[ocp] with --trace both (and auto on unit limits): a vertex of one tracer farther than this from the other's polygon "
-                  "[m, m/s] is part of an uncertain arc (the polygons' chords, not the mesh, set the floor)")
+                  "[ocp] with --trace both (and auto on unit limits): a vertex of one tracer farther than this "
+                  "from the other's polygon [m, m/s] is part of an uncertain arc (the polygons' chords, not the "
+                  "mesh, set the floor)")
       ->capture_default_str();
   cmd->add_option("--refine-budget", g_ocp.refine_budget, "[ocp] extra refinement rays at most")
       ->capture_default_str();
@@ -199,8 +200,8 @@ void run_reach_ocp(const ReachArgs& a) {
   if (g_ocp.refine_budget < 0 || g_ocp.refine_budget > 100000) throw InputError("--refine-budget: expected 0..100000");
   if (!(g_ocp.arc_tol > 0) || !(g_ocp.arc_tol < 1)) throw InputError("--arc-tol: expected a number in (0, 1) [m, m/s]");
   if (g_ocp.trace != "both" && g_ocp.trace != "auto" && g_reach_cmd && g_reach_cmd->count("--arc-tol") > 0)
-    throw InputError("--arc-tol belongs to --trace both or auto (it compares the two tracers); it has no effect with --trace " +
-                     g_ocp.trace);
+    throw InputError("--arc-tol belongs to --trace both or auto (it compares the two tracers); it has no effect "
+                     "with --trace " + g_ocp.trace);
   FamilyGrid grid = parse_compare_grid(g_ocp.compare_grid);
   o.threads = ocp_threads();
   o.progress = output().progress(a.progress);
@@ -259,7 +260,8 @@ void run_reach_ocp(const ReachArgs& a) {
   j["spring_limit"] = o.ocp.spring_limit ? "on" : "off";
   j["alpha_td_deg"] = o.alpha_td * 180 / M_PI;
   j["apex_in"] = {{"xdot", o.xdot}, {"y", o.y}};
-  j["options"] = {{"trace", g_ocp.trace}, {"trace_used", trace}, {"points", o.points}, {"intervals", o.ocp.intervals},
+  j["options"] = {{"trace", g_ocp.trace}, {"trace_used", trace}, {"points", o.points},
+                  {"intervals", o.ocp.intervals},
                   {"tol", o.accuracy.tol}, {"mesh", ocp::to_string(o.accuracy.mode)}, {"threads", o.threads}, {"scheme", ocp::to_string(o.ocp.scheme)},
                   {"hessian", g_ocp.hessian}, {"probe", o.probe}, {"compare_grid", {grid.n_t0, grid.n_A}},
                   {"refine", refine}, {"refine_budget", o.refine_budget}, {"arc_tol", g_ocp.arc_tol}};

@@ -169,9 +169,9 @@ BoundaryResult sweep_boundary(const Params& p, const BoundaryOptions& o, int lin
 // Which tracers `--trace auto` (the default) runs for a limit set: "both" for the unit limits, "rays" for the
 // accelerated and ramp limits; any other `trace` ("rays", "sweep", "both") is returned as it is. The unit
 // limits' optimal L_a(t) is a sequence of jumps with several branches of local optima, and there the sweep's
-// vertices, fed to the rays as targets, lift them onto better branches (docs/ocp.md, the twelve cases); with
-// the accelerated and ramp limits the two tracers agree, the sweep adds vertices but no states beyond the
-// rays' boundary, and it costs two thirds of the time.
+// vertices, fed to the rays as targets, lift them onto better branches (docs/ocp.md, the twelve cases). With
+// the accelerated and ramp limits the sweep found no state beyond the rays alone on any of the six feasible
+// cases (it adds vertices within the rays' chord sag), and it costs two thirds of the time.
 std::string resolve_trace(const std::string& trace, ocp::ActuatorLimits limits);
 
 // Apex speeds c at which the vertical line xdot = c cuts a simple polygon in more than one interval (one c
