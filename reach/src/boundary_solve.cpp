@@ -172,8 +172,13 @@ TraceStart::TraceStart(const Params& p, const BoundaryOptions& o, BoundaryResult
 }
 
 std::vector<size_t> distinct_vertices(const std::vector<std::array<double, 3>>& apex, std::array<double, 2> scale) {
+  // The region's tip at an extreme is reached by the extreme and by the ray shot at its angle (and by a
+  // propagation or refinement there); their optima agree to about 1e-8, not to the last bit, and three such
+  // points in a row can zig-zag, which the exact simplicity test calls a self-intersection (initial set, unit
+  // limits, spring limit on: three vertices within 1e-8 made the polygon "not simple" and switched the
+  // targeted refinement off). 1e-7 of the extent is far below tol and far below any vertex spacing.
   auto same = [&](size_t a, size_t b) {
-    return std::hypot((apex[a][1] - apex[b][1]) / scale[0], (apex[a][2] - apex[b][2]) / scale[1]) < 1e-9;
+    return std::hypot((apex[a][1] - apex[b][1]) / scale[0], (apex[a][2] - apex[b][2]) / scale[1]) < 1e-7;
   };
   std::vector<size_t> kept;
   for (size_t i = 0; i < apex.size(); ++i)

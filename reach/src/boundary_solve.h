@@ -85,7 +85,7 @@ struct TraceStart {
 void set_polygon(BoundaryResult& r, const std::vector<std::array<double, 3>>& apex,
                  std::vector<ocp::StanceTrajectory> motions, const std::vector<double>& errors,
                  const std::string& not_simple_why);
-// Indices of the vertices kept in boundary order: a vertex within 1e-9 (in the plane scaled by `scale`) of
+// Indices of the vertices kept in boundary order: a vertex within 1e-7 (in the plane scaled by `scale`) of
 // the one kept before it is dropped, and so is a last vertex on top of the first.
 std::vector<size_t> distinct_vertices(const std::vector<std::array<double, 3>>& apex, std::array<double, 2> scale);
 
