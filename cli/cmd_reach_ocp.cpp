@@ -218,20 +218,10 @@ void run_reach_ocp(const ReachArgs& a) {
       for (const Point2& q : admitted_apexes(f.points, o.ocp.spring_limit)) o.refine_targets.push_back(q);
   o.refine_budget = g_ocp.refine_budget;
 
-  const int sweep_lines = std::max(2, o.points / 2);  // two vertices per line: about --points in all
-  // With both, the sweep runs first and (with --refine on) its verified vertices join the refinement targets
-  // of the rays: a ray that stopped in a local optimum short of a sweep vertex gets a refinement ray through
-  // it, warm-started from the sweep's motion.
-  BoundaryResult sweep;
-  if (trace == "both") {
-    sweep = sweep_boundary(p, o, sweep_lines);
-    if (refine) {
-      o.refine_motions.resize(o.refine_targets.size());  // none for the family points
-      o.refine_targets.insert(o.refine_targets.end(), sweep.vertices.begin(), sweep.vertices.end());
-      o.refine_motions.insert(o.refine_motions.end(), sweep.ray_motions.begin(), sweep.ray_motions.end());
-    }
-  }
-  const BoundaryResult b = trace == "sweep" ? sweep_boundary(p, o, sweep_lines) : trace_boundary(p, o);
+  // With both, the sweep runs first and (with --refine on) feeds its vertices to the rays (run_tracers).
+  const TracedBoundary traced = run_tracers(p, o, trace, refine);
+  const BoundaryResult& b = traced.boundary;
+  const BoundaryResult& sweep = traced.sweep;
   nlohmann::json j = to_json(b);
   if (a.format != "json" && a.format != "csv") throw InputError("--format '" + a.format + "': expected json or csv");
   j["boundary"]["vertex_motions"] = vertex_motions_json(b);

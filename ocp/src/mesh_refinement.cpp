@@ -96,9 +96,9 @@ double bisection_mu_init_for(const AccuracyOptions& acc, ActuatorLimits limits) 
   // The bisection starts from the optimum of the mesh it halves: the same first-order-hold controls, the
   // states interpolated at the new knots. Its own optimum is near (the estimate is about that change), so
   // Ipopt can start near the end of the barrier path: 1e-8 takes 6 % fewer iterations on the default
-  // boundary (on its largest meshes) and moves no vertex by more than 2e-10. With unit limits (jumps of L_a, several
-  // branches of local optima) the smaller barrier left the initial set's min-speed optimum 3.5e-8 beyond its
-  // estimate (MeshRefinement.EstimateBoundsTheErrorInitialUnit), so they keep resolve_mu_init.
+  // boundary (on its largest meshes) and moves no vertex by more than 2e-10. With unit limits (jumps of
+  // L_a, several branches of local optima) the smaller barrier left the initial set's min-speed optimum
+  // 3.5e-8 beyond its estimate (MeshRefinement.EstimateBoundsTheErrorInitialUnit): they keep resolve_mu_init.
   return limits == ActuatorLimits::unit ? acc.resolve_mu_init : 1e-8;
 }
 

@@ -203,4 +203,19 @@ std::string resolve_trace(const std::string& trace, ocp::ActuatorLimits limits) 
   return limits == ocp::ActuatorLimits::unit ? "both" : "rays";
 }
 
+TracedBoundary run_tracers(const Params& p, BoundaryOptions o, const std::string& trace, bool feed_sweep) {
+  const int lines = std::max(2, o.points / 2);  // two vertices per line: about o.points in all
+  TracedBoundary t;
+  if (trace == "both") {
+    t.sweep = sweep_boundary(p, o, lines);
+    if (feed_sweep) {
+      o.refine_motions.resize(o.refine_targets.size());  // none for the targets already there
+      o.refine_targets.insert(o.refine_targets.end(), t.sweep.vertices.begin(), t.sweep.vertices.end());
+      o.refine_motions.insert(o.refine_motions.end(), t.sweep.ray_motions.begin(), t.sweep.ray_motions.end());
+    }
+  }
+  t.boundary = trace == "sweep" ? sweep_boundary(p, o, lines) : trace_boundary(p, o);
+  return t;
+}
+
 }  // namespace seahop

@@ -289,23 +289,14 @@ class OcpAreaMetric : public MetricBase {
         const FamilyRegions f = family_regions(d.p, start, m, grid_);
         for (const Point2& q : admitted_apexes(f.points, o.ocp.spring_limit)) o.refine_targets.push_back(q);
       }
-    const int sweep_lines = std::max(2, o.points / 2);
-    BoundaryResult sweep;
-    if (trace_ == "both") {
-      sweep = sweep_boundary(d.p, o, sweep_lines);
-      if (refine_) {
-        o.refine_motions.resize(o.refine_targets.size());
-        o.refine_targets.insert(o.refine_targets.end(), sweep.vertices.begin(), sweep.vertices.end());
-        o.refine_motions.insert(o.refine_motions.end(), sweep.ray_motions.begin(), sweep.ray_motions.end());
-      }
-    }
-    const BoundaryResult b = trace_ == "sweep" ? sweep_boundary(d.p, o, sweep_lines) : trace_boundary(d.p, o);
+    const TracedBoundary traced = run_tracers(d.p, o, trace_, refine_);
+    const BoundaryResult& b = traced.boundary;
     r.status = b.status;
     if (b.status != "ok") return r;
     set(r, 0, b.area);
     if (std::isfinite(b.accuracy.max_error_estimate)) r.values[1] = b.accuracy.max_error_estimate;
     else r.status = "no_error_estimate";  // the area stands; some vertex has no estimate (docs/ocp.md)
-    if (trace_ == "both") set(r, 2, sweep.area);
+    if (trace_ == "both") set(r, 2, traced.sweep.area);
     return r;
   }
   bool thread_safe() const override { return false; }

@@ -174,6 +174,17 @@ BoundaryResult sweep_boundary(const Params& p, const BoundaryOptions& o, int lin
 // cases (it adds vertices within the rays' chord sag), and it costs two thirds of the time.
 std::string resolve_trace(const std::string& trace, ocp::ActuatorLimits limits);
 
+// The tracers that a resolved `trace` ("rays", "sweep" or "both") names, as `seahop reach --method ocp` runs
+// them. `sweep` holds the sweep with "both" and is empty otherwise. With both, the sweep (o.points/2 lines,
+// two vertices each) runs first; with feed_sweep its verified vertices, and their motions as first warm
+// starts, join o.refine_targets, so that a ray that stopped in a local optimum short of a sweep vertex gets a
+// refinement ray through it.
+struct TracedBoundary {
+  BoundaryResult boundary;
+  BoundaryResult sweep;
+};
+TracedBoundary run_tracers(const Params& p, BoundaryOptions o, const std::string& trace, bool feed_sweep);
+
 // Apex speeds c at which the vertical line xdot = c cuts a simple polygon in more than one interval (one c
 // per stretch between consecutive distinct vertex speeds); empty for a polygon monotone in xdot.
 std::vector<double> sweep_lines_cutting_twice(const std::vector<Point2>& ring);
