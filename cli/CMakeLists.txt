@@ -1,7 +1,7 @@
 # The command line as a library (seahop_cli), linked by the `seahop` executable and the Python module, so
-# both run the very same commands. Every cli/cmd_*.cpp registers its subcommands with the registry in
-# commands.h at static-initialisation time, so a module adds its commands by adding one file here and
-# nothing else. It is an object library: the registering objects must not be dropped by the linker.
+# both run the very same commands. Each cli/cmd_*.cpp defines the subcommands of one command and make_app()
+# (app.cpp) adds them in a fixed order (commands.h). It is an object library, so that the executable and the
+# Python module link the same objects.
 file(GLOB SEAHOP_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
 list(REMOVE_ITEM SEAHOP_CLI_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/cmd_sweep_mpi.cpp)  # below
 add_library(seahop_cli OBJECT app.cpp common.cpp output_session.cpp ${SEAHOP_CLI_SOURCES})

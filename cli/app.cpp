@@ -17,7 +17,10 @@ std::unique_ptr<CLI::App> make_app() {
       "seahop");
   app->require_subcommand(1);
   app->set_version_flag("--version", "seahop 0.1.0");
-  add_registered_commands(*app);
+  for (auto add : {add_apex_commands, add_deadbeat_command, add_design_commands, add_hopper_b_commands,
+                   add_reach_commands, add_region_commands, add_run_command, add_sweep_command,
+                   add_symmetry_command, add_sysid_commands})
+    add(*app);
   return app;
 }
 

@@ -96,12 +96,11 @@ void add_neutral_command(CLI::App& app) {
   });
 }
 
-void add_commands(CLI::App& app) {
+}  // namespace
+
+void add_apex_commands(CLI::App& app) {
   add_apex_command(app);
   add_neutral_command(app);
 }
 
-const bool registered = register_commands(&add_commands);
-
-}  // namespace
 }  // namespace seahop::cli

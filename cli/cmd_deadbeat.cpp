@@ -33,12 +33,6 @@ struct DeadbeatArgs {
   std::string progress = "auto";
 };
 
-bool parse_on_off(const std::string& v, const std::string& option) {
-  if (v == "on") return true;
-  if (v == "off") return false;
-  throw InputError(option + " '" + v + "': expected on or off");
-}
-
 // Shared by both pictures: failed nodes as crosses on the dh axis, the tolerance edges as vertical lines.
 void mark_failures_and_edges(SvgPlot& panel, const std::vector<double>& fail, const ToleranceEdges& t) {
   Style fs = series_style(4);
@@ -90,6 +84,8 @@ std::string ocp_tolerance_svg(const OcpTolerance& t) {
   mark_failures_and_edges(a, fail, t);
   return svg_document({a});
 }
+
+}  // namespace
 
 void add_deadbeat_command(CLI::App& app) {
   auto args = std::make_shared<DeadbeatArgs>();
@@ -201,7 +197,4 @@ void add_deadbeat_command(CLI::App& app) {
   });
 }
 
-const bool registered = register_commands(&add_deadbeat_command);
-
-}  // namespace
 }  // namespace seahop::cli

@@ -13,6 +13,8 @@
 namespace seahop::cli {
 namespace {
 
+}  // namespace
+
 void add_design_commands(CLI::App& app) {
   auto* design = app.add_subcommand("design", "design sizing (paper Sec. III)");
   design->require_subcommand(1);
@@ -37,7 +39,4 @@ void add_design_commands(CLI::App& app) {
   });
 }
 
-const bool registered = register_commands(&add_design_commands);
-
-}  // namespace
 }  // namespace seahop::cli

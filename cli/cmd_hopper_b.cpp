@@ -170,6 +170,8 @@ void run_limits(const LimitsArgs& a) {
     write_json_result(j, a.out, "limits.json", true);
 }
 
+}  // namespace
+
 void add_hopper_b_commands(CLI::App& app) {
   auto* hb = app.add_subcommand("hopper-b", "Hopper B vertical 1-D series-elastic model (paper Sec. III, V)");
   hb->require_subcommand(1);
@@ -209,7 +211,4 @@ void add_hopper_b_commands(CLI::App& app) {
   lim->callback([la] { run_limits(*la); });
 }
 
-const bool registered = register_commands(&add_hopper_b_commands);
-
-}  // namespace
 }  // namespace seahop::cli

@@ -8,6 +8,7 @@
 
 #include "commands.h"
 #include "common.h"
+#include "reach_ocp.h"
 #include "option_checks.h"
 #include "seahop/models/config.h"
 #include "seahop/models/errors.h"
@@ -169,7 +170,12 @@ void run_sample(const ReachArgs& a) {
               << a.out << "/region.svg\n";
 }
 
-const bool sample_registered = register_reach_method("sample", &add_sample_options, &run_sample);
+// The methods of `reach`, in the order --help lists them.
+const std::vector<ReachMethod>& reach_methods() {
+  static const std::vector<ReachMethod> methods{{"sample", &add_sample_options, &run_sample},
+                                                {"ocp", &add_reach_ocp_options, &run_reach_ocp}};
+  return methods;
+}
 
 void add_reach_command(CLI::App& app) {
   auto args = std::make_shared<ReachArgs>();
@@ -281,12 +287,11 @@ void add_precompression_command(CLI::App& app) {
   });
 }
 
-void add_commands(CLI::App& app) {
+}  // namespace
+
+void add_reach_commands(CLI::App& app) {
   add_reach_command(app);
   add_precompression_command(app);
 }
 
-const bool registered = register_commands(&add_commands);
-
-}  // namespace
 }  // namespace seahop::cli

@@ -97,12 +97,6 @@ std::string boundary_csv(const BoundaryResult& b) {
   return s;
 }
 
-bool parse_on_off(const std::string& text, const std::string& option) {
-  if (text == "on") return true;
-  if (text == "off") return false;
-  throw InputError(option + " '" + text + "': expected on or off");
-}
-
 FamilyGrid parse_compare_grid(const std::string& text) {
   const auto x = text.find('x');
   if (x == std::string::npos) throw InputError("--compare-grid '" + text + "': expected N_T0xN_A, e.g. 41x41");
@@ -300,10 +294,6 @@ void run_reach_ocp(const ReachArgs& a) {
   if (!a.json)
     cli_stderr() << "wrote " << a.out << "/boundary.json and " << a.out << "/boundary.svg (status " << b.status
               << ", area " << b.area << ", " << b.vertices.size() << " vertices)\n";
-}
-
-namespace {
-const bool registered = register_reach_method("ocp", &add_reach_ocp_options, &run_reach_ocp);
 }
 
 }  // namespace seahop::cli

@@ -19,6 +19,8 @@ struct CompareOptions {
   std::string family_b, limit_b;  // empty: as for A
 };
 
+}  // namespace
+
 void add_region_commands(CLI::App& app) {
   auto* region = app.add_subcommand("region", "planar apex regions: compare region files (areas, overlap, Hausdorff distance)");
   region->require_subcommand(1);
@@ -65,7 +67,4 @@ void add_region_commands(CLI::App& app) {
   });
 }
 
-const bool registered = register_commands(&add_region_commands);
-
-}  // namespace
 }  // namespace seahop::cli

@@ -26,6 +26,8 @@ struct RunArgs {
   std::string progress = "auto";
 };
 
+}  // namespace
+
 void add_run_command(CLI::App& app) {
   auto args = std::make_shared<RunArgs>();
   args->params.preset = "new";
@@ -97,7 +99,4 @@ void add_run_command(CLI::App& app) {
   });
 }
 
-const bool registered = register_commands(&add_run_command);
-
-}  // namespace
 }  // namespace seahop::cli

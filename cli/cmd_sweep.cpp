@@ -68,6 +68,8 @@ int coordinate(const SweepCommandOptions& o, const SweepSpec& spec, const std::v
   return 0;
 }
 
+}  // namespace
+
 void add_sweep_command(CLI::App& app) {
   auto o = std::make_shared<SweepCommandOptions>();
   auto* cmd = app.add_subcommand(
@@ -132,7 +134,4 @@ void add_sweep_command(CLI::App& app) {
   });
 }
 
-const bool registered = register_commands(&add_sweep_command);
-
-}  // namespace
 }  // namespace seahop::cli

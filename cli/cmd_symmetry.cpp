@@ -44,6 +44,8 @@ std::pair<int, int> parse_grid(const std::string& text, const std::string& optio
   return {count(text.substr(0, x)), count(text.substr(x + 1))};
 }
 
+}  // namespace
+
 void add_symmetry_command(CLI::App& app) {
   auto args = std::make_shared<SymmetryArgs>();
   args->params.preset = "symmetry";
@@ -110,7 +112,4 @@ void add_symmetry_command(CLI::App& app) {
   });
 }
 
-const bool registered = register_commands(&add_symmetry_command);
-
-}  // namespace
 }  // namespace seahop::cli

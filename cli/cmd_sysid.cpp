@@ -103,6 +103,8 @@ void run_fit(const FitArgs& a) {
                  << (r.status == sysid::FitStatus::converged ? "fitted.yaml and " : "") << "fit.svg\n";
 }
 
+}  // namespace
+
 void add_sysid_commands(CLI::App& app) {
   auto* sysid = app.add_subcommand("sysid", "System identification from Hopper B drop-test logs (Ceres)");
   sysid->require_subcommand(1);
@@ -152,7 +154,4 @@ void add_sysid_commands(CLI::App& app) {
   fit->callback([fa] { run_fit(*fa); });
 }
 
-const bool registered = register_commands(&add_sysid_commands);
-
-}  // namespace
 }  // namespace seahop::cli

@@ -1,17 +1,21 @@
 #pragma once
-// The subcommand registry. Each cli/cmd_*.cpp adds its subcommands with
-//   static const bool registered = seahop::cli::register_commands(&add_my_commands);
-// so a module plugs into `seahop` by adding one file (cli/CMakeLists.txt globs them).
-#include <functional>
-
+// The subcommands of `seahop`, one adder per cli/cmd_*.cpp. make_app() (app.cpp) calls them in the order
+// `seahop --help` lists them; a new command is one file and one line there.
 namespace CLI {
 class App;
 }
 
 namespace seahop::cli {
 
-using CommandAdder = void (*)(CLI::App& app);
-bool register_commands(CommandAdder adder);
-void add_registered_commands(CLI::App& app);
+void add_apex_commands(CLI::App& app);      // apex, neutral
+void add_deadbeat_command(CLI::App& app);
+void add_design_commands(CLI::App& app);
+void add_hopper_b_commands(CLI::App& app);
+void add_reach_commands(CLI::App& app);     // reach, precompression
+void add_region_commands(CLI::App& app);
+void add_run_command(CLI::App& app);
+void add_sweep_command(CLI::App& app);
+void add_symmetry_command(CLI::App& app);
+void add_sysid_commands(CLI::App& app);
 
 }  // namespace seahop::cli

@@ -4,7 +4,6 @@
 #include <iostream>
 #include <sstream>
 
-#include "commands.h"
 #include "seahop/models/config.h"
 #include "seahop/models/errors.h"
 #include "seahop/models/io.h"
@@ -13,22 +12,6 @@
 #include "seahop/models/validate.h"
 
 namespace seahop::cli {
-
-namespace {
-std::vector<CommandAdder>& registry() {
-  static std::vector<CommandAdder> adders;
-  return adders;
-}
-}  // namespace
-
-bool register_commands(CommandAdder adder) {
-  registry().push_back(adder);
-  return true;
-}
-
-void add_registered_commands(CLI::App& app) {
-  for (auto adder : registry()) adder(app);
-}
 
 void add_progress_option(CLI::App* cmd, std::string* mode) {
   cmd->add_option("--progress", *mode, "progress line on stderr (done/total, elapsed, ETA): on|off|auto (auto: on "
@@ -59,6 +42,12 @@ std::vector<double> parse_list(const std::string& text, const std::string& optio
   return out;
 }
 
+bool parse_on_off(const std::string& text, const std::string& option) {
+  if (text == "on") return true;
+  if (text == "off") return false;
+  throw InputError(option + " '" + text + "': expected on or off");
+}
+
 double parse_angle_deg(const std::string& text, const std::string& option, bool* is_number) {
   if (text == "neutral") {
     *is_number = false;
@@ -79,20 +68,6 @@ double resolve_touchdown_angle(const Params& p, double xdot, double y, const std
   if (!n.ok) throw InputError("--alpha-td neutral: " + n.message);
   return n.alpha_td;
 }
-
-namespace {
-std::vector<ReachMethod>& reach_registry() {
-  static std::vector<ReachMethod> methods;
-  return methods;
-}
-}  // namespace
-
-bool register_reach_method(const std::string& name, ReachOptionsAdder add_options, ReachRunner run) {
-  reach_registry().push_back({name, add_options, run});
-  return true;
-}
-
-const std::vector<ReachMethod>& reach_methods() { return reach_registry(); }
 
 void write_json_result(const nlohmann::json& result, const std::string& dir, const std::string& name,
                        bool also_stdout) {

@@ -27,6 +27,9 @@ void add_progress_option(CLI::App* cmd, std::string* mode);
 // "a,b,c" -> numbers; throws InputError naming the option and the expected count (0 = any).
 std::vector<double> parse_list(const std::string& text, const std::string& option, size_t expected = 0);
 
+// "on" -> true, "off" -> false; throws InputError naming the option.
+bool parse_on_off(const std::string& text, const std::string& option);
+
 // Angle option: degrees, or "neutral" -> returns false in *is_number.
 double parse_angle_deg(const std::string& text, const std::string& option, bool* is_number);
 
@@ -34,8 +37,8 @@ double parse_angle_deg(const std::string& text, const std::string& option, bool*
 // apex start). Returns radians; throws InputError.
 double resolve_touchdown_angle(const Params& p, double xdot, double y, const std::string& text);
 
-// Options shared by every `seahop reach --method M`. A method adds its own options and runner through
-// register_reach_method (cmd_reach.cpp has "sample"; the OCP method registers "ocp").
+// Options shared by every `seahop reach --method M`. Each method adds its own options and has a runner
+// (cmd_reach.cpp lists them: "sample" there, "ocp" in cmd_reach_ocp.cpp).
 struct ReachArgs {
   ParamOptions params;
   std::string method = "sample";
@@ -50,13 +53,11 @@ struct ReachArgs {
 };
 using ReachOptionsAdder = void (*)(CLI::App* reach_cmd);
 using ReachRunner = void (*)(const ReachArgs& args);
-bool register_reach_method(const std::string& name, ReachOptionsAdder add_options, ReachRunner run);
 struct ReachMethod {
   std::string name;
   ReachOptionsAdder add_options;
   ReachRunner run;
 };
-const std::vector<ReachMethod>& reach_methods();
 
 // Everything a command writes goes through the output session of its thread (output_session.h): files
 // are staged and appear together when the command has returned; its result JSON is kept for the Python

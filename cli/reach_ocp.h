@@ -1,7 +1,8 @@
 #pragma once
 // `seahop reach --method ocp`: the true reachable-apex boundary by optimal control (reach/boundary.h).
-// cli/cmd_reach_ocp.cpp registers both functions with register_reach_method("ocp", ...) (common.h), so
-// cmd_reach.cpp dispatches `--method ocp` here without knowing about the OCP.
+// cmd_reach.cpp lists both functions as the "ocp" method of `reach`, so it dispatches `--method ocp` here
+// without knowing about the OCP.
+
 namespace CLI {
 class App;
 }

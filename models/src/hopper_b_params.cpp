@@ -12,14 +12,14 @@
 namespace seahop {
 namespace {
 
-struct Field {
+struct HopperBField {
   const char* key;
   double HopperBParams::*member;
   Range range;  // physically meaningful values for a ball-screw series-elastic leg
 };
 
 // One table drives set/get/json/ranges.
-const Field kFields[] = {
+const HopperBField kHopperBFields[] = {
     {"M_m", &HopperBParams::M_m, {0.0, 1e3, "kg"}},
     {"M_c", &HopperBParams::M_c, {0.0, 1e3, "kg"}},
     {"M_Fr", &HopperBParams::M_Fr, {0.0, 1e4, "kg"}},
@@ -49,9 +49,9 @@ const Field kFields[] = {
     {"g", &HopperBParams::g, {0.1, 100.0, "m/s^2"}},
 };
 
-std::string known_keys() {
+std::string known_hopper_b_keys() {
   std::string s;
-  for (const auto& f : kFields) s += std::string(s.empty() ? "" : ", ") + f.key;
+  for (const auto& f : kHopperBFields) s += std::string(s.empty() ? "" : ", ") + f.key;
   return s + ", M (sprung mass, sets M_Fr)";
 }
 
@@ -75,7 +75,7 @@ HopperBParams hopper_b_preset(double pitch_mm) {
 const std::vector<std::string>& hopper_b_keys() {
   static const std::vector<std::string> keys = [] {
     std::vector<std::string> k;
-    for (const auto& f : kFields) k.emplace_back(f.key);
+    for (const auto& f : kHopperBFields) k.emplace_back(f.key);
     k.emplace_back("M");
     return k;
   }();
@@ -84,7 +84,7 @@ const std::vector<std::string>& hopper_b_keys() {
 
 std::string hopper_b_key_help() {
   std::string s;
-  for (const auto& f : kFields) s += std::string(s.empty() ? "" : ", ") + f.key + " " + f.range.text();
+  for (const auto& f : kHopperBFields) s += std::string(s.empty() ? "" : ", ") + f.key + " " + f.range.text();
   return s;
 }
 
@@ -97,19 +97,19 @@ void set_hopper_b_param(HopperBParams& p, const std::string& key, double value) 
                        "coupler, screw and nut masses (" + format_value(value - p.M_Fr) + " kg)");
     return;
   }
-  for (const auto& f : kFields)
+  for (const auto& f : kHopperBFields)
     if (key == f.key) {
       p.*(f.member) = check_range(value, "hopper-b parameter '" + key + "'", f.range);
       return;
     }
-  throw InputError("unknown hopper-b parameter '" + printable(key) + "' (expected one of: " + known_keys() + ")");
+  throw InputError("unknown hopper-b parameter '" + printable(key) + "' (expected one of: " + known_hopper_b_keys() + ")");
 }
 
 double get_hopper_b_param(const HopperBParams& p, const std::string& key) {
   if (key == "M") return p.M_m + p.M_c + p.M_Fr + p.M_bs + p.M_n;
-  for (const auto& f : kFields)
+  for (const auto& f : kHopperBFields)
     if (key == f.key) return p.*(f.member);
-  throw InputError("unknown hopper-b parameter '" + printable(key) + "' (expected one of: " + known_keys() + ")");
+  throw InputError("unknown hopper-b parameter '" + printable(key) + "' (expected one of: " + known_hopper_b_keys() + ")");
 }
 
 HopperBParams load_hopper_b_config(const std::string& path, const HopperBParams& base) {
@@ -129,7 +129,7 @@ void validate(const HopperBParams& p, const std::string& where) {
     throw InputError(where + ": parameter '" + key + "' = " + format_value(get_hopper_b_param(p, key)) +
                      ": expected " + expected);
   };
-  for (const auto& f : kFields)
+  for (const auto& f : kHopperBFields)
     if (!f.range.contains(p.*(f.member))) fail(f.key, "a value in " + f.range.text());
   for (const char* key : {"M_m", "M_c", "M_Fr", "M_bs", "M_n", "J_m", "J_c", "J_bs", "added_mass", "c_k", "F_k",
                           "c_a", "F_a"})
@@ -150,7 +150,7 @@ void validate(const HopperBParams& p, const std::string& where) {
 
 nlohmann::json to_json(const HopperBParams& p) {
   nlohmann::json j;
-  for (const auto& f : kFields) j[f.key] = p.*(f.member);
+  for (const auto& f : kHopperBFields) j[f.key] = p.*(f.member);
   j["N_bs"] = p.N_bs();
   j["M_T"] = p.M_T();
   j["M1"] = p.M1();

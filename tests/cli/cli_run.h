@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -18,6 +19,29 @@ inline std::string slurp(const std::string& path) {
   std::stringstream ss;
   ss << in.rdbuf();
   return ss.str();
+}
+
+#ifdef SEAHOP_TEST_DATA
+const std::string kData = SEAHOP_TEST_DATA;  // tests/data
+#endif
+
+// A fresh output folder name for one test, unique per test process.
+inline std::string out_dir(const std::string& name) {
+  return ::testing::TempDir() + name + "_" + std::to_string(::getpid());
+}
+
+// An empty folder for one test (removed first if an earlier run left it), unique per test process.
+inline std::string fresh_dir(const std::string& name) {
+  const std::string d = ::testing::TempDir() + "seahop_" + name + "_" + std::to_string(::getpid());
+  std::filesystem::remove_all(d);
+  std::filesystem::create_directories(d);
+  return d;
+}
+
+// Writes `text` to `path` and returns the path.
+inline std::string write_file(const std::string& path, const std::string& text) {
+  std::ofstream(path) << text;
+  return path;
 }
 
 inline CliResult run_seahop(const std::string& args) {

@@ -10,7 +10,6 @@
 #include "cli_run.h"
 
 namespace {
-std::string out_dir(const std::string& name) { return ::testing::TempDir() + name + "_" + std::to_string(::getpid()); }
 nlohmann::json read_json(const std::string& path) { return nlohmann::json::parse(slurp(path)); }
 }  // namespace
 

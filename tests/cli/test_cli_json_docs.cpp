@@ -14,7 +14,6 @@
 
 namespace {
 
-const std::string kData = SEAHOP_TEST_DATA;
 
 struct DocSection {
   int depth = 2;

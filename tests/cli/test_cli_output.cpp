@@ -12,13 +12,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-fs::path fresh_dir(const std::string& name) {
-  const fs::path d = fs::path(::testing::TempDir()) / ("seahop_output_" + std::to_string(::getpid()) + "_" + name);
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
-
 std::vector<std::string> names(const fs::path& d) {
   std::vector<std::string> n;
   for (const auto& e : fs::directory_iterator(d)) n.push_back(e.path().filename().string());
@@ -26,14 +19,12 @@ std::vector<std::string> names(const fs::path& d) {
   return n;
 }
 
-void write(const fs::path& p, const std::string& s) { std::ofstream(p) << s; }
-
 }  // namespace
 
 TEST(CliOutput, FailedWriteKeepsEarlierOutputsWhole) {
   // Either file blocked: the other one keeps its earlier content (the command writes the picture first).
   for (const std::string blocked : {"region.svg", "region.json"}) {
-    const fs::path root = fresh_dir("reach_" + blocked);
+    const fs::path root = fresh_dir("output_reach_" + blocked);
     const std::string out = (root / "initial").string();
     const std::string other = blocked == "region.svg" ? "region.json" : "region.svg";
     const std::string args = "reach --preset initial --method sample --motion accel --threads 1 --out " + out;
@@ -59,8 +50,8 @@ TEST(CliOutput, FailedWriteKeepsEarlierOutputsWhole) {
 }
 
 TEST(CliOutput, ReachOcpBelowAFileFailsBeforeAnyWorkAndCreatesNothing) {
-  const fs::path root = fresh_dir("ocp");
-  write(root / "file", "x");
+  const fs::path root = fresh_dir("output_ocp");
+  write_file(root / "file", "x");
   const std::string out = (root / "file" / "sub").string();
   const CliResult r = run_seahop("reach --method ocp --points 6 --intervals 8 --out " + out);
   EXPECT_EQ(r.code, 2);
@@ -70,7 +61,7 @@ TEST(CliOutput, ReachOcpBelowAFileFailsBeforeAnyWorkAndCreatesNothing) {
 }
 
 TEST(CliOutput, BadInputAfterTheOutputFolderWasNamedCreatesNoFolder) {
-  const fs::path root = fresh_dir("bad");
+  const fs::path root = fresh_dir("output_bad");
   const CliResult r =
       run_seahop("reach --method ocp --limits nope --out " + (root / "new" / "deeper").string());
   EXPECT_EQ(r.code, 2);
@@ -80,9 +71,9 @@ TEST(CliOutput, BadInputAfterTheOutputFolderWasNamedCreatesNoFolder) {
 
 TEST(OutputSession, CommitIsAllOrNothingAcrossFolders) {
   using seahop::cli::OutputSession;
-  const fs::path root = fresh_dir("session");
+  const fs::path root = fresh_dir("output_session");
   fs::create_directories(root / "old");
-  write(root / "old" / "a.json", "old a");
+  write_file(root / "old" / "a.json", "old a");
   fs::create_directories(root / "old" / "b.svg");  // in the way
   {
     OutputSession s;
@@ -115,7 +106,7 @@ TEST(OutputSession, CommitIsAllOrNothingAcrossFolders) {
 }
 
 TEST(OutputSession, AnUncommittedSessionLeavesNothing) {
-  const fs::path root = fresh_dir("discard");
+  const fs::path root = fresh_dir("output_discard");
   {
     seahop::cli::OutputSession s;
     s.stage((root / "a" / "b").string(), "x.json", "{}");
@@ -134,9 +125,9 @@ TEST(OutputSession, AnUncommittedSessionLeavesNothing) {
 // converge) goes with the commit, all or nothing.
 TEST(OutputSession, RetiredFileGoesWithTheCommitAndComesBackOnFailure) {
   using seahop::cli::OutputSession;
-  const fs::path root = fresh_dir("retire");
-  write(root / "fitted.yaml", "old fit");
-  write(root / "fit.json", "old json");
+  const fs::path root = fresh_dir("output_retire");
+  write_file(root / "fitted.yaml", "old fit");
+  write_file(root / "fit.json", "old json");
   fs::create_directories(root / "fit.svg");  // in the way: this commit fails
   {
     OutputSession s;
@@ -172,7 +163,7 @@ TEST(OutputSession, RetiredFileGoesWithTheCommitAndComesBackOnFailure) {
 // The same through the command: a fit that stops short of convergence removes the earlier fitted.yaml (a chain
 // must not run on it beside a fit.json that says no_convergence), and says so.
 TEST(CliOutput, UnconvergedFitRetiresTheEarlierFittedYaml) {
-  const fs::path root = fresh_dir("fit");
+  const fs::path root = fresh_dir("output_fit");
   const std::string d = root.string();
   ASSERT_EQ(run_seahop("sysid simulate --drops 2 --added-masses 0,1.5 --duration 1.5 --seed 3 --out " + d + "/drops").code, 0);
   ASSERT_EQ(run_seahop("sysid fit " + d + "/drops/manifest.yaml --out " + d + "/fit").code, 0);

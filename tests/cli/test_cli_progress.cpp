@@ -13,7 +13,6 @@
 
 namespace {
 
-std::string out_dir(const std::string& name) { return ::testing::TempDir() + "progress_" + name + "_" + std::to_string(::getpid()); }
 
 struct Case {
   std::string name, args, json_file, final_stage;  // final_stage: "STAGE N/N" the last redraw shows
@@ -21,7 +20,7 @@ struct Case {
 
 void expect_progress(const Case& c) {
   SCOPED_TRACE(c.name);
-  const std::string dir = out_dir(c.name);
+  const std::string dir = out_dir("progress_" + c.name);
   const CliResult on = run_seahop(c.args + " --out " + dir + " --json --progress on");
   ASSERT_EQ(on.code, 0) << on.err;
   EXPECT_NE(on.err.find(c.final_stage), std::string::npos) << on.err;
@@ -43,7 +42,7 @@ void expect_progress(const Case& c) {
 TEST(CliProgress, SampledReach) {
   expect_progress({"reach", "reach --grid 9x9 --motion all --threads 2", "region.json", "hulls 6/6"});
   // The sampling stage counts every class's nodes, from the calling thread only: it ends at 3 x 81.
-  const CliResult r = run_seahop("reach --grid 9x9 --motion all --threads 2 --out " + out_dir("reach2") + " --progress on");
+  const CliResult r = run_seahop("reach --grid 9x9 --motion all --threads 2 --out " + out_dir("progress_reach2") + " --progress on");
   EXPECT_NE(r.err.find("sampling 243/243"), std::string::npos) << r.err;
 }
 
@@ -67,7 +66,7 @@ TEST(CliProgress, Symmetry) {
 }
 
 TEST(CliProgress, SysidFit) {
-  const std::string d = out_dir("sysid");
+  const std::string d = out_dir("progress_sysid");
   ASSERT_EQ(run_seahop("sysid simulate --drops 2 --added-masses 0,1.5 --duration 1.5 --seed 4 --out " + d + "/drops").code, 0);
   const CliResult on = run_seahop("sysid fit " + d + "/drops/manifest.yaml --out " + d + "/fit --json --progress on");
   ASSERT_EQ(on.code, 0) << on.err;
@@ -82,7 +81,7 @@ TEST(CliProgress, SysidFit) {
 }
 
 TEST(CliProgress, Sweep) {
-  const std::string d = out_dir("sweep");
+  const std::string d = out_dir("progress_sweep");
   const std::string spec = d + ".yaml";
   std::ofstream(spec) << "preset: initial\nvary:\n  k: [1800, 2200]\nmetrics: [neutral_alpha_td]\n";
   const CliResult on = run_seahop("sweep " + spec + " --out " + d + " --threads 1 --progress on");

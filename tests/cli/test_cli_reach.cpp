@@ -8,12 +8,6 @@
 
 #include "cli_run.h"
 
-namespace {
-std::string out_dir(const std::string& name) {
-  return ::testing::TempDir() + name + "_" + std::to_string(::getpid());
-}
-}  // namespace
-
 TEST(CliReach, RegionJsonLayoutAndPicture) {
   const std::string dir = out_dir("reach");
   const CliResult r = run_seahop("reach --preset new --method sample --motion all --grid 9x9 --out " + dir + " --json");

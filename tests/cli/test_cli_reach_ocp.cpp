@@ -9,12 +9,6 @@
 
 #include "cli_run.h"
 
-namespace {
-std::string out_dir(const std::string& name) {
-  return ::testing::TempDir() + name + "_" + std::to_string(::getpid());
-}
-}  // namespace
-
 TEST(CliReachOcp, BoundaryJsonLayout) {
   const std::string dir = out_dir("reach_ocp");
   const CliResult r = run_seahop(

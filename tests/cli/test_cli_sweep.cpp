@@ -21,18 +21,6 @@ struct Env {
   }
 } const g_env;
 
-std::string fresh_dir(const std::string& name) {
-  const std::string d = ::testing::TempDir() + "seahop_sweep_" + std::to_string(::getpid()) + "_" + name;
-  std::system(("rm -rf '" + d + "'").c_str());
-  std::system(("mkdir -p '" + d + "'").c_str());
-  return d;
-}
-
-std::string write(const std::string& path, const std::string& text) {
-  std::ofstream(path) << text;
-  return path;
-}
-
 // Runs a shell command line; output goes to `log` (read back into *out when given).
 int sh(const std::string& cmd, std::string* out = nullptr) {
   static int n = 0;
@@ -116,8 +104,8 @@ std::string strip_last_column(const std::string& csv) {
 }
 
 TEST(CliSweep, SampledCsvIsByteIdenticalOnThreadsAndMpi) {
-  const std::string d = fresh_dir("engines");
-  const std::string spec = write(d + "/spec.yaml", kSampledSpec);
+  const std::string d = fresh_dir("sweep_engines");
+  const std::string spec = write_file(d + "/spec.yaml", kSampledSpec);
   const std::string t1 = run_sweep(spec, d + "/t1", "", "--no-time --threads 1");
   const auto rows = parse_csv(t1);
   ASSERT_EQ(rows.size(), 10u);
@@ -143,10 +131,10 @@ TEST(CliSweep, SampledCsvIsByteIdenticalOnThreadsAndMpi) {
 // resumes (computing nothing: the designs are all done).
 TEST(CliSweep, SlurmScriptRunsTheSweepAndResumesOnResubmission) {
   if (!have_mpirun()) GTEST_SKIP() << "mpirun not installed";
-  const std::string d = fresh_dir("slurm");
-  const std::string spec = write(d + "/spec.yaml", kSampledSpec);
+  const std::string d = fresh_dir("sweep_slurm");
+  const std::string spec = write_file(d + "/spec.yaml", kSampledSpec);
   sh("mkdir -p " + d + "/bin");
-  write(d + "/bin/srun", "#!/bin/bash\n"
+  write_file(d + "/bin/srun", "#!/bin/bash\n"
                          "if [ \"$1\" = --mpi=list ]; then echo 'MPI plugin types are...'; echo pmix; exit 0; fi\n"
                          "[ \"$1\" = --mpi=pmix ] || exit 9\n"
                          "shift\n"
@@ -164,8 +152,8 @@ TEST(CliSweep, SlurmScriptRunsTheSweepAndResumesOnResubmission) {
 }
 
 TEST(CliSweep, OcpCsvIsByteIdenticalOnThreadsAndMpiAndSurvivesADyingWorkerProcess) {
-  const std::string d = fresh_dir("ocp");
-  const std::string spec = write(d + "/spec.yaml", kOcpSpec);
+  const std::string d = fresh_dir("sweep_ocp");
+  const std::string spec = write_file(d + "/spec.yaml", kOcpSpec);
   const std::string t1 = run_sweep(spec, d + "/t1", "", "--no-time --threads 1");
   const auto rows = parse_csv(t1);
   ASSERT_EQ(rows.size(), 3u);
@@ -188,8 +176,8 @@ TEST(CliSweep, OcpCsvIsByteIdenticalOnThreadsAndMpiAndSurvivesADyingWorkerProces
 
 TEST(CliSweep, MpiWorkerRankThatDiesMidDesignIsSurvived) {
   if (!have_mpirun()) GTEST_SKIP() << "mpirun not installed";
-  const std::string d = fresh_dir("rankdies");
-  const std::string spec = write(d + "/spec.yaml", kSampledSpec);
+  const std::string d = fresh_dir("sweep_rankdies");
+  const std::string spec = write_file(d + "/spec.yaml", kSampledSpec);
   const std::string ref = run_sweep(spec, d + "/ref", "", "--no-time --threads 1");
   // Open MPI keeps the job alive after a rank dies only with --enable-recovery; rank 0 notices the missing
   // heartbeats and hands the design to another worker.
@@ -201,8 +189,8 @@ TEST(CliSweep, MpiWorkerRankThatDiesMidDesignIsSurvived) {
 }
 
 TEST(CliSweep, KilledRunResumesToTheSameCsv) {
-  const std::string d = fresh_dir("resume");
-  const std::string spec = write(d + "/spec.yaml", kSampledSpec);
+  const std::string d = fresh_dir("sweep_resume");
+  const std::string spec = write_file(d + "/spec.yaml", kSampledSpec);
   const std::string ref = run_sweep(spec, d + "/ref", "", "--no-time --threads 1");
   const std::string out = d + "/run";
   // SIGTERM after 3 designs (the signal path a real kill takes): the journal keeps them, no CSV is written.
@@ -227,8 +215,8 @@ TEST(CliSweep, KilledRunResumesToTheSameCsv) {
 
 TEST(CliSweep, KilledMpiRunResumesToTheSameCsv) {
   if (!have_mpirun()) GTEST_SKIP() << "mpirun not installed";
-  const std::string d = fresh_dir("mpiresume");
-  const std::string spec = write(d + "/spec.yaml", kSampledSpec);
+  const std::string d = fresh_dir("sweep_mpiresume");
+  const std::string spec = write_file(d + "/spec.yaml", kSampledSpec);
   const std::string ref = run_sweep(spec, d + "/ref", "", "--no-time --threads 1");
   const std::string out = d + "/run";
   // Rank 0 takes SIGTERM after 3 designs; mpirun then ends the job (non-zero exit), the journal stays.
@@ -242,10 +230,10 @@ TEST(CliSweep, KilledMpiRunResumesToTheSameCsv) {
 }
 
 TEST(CliSweep, SigintFromOutsideLosesOnlyDesignsInFlight) {
-  const std::string d = fresh_dir("sigint");
+  const std::string d = fresh_dir("sweep_sigint");
   // Enough work that the run is still going when the signal comes (the signal follows the third design; the
   // whole run takes about 0.75 s on one thread here, the signal comes after about 30 ms).
-  const std::string spec = write(d + "/spec.yaml", R"(preset: initial
+  const std::string spec = write_file(d + "/spec.yaml", R"(preset: initial
 vary:
   k: {from: 1500, to: 2500, steps: 200}
 metrics: [neutral_alpha_td, family_area]
@@ -266,8 +254,8 @@ options:
 
 // Each metric is the figure its command prints for the same design, to the last bit.
 TEST(CliSweep, EachMetricEqualsItsCommand) {
-  const std::string d = fresh_dir("metrics");
-  const std::string a = write(d + "/a.yaml", R"(preset: initial
+  const std::string d = fresh_dir("sweep_metrics");
+  const std::string a = write_file(d + "/a.yaml", R"(preset: initial
 apex: [1.0, 0.7]
 vary:
   k: [1800, 2000]
@@ -302,7 +290,7 @@ options:
   EXPECT_EQ(csv_value(csv, "k", "2000", "ocp_area.max_error_estimate"),
             ocp["accuracy"]["max_error_estimate"].get<double>());
 
-  const std::string b = write(d + "/b.yaml", R"(preset: new
+  const std::string b = write_file(d + "/b.yaml", R"(preset: new
 vary:
   k: [2000]
 metrics: [deadbeat_dh, symmetry_feasible_fraction]
@@ -322,9 +310,9 @@ options:
 }
 
 TEST(CliSweep, FailedMetricIsAStatusWithEmptyCellsNeverADroppedRowOrNan) {
-  const std::string d = fresh_dir("fail");
+  const std::string d = fresh_dir("sweep_fail");
   // Apex 0.3 m is below the touchdown height: no neutral angle, no step.
-  const std::string spec = write(d + "/spec.yaml", R"(vary:
+  const std::string spec = write_file(d + "/spec.yaml", R"(vary:
   apex_y: [0.7, 0.3]
 metrics: [neutral_alpha_td, passive_bottoms_out]
 )");
@@ -339,7 +327,7 @@ metrics: [neutral_alpha_td, passive_bottoms_out]
 }
 
 TEST(CliSweep, EveryBadSpecClassIsRejectedBeforeAnyWorkWithFileLineKey) {
-  const std::string d = fresh_dir("bad");
+  const std::string d = fresh_dir("sweep_bad");
   struct Case {
     const char* what;
     const char* yaml;
@@ -373,7 +361,7 @@ TEST(CliSweep, EveryBadSpecClassIsRejectedBeforeAnyWorkWithFileLineKey) {
   };
   int i = 0;
   for (const Case& c : cases) {
-    const std::string spec = write(d + "/bad" + std::to_string(++i) + ".yaml", c.yaml);
+    const std::string spec = write_file(d + "/bad" + std::to_string(++i) + ".yaml", c.yaml);
     const std::string out = d + "/out" + std::to_string(i);
     const CliResult r = run_seahop("sweep " + spec + " --out " + out);
     EXPECT_EQ(r.code, 2) << c.what;
@@ -387,8 +375,8 @@ TEST(CliSweep, EveryBadSpecClassIsRejectedBeforeAnyWorkWithFileLineKey) {
 }
 
 TEST(CliSweep, DryRunChecksAFullSpecAndNamesItsColumnsWithoutWork) {
-  const std::string d = fresh_dir("dry");
-  const std::string spec = write(d + "/spec.yaml", R"(preset: initial            # and/or config: FILE.yaml, set: {key: value}
+  const std::string d = fresh_dir("sweep_dry");
+  const std::string spec = write_file(d + "/spec.yaml", R"(preset: initial            # and/or config: FILE.yaml, set: {key: value}
 apex: [1.0, 0.7]
 alpha_td: neutral
 vary:
@@ -410,7 +398,7 @@ options:
     EXPECT_NE(r.out.find(c), std::string::npos) << c << "\n" << r.out;
   // The default trace (auto) has the sweep's area column where it runs both tracers: unit limits only.
   for (const char* limits : {"accel", "unit"}) {
-    const std::string auto_spec = write(d + "/auto_" + limits + ".yaml",
+    const std::string auto_spec = write_file(d + "/auto_" + limits + ".yaml",
                                         std::string("preset: initial\nvary: {k: [2000]}\nmetrics: [ocp_area]\n"
                                                     "options:\n  ocp_area: {limits: ") + limits + "}\n");
     const CliResult a = run_seahop("sweep " + auto_spec + " --dry-run");
@@ -420,19 +408,19 @@ options:
 }
 
 TEST(CliSweep, PicturesHeatMapForTwoKeysLinePlotForOneAndPairsForMore) {
-  const std::string d = fresh_dir("pictures");
-  const std::string one = write(d + "/one.yaml", "vary:\n  k: [1500, 2000, 2500]\nmetrics: [neutral_alpha_td]\n");
+  const std::string d = fresh_dir("sweep_pictures");
+  const std::string one = write_file(d + "/one.yaml", "vary:\n  k: [1500, 2000, 2500]\nmetrics: [neutral_alpha_td]\n");
   run_sweep(one, d + "/one");
   const std::string line = slurp(d + "/one/sweep_neutral_alpha_td.svg");
   EXPECT_NE(line.find("<polyline"), std::string::npos);
-  const std::string two = write(d + "/two.yaml", "vary:\n  k: [1500, 2000, 2500]\n  v_max: {from: 0.25, to: 2, steps: 4, scale: log}\n"
+  const std::string two = write_file(d + "/two.yaml", "vary:\n  k: [1500, 2000, 2500]\n  v_max: {from: 0.25, to: 2, steps: 4, scale: log}\n"
                                                  "metrics: [neutral_alpha_td]\n");
   run_sweep(two, d + "/two");
   const std::string heat = slurp(d + "/two/sweep_neutral_alpha_td.svg");
   size_t cells = 0;
   for (size_t p = heat.find("<polygon"); p != std::string::npos; p = heat.find("<polygon", p + 1)) ++cells;
   EXPECT_GE(cells, 12u);  // one per design (plus the colour key)
-  const std::string three = write(d + "/three.yaml", "vary:\n  k: [1500, 2500]\n  v_max: [0.5, 1]\n  M: [7, 8]\n"
+  const std::string three = write_file(d + "/three.yaml", "vary:\n  k: [1500, 2500]\n  v_max: [0.5, 1]\n  M: [7, 8]\n"
                                                      "metrics: [neutral_alpha_td]\n");
   run_sweep(three, d + "/three");
   for (const char* pair : {"k_v_max", "k_M", "v_max_M"}) {

@@ -9,11 +9,6 @@
 
 #include "cli_run.h"
 
-namespace {
-std::string out_dir(const std::string& name) { return ::testing::TempDir() + name + "_" + std::to_string(::getpid()); }
-const std::string kData = SEAHOP_TEST_DATA;
-}  // namespace
-
 TEST(CliTools, DesignSpringEquation8) {
   const CliResult r = run_seahop("design spring --sprung-mass 6 --hop 0.25 --deflection 0.25");
   ASSERT_EQ(r.code, 0) << r.err;

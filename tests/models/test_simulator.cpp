@@ -8,8 +8,10 @@
 
 #include "seahop/models/ode.h"
 #include "seahop/models/simulator.h"
+#include "../support/angles.h"
 
 using namespace seahop;
+using seahop_test::deg;
 
 namespace {
 
@@ -18,8 +20,6 @@ Params lossless() {
   p.m_f = 0;
   return p;
 }
-
-double deg(double d) { return d * M_PI / 180; }
 
 }  // namespace
 

@@ -9,12 +9,12 @@
 #include "seahop/models/dop853.h"
 #include "seahop/models/roots.h"
 #include "seahop/models/simulator.h"
+#include "../support/angles.h"
 
 using namespace seahop;
+using seahop_test::deg;
 
 namespace {
-
-double deg(double d) { return d * M_PI / 180; }
 
 // Random stance states around the presets' range: L in [0.3, 0.55] m, alpha in [40, 140] deg.
 std::vector<Vec4<double>> random_states(int n) {

@@ -5,11 +5,12 @@
 #include <gtest/gtest.h>
 
 #include "seahop/reach/region.h"
+#include "../support/angles.h"
 
 namespace seahop {
 namespace {
 
-const double kPi = std::acos(-1.0);
+using seahop_test::kPi;
 
 Region box(double x0, double y0, double x1, double y1) {
   return Region::from_polygon({{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}});

@@ -6,11 +6,12 @@
 #include <gtest/gtest.h>
 
 #include "seahop/reach/region.h"
+#include "../support/angles.h"
 
 namespace seahop {
 namespace {
 
-const double kPi = std::acos(-1.0);
+using seahop_test::kPi;
 const double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 std::vector<Point2> circle_points(int n, double r, double phase = 0.0) {
