@@ -41,6 +41,25 @@ pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 
 add_compile_options(-Wall -Wextra)
 
+# Build time (docs/architecture.md has the measurements). Unity builds: each target's sources are compiled as
+# a few combined translation units, so the heavy headers every file needs (CLI11, nlohmann-json, Eigen,
+# GoogleTest) are parsed and their inline code generated once per unit rather than once per file.
+# -DSEAHOP_UNITY_BUILD=OFF for quick rebuilds of one file while editing.
+option(SEAHOP_UNITY_BUILD "Compile each target as a few combined translation units (faster clean builds)" ON)
+if(SEAHOP_UNITY_BUILD)
+  set(CMAKE_UNITY_BUILD ON)
+  set(CMAKE_UNITY_BUILD_BATCH_SIZE 16)
+endif()
+# Code that only drives the libraries (the command line, the Python bindings, tests, examples) is compiled
+# at -O1 in optimised builds: it spends no measurable time of its own, and its heavy header-only
+# dependencies (CLI11, GoogleTest, pybind11) cost a third less to compile. The libraries keep the build
+# type's flags (-O3 for Release).
+function(seahop_driver_code target)
+  if(CMAKE_BUILD_TYPE STREQUAL "Release")
+    target_compile_options(${target} PRIVATE -O1)
+  endif()
+endfunction()
+
 # Modules; dependencies only point down: cli -> reach -> ocp -> models, sysid -> models.
 add_subdirectory(models)
 foreach(module ocp reach sysid)

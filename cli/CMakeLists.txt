@@ -5,6 +5,7 @@
 file(GLOB SEAHOP_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
 list(REMOVE_ITEM SEAHOP_CLI_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/cmd_sweep_mpi.cpp)  # below
 add_library(seahop_cli OBJECT app.cpp common.cpp output_session.cpp ${SEAHOP_CLI_SOURCES})
+seahop_driver_code(seahop_cli)
 set_target_properties(seahop_cli PROPERTIES POSITION_INDEPENDENT_CODE ON)  # also in the Python module
 target_include_directories(seahop_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(seahop_cli PUBLIC seahop::models CLI11::CLI11)
@@ -20,6 +21,7 @@ endforeach()
 add_library(seahop_cli_sweep_mpi OBJECT cmd_sweep_mpi.cpp)
 add_library(seahop_cli_sweep_no_mpi OBJECT cmd_sweep_mpi.cpp)
 foreach(t seahop_cli_sweep_mpi seahop_cli_sweep_no_mpi)
+  seahop_driver_code(${t})
   set_target_properties(${t} PROPERTIES POSITION_INDEPENDENT_CODE ON)
   target_link_libraries(${t} PUBLIC seahop_cli)
 endforeach()
@@ -29,6 +31,7 @@ if(MPI_CXX_FOUND)
 endif()
 
 add_executable(seahop main.cpp)
+seahop_driver_code(seahop)
 target_link_libraries(seahop PRIVATE seahop_cli seahop_cli_sweep_mpi)
 if(SEAHOP_SANITIZE)
   target_sources(seahop PRIVATE sanitizer_keep_modules.cpp)  # why: in the file

@@ -1,5 +1,6 @@
 file(GLOB SEAHOP_TEST_MODELS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 add_executable(seahop_tests_models ${SEAHOP_TEST_MODELS})
+seahop_driver_code(seahop_tests_models)
 target_link_libraries(seahop_tests_models PRIVATE seahop::models GTest::gtest_main)
 target_compile_definitions(seahop_tests_models PRIVATE SEAHOP_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/../data")
 gtest_discover_tests(seahop_tests_models DISCOVERY_TIMEOUT 60)

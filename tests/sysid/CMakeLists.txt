@@ -1,5 +1,6 @@
 file(GLOB SEAHOP_TEST_SYSID CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 add_executable(seahop_tests_sysid ${SEAHOP_TEST_SYSID})
+seahop_driver_code(seahop_tests_sysid)
 target_link_libraries(seahop_tests_sysid PRIVATE seahop::sysid GTest::gtest_main)
 target_compile_definitions(seahop_tests_sysid PRIVATE SEAHOP_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/../data")
 gtest_discover_tests(seahop_tests_sysid DISCOVERY_TIMEOUT 60)
