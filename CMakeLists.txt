@@ -60,19 +60,17 @@ function(seahop_driver_code target)
   endif()
 endfunction()
 
-# Modules; dependencies only point down: cli -> reach -> ocp -> models, sysid -> models.
-add_subdirectory(models)
-foreach(module ocp reach sysid)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
-    add_subdirectory(${module})
-  endif()
+# Modules, each one capability with its own library target; dependencies only point down, in this order
+# (docs/architecture.md): base -> plot, models, region, parallel -> ocp -> reach, deadbeat, symmetry, sysid ->
+# sweep -> cli, python.
+foreach(module base plot models region parallel ocp reach deadbeat symmetry sysid sweep)
+  add_subdirectory(${module})
 endforeach()
-# Design sweeps (reach/src/sweep*.cpp) read YAML specs and record the version in sweep.json. The MPI engine
-# of `seahop sweep` lives in the command only (cli/CMakeLists.txt), so no library, test or example links MPI.
-if(TARGET seahop_reach)
-  target_link_libraries(seahop_reach PRIVATE yaml-cpp)
-  target_compile_definitions(seahop_reach PRIVATE SEAHOP_VERSION="${PROJECT_VERSION}")
-endif()
+# Every module at once (examples, benchmarks): seahop::seahop, as the installed package's umbrella target.
+add_library(seahop_all INTERFACE)
+add_library(seahop::seahop ALIAS seahop_all)
+target_link_libraries(seahop_all INTERFACE seahop::base seahop::plot seahop::models seahop::region seahop::parallel
+                      seahop::ocp seahop::reach seahop::deadbeat seahop::symmetry seahop::sysid seahop::sweep)
 option(SEAHOP_WITH_MPI "Build the MPI engine of 'seahop sweep' when MPI (Open MPI) is found" ON)
 if(SEAHOP_WITH_MPI)
   set(MPI_CXX_SKIP_MPICXX ON)  # the C API only (no deprecated C++ bindings)

@@ -3,7 +3,7 @@
 // `seahop run` does every hop).
 #include <benchmark/benchmark.h>
 
-#include "seahop/reach/deadbeat.h"
+#include "seahop/deadbeat/deadbeat.h"
 
 namespace {
 

@@ -5,7 +5,7 @@
 
 #include <benchmark/benchmark.h>
 
-#include "seahop/reach/region.h"
+#include "seahop/region/region.h"
 
 namespace {
 

@@ -4,16 +4,12 @@
 # Python module link the same objects.
 file(GLOB SEAHOP_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
 list(REMOVE_ITEM SEAHOP_CLI_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/cmd_sweep_mpi.cpp)  # below
-add_library(seahop_cli OBJECT app.cpp common.cpp output_session.cpp ${SEAHOP_CLI_SOURCES})
+add_library(seahop_cli OBJECT app.cpp common.cpp output_session.cpp progress_line.cpp ${SEAHOP_CLI_SOURCES})
 seahop_driver_code(seahop_cli)
 set_target_properties(seahop_cli PROPERTIES POSITION_INDEPENDENT_CODE ON)  # also in the Python module
 target_include_directories(seahop_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(seahop_cli PUBLIC seahop::models CLI11::CLI11)
-foreach(lib ocp reach sysid)
-  if(TARGET seahop_${lib})
-    target_link_libraries(seahop_cli PUBLIC seahop_${lib})
-  endif()
-endforeach()
+target_link_libraries(seahop_cli PUBLIC seahop::models seahop::plot seahop::region seahop::reach seahop::deadbeat
+                                        seahop::symmetry seahop::sweep seahop::sysid CLI11::CLI11)
 
 # The MPI engine of `seahop sweep` (cmd_sweep_mpi.cpp): libmpi (C API) in the command only, so no library,
 # test, example or the Python module carries it, and nothing but the sweep under mpirun/srun initialises

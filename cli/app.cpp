@@ -5,8 +5,8 @@
 #include <CLI/CLI.hpp>
 
 #include "commands.h"
-#include "seahop/models/errors.h"
-#include "seahop/models/validate.h"
+#include "seahop/base/errors.h"
+#include "seahop/base/validate.h"
 
 namespace seahop::cli {
 

@@ -5,9 +5,9 @@
 #include "commands.h"
 #include "common.h"
 #include "option_checks.h"
-#include "seahop/models/errors.h"
-#include "seahop/models/io.h"
-#include "seahop/models/provenance.h"
+#include "seahop/base/errors.h"
+#include "seahop/base/io.h"
+#include "seahop/base/provenance.h"
 #include "seahop/models/simulator.h"
 
 namespace seahop::cli {

@@ -7,12 +7,12 @@
 #include "commands.h"
 #include "common.h"
 #include "option_checks.h"
-#include "seahop/models/errors.h"
-#include "seahop/models/io.h"
-#include "seahop/models/provenance.h"
-#include "seahop/models/svg.h"
-#include "seahop/reach/deadbeat.h"
-#include "seahop/reach/deadbeat_ocp.h"
+#include "seahop/base/errors.h"
+#include "seahop/base/io.h"
+#include "seahop/base/provenance.h"
+#include "seahop/plot/svg.h"
+#include "seahop/deadbeat/deadbeat.h"
+#include "seahop/deadbeat/deadbeat_ocp.h"
 
 namespace seahop::cli {
 namespace {

@@ -10,14 +10,14 @@
 #include "commands.h"
 #include "common.h"
 #include "option_checks.h"
-#include "seahop/models/config.h"
-#include "seahop/models/errors.h"
-#include "seahop/models/hopper_b_bode.h"
-#include "seahop/models/hopper_b_limits.h"
-#include "seahop/models/hopper_b_step.h"
-#include "seahop/models/io.h"
-#include "seahop/models/provenance.h"
-#include "seahop/models/svg.h"
+#include "seahop/base/input_file.h"
+#include "seahop/base/errors.h"
+#include "seahop/models/hopper_b/bode.h"
+#include "seahop/models/hopper_b/limits.h"
+#include "seahop/models/hopper_b/step.h"
+#include "seahop/base/io.h"
+#include "seahop/base/provenance.h"
+#include "seahop/plot/svg.h"
 
 namespace seahop::cli {
 namespace {

@@ -10,12 +10,12 @@
 #include "common.h"
 #include "reach_ocp.h"
 #include "option_checks.h"
-#include "seahop/models/config.h"
-#include "seahop/models/errors.h"
-#include "seahop/models/io.h"
+#include "seahop/base/input_file.h"
+#include "seahop/base/errors.h"
+#include "seahop/base/io.h"
 #include "seahop/reach/families.h"
 #include "seahop/reach/plots.h"
-#include "seahop/reach/region_io.h"
+#include "seahop/region/region_io.h"
 
 namespace seahop::cli {
 namespace {

@@ -13,8 +13,8 @@
 
 #include "common.h"
 #include "option_checks.h"
-#include "seahop/models/errors.h"
-#include "seahop/models/io.h"
+#include "seahop/base/errors.h"
+#include "seahop/base/io.h"
 #include "seahop/reach/boundary.h"
 #include "seahop/reach/boundary_compare.h"
 #include "seahop/reach/families.h"

@@ -5,10 +5,10 @@
 
 #include "commands.h"
 #include "common.h"
-#include "seahop/models/errors.h"
-#include "seahop/models/io.h"
-#include "seahop/models/provenance.h"
-#include "seahop/reach/region_io.h"
+#include "seahop/base/errors.h"
+#include "seahop/base/io.h"
+#include "seahop/base/provenance.h"
+#include "seahop/region/region_io.h"
 
 namespace seahop::cli {
 namespace {

@@ -5,9 +5,9 @@
 #include "commands.h"
 #include "common.h"
 #include "option_checks.h"
-#include "seahop/models/errors.h"
-#include "seahop/models/io.h"
-#include "seahop/reach/terrain.h"
+#include "seahop/base/errors.h"
+#include "seahop/base/io.h"
+#include "seahop/deadbeat/terrain.h"
 
 namespace seahop::cli {
 namespace {

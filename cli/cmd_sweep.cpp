@@ -7,9 +7,9 @@
 
 #include "commands.h"
 #include "common.h"
-#include "seahop/models/errors.h"
-#include "seahop/models/io.h"
-#include "seahop/reach/sweep.h"
+#include "seahop/base/errors.h"
+#include "seahop/base/io.h"
+#include "seahop/sweep/sweep.h"
 #include "sweep_mpi.h"
 
 namespace seahop::cli {

@@ -29,7 +29,7 @@
 #endif
 
 #include "output_session.h"
-#include "seahop/models/errors.h"
+#include "seahop/base/errors.h"
 
 namespace seahop::cli {
 

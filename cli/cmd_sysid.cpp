@@ -8,11 +8,11 @@
 
 #include "commands.h"
 #include "common.h"
-#include "seahop/models/errors.h"
-#include "seahop/models/io.h"
-#include "seahop/models/provenance.h"
-#include "seahop/models/svg.h"
-#include "seahop/models/validate.h"
+#include "seahop/base/errors.h"
+#include "seahop/base/io.h"
+#include "seahop/base/provenance.h"
+#include "seahop/plot/svg.h"
+#include "seahop/base/validate.h"
 #include "seahop/sysid/fit.h"
 #include "seahop/sysid/simulate.h"
 

@@ -5,11 +5,11 @@
 #include <sstream>
 
 #include "seahop/models/config.h"
-#include "seahop/models/errors.h"
-#include "seahop/models/io.h"
-#include "seahop/models/provenance.h"
+#include "seahop/base/errors.h"
+#include "seahop/base/io.h"
+#include "seahop/base/provenance.h"
 #include "seahop/models/simulator.h"
-#include "seahop/models/validate.h"
+#include "seahop/base/validate.h"
 
 namespace seahop::cli {
 
@@ -72,7 +72,7 @@ double resolve_touchdown_angle(const Params& p, double xdot, double y, const std
 void write_json_result(const nlohmann::json& result, const std::string& dir, const std::string& name,
                        bool also_stdout) {
   nlohmann::json j = result;
-  add_provenance(j);  // seahop_version, git_commit, command_line (models/provenance.h)
+  add_provenance(j);  // seahop_version, git_commit, command_line (seahop/base/provenance.h)
   // A result that is not plainly a success says so on stderr too, not only inside the JSON (which --json
   // or a script may never show to a person).
   if (j.contains("status") && j["status"].is_string()) {

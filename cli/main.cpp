@@ -4,8 +4,8 @@
 #include <CLI/CLI.hpp>
 
 #include "app.h"
-#include "seahop/models/errors.h"
-#include "seahop/models/validate.h"
+#include "seahop/base/errors.h"
+#include "seahop/base/validate.h"
 #include "seahop/ocp/ipopt_solver.h"
 
 int main(int argc, char** argv) {

@@ -1,5 +1,5 @@
 #pragma once
-// CLI11 checks built on the one validation layer (seahop/models/validate.h): the range shows in --help and
+// CLI11 checks built on the one validation layer (seahop/base/validate.h): the range shows in --help and
 // a value outside it is a parse error (exit 2) naming the option, the value and the range.
 #include <filesystem>
 #include <string>
@@ -8,8 +8,8 @@
 #include <CLI/CLI.hpp>
 
 #include "common.h"
-#include "seahop/models/errors.h"
-#include "seahop/models/validate.h"
+#include "seahop/base/errors.h"
+#include "seahop/base/validate.h"
 
 namespace seahop::cli {
 

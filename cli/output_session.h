@@ -15,8 +15,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "seahop/models/errors.h"
-#include "seahop/models/progress.h"
+#include "seahop/base/errors.h"
+#include "progress_line.h"
 
 namespace seahop::cli {
 

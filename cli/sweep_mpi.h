@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "seahop/reach/sweep.h"
+#include "seahop/sweep/sweep.h"
 
 namespace seahop::cli {
 

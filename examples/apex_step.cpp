@@ -6,9 +6,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "seahop/models/io.h"
+#include "seahop/base/io.h"
 #include "seahop/models/simulator.h"
-#include "seahop/models/svg.h"
+#include "seahop/plot/svg.h"
 
 int main(int argc, char** argv) {
   const std::string out = argc > 1 ? argv[1] : ".";

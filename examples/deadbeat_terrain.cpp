@@ -6,9 +6,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "seahop/models/io.h"
-#include "seahop/reach/deadbeat.h"
-#include "seahop/reach/terrain.h"
+#include "seahop/base/io.h"
+#include "seahop/deadbeat/deadbeat.h"
+#include "seahop/deadbeat/terrain.h"
 
 int main(int argc, char** argv) {
   using namespace seahop;

@@ -7,9 +7,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "seahop/models/io.h"
+#include "seahop/base/io.h"
 #include "seahop/models/simulator.h"
-#include "seahop/reach/symmetry.h"
+#include "seahop/symmetry/symmetry.h"
 
 int main(int argc, char** argv) {
   using namespace seahop;

@@ -7,7 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "seahop/models/io.h"
+#include "seahop/base/io.h"
 #include "seahop/reach/families.h"
 #include "seahop/reach/plots.h"
 

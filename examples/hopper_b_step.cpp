@@ -4,9 +4,9 @@
 #include <cstdio>
 #include <string>
 
-#include "seahop/models/hopper_b_step.h"
-#include "seahop/models/io.h"
-#include "seahop/models/svg.h"
+#include "seahop/models/hopper_b/step.h"
+#include "seahop/base/io.h"
+#include "seahop/plot/svg.h"
 
 int main(int argc, char** argv) {
   using namespace seahop;

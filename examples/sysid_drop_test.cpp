@@ -7,7 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "seahop/models/io.h"
+#include "seahop/base/io.h"
 #include "seahop/sysid/fit.h"
 #include "seahop/sysid/simulate.h"
 

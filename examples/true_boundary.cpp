@@ -6,7 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "seahop/models/io.h"
+#include "seahop/base/io.h"
 #include "seahop/reach/boundary.h"
 #include "seahop/reach/boundary_compare.h"
 #include "seahop/reach/families.h"

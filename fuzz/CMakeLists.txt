@@ -22,14 +22,16 @@ add_link_options(${SAN})
 
 # The parsers and what they pull in (parameter tables, validation, strict YAML, regions).
 add_library(fuzz_parsers STATIC
-  ${ROOT}/models/src/config.cpp ${ROOT}/models/src/validate.cpp ${ROOT}/models/src/yaml_strict.cpp
-  ${ROOT}/models/src/params.cpp ${ROOT}/models/src/hopper_b_params.cpp ${ROOT}/models/src/hopper_b_limits.cpp
-  ${ROOT}/models/src/io.cpp
+  ${ROOT}/base/src/input_file.cpp ${ROOT}/base/src/validate.cpp ${ROOT}/base/src/yaml_strict.cpp ${ROOT}/base/src/io.cpp
+  ${ROOT}/models/src/config.cpp ${ROOT}/models/src/params.cpp
+  ${ROOT}/models/src/hopper_b/params.cpp ${ROOT}/models/src/hopper_b/limits.cpp
   ${ROOT}/sysid/src/drop_log.cpp
-  ${ROOT}/reach/src/terrain.cpp
-  ${ROOT}/reach/src/region_io.cpp ${ROOT}/reach/src/region.cpp ${ROOT}/reach/src/region_hull.cpp
-  ${ROOT}/reach/src/region_boolean.cpp)
-target_include_directories(fuzz_parsers PUBLIC ${ROOT}/models/include ${ROOT}/sysid/include ${ROOT}/reach/include)
+  ${ROOT}/deadbeat/src/terrain.cpp
+  ${ROOT}/region/src/region_io.cpp ${ROOT}/region/src/region.cpp ${ROOT}/region/src/hull.cpp
+  ${ROOT}/region/src/boolean.cpp)
+target_include_directories(fuzz_parsers PUBLIC ${ROOT}/base/include ${ROOT}/models/include ${ROOT}/sysid/include
+                           ${ROOT}/region/include ${ROOT}/deadbeat/include ${ROOT}/plot/include
+                           ${ROOT}/ocp/include ${ROOT}/parallel/include)
 target_link_libraries(fuzz_parsers PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json yaml-cpp CGAL::CGAL)
 
 foreach(t drop_log manifest yaml_config terrain region)

@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <string>
 
-#include "seahop/models/errors.h"
+#include "seahop/base/errors.h"
 
 template <class F>
 int fuzz_one(const uint8_t* data, size_t size, F&& parse) {

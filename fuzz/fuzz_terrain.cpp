@@ -2,7 +2,7 @@
 #include <cmath>
 
 #include "fuzz_common.h"
-#include "seahop/reach/terrain.h"
+#include "seahop/deadbeat/terrain.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   return fuzz_one(data, size, [](const std::string& text) {

@@ -1,7 +1,7 @@
 // Parameter config YAML (models/config.h), applied to the SLIP and the Hopper B parameter tables.
 #include "fuzz_common.h"
 #include "seahop/models/config.h"
-#include "seahop/models/hopper_b_params.h"
+#include "seahop/models/hopper_b/params.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   return fuzz_one(data, size, [](const std::string& text) {

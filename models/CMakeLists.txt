@@ -1,15 +1,8 @@
-# Sources are globbed so that parallel work on the module adds files without touching this list.
-file(GLOB SEAHOP_MODELS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+# seahop::models: parameters and presets, the templated ALSLIP equations, actuator motions, the
+# event-located simulator, the spring sizing of eq. 8, and Hopper B (models/*/hopper_b/). Sources are globbed
+# so that new files need no edit here.
+file(GLOB_RECURSE SEAHOP_MODELS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(seahop_models ${SEAHOP_MODELS_SOURCES})
 add_library(seahop::models ALIAS seahop_models)
-seahop_install_module(models)  # public headers, install rules, export as seahop::models (cmake/SeahopInstall.cmake)
-target_link_libraries(seahop_models PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE yaml-cpp)
-# Provenance of every JSON result (models/provenance.h): the version and the commit at configure time, on
-# one source file only so a new commit recompiles nothing else.
-find_package(Git QUIET)
-if(GIT_FOUND)
-  execute_process(COMMAND ${GIT_EXECUTABLE} rev-parse --short=12 HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-                  OUTPUT_VARIABLE SEAHOP_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-endif()
-set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/provenance.cpp PROPERTIES COMPILE_DEFINITIONS
-                            "SEAHOP_VERSION=\"${PROJECT_VERSION}\";SEAHOP_GIT_COMMIT=\"${SEAHOP_GIT_COMMIT}\"")
+seahop_install_module(models)
+target_link_libraries(seahop_models PUBLIC seahop::base Eigen3::Eigen nlohmann_json::nlohmann_json)

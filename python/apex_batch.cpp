@@ -16,7 +16,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common.h"
-#include "seahop/models/errors.h"
+#include "seahop/base/errors.h"
 #include "seahop/models/simulator.h"
 
 namespace py = pybind11;

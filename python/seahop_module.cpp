@@ -9,7 +9,7 @@
 #include <CLI/CLI.hpp>
 
 #include "app.h"
-#include "seahop/models/errors.h"
+#include "seahop/base/errors.h"
 
 namespace py = pybind11;
 

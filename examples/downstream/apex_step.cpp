@@ -6,7 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "seahop/models/io.h"
+#include "seahop/base/io.h"
 #include "seahop/models/simulator.h"
 
 int main() {

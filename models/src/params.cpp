@@ -3,9 +3,9 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
-#include "seahop/models/errors.h"
-#include "seahop/models/hopper_b_params.h"
-#include "seahop/models/validate.h"
+#include "seahop/base/errors.h"
+#include "seahop/models/hopper_b/params.h"
+#include "seahop/base/validate.h"
 
 namespace seahop {
 namespace {

@@ -1,7 +1,7 @@
 // The JSON contract of one apex-to-apex step (`seahop apex --json`, docs/json.md); scripts depend on these keys.
 #include <nlohmann/json.hpp>
 
-#include "seahop/models/io.h"
+#include "seahop/base/io.h"
 #include "seahop/models/simulator.h"
 
 namespace seahop {

@@ -1,6 +1,6 @@
 #include "seahop/ocp/collocation.h"
 
-#include "seahop/models/errors.h"
+#include "seahop/base/errors.h"
 
 namespace seahop::ocp {
 

@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "seahop/models/errors.h"
+#include "seahop/base/errors.h"
 
 namespace seahop::ocp {
 

@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "seahop/models/dynamics.h"
-#include "seahop/models/errors.h"
+#include "seahop/base/errors.h"
 
 namespace seahop::ocp {
 

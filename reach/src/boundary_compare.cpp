@@ -5,7 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "seahop/models/io.h"
+#include "seahop/base/io.h"
 
 namespace seahop {
 

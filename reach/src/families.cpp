@@ -10,9 +10,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "seahop/models/errors.h"
-#include "seahop/models/io.h"
-#include "seahop/reach/region_io.h"
+#include "seahop/base/errors.h"
+#include "seahop/base/io.h"
+#include "seahop/region/region_io.h"
 
 namespace seahop {
 

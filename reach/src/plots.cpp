@@ -6,7 +6,7 @@
 namespace seahop {
 
 std::string family_color(MotionClass c) {
-  // The plotting layer's palette (models/svg.h): distinguishable in colour-vision deficiency and grey print.
+  // The plotting layer's palette (seahop/plot/svg.h): distinguishable in colour-vision deficiency and grey print.
   switch (c) {
     case MotionClass::unit: return series_style(0).color;
     case MotionClass::ramp: return series_style(2).color;

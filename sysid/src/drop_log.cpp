@@ -6,10 +6,10 @@
 #include <set>
 #include <sstream>
 
-#include "seahop/models/config.h"
-#include "seahop/models/errors.h"
-#include "seahop/models/validate.h"
-#include "seahop/models/yaml_strict.h"
+#include "seahop/base/input_file.h"
+#include "seahop/base/errors.h"
+#include "seahop/base/validate.h"
+#include "seahop/base/yaml_strict.h"
 
 namespace seahop::sysid {
 namespace {

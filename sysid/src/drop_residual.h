@@ -2,7 +2,7 @@
 // The Ceres cost functor of one drop log (private to sysid/src: keeps Ceres out of public headers).
 #include <cmath>
 
-#include "seahop/models/hopper_b_drop.h"
+#include "seahop/models/hopper_b/drop.h"
 #include "seahop/sysid/drop_log.h"
 
 namespace seahop::sysid {

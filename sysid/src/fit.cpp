@@ -11,9 +11,9 @@
 
 #include "drop_residual.h"
 #include "fit_initial.h"
-#include "seahop/models/errors.h"
-#include "seahop/models/hopper_b_drop.h"
-#include "seahop/models/validate.h"
+#include "seahop/base/errors.h"
+#include "seahop/models/hopper_b/drop.h"
+#include "seahop/base/validate.h"
 
 namespace seahop::sysid {
 namespace {

@@ -4,8 +4,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "seahop/models/io.h"
-#include "seahop/models/svg.h"
+#include "seahop/base/io.h"
+#include "seahop/plot/svg.h"
 #include "seahop/sysid/fit.h"
 
 namespace seahop::sysid {

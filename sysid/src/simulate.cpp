@@ -4,12 +4,12 @@
 #include <cstdio>
 #include <fstream>
 
-#include "seahop/models/config.h"
-#include "seahop/models/errors.h"
-#include "seahop/models/hopper_b_drop.h"
-#include "seahop/models/validate.h"
-#include "seahop/models/yaml_strict.h"
-#include "seahop/sysid/random.h"
+#include "seahop/base/input_file.h"
+#include "seahop/base/errors.h"
+#include "seahop/models/hopper_b/drop.h"
+#include "seahop/base/validate.h"
+#include "seahop/base/yaml_strict.h"
+#include "seahop/base/random.h"
 
 namespace seahop::sysid {
 

@@ -9,7 +9,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
-#include "../models/svg_check.h"
+#include "../plot/svg_check.h"
 #include "cli_run.h"
 
 namespace {

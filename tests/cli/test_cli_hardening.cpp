@@ -14,7 +14,7 @@
 
 #include "app.h"
 #include "cli_run.h"
-#include "seahop/models/errors.h"
+#include "seahop/base/errors.h"
 
 namespace {
 namespace fs = std::filesystem;

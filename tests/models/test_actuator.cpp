@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "seahop/models/actuator.h"
-#include "seahop/models/errors.h"
+#include "seahop/base/errors.h"
 
 using namespace seahop;
 

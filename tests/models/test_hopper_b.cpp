@@ -6,10 +6,10 @@
 
 #include <gtest/gtest.h>
 
-#include "seahop/models/hopper_b_bode.h"
-#include "seahop/models/hopper_b_dynamics.h"
-#include "seahop/models/hopper_b_limits.h"
-#include "seahop/models/hopper_b_step.h"
+#include "seahop/models/hopper_b/bode.h"
+#include "seahop/models/hopper_b/dynamics.h"
+#include "seahop/models/hopper_b/limits.h"
+#include "seahop/models/hopper_b/step.h"
 #include "seahop/models/rk4.h"
 
 namespace {

@@ -5,7 +5,7 @@
 #include <Eigen/Core>
 #include <gtest/gtest.h>
 
-#include "seahop/models/hopper_b_drop.h"
+#include "seahop/models/hopper_b/drop.h"
 #include "seahop/models/rk4.h"
 
 namespace {

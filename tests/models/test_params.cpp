@@ -5,7 +5,7 @@
 #include <fstream>
 
 #include "seahop/models/config.h"
-#include "seahop/models/errors.h"
+#include "seahop/base/errors.h"
 #include "../support/input_error_message.h"
 
 using namespace seahop;

@@ -11,11 +11,11 @@
 #include <functional>
 
 #include "seahop/models/config.h"
-#include "seahop/models/errors.h"
-#include "seahop/models/hopper_b_drop.h"
-#include "seahop/models/hopper_b_params.h"
-#include "seahop/models/hopper_b_step.h"
-#include "seahop/models/validate.h"
+#include "seahop/base/errors.h"
+#include "seahop/models/hopper_b/drop.h"
+#include "seahop/models/hopper_b/params.h"
+#include "seahop/models/hopper_b/step.h"
+#include "seahop/base/validate.h"
 #include "../support/input_error_message.h"
 
 using namespace seahop;

@@ -7,7 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "seahop/reach/families.h"
-#include "seahop/reach/region_io.h"
+#include "seahop/region/region_io.h"
 
 using namespace seahop;
 

@@ -4,7 +4,7 @@
 #include <functional>
 #include <string>
 
-#include "seahop/models/errors.h"
+#include "seahop/base/errors.h"
 
 namespace seahop::test_support {
 

@@ -7,7 +7,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "seahop/models/errors.h"
+#include "seahop/base/errors.h"
 #include "seahop/sysid/drop_log.h"
 
 using namespace seahop;

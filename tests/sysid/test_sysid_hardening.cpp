@@ -10,7 +10,7 @@
 
 #include <gtest/gtest.h>
 
-#include "seahop/models/errors.h"
+#include "seahop/base/errors.h"
 #include "seahop/sysid/drop_log.h"
 #include "seahop/sysid/fit.h"
 #include "seahop/sysid/simulate.h"

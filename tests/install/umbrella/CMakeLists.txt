@@ -3,6 +3,6 @@
 cmake_minimum_required(VERSION 3.18)
 project(seahop_umbrella LANGUAGES CXX)
 set(CMAKE_CXX_STANDARD 17)
-find_package(seahop 0.1 CONFIG REQUIRED COMPONENTS models ocp reach sysid)
+find_package(seahop 0.1 CONFIG REQUIRED)  # every module
 add_executable(umbrella main.cpp)
 target_link_libraries(umbrella PRIVATE seahop::seahop)

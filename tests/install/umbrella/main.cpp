@@ -1,9 +1,9 @@
-// Two overlapping squares through the installed seahop::reach (CGAL Booleans: GMP, MPFR at link time),
+// Two overlapping squares through the installed seahop::region (CGAL Booleans: GMP, MPFR at link time),
 // plus references into seahop::ocp (Ipopt) and seahop::sysid (Ceres) that the linker must resolve.
 #include <cstdio>
 
 #include "seahop/ocp/ipopt_solver.h"
-#include "seahop/reach/region.h"
+#include "seahop/region/region.h"
 #include "seahop/sysid/fit.h"
 
 int main() {

@@ -22,10 +22,10 @@
 #include <nlohmann/json_fwd.hpp>
 
 #include "seahop/models/params.h"
-#include "seahop/models/progress.h"
+#include "seahop/base/progress.h"
 #include "seahop/ocp/mesh_refinement.h"
 #include "seahop/ocp/stance_ocp.h"
-#include "seahop/reach/region.h"
+#include "seahop/region/region.h"
 
 namespace seahop {
 

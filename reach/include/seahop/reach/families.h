@@ -10,9 +10,9 @@
 
 #include "seahop/models/actuator.h"
 #include "seahop/models/params.h"
-#include "seahop/models/progress.h"
+#include "seahop/base/progress.h"
 #include "seahop/models/simulator.h"
-#include "seahop/reach/region.h"
+#include "seahop/region/region.h"
 
 namespace seahop {
 

@@ -1,9 +1,9 @@
 #pragma once
 // Pictures of reachable apex sets in the style of the paper's Figs. 4-6: apex speed on x, apex height on
-// y, one colour per motion class (unit blue, ramp green, accelerated orange-red; models/svg.h palette).
+// y, one colour per motion class (unit blue, ramp green, accelerated orange-red; seahop/plot/svg.h palette).
 #include <string>
 
-#include "seahop/models/svg.h"
+#include "seahop/plot/svg.h"
 #include "seahop/reach/families.h"
 
 namespace seahop {

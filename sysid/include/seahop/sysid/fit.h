@@ -2,7 +2,7 @@
 // Joint fit of the passive drop model (docs/model.md, drop model) to drop-test logs with Ceres: k, precompression, base
 // mass, viscous damping and Coulomb friction shared by all logs, plus per-log release time and body-height
 // offset. Residuals are model-minus-measured compression and body height at every sample, from the
-// templated exact piecewise-linear integrator (models/hopper_b_drop.h) differentiated by Ceres autodiff,
+// templated exact piecewise-linear integrator (seahop/models/hopper_b/drop.h) differentiated by Ceres autodiff,
 // whitened by the measurement noise.
 //
 // Follows Ceres' own pattern: Options with documented defaults in, a Result that says what happened out;
@@ -13,7 +13,7 @@
 #include <Eigen/Core>
 #include <nlohmann/json_fwd.hpp>
 
-#include "seahop/models/progress.h"
+#include "seahop/base/progress.h"
 #include "seahop/sysid/drop_log.h"
 
 namespace seahop::sysid {

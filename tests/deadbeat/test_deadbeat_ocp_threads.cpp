@@ -1,0 +1,153 @@
+// The true-limits deadbeat tolerance on worker processes: the same result bit for bit on 1 and 2 workers,
+// and the forked batch underneath it (results in task order whoever ran them, lost tasks rerun here).
+#include <unistd.h>
+
+#include <cmath>
+#include <cstring>
+#include <stdexcept>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "seahop/parallel/forked_batch.h"
+#include "seahop/models/params.h"
+#include "seahop/deadbeat/deadbeat_ocp.h"
+
+namespace seahop {
+namespace {
+
+std::string pid_bytes() {
+  const pid_t pid = ::getpid();
+  return std::string(reinterpret_cast<const char*>(&pid), sizeof pid);
+}
+
+pid_t pid_of(const std::string& bytes) {
+  pid_t pid = 0;
+  EXPECT_EQ(bytes.size(), sizeof pid + sizeof(int));
+  if (bytes.size() >= sizeof pid) std::memcpy(&pid, bytes.data(), sizeof pid);
+  return pid;
+}
+
+// Each task returns (the pid that ran it, its index): the batch returns them in task order, tasks run in the
+// workers (not here), progress is heard here, on this thread, once per task and in increasing order.
+TEST(ForkedBatch, ResultsInTaskOrderFromWorkersAndProgressHere) {
+  const pid_t parent = ::getpid();
+  const auto caller = std::this_thread::get_id();
+  std::vector<int> heard;
+  const int n = 9;
+  const auto out = detail::run_forked_batch(
+      n, 2,
+      [](int i) {
+        ::usleep(1000 * (i % 3));  // uneven tasks: completion order differs from task order
+        return pid_bytes() + std::string(reinterpret_cast<const char*>(&i), sizeof i);
+      },
+      [&](int done, int total) {
+        EXPECT_EQ(std::this_thread::get_id(), caller);
+        EXPECT_EQ(total, n);
+        heard.push_back(done);
+      });
+  ASSERT_EQ(out.size(), static_cast<size_t>(n));
+  for (int i = 0; i < n; ++i) {
+    EXPECT_NE(pid_of(out[i]), parent) << "task " << i << " ran in the parent";
+    int idx = -1;
+    std::memcpy(&idx, out[i].data() + sizeof(pid_t), sizeof idx);
+    EXPECT_EQ(idx, i);
+  }
+  std::vector<int> expect;
+  for (int i = 1; i <= n; ++i) expect.push_back(i);
+  EXPECT_EQ(heard, expect);
+  // One worker: everything in this process.
+  const auto here = detail::run_forked_batch(3, 1, [](int i) { return pid_bytes() + std::string(sizeof i, '\0'); });
+  for (const auto& b : here) EXPECT_EQ(pid_of(b), parent);
+}
+
+// A worker that dies (or whose task throws) takes its task with it: the parent runs that task itself; the
+// worker's other tasks are taken by the other worker, and every result is there, in order.
+TEST(ForkedBatch, TasksLostWithADeadWorkerRunInTheParent) {
+  const pid_t parent = ::getpid();
+  const auto out = detail::run_forked_batch(8, 2, [parent](int i) {
+    if (::getpid() != parent && i == 2) ::_exit(3);
+    if (::getpid() != parent && i == 5) throw std::runtime_error("lost in a worker");
+    return pid_bytes() + std::string(reinterpret_cast<const char*>(&i), sizeof i);
+  });
+  ASSERT_EQ(out.size(), 8u);
+  for (int i = 0; i < 8; ++i) {
+    int idx = -1;
+    std::memcpy(&idx, out[i].data() + sizeof(pid_t), sizeof idx);
+    EXPECT_EQ(idx, i);
+    if (i == 2 || i == 5) {
+      EXPECT_EQ(pid_of(out[i]), parent) << i;
+    }
+  }
+}
+
+bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+template <size_t N>
+bool same_bits(const std::vector<std::array<double, N>>& a, const std::vector<std::array<double, N>>& b) {
+  return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), sizeof(a[0]) * a.size()) == 0);
+}
+
+bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
+  return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), sizeof(double) * a.size()) == 0);
+}
+
+// The two edge searches and the grid as one batch on 2 workers give what 1 worker (this process) gives: the
+// edges, the solve count, every node's status, iterations, residual and motion, bit for bit.
+TEST(DeadbeatOcpThreads, OneAndTwoWorkersGiveIdenticalTolerance) {
+  const Params p = preset("new");
+  DeadbeatOcpOptions opt;
+  opt.ocp.limits = ocp::ActuatorLimits::unit;
+  opt.ocp.intervals = 16;
+  ToleranceOptions topt;
+  topt.search_step = 0.02;
+  topt.search_limit = 0.3;  // the rise edge (~0.25 m) is bisected; the drop walks to the limit
+  topt.bisect_tol = 2e-3;
+  topt.grid_lo = -0.1;
+  topt.grid_hi = 0.2;
+  topt.grid_count = 4;
+  std::vector<OcpTolerance> r;
+  for (int threads : {1, 2}) {
+    opt.threads = threads;
+    r.push_back(terrain_tolerance_ocp(p, 1.0, 0.7, opt, topt));
+  }
+  const OcpTolerance &a = r[0], &b = r[1];
+  ASSERT_EQ(a.status, DeadbeatStatus::ok);
+  EXPECT_FALSE(a.dh_max_at_search_limit);  // the bisection ran in its task
+  EXPECT_GT(a.dh_max, 0.1);
+  EXPECT_LE(a.dh_max_bracket, topt.bisect_tol);
+  EXPECT_EQ(b.status, a.status);
+  EXPECT_TRUE(same_bits(a.dh_max, b.dh_max));
+  EXPECT_TRUE(same_bits(a.dh_min, b.dh_min));
+  EXPECT_TRUE(same_bits(a.dh_max_bracket, b.dh_max_bracket));
+  EXPECT_TRUE(same_bits(a.dh_min_bracket, b.dh_min_bracket));
+  EXPECT_EQ(a.beyond_max, b.beyond_max);
+  EXPECT_EQ(a.beyond_min, b.beyond_min);
+  EXPECT_EQ(a.dh_min_at_search_limit, b.dh_min_at_search_limit);
+  EXPECT_EQ(a.solves, b.solves);
+  ASSERT_EQ(a.grid.size(), 4u);
+  ASSERT_EQ(b.grid.size(), 4u);
+  int ok = 0;
+  for (size_t i = 0; i < a.grid.size(); ++i) {
+    const DeadbeatOcpResult &x = a.grid[i].result, &y = b.grid[i].result;
+    EXPECT_TRUE(same_bits(a.grid[i].dh, b.grid[i].dh));
+    EXPECT_EQ(x.status, y.status) << i;
+    EXPECT_EQ(x.solver_status, y.solver_status) << i;
+    EXPECT_EQ(x.attempts, y.attempts) << i;
+    EXPECT_EQ(x.iterations, y.iterations) << i;
+    EXPECT_TRUE(same_bits(x.residual, y.residual)) << i;
+    EXPECT_TRUE(same_bits(x.duration, y.duration)) << i;
+    EXPECT_TRUE(same_bits(x.trajectory.z, y.trajectory.z)) << i;
+    EXPECT_TRUE(same_bits(x.trajectory.u, y.trajectory.u)) << i;
+    EXPECT_TRUE(same_bits(x.trajectory.tau, y.trajectory.tau)) << i;
+    EXPECT_TRUE(same_bits(x.trajectory.duals.lambda, y.trajectory.duals.lambda)) << i;
+    EXPECT_TRUE(same_bits(x.trajectory.takeoff_jump_to, y.trajectory.takeoff_jump_to)) << i;
+    ok += x.status == DeadbeatStatus::ok;
+  }
+  EXPECT_GE(ok, 3);  // -0.1 .. 0.2 m lie inside the tolerance of the new set under unit limits
+}
+
+}  // namespace
+}  // namespace seahop

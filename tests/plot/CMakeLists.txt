@@ -1,0 +1,6 @@
+file(GLOB SEAHOP_TEST_PLOT CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+add_executable(seahop_tests_plot ${SEAHOP_TEST_PLOT})
+seahop_driver_code(seahop_tests_plot)
+target_link_libraries(seahop_tests_plot PRIVATE seahop::plot GTest::gtest_main)
+target_compile_definitions(seahop_tests_plot PRIVATE SEAHOP_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/../data")
+gtest_discover_tests(seahop_tests_plot DISCOVERY_TIMEOUT 60)

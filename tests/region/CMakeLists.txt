@@ -1,0 +1,6 @@
+file(GLOB SEAHOP_TEST_REGION CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+add_executable(seahop_tests_region ${SEAHOP_TEST_REGION})
+seahop_driver_code(seahop_tests_region)
+target_link_libraries(seahop_tests_region PRIVATE seahop::region GTest::gtest_main)
+target_compile_definitions(seahop_tests_region PRIVATE SEAHOP_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/../data")
+gtest_discover_tests(seahop_tests_region DISCOVERY_TIMEOUT 60)

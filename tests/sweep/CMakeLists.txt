@@ -1,0 +1,6 @@
+file(GLOB SEAHOP_TEST_SWEEP CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+add_executable(seahop_tests_sweep ${SEAHOP_TEST_SWEEP})
+seahop_driver_code(seahop_tests_sweep)
+target_link_libraries(seahop_tests_sweep PRIVATE seahop::sweep GTest::gtest_main)
+target_compile_definitions(seahop_tests_sweep PRIVATE SEAHOP_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/../data")
+gtest_discover_tests(seahop_tests_sweep DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,6 @@
+file(GLOB SEAHOP_TEST_SYMMETRY CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+add_executable(seahop_tests_symmetry ${SEAHOP_TEST_SYMMETRY})
+seahop_driver_code(seahop_tests_symmetry)
+target_link_libraries(seahop_tests_symmetry PRIVATE seahop::symmetry GTest::gtest_main)
+target_compile_definitions(seahop_tests_symmetry PRIVATE SEAHOP_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/../data")
+gtest_discover_tests(seahop_tests_symmetry DISCOVERY_TIMEOUT 60)
