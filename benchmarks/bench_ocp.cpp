@@ -219,7 +219,7 @@ void true_boundary(benchmark::State& state, MeshMode mode, int intervals, bool e
   o.accuracy.mode = mode;
   o.accuracy.estimate = estimate;
   o.ocp.intervals = intervals;
-  o.threads = threads;
+  o.workers = threads;
   double n = 0, iters = 0, err = 0;
   const auto t0 = std::chrono::steady_clock::now();
   const double c0 = cpu_seconds();

@@ -15,7 +15,7 @@ void fig4(int threads) {
   const seahop::Params p = seahop::preset("initial");
   static const double alpha = seahop::neutral_touchdown_angle(p, 1.0, 0.7).alpha_td;
   seahop::FamilyGrid g;
-  g.threads = threads;
+  g.workers = threads;
   const auto families = seahop::family_regions(
       p, {1.0, 0.7, alpha}, {seahop::MotionClass::unit, seahop::MotionClass::ramp, seahop::MotionClass::accel}, g);
   benchmark::DoNotOptimize(families.back().concave[0].area());

@@ -32,7 +32,7 @@ void BM_DropFit(benchmark::State& state) {
   FitOptions o;
   o.numeric_diff = numeric;
   o.compute_covariance = covariance;
-  o.num_threads = 1;
+  o.workers = 1;
   double total = 0;
   int n = 0, iterations = 0;
   for (auto _ : state) {

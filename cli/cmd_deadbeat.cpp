@@ -142,7 +142,6 @@ void add_deadbeat_command(CLI::App& app) {
     topt.bisect_tol = args->bisect_tol;
     if (!(args->search_limit > 0 && args->search_limit <= 5)) throw InputError("--search-limit: expected (0, 5] m");
     topt.search_limit = args->search_limit;
-    topt.search_step = std::min(topt.search_step, topt.search_limit);
     topt.progress = output().progress(args->progress);
 
     if (ocp_mode) {
@@ -152,10 +151,10 @@ void add_deadbeat_command(CLI::App& app) {
       if (args->intervals < 4 || args->intervals > 400) throw InputError("--intervals: expected 4..400");
       oo.ocp.intervals = args->intervals;
       if (args->threads < 1 || args->threads > 256) throw InputError("--threads: expected 1..256");
-      oo.threads = args->threads;
-      topt.search_step = std::min(0.01, topt.search_limit);  // each step is an OCP solve
-      const OcpTolerance t = terrain_tolerance_ocp(p, target[0], target[1], oo, topt);
-      nlohmann::json j = to_json(t, oo, topt);
+      oo.workers = args->threads;
+      const OcpToleranceOptions to{topt, oo};
+      const OcpTolerance t = terrain_tolerance_ocp(p, target[0], target[1], to);
+      nlohmann::json j = to_json(t, to);
       j["preset"] = args->params.preset;
       j["parameters"] = to_json(p);
       if (!args->out.empty()) {
@@ -173,8 +172,9 @@ void add_deadbeat_command(CLI::App& app) {
                   << ", dh_max = " << t.dh_max << " m" << (t.dh_max_at_search_limit ? " (search limit)" : "") << "\n";
       return;
     }
-    const TerrainTolerance t = terrain_tolerance(p, target[0], target[1], opt, topt);
-    nlohmann::json j = to_json(t, opt, topt);
+    const TerrainToleranceOptions to{topt, opt};
+    const TerrainTolerance t = terrain_tolerance(p, target[0], target[1], to);
+    nlohmann::json j = to_json(t, to);
     j["preset"] = args->params.preset;
     j["parameters"] = to_json(p);
     if (!args->out.empty()) {

@@ -37,22 +37,7 @@ struct HopperBOptions {
     cmd->add_option("--set", overrides, "override KEY=VALUE (repeatable, SI units); keys and ranges: " +
                                             hopper_b_key_help());
   }
-  HopperBParams resolve() const {
-    HopperBParams p = hopper_b_preset(pitch_mm);
-    if (!config.empty()) p = load_hopper_b_config(config, p);
-    for (const auto& o : overrides) {
-      const auto eq = o.find('=');
-      if (eq == std::string::npos || eq == 0) throw InputError("--set '" + printable(o) + "': expected KEY=VALUE");
-      try {
-        set_hopper_b_param(p, o.substr(0, eq), parse_number(o.substr(eq + 1), "value"));
-      } catch (const InputError& e) {
-        throw InputError("--set " + printable(o) + ": " + e.what());
-      }
-    }
-    p.added_mass += added_mass;
-    validate(p, config.empty() ? "hopper-b parameters" : config);
-    return p;
-  }
+  HopperBParams resolve() const { return resolve_hopper_b_params(pitch_mm, config, overrides, added_mass); }
 };
 
 std::string num(double v) {

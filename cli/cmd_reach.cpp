@@ -15,6 +15,7 @@
 #include "seahop/base/io.h"
 #include "seahop/reach/families.h"
 #include "seahop/reach/plots.h"
+#include "seahop/reach/precompression.h"
 #include "seahop/region/region_io.h"
 
 namespace seahop::cli {
@@ -49,7 +50,7 @@ FamilyGrid parse_grid(const Params& p, const SampleArgs& s) {
     g.t0_max = t[1];
   }
   if (s.threads < 1 || s.threads > 256) throw InputError("--threads: expected 1..256");
-  g.threads = s.threads;
+  g.workers = s.threads;
   return g;
 }
 
@@ -237,50 +238,25 @@ void add_precompression_command(CLI::App& app) {
   add_progress_option(cmd, &args->progress);
   cmd->callback([args, values, motion, grid] {
     const Params base = args->params.resolve();
-    const auto pcs = parse_list_in(*values, "--values", 0, {-10.0, 10.0, "m"});
+    PrecompressionOptions o;
+    o.values = parse_list_in(*values, "--values", 0, {-10.0, 10.0, "m"});
     const MotionClass drawn = parse_motion_class(*motion);
     const auto a = parse_apex(args->apex, "--apex");
-    parse_grid(base, *grid);  // the grid's size is checked before any work, not at the first value
-    const Progress progress = output().progress(args->progress);
-    const long families = 3 * static_cast<long>(pcs.size());  // one sampled family per value and class
-    long families_done = 0;
-    nlohmann::json j;
-    j["preset"] = args->params.preset;
-    j["apex_in"] = {{"xdot", a[0]}, {"y", a[1]}};
-    j["values"] = nlohmann::json::array();
-    SvgPlot plot = apex_plot("Precompression sweep, " + *motion + " step (" + args->params.preset + " set)");
-    for (size_t index = 0; index < pcs.size(); ++index) {
-      const double pc = pcs[index];
+    o.xdot = a[0];
+    o.y = a[1];
+    o.grid = parse_grid(base, *grid);  // the grid's size is checked before any work, not at the first value
+    for (const double pc : o.values) {  // every value's parameters, named in the message, before any work
       Params p = base;
       set_param(p, "precompression", pc);
       validate(p, "--values " + std::to_string(pc));
-      ApexStart start{a[0], a[1], 0};
-      const NeutralResult n = neutral_touchdown_angle(p, a[0], a[1]);
-      nlohmann::json v{{"precompression", pc}};
-      if (!n.ok) {
-        v["status"] = "no_neutral_angle";
-        v["alpha_td_deg"] = nullptr;
-        report(progress, "families", families_done += 3, families);
-        plot.note("p = " + std::to_string(100 * pc).substr(0, 4) + " cm: no neutral touchdown angle");
-        j["values"].push_back(v);
-        continue;
-      }
-      start.alpha_td = n.alpha_td;
-      v["status"] = "ok";
-      v["alpha_td_deg"] = n.alpha_td * 180 / M_PI;
-      const FamilyGrid g = parse_grid(p, *grid);
-      for (MotionClass m : {MotionClass::unit, MotionClass::ramp, MotionClass::accel}) {
-        const FamilyRegions f = family_regions(p, start, m, g);
-        report(progress, "families", ++families_done, families);
-        v["areas"][to_string(m)] = {{"no_limit", f.concave[0].area()}, {"limit", f.concave[1].area()}};
-        if (m == drawn) {
-          draw_precompression(plot, index, pc, f.concave[0], f.concave[1]);
-          v["regions"] = {{"no_limit", to_json(f.concave[0])}, {"limit", to_json(f.concave[1])}};
-        }
-      }
-      j["values"].push_back(v);
     }
-    j["min_precompression_passive"] = finite_or_null(min_precompression_passive(base, a[0], a[1]));
+    o.progress = output().progress(args->progress);
+    const PrecompressionResult r = precompression_regions(base, o);
+    nlohmann::json j = to_json(r, drawn);
+    j["preset"] = args->params.preset;
+    j["apex_in"] = {{"xdot", a[0]}, {"y", a[1]}};
+    const SvgPlot plot =
+        precompression_figure(r, drawn, "Precompression sweep, " + *motion + " step (" + args->params.preset + " set)");
     write_text_file(args->out, "precompression.svg", plot.render(820, 620));
     write_json_result(j, args->out, "precompression.json", args->json);
     if (!args->json) cli_stderr() << "wrote " << args->out << "/precompression.json and .svg\n";

@@ -15,10 +15,7 @@
 #include "option_checks.h"
 #include "seahop/base/errors.h"
 #include "seahop/base/io.h"
-#include "seahop/reach/boundary.h"
-#include "seahop/reach/boundary_compare.h"
-#include "seahop/reach/families.h"
-#include "seahop/reach/plots.h"
+#include "seahop/reach/true_boundary.h"
 
 namespace seahop::cli {
 namespace {
@@ -51,52 +48,6 @@ int ocp_threads() {
   return n;
 }
 
-// The optimal motion of each vertex at the mesh knots (boundary.json) and each vertex's stance as CSV
-// (--trajectory DIR); angles in degrees (docs/model.md §7).
-nlohmann::json vertex_motions_json(const BoundaryResult& b) {
-  nlohmann::json out = nlohmann::json::array();
-  for (const ocp::StanceTrajectory& m : b.ray_motions) {
-    nlohmann::json t = nlohmann::json::array(), La = nlohmann::json::array(), dLa = nlohmann::json::array();
-    for (size_t k = 0; k < m.z.size(); ++k) {
-      t.push_back(m.time(int(k)));
-      La.push_back(finite_or_null(m.z[k][4]));
-      dLa.push_back(finite_or_null(m.z[k][5]));
-    }
-    out.push_back({{"duration_s", m.empty() ? nlohmann::json() : finite_or_null(m.duration)},
-                   {"t_s", t}, {"La_m", La}, {"dLa_mps", dLa}});
-  }
-  return out;
-}
-
-void write_vertex_trajectories(const BoundaryResult& b, const std::string& dir) {
-  for (size_t v = 0; v < b.ray_motions.size(); ++v) {
-    const ocp::StanceTrajectory& m = b.ray_motions[v];
-    std::string csv = "t_s,L_m,Ldot_mps,alpha_deg,alphadot_degps,La_m,dLa_mps\n";
-    char row[256];
-    for (size_t k = 0; k < m.z.size(); ++k) {
-      const auto& z = m.z[k];
-      std::snprintf(row, sizeof row, "%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g\n", m.time(int(k)), z[0], z[1],
-                    z[2] * 180 / M_PI, z[3] * 180 / M_PI, z[4], z[5]);
-      csv += row;
-    }
-    char name[32];
-    std::snprintf(name, sizeof name, "vertex_%03zu.csv", v);
-    write_text_file(dir, name, csv);
-  }
-}
-
-std::string boundary_csv(const BoundaryResult& b) {
-  std::string s = "index,xdot_mps,y_m,x_m,stance_duration_s\n";
-  char row[160];
-  for (size_t v = 0; v < b.vertices.size(); ++v) {
-    const double x = v < b.ray_apex.size() ? b.ray_apex[v][0] : NAN;
-    const double T = v < b.ray_motions.size() && !b.ray_motions[v].empty() ? b.ray_motions[v].duration : NAN;
-    std::snprintf(row, sizeof row, "%zu,%.9g,%.9g,%.9g,%.9g\n", v, b.vertices[v].first, b.vertices[v].second, x, T);
-    s += row;
-  }
-  return s;
-}
-
 FamilyGrid parse_compare_grid(const std::string& text) {
   const auto x = text.find('x');
   if (x == std::string::npos) throw InputError("--compare-grid '" + text + "': expected N_T0xN_A, e.g. 41x41");
@@ -107,17 +58,6 @@ FamilyGrid parse_compare_grid(const std::string& text) {
   g.n_t0 = static_cast<int>(n[0]);
   g.n_A = static_cast<int>(n[1]);
   return g;
-}
-
-// The sampled families whose motions satisfy the limits: accel steps satisfy all three limit sets, ramp
-// steps the ramp and unit limits, unit steps only the unit (travel) limits.
-std::vector<MotionClass> admissible_families(ocp::ActuatorLimits l) {
-  switch (l) {
-    case ocp::ActuatorLimits::accel: return {MotionClass::accel};
-    case ocp::ActuatorLimits::ramp: return {MotionClass::ramp, MotionClass::accel};
-    case ocp::ActuatorLimits::unit: return {MotionClass::unit, MotionClass::ramp, MotionClass::accel};
-  }
-  return {};
 }
 
 }  // namespace
@@ -188,7 +128,6 @@ void run_reach_ocp(const ReachArgs& a) {
   o.probe = parse_on_off(g_ocp.probe, "--probe");
   if (g_ocp.trace != "rays" && g_ocp.trace != "sweep" && g_ocp.trace != "both" && g_ocp.trace != "auto")
     throw InputError("--trace '" + g_ocp.trace + "': expected rays, sweep, both or auto");
-  const std::string trace = resolve_trace(g_ocp.trace, o.ocp.limits);
   const bool step_length = parse_on_off(g_ocp.step_length, "--step-length");
   const bool refine = parse_on_off(g_ocp.refine, "--refine");
   if (g_ocp.refine_budget < 0 || g_ocp.refine_budget > 100000) throw InputError("--refine-budget: expected 0..100000");
@@ -197,46 +136,31 @@ void run_reach_ocp(const ReachArgs& a) {
     throw InputError("--arc-tol belongs to --trace both or auto (it compares the two tracers); it has no effect "
                      "with --trace " + g_ocp.trace);
   FamilyGrid grid = parse_compare_grid(g_ocp.compare_grid);
-  o.threads = ocp_threads();
+  if (a.format != "json" && a.format != "csv") throw InputError("--format '" + a.format + "': expected json or csv");
+  o.refine_budget = g_ocp.refine_budget;
+  o.workers = ocp_threads();
   o.progress = output().progress(a.progress);
   check_output_dir(a.out);
 
-  // The sampled families with the same (or stricter) limits, from the same apex and touchdown angle: their
-  // admitted apexes are reachable, so the boundary is refined wherever it leaves one outside.
-  const ApexStart start{o.xdot, o.y, o.alpha_td};
-  const int lim = o.ocp.spring_limit ? 1 : 0;
-  std::vector<FamilyRegions> families;
-  for (MotionClass m : admissible_families(o.ocp.limits)) families.push_back(family_regions(p, start, m, grid));
-  if (refine)
-    for (const FamilyRegions& f : families)
-      for (const Point2& q : admitted_apexes(f.points, o.ocp.spring_limit)) o.refine_targets.push_back(q);
-  o.refine_budget = g_ocp.refine_budget;
-
-  // With both, the sweep runs first and (with --refine on) feeds its vertices to the rays (run_tracers).
-  const TracedBoundary traced = run_tracers(p, o, trace, refine);
-  const BoundaryResult& b = traced.boundary;
-  const BoundaryResult& sweep = traced.sweep;
-  nlohmann::json j = to_json(b);
-  if (a.format != "json" && a.format != "csv") throw InputError("--format '" + a.format + "': expected json or csv");
-  j["boundary"]["vertex_motions"] = vertex_motions_json(b);
-  if (!g_ocp.trajectory_dir.empty()) write_vertex_trajectories(b, g_ocp.trajectory_dir);
-  if (a.format == "csv") write_text_file(a.out, "boundary.csv", boundary_csv(b));
-  if (trace == "both") {
-    j["sweep"] = to_json(sweep);
-    const RegionComparison c = compare_regions(b.region, sweep.region);
-    j["cross_check"] = {{"area_rays", finite_or_null(b.area)},
-                        {"area_sweep", finite_or_null(sweep.area)},
-                        {"rays_not_in_sweep_area", finite_or_null(c.a_not_in_b_area)},
-                        {"sweep_not_in_rays_area", finite_or_null(c.b_not_in_a_area)},
-                        {"hausdorff", finite_or_null(c.hausdorff_distance)}};
-    // Where the tracers still disagree (several branches of local optima, as with unit limits): reported,
-    // and the status says so.
-    const std::vector<UncertainArc> arcs = uncertain_arcs(b, sweep, g_ocp.arc_tol);
-    j["uncertain_arcs"] = nlohmann::json::array();
-    for (const UncertainArc& arc : arcs) j["uncertain_arcs"].push_back(to_json(arc));
-    j["cross_check"]["arc_tol"] = g_ocp.arc_tol;
-    if (!arcs.empty() && b.status == "ok") j["status"] = "ok_with_uncertain_arcs";
+  TrueBoundaryOptions t;
+  t.boundary = o;
+  t.trace = g_ocp.trace;
+  t.refine = refine;
+  t.compare_grid = grid;
+  t.arc_tol = g_ocp.arc_tol;
+  t.step_length = step_length;
+  const TrueBoundaryResult r = true_boundary(p, t);
+  const BoundaryResult& b = r.traced.boundary;
+  nlohmann::json j = to_json(r, t.arc_tol);
+  if (!g_ocp.trajectory_dir.empty()) {
+    const std::vector<std::string> csv = vertex_trajectory_csv(b);
+    for (size_t v = 0; v < csv.size(); ++v) {
+      char name[32];
+      std::snprintf(name, sizeof name, "vertex_%03zu.csv", v);
+      write_text_file(g_ocp.trajectory_dir, name, csv[v]);
+    }
   }
+  if (a.format == "csv") write_text_file(a.out, "boundary.csv", boundary_csv(b));
   j["preset"] = a.params.preset;
   j["parameters"] = to_json(p);
   j["method"] = "ocp";
@@ -244,41 +168,14 @@ void run_reach_ocp(const ReachArgs& a) {
   j["spring_limit"] = o.ocp.spring_limit ? "on" : "off";
   j["alpha_td_deg"] = o.alpha_td * 180 / M_PI;
   j["apex_in"] = {{"xdot", o.xdot}, {"y", o.y}};
-  j["options"] = {{"trace", g_ocp.trace}, {"trace_used", trace}, {"points", o.points},
+  j["options"] = {{"trace", g_ocp.trace}, {"trace_used", r.trace_used}, {"points", o.points},
                   {"intervals", o.ocp.intervals},
-                  {"tol", o.accuracy.tol}, {"mesh", ocp::to_string(o.accuracy.mode)}, {"threads", o.threads}, {"scheme", ocp::to_string(o.ocp.scheme)},
+                  {"tol", o.accuracy.tol}, {"mesh", ocp::to_string(o.accuracy.mode)}, {"threads", o.workers}, {"scheme", ocp::to_string(o.ocp.scheme)},
                   {"hessian", g_ocp.hessian}, {"probe", o.probe}, {"compare_grid", {grid.n_t0, grid.n_A}},
                   {"refine", refine}, {"refine_budget", o.refine_budget}, {"arc_tol", g_ocp.arc_tol}};
-
-  SvgPlot plot = apex_plot("True " + ocp::to_string(o.ocp.limits) + "-limits boundary (OCP) vs sampled families (" +
-                           a.params.preset + " set, spring limit " + (o.ocp.spring_limit ? "on" : "off") + ")");
-  j["inclusion"] = nlohmann::json::object();
-  j["area_ratio"] = nlohmann::json::object();
-  j["family_comparison"] = nlohmann::json::object();
-  for (const FamilyRegions& f : families) {
-    const MotionClass m = f.motion;
-    const FamilyComparison c = compare_with_family(b, f.points, o.ocp.spring_limit, f.concave[lim], to_string(m));
-    j["inclusion"][c.family] = finite_or_null(c.inclusion);
-    j["area_ratio"][c.family] = finite_or_null(c.area_ratio);
-    j["family_comparison"][c.family] = to_json(c);
-    draw_family(plot, f, family_color(m), to_string(m) + " family", !o.ocp.spring_limit, o.ocp.spring_limit, true);
-  }
-  if (!b.vertices.empty()) {
-    std::vector<Point2> ring = b.vertices;
-    ring.push_back(ring.front());
-    plot.line(ring, "#000000", 2.0, "OCP boundary (" + ocp::to_string(o.ocp.limits) + " limits)");
-    plot.points(b.vertices, "#000000", 2.0);
-  }
-  if (!sweep.vertices.empty()) {
-    std::vector<Point2> ring = sweep.vertices;
-    ring.push_back(ring.front());
-    plot.line(ring, "#ff7f0e", 1.5, "sweep (cross-check)", true);
-  }
-  nlohmann::json steps = nlohmann::json::array();
-  if (step_length)
-    for (const StepLengthRange& s : step_length_ranges(p, o, b)) steps.push_back(to_json(s));
-  j["step_length"] = steps;
-
+  const SvgPlot plot = true_boundary_figure(r, t, "True " + ocp::to_string(o.ocp.limits) +
+                                                     "-limits boundary (OCP) vs sampled families (" + a.params.preset +
+                                                     " set, spring limit " + (o.ocp.spring_limit ? "on" : "off") + ")");
   if (a.summary || a.format == "csv") {  // areas and statuses: no per-solve records or motions
     j.erase("solves");
     j["boundary"].erase("vertex_motions");
@@ -287,12 +184,12 @@ void run_reach_ocp(const ReachArgs& a) {
   output().end_progress();
   // Warnings and a status other than ok on stderr too (the JSON keeps them all).
   for (const std::string& w : b.warnings) std::cerr << "warning: " << w << "\n";
-  if (trace == "both")
-    for (const std::string& w : sweep.warnings) std::cerr << "warning (sweep): " << w << "\n";
+  if (r.trace_used == "both")
+    for (const std::string& w : r.traced.slices.warnings) std::cerr << "warning (sweep): " << w << "\n";
   write_text_file(a.out, "boundary.svg", plot.render(820, 620));
   write_json_result(j, a.out, "boundary.json", a.json);
   if (!a.json)
-    cli_stderr() << "wrote " << a.out << "/boundary.json and " << a.out << "/boundary.svg (status " << b.status
+    cli_stderr() << "wrote " << a.out << "/boundary.json and " << a.out << "/boundary.svg (status " << to_string(b.status)
               << ", area " << b.area << ", " << b.vertices.size() << " vertices)\n";
 }
 

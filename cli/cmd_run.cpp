@@ -73,14 +73,14 @@ void add_run_command(CLI::App& app) {
     } else {
       throw InputError("give --terrain FILE.csv or --random-terrain SIGMA");
     }
-    const RunResult run = run_terrain(p, heights, target[0], target[1], opt, output().progress(args->progress));
+    const RunResult run = run_terrain(p, heights, target[0], target[1], {opt, output().progress(args->progress)});
     nlohmann::json j;
-    j["status"] = run.status;
+    j["status"] = to_string(run.status);
     j["message"] = run.message;
     j["hops_requested"] = heights.size();
     j["hops_completed"] = run.hops_completed;
     j["max_apex_error"] = finite_or_null(run.max_apex_error);
-    j["alpha_td_deg"] = run.status == "no_neutral_angle" ? nlohmann::json() : nlohmann::json(run.alpha_td * 180 / M_PI);
+    j["alpha_td_deg"] = run.status == RunStatus::no_neutral_angle ? nlohmann::json() : nlohmann::json(run.alpha_td * 180 / M_PI);
     j["target"] = {{"xdot", target[0]}, {"y", target[1]}};
     j["motion"] = args->motion;
     j["spring_limit"] = opt.spring_limit;
@@ -92,7 +92,7 @@ void add_run_command(CLI::App& app) {
     write_text_file(args->out, "run.svg", run_svg(run));
     write_json_result(j, args->out, "run.json", args->json);
     if (!args->json)
-      cli_stdout() << "status: " << run.status << (run.message.empty() ? "" : " (" + run.message + ")") << "\n"
+      cli_stdout() << "status: " << to_string(run.status) << (run.message.empty() ? "" : " (" + run.message + ")") << "\n"
                 << "hops completed: " << run.hops_completed << " of " << heights.size()
                 << ", max apex error " << run.max_apex_error << "\nwrote " << args->out
                 << "/run.csv, run.svg, run.json\n";

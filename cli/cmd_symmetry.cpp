@@ -87,14 +87,15 @@ void add_symmetry_command(CLI::App& app) {
     if (!(args->alpha_td_deg > 0 && args->alpha_td_deg < 180))
       throw InputError("--alpha-td: expected degrees in (0, 180)");
     grid.alpha_td = args->alpha_td_deg * M_PI / 180;
-    SymmetryOptions opt;
+    SymmetryOptions& opt = grid.point;
     opt.v_max = std::isnan(args->vmax) ? p.v_max : args->vmax;
     if (!(opt.v_max > 0) || !std::isfinite(opt.v_max)) throw InputError("--vmax: expected a positive speed [m/s]");
     if (args->samples < 2 || args->samples > 10000) throw InputError("--samples: expected 2..10000");
     opt.curve_samples = args->samples;
 
-    const SymmetrySummary s = symmetry_grid(p, grid, opt, output().progress(args->progress));
-    nlohmann::json j = to_json(s, grid, opt);
+    grid.progress = output().progress(args->progress);
+    const SymmetrySummary s = symmetry_grid(p, grid);
+    nlohmann::json j = to_json(s, grid);
     j["preset"] = args->params.preset;
     j["parameters"] = to_json(p);
     // Pictures first, the JSON last: a folder with symmetry.json is complete.

@@ -14,22 +14,21 @@ int main(int argc, char** argv) {
   using namespace seahop;
   const std::string out = argc > 1 ? argv[1] : ".";
   const Params p = preset("new");
-  DeadbeatOptions opt;  // accelerated step, spring limit on
-  ToleranceOptions topt;
-  topt.grid_count = 13;
-  const TerrainTolerance t = terrain_tolerance(p, 1.0, 0.7, opt, topt);
+  TerrainToleranceOptions o;  // the controller: accelerated step, spring limit on
+  o.grid_count = 13;
+  const TerrainTolerance t = terrain_tolerance(p, 1.0, 0.7, o);
   if (t.status != DeadbeatStatus::ok) {
     std::cerr << "the target is not held on flat ground: " << to_string(t.status) << "\n";
     return 1;
   }
   std::cout << "accelerated step, new set: dh_min = " << t.dh_min << " m, dh_max = " << t.dh_max << " m\n";
 
-  const RunResult run = run_terrain(p, random_terrain(30, 0.03, 1), 1.0, 0.7, opt);
-  std::cout << "30 hops over random terrain: " << run.status << ", " << run.hops_completed
+  const RunResult run = run_terrain(p, random_terrain(30, 0.03, 1), 1.0, 0.7, {o.controller});
+  std::cout << "30 hops over random terrain: " << to_string(run.status) << ", " << run.hops_completed
             << " hops, max apex error " << run.max_apex_error << "\n";
   ensure_directory(out);
-  write_file_atomic(out + "/deadbeat.json", dump_json(to_json(t, opt, topt)));
+  write_file_atomic(out + "/deadbeat.json", dump_json(to_json(t, o)));
   write_file_atomic(out + "/run.csv", run_csv(run));
   write_file_atomic(out + "/run.svg", run_svg(run));
-  return run.status == "completed" ? 0 : 1;
+  return run.status == RunStatus::completed ? 0 : 1;
 }

@@ -15,10 +15,10 @@ int main(int argc, char** argv) {
   using namespace seahop;
   const std::string out = argc > 1 ? argv[1] : ".";
   const Params p = preset("symmetry");
-  const SymmetryGrid grid;  // 35 x 29 starts, xdot in [0.5, 1.2] m/s, y in [0.53, 0.70] m, alpha_TD = 100 deg
-  SymmetryOptions opt;
-  opt.v_max = 2.0;
-  const SymmetrySummary s = symmetry_grid(p, grid, opt);
+  SymmetryGrid grid;  // 35 x 29 starts, xdot in [0.5, 1.2] m/s, y in [0.53, 0.70] m, alpha_TD = 100 deg
+  grid.point.v_max = 2.0;
+  const SymmetryOptions& opt = grid.point;
+  const SymmetrySummary s = symmetry_grid(p, grid);
   std::cout << "feasible starts " << s.feasible_count << " of " << s.total << "; L_a in [" << s.La_min << ", "
             << s.La_max << "] m, L_k in [" << s.Lk_min << ", " << s.Lk_max << "] m over the feasible set\n";
 
@@ -36,7 +36,7 @@ int main(int argc, char** argv) {
   ensure_directory(out);
   write_file_atomic(out + "/symmetry_fig7.svg", symmetry_fig7_svg(s, opt));
   write_file_atomic(out + "/symmetry_fig8.svg", symmetry_fig8_svg(s, p));
-  write_file_atomic(out + "/symmetry.json", dump_json(to_json(s, grid, opt)));
+  write_file_atomic(out + "/symmetry.json", dump_json(to_json(s, grid)));
   const bool mirrored = r.status == StepStatus::ok && std::fabs(r.to_state[kAlpha] - (M_PI - grid.alpha_td)) < 1e-6;
   return mirrored ? 0 : 1;
 }

@@ -18,7 +18,7 @@ int main(int argc, char** argv) {
   if (!n.ok) return 1;
   const ApexStart start{1.0, 0.7, n.alpha_td};
   FamilyGrid grid;  // 41 x 41 over t0 in [TD, passive take-off] and A in [-0.1, 0.1] m
-  grid.threads = 2;
+  grid.workers = 2;
 
   SvgPlot plot = apex_plot("Fig. 4: reachable apex states, initial set");
   nlohmann::json areas;

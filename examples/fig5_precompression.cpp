@@ -3,13 +3,13 @@
 // bottom out the spring.
 // Usage: example_fig5_precompression [OUT_DIR]   writes OUT_DIR/fig5.svg, OUT_DIR/fig6.svg, OUT_DIR/fig5_6.json
 #include <iostream>
-#include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "seahop/base/io.h"
 #include "seahop/reach/families.h"
 #include "seahop/reach/plots.h"
+#include "seahop/reach/precompression.h"
 
 int main(int argc, char** argv) {
   using namespace seahop;
@@ -18,25 +18,21 @@ int main(int argc, char** argv) {
   nlohmann::json result;
   FamilyGrid grid;
   grid.n_t0 = grid.n_A = 21;
-  grid.threads = 2;
+  grid.workers = 2;
   // Fig. 5: the initial set at five precompressions.
-  SvgPlot fig5 = apex_plot("Fig. 5: accelerated step, initial set, precompression p = 0..8 cm");
-  const std::vector<double> values{0.0, 0.02, 0.04, 0.06, 0.08};
-  for (size_t i = 0; i < values.size(); ++i) {
-    const double pc = values[i];
-    Params p = preset("initial");
-    set_param(p, "precompression", pc);
-    const NeutralResult n = neutral_touchdown_angle(p, 1.0, 0.7);
-    if (!n.ok) {
-      fig5.note("p = " + std::to_string(100 * pc).substr(0, 4) + " cm: no neutral touchdown angle");
-      continue;
-    }
-    const FamilyRegions f = family_regions(p, {1.0, 0.7, n.alpha_td}, MotionClass::accel, grid);
-    draw_precompression(fig5, i, pc, f.concave[0], f.concave[1]);
-    result["fig5"].push_back({{"precompression", pc}, {"area_no_limit", f.concave[0].area()},
-                              {"area_limit", f.concave[1].area()}});
-  }
-  const double pc_min = min_precompression_passive(preset("initial"), 1.0, 0.7);
+  PrecompressionOptions o;
+  o.values = {0.0, 0.02, 0.04, 0.06, 0.08};
+  o.motions = {MotionClass::accel};
+  o.grid = grid;
+  const PrecompressionResult fig5_regions = precompression_regions(preset("initial"), o);
+  const SvgPlot fig5 = precompression_figure(fig5_regions, MotionClass::accel,
+                                             "Fig. 5: accelerated step, initial set, precompression p = 0..8 cm");
+  for (const PrecompressionValue& v : fig5_regions.values)
+    if (v.status == PrecompressionStatus::ok)
+      result["fig5"].push_back({{"precompression", v.precompression},
+                                {"area_no_limit", v.families[0].concave[0].area()},
+                                {"area_limit", v.families[0].concave[1].area()}});
+  const double pc_min = fig5_regions.min_precompression_passive;
   result["min_precompression_passive"] = finite_or_null(pc_min);
   std::cout << "smallest precompression for a passive jump without bottoming out: " << pc_min << " m\n";
   write_file_atomic(out + "/fig5.svg", fig5.render(820, 620));

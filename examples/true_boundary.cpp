@@ -21,14 +21,14 @@ int main(int argc, char** argv) {
   o.ocp.intervals = 24;
   o.probe = false;
   o.accuracy.tol = 1e-4;  // every vertex refined until its estimated error is below 0.1 mm, mm/s
-  o.threads = 2;          // worker processes (the vertices do not depend on it)
+  o.workers = 2;          // worker processes (the vertices do not depend on it)
   const BoundaryResult b = trace_boundary(p, o);
-  if (b.status != "ok") {
-    std::cerr << "boundary: " << b.status << "\n";
+  if (b.status != BoundaryStatus::ok) {
+    std::cerr << "boundary: " << to_string(b.status) << "\n";
     return 1;
   }
   // The second tracer: the lowest and highest apex at 8 speeds; the two polygons must agree.
-  const BoundaryResult sweep = sweep_boundary(p, o, 8);
+  const BoundaryResult sweep = slice_boundary(p, o, 8);
   const RegionComparison agree = compare_regions(b.region, sweep.region);
   const ApexStart start{o.xdot, o.y, b.alpha_td};
   FamilyGrid grid;

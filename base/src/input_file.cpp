@@ -90,6 +90,19 @@ std::vector<YamlEntry> parse_yaml_mapping(const std::string& text, const std::st
   return entries;
 }
 
+void apply_key_value_overrides(const std::vector<std::string>& overrides,
+                               const std::function<void(const std::string& key, double value)>& set) {
+  for (const auto& o : overrides) {
+    const auto eq = o.find('=');
+    if (eq == std::string::npos || eq == 0) throw InputError("--set '" + printable(o) + "': expected KEY=VALUE");
+    try {
+      set(o.substr(0, eq), parse_number(o.substr(eq + 1), "value"));
+    } catch (const InputError& e) {
+      throw InputError("--set " + printable(o) + ": " + e.what());
+    }
+  }
+}
+
 void apply_yaml_entry(const YamlEntry& e, const std::function<void()>& apply) {
   try {
     apply();

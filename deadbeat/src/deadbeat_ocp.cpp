@@ -116,10 +116,12 @@ double grid_dh(const ToleranceOptions& topt, int i) {
 
 }  // namespace
 
-OcpTolerance terrain_tolerance_ocp(const Params& p, double xt, double yt, const DeadbeatOcpOptions& opt,
-                                   const ToleranceOptions& topt) {
+OcpTolerance terrain_tolerance_ocp(const Params& p, double xt, double yt, const OcpToleranceOptions& o) {
   const auto t_start = std::chrono::steady_clock::now();
+  const DeadbeatOcpOptions& opt = o.controller;
+  const ToleranceOptions topt = with_search_step(o, 0.01);  // each step is an OCP solve
   OcpTolerance t;
+  t.search_step = topt.search_step;
   if (!init_edges(t, p, xt, yt)) return t;
   const DeadbeatOcpResult flat = deadbeat_ocp_for_dh(p, t.alpha_td, xt, yt, 0.0, opt);
   ++t.solves;
@@ -129,7 +131,7 @@ OcpTolerance terrain_tolerance_ocp(const Params& p, double xt, double yt, const 
   // result is the same for any number of workers. The edge searches are the longest tasks: first.
   const int n_edges = flat.status == DeadbeatStatus::ok ? 2 : 0;
   const int n = n_edges + topt.grid_count;
-  const bool forked = std::min(opt.threads, n) > 1;
+  const bool forked = std::min(opt.workers, n) > 1;
   ToleranceOptions task_topt = topt;  // a task in a worker process must not report: the parent does
   if (forked) task_topt.progress = nullptr;
   std::vector<ocp::StanceTrajectory> grid_warm;
@@ -147,7 +149,7 @@ OcpTolerance terrain_tolerance_ocp(const Params& p, double xt, double yt, const 
     }
     return std::move(w.out);
   };
-  const std::vector<std::string> bytes = detail::run_forked_batch(n, opt.threads, task, [&](int done, int total) {
+  const std::vector<std::string> bytes = detail::run_forked_batch(n, opt.workers, task, [&](int done, int total) {
     if (forked) report(topt.progress, "dh solves", done, total);
   });
   for (int i = 0; i < n; ++i) {
@@ -168,7 +170,9 @@ OcpTolerance terrain_tolerance_ocp(const Params& p, double xt, double yt, const 
   return t;
 }
 
-nlohmann::json to_json(const OcpTolerance& t, const DeadbeatOcpOptions& opt, const ToleranceOptions& topt) {
+nlohmann::json to_json(const OcpTolerance& t, const OcpToleranceOptions& o) {
+  const DeadbeatOcpOptions& opt = o.controller;
+  const ToleranceOptions& topt = o;
   nlohmann::json j;
   j["motion"] = "ocp";
   j["limits"] = ocp::to_string(opt.ocp.limits);

@@ -21,6 +21,12 @@ inline void set_edge(ToleranceEdges& t, const DhEdge& e, double dir) {
   (dir > 0 ? t.dh_max_at_search_limit : t.dh_min_at_search_limit) = e.at_limit;
 }
 
+// The outward step of a search: the options' (or the method's default), at most the search limit.
+inline ToleranceOptions with_search_step(ToleranceOptions topt, double method_default) {
+  topt.search_step = std::min(topt.search_step > 0 ? topt.search_step : method_default, topt.search_limit);
+  return topt;
+}
+
 // Walks outward from dh = 0 (reachable) in `dir` by search_step until a dh fails, then bisects the last
 // bracket to bisect_tol. `solve(dh)` returns the status at dh (and may keep state for continuation).
 // Assumes the reachable dh form an interval around 0 on the scale of search_step: this finds the edge of

@@ -8,14 +8,23 @@
 
 namespace seahop {
 
-RunResult run_terrain(const Params& p, const std::vector<double>& heights, double xt, double yt,
-                      const DeadbeatOptions& opt, const Progress& progress) {
+std::string to_string(RunStatus s) {
+  switch (s) {
+    case RunStatus::completed: return "completed";
+    case RunStatus::beyond_reachable_set: return "beyond_reachable_set";
+    case RunStatus::no_neutral_angle: return "no_neutral_angle";
+  }
+  return "unknown";
+}
+
+RunResult run_terrain(const Params& p, const std::vector<double>& heights, double xt, double yt, const RunOptions& o) {
+  const DeadbeatOptions& opt = o.controller;
   RunResult run;
   run.xdot_target = xt;
   run.y_target = yt;
   const NeutralResult n = neutral_touchdown_angle(p, xt, yt);
   if (!n.ok) {
-    run.status = "no_neutral_angle";
+    run.status = RunStatus::no_neutral_angle;
     run.message = "the target apex has no neutral touchdown angle: " + n.message;
     return run;
   }
@@ -45,9 +54,9 @@ RunResult run_terrain(const Params& p, const std::vector<double>& heights, doubl
       h.foot_x = X + td.x_com_from_apex - mu_b * p.L0 * std::cos(alpha);
     }
     h.cmd = deadbeat_command(p, h.xdot_in, h.y_in, alpha, xt, yt, opt, hints);
-    report(progress, "hops", static_cast<long>(i) + 1, static_cast<long>(heights.size()));
+    report(o.progress, "hops", static_cast<long>(i) + 1, static_cast<long>(heights.size()));
     if (h.cmd.status != DeadbeatStatus::ok) {
-      run.status = "beyond_reachable_set";
+      run.status = RunStatus::beyond_reachable_set;
       std::ostringstream m;
       m << "hop " << h.hop << ": dh = " << h.dh << " m: " << to_string(h.cmd.status);
       run.message = m.str();
@@ -115,7 +124,7 @@ std::string run_svg(const RunResult& r) {
   ground.emplace_back(prev_foot + 0.3, level);
   std::ostringstream title;
   title << "Deadbeat run: target apex xdot = " << r.xdot_target << " m/s, y = " << r.y_target << " m; "
-        << r.hops_completed << " hops, " << r.status;
+        << r.hops_completed << " hops, " << to_string(r.status);
   SvgPlot plot(title.str(), "x [m]", "height [m]");
   plot.line(ground, "#8c564b", 2.0, "ground (foothold heights)");
   plot.points(feet, "#8c564b", 3.0, "footholds");

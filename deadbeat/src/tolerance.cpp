@@ -51,9 +51,11 @@ bool init_edges(ToleranceEdges& t, const Params& p, double xt, double yt) {
   return true;
 }
 
-TerrainTolerance terrain_tolerance(const Params& p, double xt, double yt, const DeadbeatOptions& opt,
-                                   const ToleranceOptions& topt) {
+TerrainTolerance terrain_tolerance(const Params& p, double xt, double yt, const TerrainToleranceOptions& o) {
+  const DeadbeatOptions& opt = o.controller;
+  const ToleranceOptions topt = with_search_step(o, 0.005);
   TerrainTolerance t;
+  t.search_step = topt.search_step;
   if (!init_edges(t, p, xt, yt)) return t;
   const DeadbeatCommand flat = deadbeat_for_dh(p, t.alpha_td, xt, yt, 0.0, opt);
   t.simulations += flat.simulations;
@@ -119,12 +121,14 @@ nlohmann::json edges_json(const ToleranceEdges& t, const ToleranceOptions& topt)
   j["dh_min_at_search_limit"] = t.dh_min_at_search_limit;
   j["dh_max_at_search_limit"] = t.dh_max_at_search_limit;
   j["bisect_tol_m"] = topt.bisect_tol;
-  j["search_step_m"] = topt.search_step;
+  j["search_step_m"] = t.search_step;
   j["search_limit_m"] = topt.search_limit;
   return j;
 }
 
-nlohmann::json to_json(const TerrainTolerance& t, const DeadbeatOptions& opt, const ToleranceOptions& topt) {
+nlohmann::json to_json(const TerrainTolerance& t, const TerrainToleranceOptions& o) {
+  const DeadbeatOptions& opt = o.controller;
+  const ToleranceOptions& topt = o;
   nlohmann::json j;
   j["motion"] = to_string(opt.motion);
   j["spring_limit"] = opt.spring_limit;

@@ -32,17 +32,7 @@ Params parse_config(const std::string& text, const std::string& source, const Pa
 }
 
 void apply_overrides(Params& p, const std::vector<std::string>& overrides) {
-  for (const auto& o : overrides) {
-    const auto eq = o.find('=');
-    if (eq == std::string::npos || eq == 0)
-      throw InputError("--set '" + printable(o) + "': expected KEY=VALUE");
-    const std::string key = o.substr(0, eq);
-    try {
-      set_param(p, key, parse_number(o.substr(eq + 1), "value"));
-    } catch (const InputError& e) {
-      throw InputError("--set " + printable(o) + ": " + e.what());
-    }
-  }
+  apply_key_value_overrides(overrides, [&](const std::string& key, double value) { set_param(p, key, value); });
 }
 
 Params resolve_params(const std::string& preset_name, const std::string& config_path,

@@ -94,7 +94,7 @@ std::vector<FamilyPoint> sample_family(const Params& p, const ApexStart& start, 
   const int n = s.size(), chunks = (n + kChunk - 1) / kChunk;
   std::atomic<int> finished{0};
   run_pool(
-      chunks, grid.threads,
+      chunks, grid.workers,
       [&](int c) {
         const int begin = c * kChunk, end = std::min(begin + kChunk, n);
         for (int k = begin; k < end; ++k) s.node(k);
@@ -157,7 +157,7 @@ std::vector<FamilyRegions> family_regions(const Params& p, const ApexStart& star
   }
   std::atomic<long> finished{0};
   run_pool(
-      static_cast<int>(chunks.size()), grid.threads,
+      static_cast<int>(chunks.size()), grid.workers,
       [&](int i) {
         const auto [c, begin] = chunks[i];
         FamilySampler& s = samplers[c];

@@ -242,8 +242,8 @@ SymmetrySamples symmetry_samples(const SymmetryPoint& pt, const Params& p, int n
   return s;
 }
 
-SymmetrySummary symmetry_grid(const Params& p, const SymmetryGrid& grid, const SymmetryOptions& opt,
-                              const Progress& progress) {
+SymmetrySummary symmetry_grid(const Params& p, const SymmetryGrid& grid) {
+  const SymmetryOptions& opt = grid.point;
   SymmetrySummary sum;
   const double inf = std::numeric_limits<double>::infinity();
   sum.La_min = sum.Lk_min = sum.La_jump_min = inf;
@@ -268,7 +268,7 @@ SymmetrySummary symmetry_grid(const Params& p, const SymmetryGrid& grid, const S
         sum.La_jump_max = std::max(sum.La_jump_max, pt.La_jump);
       }
       sum.points.push_back(std::move(pt));
-      report(progress, "starts", sum.total, long(grid.n_y) * grid.n_xdot);
+      report(grid.progress, "starts", sum.total, long(grid.n_y) * grid.n_xdot);
     }
   sum.any_feasible = sum.feasible_count > 0;
   return sum;

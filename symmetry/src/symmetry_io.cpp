@@ -129,7 +129,8 @@ Style limit_style(const char* dash = "5,3") {
 
 }  // namespace
 
-nlohmann::json to_json(const SymmetrySummary& s, const SymmetryGrid& grid, const SymmetryOptions& opt) {
+nlohmann::json to_json(const SymmetrySummary& s, const SymmetryGrid& grid) {
+  const SymmetryOptions& opt = grid.point;
   nlohmann::json j;
   j["alpha_td_deg"] = grid.alpha_td * 180 / M_PI;
   j["grid"] = {{"n_xdot", grid.n_xdot},

@@ -272,7 +272,7 @@ FitResult fit_drops(const std::vector<DropLog>& logs, const FitOptions& opt) {
     so.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
     so.linear_solver_type = ceres::DENSE_SCHUR;  // eliminates the per-log blocks: a 5x5 reduced system
     so.max_num_iterations = opt.max_iterations;
-    so.num_threads = opt.num_threads;
+    so.num_threads = opt.workers;
     so.function_tolerance = 1e-12;
     so.gradient_tolerance = 1e-12;
     so.parameter_tolerance = 1e-12;
@@ -357,7 +357,7 @@ FitResult fit_drops(const std::vector<DropLog>& logs, const FitOptions& opt) {
   co.sparse_linear_algebra_library_type = ceres::IsSparseLinearAlgebraLibraryTypeAvailable(ceres::SUITE_SPARSE)
                                               ? ceres::SUITE_SPARSE
                                               : ceres::EIGEN_SPARSE;
-  co.num_threads = opt.num_threads;
+  co.num_threads = opt.workers;
   ceres::Covariance covariance(co);
   const std::vector<std::pair<const double*, const double*>> blocks{{theta, theta}};
   const auto c0 = std::chrono::steady_clock::now();

@@ -120,7 +120,7 @@ TEST(Deadbeat, BisectionBracketsAgreeWithDirectSimulation) {
   opt.spring_limit = true;
   ToleranceOptions topt;
   topt.grid_count = 0;
-  const TerrainTolerance t = terrain_tolerance(p, kXt, kYt, opt, topt);
+  const TerrainTolerance t = terrain_tolerance(p, kXt, kYt, {topt, opt});
   ASSERT_EQ(t.status, DeadbeatStatus::ok);
   ASSERT_FALSE(t.dh_max_at_search_limit);
   ASSERT_FALSE(t.dh_min_at_search_limit);
@@ -150,7 +150,7 @@ TEST(Deadbeat, GridCommandsHitTheTargetBySimulation) {
   topt.grid_hi = 0.2;
   topt.grid_count = 6;
   topt.search_limit = 0.01;  // the edges are not under test here
-  const TerrainTolerance t = terrain_tolerance(p, kXt, kYt, opt, topt);
+  const TerrainTolerance t = terrain_tolerance(p, kXt, kYt, {topt, opt});
   ASSERT_EQ(t.grid.size(), 6u);
   for (const auto& e : t.grid) expect_command_hits_target(p, opt, t.alpha_td, e.dh, e.cmd);
 }

@@ -110,8 +110,8 @@ TEST(DeadbeatOcpThreads, OneAndTwoWorkersGiveIdenticalTolerance) {
   topt.grid_count = 4;
   std::vector<OcpTolerance> r;
   for (int threads : {1, 2}) {
-    opt.threads = threads;
-    r.push_back(terrain_tolerance_ocp(p, 1.0, 0.7, opt, topt));
+    opt.workers = threads;
+    r.push_back(terrain_tolerance_ocp(p, 1.0, 0.7, {topt, opt}));
   }
   const OcpTolerance &a = r[0], &b = r[1];
   ASSERT_EQ(a.status, DeadbeatStatus::ok);

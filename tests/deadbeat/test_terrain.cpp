@@ -18,8 +18,8 @@ TEST(Terrain, ThirtyFlatHopsHoldTheTargetApex) {
   ASSERT_EQ(h.size(), 30u);
   const Params p = preset("new");
   DeadbeatOptions opt;
-  const RunResult run = run_terrain(p, h, 1.0, 0.7, opt);
-  EXPECT_EQ(run.status, "completed");
+  const RunResult run = run_terrain(p, h, 1.0, 0.7, {opt});
+  EXPECT_EQ(run.status, RunStatus::completed);
   ASSERT_EQ(run.hops_completed, 30);
   double xdot = 1.0, y = 0.7;
   for (const HopRecord& hop : run.hops) {
@@ -39,8 +39,8 @@ TEST(Terrain, ThirtyFlatHopsHoldTheTargetApex) {
 TEST(Terrain, StepsWithinTheToleranceAreAbsorbed) {
   const std::vector<double> h = read_terrain_csv(kData + "steps.csv");
   const Params p = preset("new");
-  const RunResult run = run_terrain(p, h, 1.0, 0.7, DeadbeatOptions{});
-  EXPECT_EQ(run.status, "completed") << run.message;
+  const RunResult run = run_terrain(p, h, 1.0, 0.7);
+  EXPECT_EQ(run.status, RunStatus::completed) << run.message;
   EXPECT_EQ(run.hops_completed, static_cast<int>(h.size()));
   double prev = 0;
   for (const HopRecord& hop : run.hops) {
@@ -57,8 +57,8 @@ TEST(Terrain, StepsWithinTheToleranceAreAbsorbed) {
 
 TEST(Terrain, RunStopsWithAStatusBeyondTheReachableSet) {
   const Params p = preset("new");
-  const RunResult run = run_terrain(p, read_terrain_csv(kData + "cliff.csv"), 1.0, 0.7, DeadbeatOptions{});
-  EXPECT_EQ(run.status, "beyond_reachable_set");
+  const RunResult run = run_terrain(p, read_terrain_csv(kData + "cliff.csv"), 1.0, 0.7);
+  EXPECT_EQ(run.status, RunStatus::beyond_reachable_set);
   EXPECT_EQ(run.hops_completed, 2);
   ASSERT_EQ(run.hops.size(), 3u);
   EXPECT_EQ(run.hops.back().cmd.status, DeadbeatStatus::no_touchdown);

@@ -49,7 +49,7 @@ TEST(Boundary, AcceleratedFamilyLiesInsideTheAcceleratedLimitsBoundary) {
   const Params p = preset("initial");
   const BoundaryOptions o = coarse(ocp::ActuatorLimits::accel, false);
   const BoundaryResult b = trace_boundary(p, o);
-  ASSERT_EQ(b.status, "ok");
+  ASSERT_EQ(b.status, BoundaryStatus::ok);
   ASSERT_EQ(b.region.status(), RegionStatus::ok);
   EXPECT_EQ(b.failed_rays, 0);
   EXPECT_GE(b.vertices.size(), 24u);
@@ -83,7 +83,7 @@ TEST(BoundaryAccuracy, EveryVertexIsRefinedBelowTolAndResimulatesTo1e6) {
   o.probe = false;
   o.accuracy.tol = 1e-5;
   const BoundaryResult b = trace_boundary(p, o);
-  ASSERT_EQ(b.status, "ok");
+  ASSERT_EQ(b.status, BoundaryStatus::ok);
   ASSERT_EQ(b.vertex_error.size(), b.vertices.size());
   EXPECT_GE(b.vertices.size(), 5u);
   for (double e : b.vertex_error) EXPECT_LE(e, o.accuracy.tol);  // false for NaN too
@@ -134,13 +134,13 @@ TEST(BoundaryThreads, OneAndTwoWorkersGiveIdenticalVertices) {
   o.probe = true;
   std::vector<BoundaryResult> rays, sweeps;
   for (int threads : {1, 2}) {
-    o.threads = threads;
+    o.workers = threads;
     rays.push_back(trace_boundary(p, o));
-    sweeps.push_back(sweep_boundary(p, o, 4));
+    sweeps.push_back(slice_boundary(p, o, 4));
   }
   for (const auto* pair : {&rays, &sweeps}) {
     const BoundaryResult &a = (*pair)[0], &b = (*pair)[1];
-    ASSERT_EQ(a.status, "ok");
+    ASSERT_EQ(a.status, BoundaryStatus::ok);
     ASSERT_EQ(a.vertices.size(), b.vertices.size());
     EXPECT_GE(a.vertices.size(), 8u);
     expect_identical(a, b);
@@ -163,14 +163,14 @@ TEST(BoundaryThreads, AdaptiveMeshAndRefinementRoundsGiveIdenticalVertices) {
   o.refine_budget = 6;
   std::vector<BoundaryResult> rays, sweeps;
   for (int threads : {1, 2}) {
-    o.threads = threads;
+    o.workers = threads;
     rays.push_back(trace_boundary(p, o));
-    sweeps.push_back(sweep_boundary(p, o, 3));
+    sweeps.push_back(slice_boundary(p, o, 3));
   }
   EXPECT_GT(rays[0].refinement.rays, 0);
   for (const auto* pair : {&rays, &sweeps}) {
     const BoundaryResult &a = (*pair)[0], &b = (*pair)[1];
-    ASSERT_EQ(a.status, "ok");
+    ASSERT_EQ(a.status, BoundaryStatus::ok);
     ASSERT_EQ(a.vertices.size(), b.vertices.size());
     expect_identical(a, b);
     for (size_t i = 0; i < a.vertices.size(); ++i) {
@@ -202,15 +202,15 @@ TEST(Boundary, SweepAndRaysAgree) {
   BoundaryOptions o = coarse(ocp::ActuatorLimits::accel, false);
   o.points = 32;
   const BoundaryResult rays = trace_boundary(p, o);
-  const BoundaryResult sweep = sweep_boundary(p, o, 12);
-  ASSERT_EQ(rays.status, "ok");
-  ASSERT_EQ(sweep.status, "ok");
+  const BoundaryResult sweep = slice_boundary(p, o, 12);
+  ASSERT_EQ(rays.status, BoundaryStatus::ok);
+  ASSERT_EQ(sweep.status, BoundaryStatus::ok);
   EXPECT_EQ(sweep.trace, "sweep");
   ASSERT_EQ(sweep.region.status(), RegionStatus::ok);
   EXPECT_EQ(sweep.failed_rays, 0);
   EXPECT_LT(sweep.max_apex_error, 1e-4);
   EXPECT_LT(sweep.max_limit_violation, 1e-6);
-  ASSERT_EQ(sweep.sweep_lines.size(), 12u);
+  ASSERT_EQ(sweep.slices.size(), 12u);
   double worst_above = -INFINITY, worst_below = -INFINITY;
   const std::vector<Point2>& v = rays.vertices;
   const size_t n = v.size();
@@ -233,7 +233,7 @@ TEST(Boundary, SweepAndRaysAgree) {
     }
     return bound;
   };
-  for (const SweepLine& l : sweep.sweep_lines) {
+  for (const SpeedSlice& l : sweep.slices) {
     ASSERT_TRUE(l.ok_min && l.ok_max) << l.xdot;
     EXPECT_LT(l.y_min, l.y_max);
     const auto [lo, hi] = extent_at(rays.vertices, l.xdot);
@@ -263,14 +263,14 @@ TEST(Boundary, SweepVerticesAndBranchPropagationExtendTheRays) {
   BoundaryOptions o = coarse(ocp::ActuatorLimits::unit, false);
   o.points = 16;
   o.ocp.intervals = 16;
-  const BoundaryResult sweep = sweep_boundary(p, o, 8);
+  const BoundaryResult sweep = slice_boundary(p, o, 8);
   const BoundaryResult rays = trace_boundary(p, o);
-  ASSERT_EQ(sweep.status, "ok");
-  ASSERT_EQ(rays.status, "ok");
+  ASSERT_EQ(sweep.status, BoundaryStatus::ok);
+  ASSERT_EQ(rays.status, BoundaryStatus::ok);
   o.refine_targets = sweep.vertices;
   o.refine_motions = sweep.ray_motions;
   const BoundaryResult refined = trace_boundary(p, o);
-  ASSERT_EQ(refined.status, "ok");
+  ASSERT_EQ(refined.status, BoundaryStatus::ok);
   EXPECT_GT(refined.refinement.outside_before, 0);
   EXPECT_EQ(refined.refinement.outside_after, 0);
   EXPECT_GT(refined.refinement.propagated, 0);
@@ -285,14 +285,14 @@ TEST(Boundary, SweepVerticesAndBranchPropagationExtendTheRays) {
 
 TEST(Boundary, SweepLinesCuttingTwiceAreFoundOnAnAnalyticPolygon) {
   // A square: every vertical line cuts it once.
-  EXPECT_TRUE(sweep_lines_cutting_twice({{0, 0}, {1, 0}, {1, 1}, {0, 1}}).empty());
+  EXPECT_TRUE(vertical_lines_cutting_twice({{0, 0}, {1, 0}, {1, 1}, {0, 1}}).empty());
   // A C open to the right: lines with 1 < x < 3 cross the two arms (four edges), lines with x < 1 the back.
   const std::vector<double> c =
-      sweep_lines_cutting_twice({{0, 0}, {3, 0}, {3, 1}, {1, 1}, {1, 2}, {3, 2}, {3, 3}, {0, 3}});
+      vertical_lines_cutting_twice({{0, 0}, {3, 0}, {3, 1}, {1, 1}, {1, 2}, {3, 2}, {3, 3}, {0, 3}});
   ASSERT_EQ(c.size(), 1u);
   EXPECT_DOUBLE_EQ(c[0], 2.0);
   // A U open upwards is monotone in x (each vertical line meets it in one interval).
-  EXPECT_TRUE(sweep_lines_cutting_twice({{0, 0}, {3, 0}, {3, 3}, {2, 3}, {2, 1}, {1, 1}, {1, 3}, {0, 3}}).empty());
+  EXPECT_TRUE(vertical_lines_cutting_twice({{0, 0}, {3, 0}, {3, 3}, {2, 3}, {2, 1}, {1, 1}, {1, 3}, {0, 3}}).empty());
 }
 
 TEST(Boundary, RefinementRaysCoverTheReachableFamilyPoints) {
@@ -306,7 +306,7 @@ TEST(Boundary, RefinementRaysCoverTheReachableFamilyPoints) {
   const std::vector<FamilyPoint> pts = accel_family(p, start, 9);
   o.refine_targets = admitted_apexes(pts, false);
   const BoundaryResult b = trace_boundary(p, o);
-  ASSERT_EQ(b.status, "ok");
+  ASSERT_EQ(b.status, BoundaryStatus::ok);
   ASSERT_EQ(b.region.status(), RegionStatus::ok);
   const BoundaryRefinement& f = b.refinement;
   EXPECT_EQ(f.targets, static_cast<int>(o.refine_targets.size()));
@@ -336,7 +336,7 @@ TEST(Boundary, StepLengthRangeIsVerifiedAndOrdered) {
   BoundaryOptions o = coarse(ocp::ActuatorLimits::accel, true);
   o.points = 8;
   const BoundaryResult b = trace_boundary(p, o);
-  ASSERT_EQ(b.status, "ok");
+  ASSERT_EQ(b.status, BoundaryStatus::ok);
   const auto r = step_length_ranges(p, o, b, {b.center});
   ASSERT_EQ(r.size(), 1u);
   ASSERT_TRUE(r[0].ok) << r[0].status_min << " " << r[0].status_max;
@@ -352,7 +352,7 @@ TEST(Boundary, EmptySetIsAStatusWithReasons) {
   o.ocp.intervals = 12;
   o.max_attempts = 1;
   const BoundaryResult b = trace_boundary(p, o);
-  EXPECT_EQ(b.status, "infeasible");
+  EXPECT_EQ(b.status, BoundaryStatus::infeasible);
   EXPECT_TRUE(b.vertices.empty());
   EXPECT_EQ(b.area, 0.0);
   ASSERT_EQ(b.solves.size(), 4u);

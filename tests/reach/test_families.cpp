@@ -156,7 +156,7 @@ TEST(Families, HullsContainEveryAdmittedPointAndThreadsDoNotChangeResults) {
   const ApexStart s = neutral_start(p);
   FamilyGrid g = coarse();
   const FamilyRegions one = family_regions(p, s, MotionClass::ramp, g);
-  g.threads = 3;
+  g.workers = 3;
   const auto three = sample_family(p, s, MotionClass::ramp, g);
   for (size_t i = 0; i < three.size(); ++i) EXPECT_EQ(three[i].y, one.points[i].y);
   for (int lim = 0; lim < 2; ++lim)

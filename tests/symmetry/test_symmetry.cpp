@@ -130,9 +130,8 @@ TEST(Symmetry, GridSummaryIsTheFeasibleSetsRange) {
   SymmetryGrid g;
   g.n_xdot = 6;
   g.n_y = 5;
-  SymmetryOptions opt;
-  opt.v_max = 2.0;
-  const SymmetrySummary s = symmetry_grid(p, g, opt);
+  g.point.v_max = 2.0;
+  const SymmetrySummary s = symmetry_grid(p, g);
   ASSERT_EQ(s.total, 30);
   int feasible = 0;
   double la_min = 1e9, la_max = -1e9;

@@ -174,4 +174,14 @@ Params hopper_b_slip_params(const HopperBParams& hb) {
   return p;
 }
 
+HopperBParams resolve_hopper_b_params(double pitch_mm, const std::string& config,
+                                      const std::vector<std::string>& overrides, double added_mass) {
+  HopperBParams p = hopper_b_preset(pitch_mm);
+  if (!config.empty()) p = load_hopper_b_config(config, p);
+  apply_key_value_overrides(overrides, [&](const std::string& key, double value) { set_hopper_b_param(p, key, value); });
+  p.added_mass += added_mass;
+  validate(p, config.empty() ? "hopper-b parameters" : config);
+  return p;
+}
+
 }  // namespace seahop

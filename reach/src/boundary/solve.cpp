@@ -148,7 +148,7 @@ TraceStart::TraceStart(const Params& p, const BoundaryOptions& o, BoundaryResult
   if (std::isnan(r.alpha_td)) {
     const NeutralResult n = neutral_touchdown_angle(p, o.xdot, o.y);
     if (!n.ok) {
-      r.status = "no_neutral_angle";
+      r.status = BoundaryStatus::no_neutral_angle;
       r.warnings.push_back("neutral touchdown angle: " + n.message);
       return;
     }
@@ -156,13 +156,13 @@ TraceStart::TraceStart(const Params& p, const BoundaryOptions& o, BoundaryResult
   }
   ocp = std::make_unique<StanceOcp>(p, o.xdot, o.y, r.alpha_td, o.ocp);
   if (!ocp->has_touchdown()) {
-    r.status = "no_touchdown";
+    r.status = BoundaryStatus::no_touchdown;
     return;
   }
   passive = {"passive", ocp->passive_guess()};
   family = family_guesses(*ocp, p, o.ocp.limits);
   std::vector<BoundarySolve> records;
-  extremes = solve_extremes(*ocp, passive, family, o.max_attempts, &o.accuracy, o.threads, &records);
+  extremes = solve_extremes(*ocp, passive, family, o.max_attempts, &o.accuracy, o.workers, &records);
   report(o.progress, "extremes", 4, 4);
   for (const BoundarySolve& rec : records) {
     account(r, rec);
@@ -210,7 +210,7 @@ void set_polygon(BoundaryResult& r, const std::vector<std::array<double, 3>>& ap
     r.warnings.push_back("accuracy: the largest vertex error estimate " + fmt(r.accuracy.max_error_estimate) +
                          " is not below tol " + fmt(r.accuracy.tol));
   if (r.vertices.size() < 3) {
-    r.status = "infeasible";
+    r.status = BoundaryStatus::infeasible;
     r.warnings.push_back("fewer than 3 boundary points solved: no boundary polygon");
     return;
   }
@@ -227,7 +227,7 @@ void set_polygon(BoundaryResult& r, const std::vector<std::array<double, 3>>& ap
   } else {
     r.area = r.region.area();
   }
-  r.cut_twice_at = sweep_lines_cutting_twice(r.vertices);
+  r.cut_twice_at = vertical_lines_cutting_twice(r.vertices);
   if (!r.cut_twice_at.empty())
     r.warnings.push_back("sweep lines cut the boundary polygon twice at " + std::to_string(r.cut_twice_at.size()) +
                          " apex speed(s), first at xdot = " + fmt(r.cut_twice_at.front()) +
@@ -236,13 +236,13 @@ void set_polygon(BoundaryResult& r, const std::vector<std::array<double, 3>>& ap
 }
 
 std::vector<Attempted> solve_extremes(const StanceOcp& ocp, const Guess& passive, const std::vector<Guess>& family,
-                                      int max_attempts, const ocp::AccuracyOptions* accuracy, int threads,
+                                      int max_attempts, const ocp::AccuracyOptions* accuracy, int workers,
                                       std::vector<BoundarySolve>* records) {
   const Accuracy acc{accuracy, ocp::ErrorMeasure::objective};
   // The four are independent (passive motion, then the family guesses): one parallel batch.
   std::vector<Guess> guesses{passive};
   guesses.insert(guesses.end(), family.begin(), family.end());
-  std::vector<Results> first = run_batch(4, threads, [&](int i) {
+  std::vector<Results> first = run_batch(4, workers, [&](int i) {
     return Results{solve_with_retries(ocp, extreme_goal(i), guesses, max_attempts, acc)};
   });
   std::vector<Attempted> ex;
@@ -287,7 +287,7 @@ std::vector<Attempted> solve_extremes(const StanceOcp& ocp, const Guess& passive
 
 namespace seahop {
 
-std::vector<double> sweep_lines_cutting_twice(const std::vector<Point2>& ring) {
+std::vector<double> vertical_lines_cutting_twice(const std::vector<Point2>& ring) {
   std::vector<double> xs;
   for (const Point2& v : ring) xs.push_back(v.first);
   std::sort(xs.begin(), xs.end());

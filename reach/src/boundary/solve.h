@@ -1,5 +1,5 @@
 #pragma once
-// Shared by the two boundary tracers (trace.cpp: rays, sweep.cpp: epsilon-constraint sweep):
+// Shared by the two boundary tracers (trace.cpp: rays, slices.cpp: the epsilon-constraint tracer):
 // initial guesses, one optimisation with retries from other guesses, the apex goals and the bookkeeping.
 #include <array>
 #include <cmath>
@@ -56,6 +56,8 @@ void set_outcome(Attempted& a);
 bool awaits_refinement(const BoundarySolve& s);
 // 0: max xdot, 1: max y, 2: min xdot, 3: min y.
 ocp::ApexGoal extreme_goal(int i);
+// The angle of the apex (xdot, y) seen from c in the plane scaled by s [rad].
+double scaled_angle(Point2 c, std::array<double, 2> s, double xdot, double y);
 // Feasibility: the apex (xdot, y) exactly.
 ocp::ApexGoal point_goal(double xdot, double y);
 
@@ -63,7 +65,7 @@ ocp::ApexGoal point_goal(double xdot, double y);
 // family guesses; then every extreme that another extreme's apex beats is re-solved from that motion. Every
 // solve is appended to *records (in the order made).
 std::vector<Attempted> solve_extremes(const ocp::StanceOcp& ocp, const Guess& passive, const std::vector<Guess>& family,
-                                      int max_attempts, const ocp::AccuracyOptions* accuracy, int threads,
+                                      int max_attempts, const ocp::AccuracyOptions* accuracy, int workers,
                                       std::vector<BoundarySolve>* records);
 
 // The common start of both tracers: r.alpha_td (o.alpha_td, or the neutral angle when NaN), the stance OCP,

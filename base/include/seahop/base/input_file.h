@@ -17,6 +17,11 @@ struct YamlEntry {
 // non-mapping or a non-scalar value.
 std::vector<YamlEntry> read_yaml_mapping(const std::string& path, const std::string& what);
 std::vector<YamlEntry> parse_yaml_mapping(const std::string& text, const std::string& source, const std::string& what);
+// Applies "KEY=VALUE" overrides (--set) in order through set(key, value). Throws InputError naming the
+// override: "--set 'TEXT': expected KEY=VALUE" or "--set TEXT: <what set() said>".
+void apply_key_value_overrides(const std::vector<std::string>& overrides,
+                               const std::function<void(const std::string& key, double value)>& set);
+
 // Runs `apply()` and makes any InputError it throws name the entry's file, line and key.
 void apply_yaml_entry(const YamlEntry& e, const std::function<void()>& apply);
 

@@ -63,7 +63,9 @@ ActuatorProfile deadbeat_profile(const Params& p, const DeadbeatOptions& opt, do
 
 struct ToleranceOptions {
   double bisect_tol = 1e-4;   // dh brackets narrower than this [m]
-  double search_step = 0.005;  // outward steps before bisection [m]; gaps narrower than this can be missed
+  // Outward steps before bisection [m]; 0: the method's, 0.005 for the step classes and 0.01 for the true
+  // limits (each step is an OCP solve); at most search_limit. Gaps narrower than the step can be missed.
+  double search_step = 0;
   double search_limit = 0.5;  // |dh| searched at most [m]
   double grid_lo = -0.15, grid_hi = 0.15;  // the reported dh grid [m]
   int grid_count = 31;
@@ -87,6 +89,7 @@ struct ToleranceEdges {
   double dh_min_bracket = 0, dh_max_bracket = 0;
   DeadbeatStatus beyond_min = DeadbeatStatus::ok, beyond_max = DeadbeatStatus::ok;  // why just beyond fails
   bool dh_min_at_search_limit = false, dh_max_at_search_limit = false;
+  double search_step = 0;     // [m] the outward step the searches used
 };
 // Sets the target and the committed touchdown angle (the target's neutral angle); false, with status
 // no_neutral_angle, when there is none.
@@ -104,10 +107,14 @@ DeadbeatCommand deadbeat_for_dh(const Params& p, double alpha_td, double xt, dou
                                 const DeadbeatOptions& opt = {},
                                 const std::vector<std::pair<double, double>>& hints = {});
 
-TerrainTolerance terrain_tolerance(const Params& p, double xt, double yt, const DeadbeatOptions& opt = {},
-                                   const ToleranceOptions& topt = {});
+// The step-class controller's tolerance: the edge searches and the grid of ToleranceOptions, each dh solved by
+// the controller of `controller`.
+struct TerrainToleranceOptions : ToleranceOptions {
+  DeadbeatOptions controller;
+};
+TerrainTolerance terrain_tolerance(const Params& p, double xt, double yt, const TerrainToleranceOptions& o = {});
 
 nlohmann::json to_json(const DeadbeatCommand& c);
-nlohmann::json to_json(const TerrainTolerance& t, const DeadbeatOptions& opt, const ToleranceOptions& topt);
+nlohmann::json to_json(const TerrainTolerance& t, const TerrainToleranceOptions& o);
 
 }  // namespace seahop

@@ -19,7 +19,7 @@ struct DeadbeatOcpOptions {
   int max_attempts = 4;       // guesses tried per dh
   // Worker processes for terrain_tolerance_ocp (1: all in the calling process). The result does not depend
   // on it (docs/deadbeat.md). More than 1 forks the calling process: call it from a single-threaded one.
-  int threads = 1;
+  int workers = 1;
 };
 
 struct DeadbeatOcpResult {
@@ -48,13 +48,15 @@ struct OcpTolerance : ToleranceEdges {
   double time_s = 0;
 };
 
-// The flat-ground solve, then one batch of opt.threads worker processes: the dh_max search, the dh_min
+// The flat-ground solve, then one batch of o.controller.workers worker processes: the dh_max search, the dh_min
 // search (each continuing from its own last reachable dh) and the grid nodes (each from the flat-ground
 // solution only). Progress: with one worker the stages of the step-class search ("dh_max search", "dh_min
 // search", "dh grid"); with workers, "dh solves" (tasks done of 2 + grid), from the calling thread.
-OcpTolerance terrain_tolerance_ocp(const Params& p, double xt, double yt, const DeadbeatOcpOptions& opt,
-                                   const ToleranceOptions& topt);
+struct OcpToleranceOptions : ToleranceOptions {
+  DeadbeatOcpOptions controller;
+};
+OcpTolerance terrain_tolerance_ocp(const Params& p, double xt, double yt, const OcpToleranceOptions& o);
 
-nlohmann::json to_json(const OcpTolerance& t, const DeadbeatOcpOptions& opt, const ToleranceOptions& topt);
+nlohmann::json to_json(const OcpTolerance& t, const OcpToleranceOptions& o);
 
 }  // namespace seahop

@@ -34,8 +34,12 @@ struct HopRecord {
   double foot_x = 0;           // foothold position [m] (from the start apex); NaN without touchdown
 };
 
+// completed: every hop reached the target; beyond_reachable_set: a hop found no command (message says which).
+enum class RunStatus { completed, beyond_reachable_set, no_neutral_angle };
+std::string to_string(RunStatus s);
+
 struct RunResult {
-  std::string status = "completed";  // "completed" | "beyond_reachable_set" | "no_neutral_angle"
+  RunStatus status = RunStatus::completed;
   std::string message;               // which hop failed and why
   double alpha_td = 0;               // [rad]
   double xdot_target = 0, y_target = 0;
@@ -46,9 +50,15 @@ struct RunResult {
   double fail_x = 0;                 // world x of the apex before the failed hop [m]
 };
 
-// `progress` hears "hops" done of the heights given.
+struct RunOptions {
+  DeadbeatOptions controller;  // the deadbeat controller of every hop
+  Progress progress;           // optional: "hops" done of the heights given
+};
+
+// The deadbeat controller aiming at the target (xt, yt) above each foothold, hop after hop over the foothold
+// heights, from the target apex on the first ground.
 RunResult run_terrain(const Params& p, const std::vector<double>& heights, double xt, double yt,
-                      const DeadbeatOptions& opt, const Progress& progress = {});
+                      const RunOptions& o = {});
 
 // CSV per hop: hop,ground_m,dh_m,apex_in_xdot_mps,apex_in_y_m,t0_s,A_m,status,apex_x_m,apex_xdot_mps,
 // apex_y_m,residual,min_spring_length_m,foot_x_m (empty fields where a failed hop has no value).

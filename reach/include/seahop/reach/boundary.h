@@ -12,7 +12,9 @@
 // every ray's segment is reachable: optionally each ray is probed at half its radius (a feasibility solve),
 // and a failed probe or a non-simple boundary polygon is reported as a warning.
 //
-// Second method (sweep_boundary below): the epsilon-constraint sweep, min and max apex height per apex speed.
+// Second method (slice_boundary below): the slice tracer, an epsilon-constraint method: the lowest and the
+// highest apex per apex speed. The command line and the JSON call it `sweep` (`--trace sweep`, the keys
+// `sweep`, `sweep_lines`); the code says slices, since `sweep` is the design sweep (seahop/sweep/).
 // docs/ocp.md explains both, the targeted refinement, branch propagation and the cross-check.
 #include <array>
 #include <cmath>
@@ -60,7 +62,7 @@ struct BoundaryOptions {
   // Worker processes for the independent solves (extremes, ray chains, sag-ray batches, the refinement of
   // every vertex to tol, probes, the sweep's two chains and its probes, refinement rounds); the vertices
   // do not depend on it (docs/ocp.md, "Every core").
-  int threads = 1;
+  int workers = 1;
   Progress progress;  // optional: stage, done, total
 };
 
@@ -117,8 +119,8 @@ struct BoundaryAccuracy {
   int refinements = 0;             // the most refinement rounds any solve took
 };
 
-// One apex speed of the epsilon-constraint sweep.
-struct SweepLine {
+// One apex speed of the slice tracer (JSON: an entry of `sweep_lines`).
+struct SpeedSlice {
   double xdot = 0;               // [m/s]
   bool ok_min = false, ok_max = false;
   double y_min = NAN, y_max = NAN;  // [m] lowest and highest apex reachable at this speed
@@ -126,9 +128,14 @@ struct SweepLine {
   bool gap = false;              // ... and is unreachable: the line cuts the region twice
 };
 
+// What became of a boundary. ok_with_uncertain_arcs: both tracers ran and disagree somewhere by more than
+// their arc tolerance (true_boundary.h); infeasible: no admissible motion reaches a next apex.
+enum class BoundaryStatus { ok, ok_with_uncertain_arcs, no_touchdown, no_neutral_angle, infeasible };
+std::string to_string(BoundaryStatus s);
+
 struct BoundaryResult {
-  std::string trace = "rays";  // "rays" (trace_boundary) or "sweep" (sweep_boundary)
-  std::string status = "ok";  // "ok", "no_touchdown", "no_neutral_angle", "infeasible" (no admissible motion)
+  std::string trace = "rays";  // "rays" (trace_boundary) or "sweep" (slice_boundary; the JSON's name)
+  BoundaryStatus status = BoundaryStatus::ok;
   double alpha_td = 0;        // [rad]
   Region region;              // the traced polygon (empty unless status ok and >= 3 rays)
   std::vector<Point2> vertices;  // (xdot, y) per successful ray and per extreme, in angle order
@@ -143,7 +150,7 @@ struct BoundaryResult {
   std::vector<std::string> warnings;               // non-star-shaped, failed rays, ...
   int failed_rays = 0;
   BoundaryRefinement refinement;
-  std::vector<SweepLine> sweep_lines;  // sweep_boundary only
+  std::vector<SpeedSlice> slices;  // slice_boundary only
   // Apex speeds where a vertical line cuts the traced polygon in more than one interval (both tracers).
   std::vector<double> cut_twice_at;
   double max_apex_error = 0;       // over accepted solves
@@ -158,36 +165,36 @@ BoundaryResult trace_boundary(const Params& p, const BoundaryOptions& o);
 // possible.
 ocp::ApexGoal ray_goal(Point2 c, std::array<double, 2> s, double th);
 
-// The epsilon-constraint sweep, the second tracer: the min- and max-speed extremes bound the speeds; at
-// `lines` speeds between them (cosine-spaced, denser towards the pointed ends) the lowest and the highest
+// The slice tracer, the second one: the min- and max-speed extremes bound the speeds; at `lines` speeds
+// between them (cosine-spaced, denser towards the pointed ends) the lowest and the highest
 // reachable apex, each warm-started from the same bound on the neighbouring line and retried like a ray.
 // Vertices: min-speed extreme, the highest apexes by rising speed, max-speed extreme, the lowest by falling
 // speed. With o.probe the middle of each line's [y_min, y_max] is checked: an unreachable middle means the
 // line cuts the region twice (reported as a gap and a warning). refine_targets are not used.
-BoundaryResult sweep_boundary(const Params& p, const BoundaryOptions& o, int lines);
+BoundaryResult slice_boundary(const Params& p, const BoundaryOptions& o, int lines);
 
 // Which tracers `--trace auto` (the default) runs for a limit set: "both" for the unit limits, "rays" for the
 // accelerated and ramp limits; any other `trace` ("rays", "sweep", "both") is returned as it is. The unit
-// limits' optimal L_a(t) is a sequence of jumps with several branches of local optima, and there the sweep's
-// vertices, fed to the rays as targets, lift them onto better branches (docs/ocp.md, the twelve cases). With
-// the accelerated and ramp limits the sweep found no state beyond the rays alone on any of the six feasible
-// cases (it adds vertices within the rays' chord sag), and it costs two thirds of the time.
+// limits' optimal L_a(t) is a sequence of jumps with several branches of local optima, and there the slice
+// tracer's vertices, fed to the rays as targets, lift them onto better branches (docs/ocp.md, the twelve
+// cases). With the accelerated and ramp limits it found no state beyond the rays alone on any of the six
+// feasible cases (it adds vertices within the rays' chord sag), and it costs two thirds of the time.
 std::string resolve_trace(const std::string& trace, ocp::ActuatorLimits limits);
 
 // The tracers that a resolved `trace` ("rays", "sweep" or "both") names, as `seahop reach --method ocp` runs
-// them. `sweep` holds the sweep with "both" and is empty otherwise. With both, the sweep (o.points/2 lines,
-// two vertices each) runs first; with feed_sweep its verified vertices, and their motions as first warm
-// starts, join o.refine_targets, so that a ray that stopped in a local optimum short of a sweep vertex gets a
-// refinement ray through it.
+// them. `slices` holds the slice tracer's result with "both" and is empty otherwise. With both, the slice
+// tracer (o.points/2 speeds, two vertices each) runs first; with feed_slices its verified vertices, and their
+// motions as first warm starts, join o.refine_targets, so that a ray that stopped in a local optimum short of
+// a slice vertex gets a refinement ray through it.
 struct TracedBoundary {
   BoundaryResult boundary;
-  BoundaryResult sweep;
+  BoundaryResult slices;
 };
-TracedBoundary run_tracers(const Params& p, BoundaryOptions o, const std::string& trace, bool feed_sweep);
+TracedBoundary run_tracers(const Params& p, BoundaryOptions o, const std::string& trace, bool feed_slices);
 
 // Apex speeds c at which the vertical line xdot = c cuts a simple polygon in more than one interval (one c
 // per stretch between consecutive distinct vertex speeds); empty for a polygon monotone in xdot.
-std::vector<double> sweep_lines_cutting_twice(const std::vector<Point2>& ring);
+std::vector<double> vertical_lines_cutting_twice(const std::vector<Point2>& ring);
 
 // Step length at an interior apex (xdot, y): the min and max apex x over all admissible motions reaching it.
 struct StepLengthRange {

@@ -27,7 +27,7 @@ struct FamilyGrid {
   // t0 range [s]; t0_max < 0 means "the passive stance end" (the default range is TD .. passive take-off).
   double t0_min = 0, t0_max = -1;
   double A_min = -0.1, A_max = 0.1;  // amplitude range [m]
-  int threads = 1;                   // grid nodes are independent: split across threads
+  int workers = 1;                   // worker threads: grid nodes are independent (same result for any)
   Progress progress;                 // optional: "sampling" nodes done of total, then "hulls"
 };
 
@@ -55,7 +55,7 @@ struct FamilyRegions {
 };
 
 FamilyRegions family_regions(const Params& p, const ApexStart& start, MotionClass motion, const FamilyGrid& grid);
-// Several classes at once (sampling and hulls spread over grid.threads), in the order given.
+// Several classes at once (sampling and hulls spread over grid.workers), in the order given.
 std::vector<FamilyRegions> family_regions(const Params& p, const ApexStart& start,
                                           const std::vector<MotionClass>& motions, const FamilyGrid& grid);
 

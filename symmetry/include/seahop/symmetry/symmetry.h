@@ -93,6 +93,8 @@ struct SymmetryGrid {
   int n_xdot = 35, n_y = 29;
   double xdot_lo = 0.5, xdot_hi = 1.2, y_lo = 0.53, y_hi = 0.70;
   double alpha_td = 100.0 * M_PI / 180.0;
+  SymmetryOptions point;  // each start's law, samples and speed limit
+  Progress progress;      // optional: "starts" done of the grid's
 };
 
 struct SymmetrySummary {
@@ -104,9 +106,7 @@ struct SymmetrySummary {
   double La_jump_min = 0, La_jump_max = 0;                // over the feasible set [m]
 };
 
-// `progress` hears "starts" done of the grid's.
-SymmetrySummary symmetry_grid(const Params& p, const SymmetryGrid& grid, const SymmetryOptions& opt = {},
-                              const Progress& progress = {});
+SymmetrySummary symmetry_grid(const Params& p, const SymmetryGrid& grid = {});
 
 // Dense samples (t_i, L_a,i, L_a',i) of the law from TD to TO (equal steps in alpha), for re-simulation as
 // an ActuatorProfile::hermite. The first sample is at t = 0 with the jumped value L_a(0+).
@@ -117,7 +117,7 @@ SymmetrySamples symmetry_samples(const SymmetryPoint& pt, const Params& p, int n
 
 // symmetry.json: the summary keys (feasible_count, total, La_min, La_max, Lk_min, Lk_max over the feasible
 // set, null when it is empty), the grid, and one record per start (null for values a failed start lacks).
-nlohmann::json to_json(const SymmetrySummary& s, const SymmetryGrid& grid, const SymmetryOptions& opt);
+nlohmann::json to_json(const SymmetrySummary& s, const SymmetryGrid& grid);
 // Pictures in the style of the paper: Fig. 7 (a: feasible starts, b: L_a'(t)), Fig. 8 (a: L_a(t), b: L_k(t)).
 // Curves are drawn as the envelope of all feasible starts plus a few highlighted starts, with the +-v_max,
 // actuator-travel and spring limits as reference lines.

@@ -36,7 +36,7 @@ struct FitOptions {
   // least 10 logs, else white is used. white: ceres::Covariance scaled by the residual variance (or as is
   // when the noise is given), valid for white noise only.
   enum class Covariance { per_log_robust, white } covariance = Covariance::per_log_robust;
-  int num_threads = 1;
+  int workers = 1;            // Ceres' worker threads (the fit does not depend on them)
   double g = 9.81;            // [m/s^2]
   double nominal_mass = 8.0;  // starting base mass [kg] when the added masses cannot separate k and M
   bool verbose = false;       // let Ceres' glog messages through (otherwise the result carries them)

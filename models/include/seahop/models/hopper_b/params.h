@@ -65,6 +65,10 @@ void set_hopper_b_param(HopperBParams& p, const std::string& key, double value);
 double get_hopper_b_param(const HopperBParams& p, const std::string& key);
 // Reads a YAML mapping of keys (any subset) over `base`. InputError names the file, line and key.
 HopperBParams load_hopper_b_config(const std::string& path, const HopperBParams& base);
+// The preset of `pitch_mm`, then the YAML file `config` (if any), then KEY=VALUE overrides, then
+// `added_mass` on top of the configured one, validated: the one entry point of the hopper-b commands.
+HopperBParams resolve_hopper_b_params(double pitch_mm, const std::string& config,
+                                      const std::vector<std::string>& overrides, double added_mass);
 // InputError naming the first bad key (non-positive masses, pitch, supply, negative friction, ...).
 void validate(const HopperBParams& p, const std::string& where = "hopper-b parameters");
 nlohmann::json to_json(const HopperBParams& p);

@@ -1,4 +1,5 @@
-// Epsilon-constraint sweep of the true reachable-apex boundary (see boundary.h).
+// The slice tracer of the true reachable-apex boundary, an epsilon-constraint method (see boundary.h; the
+// command line and the JSON call it `sweep`).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -26,7 +27,7 @@ ApexGoal height_at_speed(double xdot, double sign) {
 
 }  // namespace
 
-BoundaryResult sweep_boundary(const Params& p, const BoundaryOptions& o, int lines) {
+BoundaryResult slice_boundary(const Params& p, const BoundaryOptions& o, int lines) {
   const auto t_start = std::chrono::steady_clock::now();
   BoundaryResult r;
   r.trace = "sweep";
@@ -44,7 +45,7 @@ BoundaryResult sweep_boundary(const Params& p, const BoundaryOptions& o, int lin
   const std::vector<Attempted>& extremes = start.extremes;
   const Attempted* ends[2] = {&extremes[2], &extremes[0]};  // min xdot, max xdot
   if (!ends[0]->record.ok || !ends[1]->record.ok) {
-    r.status = "infeasible";
+    r.status = BoundaryStatus::infeasible;
     r.warnings.push_back(std::string("the ") + (ends[0]->record.ok ? "max" : "min") +
                          "-speed extreme was not found (every guess failed): no speed range to sweep");
     r.region = Region::empty(RegionStatus::empty_input);
@@ -53,7 +54,7 @@ BoundaryResult sweep_boundary(const Params& p, const BoundaryOptions& o, int lin
   }
   const double xlo = ends[0]->solution.apex[1], xhi = ends[1]->solution.apex[1];
   if (!(xhi - xlo > 1e-9)) {
-    r.status = "infeasible";
+    r.status = BoundaryStatus::infeasible;
     r.warnings.push_back("the speed extremes coincide (" + fmt(xlo) + " m/s): no speed range to sweep");
     r.region = Region::empty(RegionStatus::collinear);
     stamp();
@@ -66,7 +67,7 @@ BoundaryResult sweep_boundary(const Params& p, const BoundaryOptions& o, int lin
   // 2. Per speed, the highest apex (rising speeds) and the lowest (same order), each chain warm-started
   // along itself from the min-speed extreme.
   const int M = std::max(1, lines);
-  r.sweep_lines.resize(M);
+  r.slices.resize(M);
   // The two chains are independent (one parallel batch of two).
   auto speed = [&](int j) { return xlo + (xhi - xlo) * 0.5 * (1 - std::cos(M_PI * (j + 1) / (M + 1))); };
   // With the adaptive mesh the chains stay on the starting mesh (each line warm-started from the previous
@@ -94,11 +95,11 @@ BoundaryResult sweep_boundary(const Params& p, const BoundaryOptions& o, int lin
     }
     return out;
   };
-  std::vector<Results> chains = run_batch(2, o.threads, chain, [&](int done, int) {
+  std::vector<Results> chains = run_batch(2, o.workers, chain, [&](int done, int) {
     report(o.progress, "sweep lines", done * M, 2 * M);
   });
   if (adaptive) {
-    std::vector<Results> refined = run_batch(2 * M, o.threads, [&](int k) {
+    std::vector<Results> refined = run_batch(2 * M, o.workers, [&](int k) {
       Attempted a = chains[k / M][k % M];
       refine_attempt(ocp, height_at_speed(speed(k % M), k < M ? -1.0 : 1.0), a, line_accuracy);
       return Results{std::move(a)};
@@ -109,7 +110,7 @@ BoundaryResult sweep_boundary(const Params& p, const BoundaryOptions& o, int lin
   std::vector<Attempted>& bottom = chains[1];
   for (int side = 0; side < 2; ++side)
     for (int j = 0; j < M; ++j) {
-      SweepLine& line = r.sweep_lines[j];
+      SpeedSlice& line = r.slices[j];
       line.xdot = speed(j);
       const Attempted& a = (side == 0 ? top : bottom)[j];
       account(r, a.record);
@@ -129,12 +130,12 @@ BoundaryResult sweep_boundary(const Params& p, const BoundaryOptions& o, int lin
   if (o.probe) {
     std::vector<int> probed;
     for (int j = 0; j < M; ++j) {
-      const SweepLine& line = r.sweep_lines[j];
+      const SpeedSlice& line = r.slices[j];
       if (line.ok_min && line.ok_max && line.y_max - line.y_min >= 1e-9) probed.push_back(j);
     }
-    std::vector<Results> probes = run_batch(static_cast<int>(probed.size()), o.threads, [&](int k) {
+    std::vector<Results> probes = run_batch(static_cast<int>(probed.size()), o.workers, [&](int k) {
       const int j = probed[k];
-      const SweepLine& line = r.sweep_lines[j];
+      const SpeedSlice& line = r.slices[j];
       // First from the motion halfway between the line's lowest and highest: it lands near the middle.
       const StanceTrajectory& hi = top[j].solution.trajectory;
       const StanceTrajectory& lo = bottom[j].solution.trajectory;
@@ -150,7 +151,7 @@ BoundaryResult sweep_boundary(const Params& p, const BoundaryOptions& o, int lin
     }, [&](int done, int total) { report(o.progress, "sweep probes", done, total); });
     for (size_t k = 0; k < probed.size(); ++k) {
       const Attempted& pr = probes[k][0];
-      SweepLine& line = r.sweep_lines[probed[k]];
+      SpeedSlice& line = r.slices[probed[k]];
       account(r, pr.record);
       line.probed = true;
       line.gap = !pr.record.ok;
@@ -203,18 +204,18 @@ std::string resolve_trace(const std::string& trace, ocp::ActuatorLimits limits) 
   return limits == ocp::ActuatorLimits::unit ? "both" : "rays";
 }
 
-TracedBoundary run_tracers(const Params& p, BoundaryOptions o, const std::string& trace, bool feed_sweep) {
+TracedBoundary run_tracers(const Params& p, BoundaryOptions o, const std::string& trace, bool feed_slices) {
   const int lines = std::max(2, o.points / 2);  // two vertices per line: about o.points in all
   TracedBoundary t;
   if (trace == "both") {
-    t.sweep = sweep_boundary(p, o, lines);
-    if (feed_sweep) {
+    t.slices = slice_boundary(p, o, lines);
+    if (feed_slices) {
       o.refine_motions.resize(o.refine_targets.size());  // none for the targets already there
-      o.refine_targets.insert(o.refine_targets.end(), t.sweep.vertices.begin(), t.sweep.vertices.end());
-      o.refine_motions.insert(o.refine_motions.end(), t.sweep.ray_motions.begin(), t.sweep.ray_motions.end());
+      o.refine_targets.insert(o.refine_targets.end(), t.slices.vertices.begin(), t.slices.vertices.end());
+      o.refine_motions.insert(o.refine_motions.end(), t.slices.ray_motions.begin(), t.slices.ray_motions.end());
     }
   }
-  t.boundary = trace == "sweep" ? sweep_boundary(p, o, lines) : trace_boundary(p, o);
+  t.boundary = trace == "sweep" ? slice_boundary(p, o, lines) : trace_boundary(p, o);
   return t;
 }
 
