@@ -93,40 +93,6 @@ void summarise(nlohmann::json& families) {
     }
 }
 
-// region.csv: one row per sampled node and one per hull vertex, so a spreadsheet or plotting script needs no
-// JSON reader. kind = point | convex_hull | concave_hull; piece and ring index the polygon (ring 0: outer).
-std::string region_csv(const std::vector<FamilyRegions>& fams, bool no_limit, bool limit) {
-  std::string s = "family,limit,kind,piece,ring,index,t0_s,A_m,xdot_mps,y_m,status\n";
-  char b[256];
-  auto g = [](double v) { return std::isfinite(v) ? std::to_string(v) : std::string(""); };
-  for (const FamilyRegions& f : fams)
-    for (int lim = 0; lim < 2; ++lim) {
-      if (!(lim == 0 ? no_limit : limit)) continue;
-      const std::string head = to_string(f.motion) + "," + (lim ? "limit" : "no_limit") + ",";
-      for (size_t i = 0; i < f.points.size(); ++i) {
-        const auto& q = f.points[i];
-        const bool ok = q.status == StepStatus::ok;
-        const std::string status = lim == 1 && ok && q.bottomed_out ? "bottomed_out" : to_string(q.status);
-        std::snprintf(b, sizeof b, "point,,,%zu,%.9g,%.9g,", i, q.t0, q.A);
-        s += head + b + (ok ? g(q.xdot) : "") + "," + (ok ? g(q.y) : "") + "," + status + "\n";
-      }
-      for (int h = 0; h < 2; ++h) {
-        const Region& r = h ? f.concave[lim] : f.convex[lim];
-        for (size_t pc = 0; pc < r.pieces().size(); ++pc) {
-          std::vector<const Ring*> rings{&r.pieces()[pc].outer};
-          for (const auto& hole : r.pieces()[pc].holes) rings.push_back(&hole);
-          for (size_t ri = 0; ri < rings.size(); ++ri)
-            for (size_t v = 0; v < rings[ri]->size(); ++v) {
-              std::snprintf(b, sizeof b, "%s,%zu,%zu,%zu,,,%.9g,%.9g,%s\n", h ? "concave_hull" : "convex_hull", pc, ri, v,
-                            (*rings[ri])[v].first, (*rings[ri])[v].second, to_string(r.status()));
-              s += head + b;
-            }
-        }
-      }
-    }
-  return s;
-}
-
 void add_sample_options(CLI::App* cmd) {
   g_sample = SampleArgs{};
   cmd->add_option("--motion", g_sample.motion, "[sample] actuator class: unit|ramp|accel|all")->capture_default_str();
@@ -162,7 +128,7 @@ void run_sample(const ReachArgs& a) {
   }
   if (a.summary) summarise(j["families"]);
   write_text_file(a.out, "region.svg", plot.render(820, 620));
-  if (a.format == "csv") write_text_file(a.out, "region.csv", region_csv(fams, no_limit, limit));
+  if (a.format == "csv") write_text_file(a.out, "region.csv", family_regions_csv(fams, no_limit, limit));
   // region.json always (summary form with --format csv): region compare and scripts read it.
   if (a.format == "csv" && !a.summary) summarise(j["families"]);
   write_json_result(j, a.out, "region.json", a.json);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cstdio>
 #include <exception>
 #include <thread>
 #include <utility>
@@ -227,5 +228,40 @@ double min_precompression_passive(const Params& base, double xdot, double y, dou
   }
   return hi;
 }
+
+// region.csv: one row per sampled node and one per hull vertex, so a spreadsheet or plotting script needs no
+// JSON reader. kind = point | convex_hull | concave_hull; piece and ring index the polygon (ring 0: outer).
+std::string family_regions_csv(const std::vector<FamilyRegions>& fams, bool no_limit, bool limit) {
+  std::string s = "family,limit,kind,piece,ring,index,t0_s,A_m,xdot_mps,y_m,status\n";
+  char b[256];
+  auto g = [](double v) { return std::isfinite(v) ? std::to_string(v) : std::string(""); };
+  for (const FamilyRegions& f : fams)
+    for (int lim = 0; lim < 2; ++lim) {
+      if (!(lim == 0 ? no_limit : limit)) continue;
+      const std::string head = to_string(f.motion) + "," + (lim ? "limit" : "no_limit") + ",";
+      for (size_t i = 0; i < f.points.size(); ++i) {
+        const auto& q = f.points[i];
+        const bool ok = q.status == StepStatus::ok;
+        const std::string status = lim == 1 && ok && q.bottomed_out ? "bottomed_out" : to_string(q.status);
+        std::snprintf(b, sizeof b, "point,,,%zu,%.9g,%.9g,", i, q.t0, q.A);
+        s += head + b + (ok ? g(q.xdot) : "") + "," + (ok ? g(q.y) : "") + "," + status + "\n";
+      }
+      for (int h = 0; h < 2; ++h) {
+        const Region& r = h ? f.concave[lim] : f.convex[lim];
+        for (size_t pc = 0; pc < r.pieces().size(); ++pc) {
+          std::vector<const Ring*> rings{&r.pieces()[pc].outer};
+          for (const auto& hole : r.pieces()[pc].holes) rings.push_back(&hole);
+          for (size_t ri = 0; ri < rings.size(); ++ri)
+            for (size_t v = 0; v < rings[ri]->size(); ++v) {
+              std::snprintf(b, sizeof b, "%s,%zu,%zu,%zu,,,%.9g,%.9g,%s\n", h ? "concave_hull" : "convex_hull", pc, ri, v,
+                            (*rings[ri])[v].first, (*rings[ri])[v].second, to_string(r.status()));
+              s += head + b;
+            }
+        }
+      }
+    }
+  return s;
+}
+
 
 }  // namespace seahop

@@ -63,6 +63,11 @@ std::vector<FamilyRegions> family_regions(const Params& p, const ApexStart& star
 // limit, nodes that bottom out carry status "bottomed_out". write_no_limit / write_limit select the keys.
 nlohmann::json to_json(const FamilyRegions& f, const Params& p, bool write_no_limit = true, bool write_limit = true);
 
+// region.csv: one row per sampled node and one per hull vertex of each family (family, limit, kind =
+// point | convex_hull | concave_hull, piece, ring (0: outer), index, t0_s, A_m, xdot_mps, y_m, status), for a
+// spreadsheet or a plotting script without a JSON reader; no_limit / limit select the settings.
+std::string family_regions_csv(const std::vector<FamilyRegions>& fams, bool no_limit, bool limit);
+
 // Smallest precompression [m] for which the passive jump (L_a = 0, neutral TD angle) keeps L_k >= Lk_min,
 // by bisection to `tol` in [0, p_hi]; NaN if even p_hi bottoms out or no neutral angle exists.
 double min_precompression_passive(const Params& p, double xdot, double y, double tol = 1e-5, double p_hi = 0.3);
