@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages seahop builds against. Idempotent: packages already present are skipped.
 set -euo pipefail
-pkgs=(build-essential cmake pkg-config
+pkgs=(build-essential cmake ninja-build pkg-config
       coinor-libipopt-dev libeigen3-dev libcgal-dev libgmp-dev libmpfr-dev libceres-dev
       libgtest-dev libbenchmark-dev libboost-dev
       libyaml-cpp-dev nlohmann-json3-dev libcli11-dev

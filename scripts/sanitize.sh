@@ -9,9 +9,9 @@
 #  the install test (it builds a downstream project that would need the sanitizer runtime too).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
+cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
   -DSEAHOP_SANITIZE=ON -DSEAHOP_BUILD_BENCHMARKS=OFF -DSEAHOP_PYTHON=OFF
-cmake --build build-asan -j2
+cmake --build build-asan
 # Leak suppressions (.ci/lsan.supp) are for third-party allocations only, never seahop's own.
 #  quarantine_size_mb=16 (ASan's default: 256): Ipopt and MUMPS free and allocate large blocks every
 #  iteration, and behind the default quarantine each is a fresh mapping; the kernel's page faults took a third
@@ -22,4 +22,4 @@ cmake --build build-asan -j2
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:quarantine_size_mb=16 \
 LSAN_OPTIONS=suppressions="$PWD/.ci/lsan.supp":print_suppressions=0 \
 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-  ctest --test-dir build-asan -j2 --output-on-failure
+  ctest --test-dir build-asan -j"$(nproc)" --output-on-failure
