@@ -61,16 +61,17 @@ function(seahop_driver_code target)
 endfunction()
 
 # Modules, each one capability with its own library target; dependencies only point down, in this order
-# (docs/architecture.md): base -> plot, models, region, parallel -> ocp -> reach, deadbeat, symmetry, sysid ->
-# sweep -> cli, python.
-foreach(module base plot models region parallel ocp reach deadbeat symmetry sysid sweep)
+# (docs/architecture.md): base -> plot, models, region, parallel -> ocp -> reach, deadbeat, symmetry, sysid,
+# viability -> sweep -> cli, python.
+foreach(module base plot models region parallel ocp reach deadbeat symmetry sysid viability sweep)
   add_subdirectory(${module})
 endforeach()
 # Every module at once (examples, benchmarks): seahop::seahop, as the installed package's umbrella target.
 add_library(seahop_all INTERFACE)
 add_library(seahop::seahop ALIAS seahop_all)
 target_link_libraries(seahop_all INTERFACE seahop::base seahop::plot seahop::models seahop::region seahop::parallel
-                      seahop::ocp seahop::reach seahop::deadbeat seahop::symmetry seahop::sysid seahop::sweep)
+                      seahop::ocp seahop::reach seahop::deadbeat seahop::symmetry seahop::sysid seahop::viability
+                      seahop::sweep)
 option(SEAHOP_WITH_MPI "Build the MPI engine of 'seahop sweep' when MPI (Open MPI) is found" ON)
 if(SEAHOP_WITH_MPI)
   set(MPI_CXX_SKIP_MPICXX ON)  # the C API only (no deprecated C++ bindings)

@@ -9,7 +9,7 @@ seahop_driver_code(seahop_cli)
 set_target_properties(seahop_cli PROPERTIES POSITION_INDEPENDENT_CODE ON)  # also in the Python module
 target_include_directories(seahop_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(seahop_cli PUBLIC seahop::models seahop::plot seahop::region seahop::reach seahop::deadbeat
-                                        seahop::symmetry seahop::sweep seahop::sysid CLI11::CLI11)
+                                        seahop::symmetry seahop::sweep seahop::sysid seahop::viability CLI11::CLI11)
 
 # The MPI engine of `seahop sweep` (cmd_sweep_mpi.cpp): libmpi (C API) in the command only, so no library,
 # test, example or the Python module carries it, and nothing but the sweep under mpirun/srun initialises

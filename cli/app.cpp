@@ -19,7 +19,7 @@ std::unique_ptr<CLI::App> make_app() {
   app->set_version_flag("--version", "seahop 0.1.0");
   for (auto add : {add_apex_commands, add_deadbeat_command, add_design_commands, add_hopper_b_commands,
                    add_reach_commands, add_region_commands, add_run_command, add_sweep_command,
-                   add_symmetry_command, add_sysid_commands})
+                   add_symmetry_command, add_sysid_commands, add_viability_command})
     add(*app);
   return app;
 }

@@ -17,5 +17,6 @@ void add_run_command(CLI::App& app);
 void add_sweep_command(CLI::App& app);
 void add_symmetry_command(CLI::App& app);
 void add_sysid_commands(CLI::App& app);
+void add_viability_command(CLI::App& app);
 
 }  // namespace seahop::cli

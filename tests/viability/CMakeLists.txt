@@ -1,0 +1,6 @@
+file(GLOB SEAHOP_TEST_VIABILITY CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+add_executable(seahop_tests_viability ${SEAHOP_TEST_VIABILITY})
+seahop_driver_code(seahop_tests_viability)
+target_link_libraries(seahop_tests_viability PRIVATE seahop::viability GTest::gtest_main)
+target_compile_definitions(seahop_tests_viability PRIVATE SEAHOP_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/../data")
+gtest_discover_tests(seahop_tests_viability DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,222 @@
+// The fixed-point iteration of robust viability kernels and capture basins (kernel.h).
+#include "seahop/viability/kernel.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <exception>
+#include <mutex>
+#include <string>
+#include <thread>
+
+namespace seahop::viability {
+
+namespace {
+
+// Runs task(0..n-1) on `workers` threads claiming from a shared counter, and reports each finished task on
+// the calling thread (n small enough to report at the end of each task's batch).
+void for_each_task(int n, int workers, const std::function<void(int)>& task, const std::function<void(int)>& done) {
+  const int w = std::max(1, std::min(workers, n));
+  if (w == 1) {
+    for (int k = 0; k < n; ++k) {
+      task(k);
+      if (done) done(k + 1);
+    }
+    return;
+  }
+  std::atomic<int> next{0}, finished{0};
+  std::atomic<bool> failed{false};
+  std::exception_ptr failure;
+  std::mutex failure_mutex;
+  std::vector<std::thread> threads;
+  for (int t = 0; t < w; ++t)
+    threads.emplace_back([&] {
+      try {
+        for (int k; (k = next++) < n;) {
+          task(k);
+          ++finished;
+        }
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(failure_mutex);
+        if (!failure) failure = std::current_exception();
+        next = n;
+        failed = true;
+      }
+    });
+  if (done) {
+    for (int reported = 0; reported < n && !failed;) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+      const int f = finished.load();
+      if (f > reported) done(reported = f);
+    }
+  }
+  for (auto& t : threads) t.join();
+  if (failure) std::rethrow_exception(failure);
+}
+
+// The disturbances from both ends inwards (0, J-1, 1, J-2, ...): the extreme ones fail first, and a failure
+// ends an action's evaluation.
+int ends_first(int k, int J) { return k % 2 == 0 ? k / 2 : J - 1 - k / 2; }
+
+}  // namespace
+
+bool inside(const StateGrid& g, CellCode c, const std::vector<uint8_t>& set, Rule rule) {
+  if (c < 0) return false;
+  std::array<int, 4> nodes{};
+  const int n = g.corners(c, nodes);
+  for (int k = 0; k < n; ++k) {
+    const bool in = set[nodes[k]] != 0;
+    if (rule == Rule::conservative && !in) return false;
+    if (rule == Rule::optimistic && in) return true;
+  }
+  return rule == Rule::conservative;
+}
+
+TransitionCache::TransitionCache(const TransitionMap& map)
+    : map_(map), rows_(static_cast<size_t>(map.grid->nodes()) * map.actions * map.disturbances) {}
+
+CellCode TransitionCache::at(int i, int a, int j, int m) {
+  std::vector<CellCode>& r = rows_[row(i, a, j)];
+  while (static_cast<int>(r.size()) <= m) r.push_back(map_.next(i, a, j, static_cast<int>(r.size())));
+  return r[m];
+}
+
+long TransitionCache::transitions() const {
+  long n = 0;
+  for (const auto& r : rows_) n += static_cast<long>(r.size());
+  return n;
+}
+
+int KernelResult::size() const { return static_cast<int>(std::count(viable.begin(), viable.end(), 1)); }
+
+KernelResult viability_kernel(TransitionCache& cache, const KernelOptions& o) {
+  const TransitionMap& map = cache.map();
+  const StateGrid& g = *map.grid;
+  const int N = g.nodes(), A = map.actions, J = map.disturbances, M = map.controls;
+  const long before = cache.transitions();
+  KernelResult r;
+  r.rule = o.rule;
+  r.sensed = o.sensed;
+  r.viable.assign(N, 1);
+  r.action_viable.assign(static_cast<size_t>(N) * A, 1);
+  r.witness.assign(static_cast<size_t>(N) * A * J, -1);
+  // The next control to try for each (i, a, j): controls before it land outside the current K.
+  std::vector<int16_t> cursor(r.witness.size(), 0);
+  std::vector<uint8_t> alive_ij;  // sensed: (i, a, j) still has a witness
+  if (o.sensed) alive_ij.assign(r.witness.size(), 1);
+  for (;;) {
+    ++r.rounds;
+    const std::vector<uint8_t> K = r.viable;  // fixed during the round
+    // The (i, a) whose witnesses the round must (re)establish.
+    std::vector<int> tasks;
+    for (int i = 0; i < N; ++i) {
+      if (!K[i]) continue;
+      for (int a = 0; a < A; ++a)
+        if (r.action_viable[i * A + a]) tasks.push_back(i * A + a);
+    }
+    const std::string stage = "kernel round " + std::to_string(r.rounds);
+    for_each_task(static_cast<int>(tasks.size()), o.workers, [&](int k) {
+      const int i = tasks[k] / A, a = tasks[k] % A;
+      bool any = false;
+      for (int jj = 0; jj < J; ++jj) {
+        const int j = ends_first(jj, J);
+        const size_t w = (static_cast<size_t>(i) * A + a) * J + j;
+        if (o.sensed && !alive_ij[w]) continue;
+        if (r.witness[w] >= 0 && inside(g, cache.at(i, a, j, r.witness[w]), K, o.rule)) {
+          any = true;
+          continue;
+        }
+        int m = r.witness[w] >= 0 ? r.witness[w] + 1 : cursor[w];
+        for (; m < M; ++m) {
+          const CellCode c = cache.at(i, a, j, m);
+          if (c == kFailedForAll) m = M - 1;  // no control can help: the search ends here
+          else if (inside(g, c, K, o.rule)) break;
+        }
+        cursor[w] = static_cast<int16_t>(m);
+        r.witness[w] = static_cast<int16_t>(m < M ? m : -1);
+        if (m < M) {
+          any = true;
+        } else if (o.sensed) {
+          alive_ij[w] = 0;
+        } else {
+          // For all disturbances: one without a control drops the action; the rest is not needed.
+          r.action_viable[i * A + a] = 0;
+          return;
+        }
+      }
+      if (o.sensed && !any) r.action_viable[i * A + a] = 0;
+    }, [&](int done) { report(o.progress, stage, done, static_cast<long>(tasks.size())); });
+    // The new K: a node keeps an action (unsensed), or a witness for every disturbance (sensed).
+    bool shrunk = false;
+    for (int i = 0; i < N; ++i) {
+      if (!K[i]) continue;
+      bool keep;
+      if (!o.sensed) {
+        keep = false;
+        for (int a = 0; a < A && !keep; ++a) keep = r.action_viable[i * A + a] != 0;
+      } else {
+        keep = true;
+        for (int j = 0; j < J && keep; ++j) {
+          bool some = false;
+          for (int a = 0; a < A && !some; ++a) some = alive_ij[(static_cast<size_t>(i) * A + a) * J + j] != 0;
+          keep = some;
+        }
+      }
+      if (!keep) {
+        r.viable[i] = 0;
+        shrunk = true;
+      }
+    }
+    // Every witness was established against this K in the round: an unchanged K is the fixed point.
+    if (!shrunk) break;
+  }
+  // Actions of nodes outside K are not viable.
+  for (int i = 0; i < N; ++i)
+    if (!r.viable[i])
+      for (int a = 0; a < A; ++a) r.action_viable[i * A + a] = 0;
+  r.transitions = cache.transitions() - before;
+  return r;
+}
+
+std::vector<int> capture_steps(TransitionCache& cache, const KernelResult& within, const std::vector<uint8_t>& target,
+                               int max_steps, const KernelOptions& o) {
+  const TransitionMap& map = cache.map();
+  const StateGrid& g = *map.grid;
+  const int N = g.nodes(), A = map.actions, J = map.disturbances, M = map.controls;
+  std::vector<int> steps(N, -1);
+  std::vector<uint8_t> B(N, 0);
+  for (int i = 0; i < N; ++i)
+    if (target[i] && within.viable[i]) B[i] = 1, steps[i] = 0;
+  for (int k = 1; k <= max_steps; ++k) {
+    std::vector<int> tasks;
+    for (int i = 0; i < N; ++i)
+      if (!B[i] && within.viable[i]) tasks.push_back(i);
+    std::vector<uint8_t> reached(tasks.size(), 0);
+    const std::vector<uint8_t> Bk = B;
+    for_each_task(static_cast<int>(tasks.size()), o.workers, [&](int t) {
+      const int i = tasks[t];
+      for (int a = 0; a < A && !reached[t]; ++a) {
+        if (!within.action_viable[i * A + a]) continue;
+        bool all = true;
+        for (int jj = 0; jj < J && all; ++jj) {
+          const int j = ends_first(jj, J);
+          bool some = false;
+          for (int m = 0; m < M && !some; ++m) {
+            const CellCode c = cache.at(i, a, j, m);
+            if (c == kFailedForAll) break;
+            some = inside(g, c, Bk, o.rule);
+          }
+          all = some;
+        }
+        reached[t] = all;
+      }
+    }, [&](int done) { report(o.progress, "capture step " + std::to_string(k), done, static_cast<long>(tasks.size())); });
+    bool any = false;
+    for (size_t t = 0; t < tasks.size(); ++t)
+      if (reached[t]) B[tasks[t]] = 1, steps[tasks[t]] = k, any = true;
+    if (!any) break;
+  }
+  return steps;
+}
+
+}  // namespace seahop::viability
