@@ -1,58 +1,16 @@
 // The fixed-point iteration of robust viability kernels and capture basins (kernel.h).
 #include "seahop/viability/kernel.h"
 
+#include "tasks.h"
+
 #include <algorithm>
-#include <atomic>
-#include <chrono>
-#include <exception>
-#include <mutex>
 #include <string>
-#include <thread>
 
 namespace seahop::viability {
 
-namespace {
+using detail::for_each_task;
 
-// Runs task(0..n-1) on `workers` threads claiming from a shared counter, and reports each finished task on
-// the calling thread (n small enough to report at the end of each task's batch).
-void for_each_task(int n, int workers, const std::function<void(int)>& task, const std::function<void(int)>& done) {
-  const int w = std::max(1, std::min(workers, n));
-  if (w == 1) {
-    for (int k = 0; k < n; ++k) {
-      task(k);
-      if (done) done(k + 1);
-    }
-    return;
-  }
-  std::atomic<int> next{0}, finished{0};
-  std::atomic<bool> failed{false};
-  std::exception_ptr failure;
-  std::mutex failure_mutex;
-  std::vector<std::thread> threads;
-  for (int t = 0; t < w; ++t)
-    threads.emplace_back([&] {
-      try {
-        for (int k; (k = next++) < n;) {
-          task(k);
-          ++finished;
-        }
-      } catch (...) {
-        std::lock_guard<std::mutex> lock(failure_mutex);
-        if (!failure) failure = std::current_exception();
-        next = n;
-        failed = true;
-      }
-    });
-  if (done) {
-    for (int reported = 0; reported < n && !failed;) {
-      std::this_thread::sleep_for(std::chrono::milliseconds(20));
-      const int f = finished.load();
-      if (f > reported) done(reported = f);
-    }
-  }
-  for (auto& t : threads) t.join();
-  if (failure) std::rethrow_exception(failure);
-}
+namespace {
 
 // The disturbances from both ends inwards (0, J-1, 1, J-2, ...): the extreme ones fail first, and a failure
 // ends an action's evaluation.
@@ -98,6 +56,7 @@ KernelResult viability_kernel(TransitionCache& cache, const KernelOptions& o) {
   r.rule = o.rule;
   r.sensed = o.sensed;
   r.viable.assign(N, 1);
+  if (o.within) r.viable = *o.within;
   r.action_viable.assign(static_cast<size_t>(N) * A, 1);
   r.witness.assign(static_cast<size_t>(N) * A * J, -1);
   // The next control to try for each (i, a, j): controls before it land outside the current K.

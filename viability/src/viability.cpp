@@ -9,6 +9,7 @@
 
 #include "seahop/base/errors.h"
 #include "seahop/models/simulator.h"
+#include "seahop/viability/policy.h"
 
 namespace seahop::viability {
 
@@ -83,6 +84,26 @@ double kernel_area(const StateGrid& g, const std::vector<uint8_t>& K, Rule rule)
   return area;
 }
 
+// The policy of every conservative-kernel node: its angle with the largest margin, and per dh the witness.
+void fill_policy(ViabilityResult& r) {
+  const ViabilityOptions& o = r.options;
+  const int N = r.grid.nodes(), A = static_cast<int>(o.alpha_td.size()), J = static_cast<int>(r.dh.size());
+  r.policy.clear();
+  for (int i = 0; i < N; ++i) {
+    if (!r.conservative.viable[i]) continue;
+    PolicyEntry e;
+    e.node = i;
+    const int a = o.sensed ? -1 : policy_angle(r.conservative, i, A);
+    e.alpha_td = a >= 0 ? o.alpha_td[a] : NAN;
+    if (a >= 0)
+      for (int j = 0; j < J; ++j) {
+        const int m = r.conservative.witness[(static_cast<size_t>(i) * A + a) * J + j];
+        e.motions.push_back({r.dh[j], r.controls[m][0], r.controls[m][1]});
+      }
+    r.policy.push_back(std::move(e));
+  }
+}
+
 }  // namespace
 
 ViabilityResult viability(const Params& p, const ViabilityOptions& o) {
@@ -121,6 +142,27 @@ ViabilityResult viability(const Params& p, const ViabilityOptions& o) {
   ko.progress = o.progress;
   ko.rule = Rule::conservative;
   r.conservative = viability_kernel(cache, ko);
+  fill_policy(r);
+  // The policy at finer terrain: a node whose angle meets a dh between the grid's values that no motion
+  // absorbs is removed, and the kernel computed again within the rest, until every node passes.
+  if (o.verify_factor > 1 && !o.sensed && r.dh.size() > 1) {
+    r.verification.factor = o.verify_factor;
+    std::vector<uint8_t> within;
+    for (;;) {
+      const PolicyCheck c = check_policy(policy_of(p, r), o.verify_factor, o.workers);
+      r.verification.dh_values = static_cast<int>(c.dh.size());
+      r.verification.transitions += c.transitions;
+      if (c.failing.empty()) break;
+      r.verification.removed += static_cast<int>(c.failing.size());
+      ++r.verification.iterations;
+      within = r.conservative.viable;
+      for (int n : c.failing) within[n] = 0;
+      ko.within = &within;
+      r.conservative = viability_kernel(cache, ko);
+      fill_policy(r);
+    }
+    ko.within = nullptr;
+  }
   const int N = g.nodes(), A = map.actions, J = map.disturbances;
   if (o.target) {
     const auto& t = *o.target;
@@ -132,12 +174,20 @@ ViabilityResult viability(const Params& p, const ViabilityOptions& o) {
       const bool in1 = g.size1() == 1 || (v1 >= t[2] && v1 <= t[3]);
       if (in0 && in1) r.target_nodes[i] = 1, any = true;
     }
+    r.capture_nodes = r.target_nodes;
     if (!any) {  // a point (or a box between nodes): the corners of its cell
       const CellCode c = g.cell(0.5 * (t[0] + t[1]), 0.5 * (t[2] + t[3]));
       if (c == kFailed) throw InputError("--target: outside the grid's box");
       std::array<int, 4> nodes{};
       const int n = g.corners(c, nodes);
       for (int k = 0; k < n; ++k) r.target_nodes[nodes[k]] = 1;
+      // Capture aims at the nodes within capture_cells of that cell.
+      const int lo = c / 4, c0 = g.index0(lo), c1 = g.index1(lo), w = o.capture_cells;
+      r.capture_nodes.assign(N, 0);
+      for (int i = 0; i < N; ++i) {
+        const int i0 = g.index0(i), i1 = g.index1(i);
+        if (i0 >= c0 - w && i0 <= c0 + 1 + w && i1 >= c1 - w && i1 <= c1 + 1 + w) r.capture_nodes[i] = 1;
+      }
     }
   }
   if (!o.full_report) {
@@ -165,22 +215,9 @@ ViabilityResult viability(const Params& p, const ViabilityOptions& o) {
       r.measure[i] = sum / J;
     }
   }
-  for (int i = 0; i < N; ++i) {
-    if (!r.conservative.viable[i]) continue;
-    PolicyEntry e;
-    e.node = i;
-    const int a = o.sensed ? -1 : policy_angle(r.conservative, i, A);
-    e.alpha_td = a >= 0 ? o.alpha_td[a] : NAN;
-    if (a >= 0)
-      for (int j = 0; j < J; ++j) {
-        const int m = r.conservative.witness[(static_cast<size_t>(i) * A + a) * J + j];
-        e.motions.push_back({r.dh[j], r.controls[m][0], r.controls[m][1]});
-      }
-    r.policy.push_back(std::move(e));
-  }
   if (o.target) {
     ko.rule = Rule::conservative;
-    r.capture = capture_steps(cache, r.conservative, r.target_nodes, o.capture_max_steps, ko);
+    r.capture = capture_steps(cache, r.conservative, r.capture_nodes, o.capture_max_steps, ko);
   }
   r.area_conservative = kernel_area(g, r.conservative.viable, Rule::conservative);
   r.area_optimistic = kernel_area(g, r.optimistic.viable, Rule::optimistic);

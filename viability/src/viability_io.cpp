@@ -80,9 +80,20 @@ nlohmann::json to_json(const ViabilityResult& r) {
   j["policy"] = policy;
   if (o.target) {
     const auto& t = *o.target;
-    j["target"] = {{"box", {t[0], t[1], t[2], t[3]}}, {"in_kernel", contains_target(r)}};
+    int capture_size = 0;
+    for (auto c : r.capture_nodes) capture_size += c;
+    j["target"] = {{"box", {t[0], t[1], t[2], t[3]}}, {"in_kernel", contains_target(r)},
+                   {"capture_nodes", capture_size}, {"capture_cells", o.capture_cells}};
     j["capture_steps"] = grid_array(g, [&](int i) { return r.capture.empty() ? -1 : r.capture[i]; });
   }
+  j["verification"] = {{"dh_factor", r.verification.factor},
+                       {"dh_values", r.verification.dh_values},
+                       {"removed_states", r.verification.removed},
+                       {"kernels_recomputed", r.verification.iterations},
+                       {"transitions", r.verification.transitions},
+                       {"rule", "every kernel state's policy angle keeps it in the kernel at every dh of the finer grid; "
+                                "a state that fails is removed and the kernel computed again"}};
+  j["integrator_rtol"] = o.step.rtol;
   j["rounds"] = {{"conservative", r.conservative.rounds}, {"optimistic", r.optimistic.rounds}};
   j["transitions"] = r.transitions;
   j["time_s"] = r.time_s;
@@ -128,14 +139,19 @@ std::string viability_svg(const ViabilityResult& r, const std::string& title) {
     return std::vector<Point2>{{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}};
   };
   const std::string kColor = "#0072b2";
+  double top = 0;
+  for (double m : r.measure) top = std::max(top, m);
   bool first_opt = true, first_cons = true;
   for (int i = 0; i < g.nodes(); ++i) {
     const bool cons = r.conservative.viable[i] != 0;
     const bool opt = !r.optimistic.viable.empty() && r.optimistic.viable[i] != 0;
     if (cons) {
-      // Shade: the fraction of angles that keep the node viable, from light (few) to dark (all).
-      Style s{kColor, "", 0.0, 0.25 + 0.75 * (r.measure.empty() ? 1.0 : r.measure[i]), Marker::square};
-      plot.polygon(rect(i), s, first_cons ? "kernel (shade: fraction of viable angles)" : "");
+      // Shade: the fraction of angles that keep the node viable, light for few, darkest for the most any node has.
+      const double share = r.measure.empty() || top <= 0 ? 1.0 : r.measure[i] / top;
+      Style s{kColor, "", 0.0, 0.15 + 0.85 * share, Marker::square};
+      char label[96];
+      std::snprintf(label, sizeof label, "kernel (darker: more viable angles, darkest %.0f %%)", 100 * top);
+      plot.polygon(rect(i), s, first_cons ? label : "");
       first_cons = false;
     } else if (opt) {
       Style s{"#999999", "", 0.0, 0.35, Marker::square};
@@ -143,47 +159,44 @@ std::string viability_svg(const ViabilityResult& r, const std::string& title) {
       first_opt = false;
     }
   }
-  // Capture basins: the outline of {steps <= k} for a few k, as the edges between nodes in and out.
-  if (!r.capture.empty()) {
-    int kmax = 0;
-    for (int c : r.capture) kmax = std::max(kmax, c);
-    std::vector<int> levels;
-    for (int k : {1, 2, 3, 5, 10, 20})
-      if (k <= kmax) levels.push_back(k);
-    for (size_t l = 0; l < levels.size(); ++l) {
-      const int k = levels[l];
-      auto in = [&](int i0, int i1) {
-        if (i0 < 0 || i1 < 0 || i0 >= g.size0() || i1 >= g.size1()) return false;
-        const int c = r.capture[g.node(i0, i1)];
-        return c >= 0 && c <= k;
-      };
-      std::vector<Point2> seg;
-      const double nan = std::nan("");
-      for (int i0 = 0; i0 < g.size0(); ++i0)
-        for (int i1 = 0; i1 < g.size1(); ++i1) {
-          if (!in(i0, i1)) continue;
-          const double x0 = half(0, i0, -1), x1 = half(0, i0, +1), y0 = half(1, i1, -1), y1 = half(1, i1, +1);
-          if (!in(i0 - 1, i1)) seg.insert(seg.end(), {{x0, y0}, {x0, y1}, {nan, nan}});
-          if (!in(i0 + 1, i1)) seg.insert(seg.end(), {{x1, y0}, {x1, y1}, {nan, nan}});
-          if (!in(i0, i1 - 1)) seg.insert(seg.end(), {{x0, y0}, {x1, y0}, {nan, nan}});
-          if (!in(i0, i1 + 1)) seg.insert(seg.end(), {{x0, y1}, {x1, y1}, {nan, nan}});
-        }
-      Style s = series_style(l + 1, 1.4);
-      plot.line(seg, s, "captured in " + std::to_string(k) + (k == 1 ? " step" : " steps"));
-    }
-  }
-  if (o.target) {
+  auto mark_target = [&](SvgPlot& pl) {
+    if (!o.target) return;
     const auto& t = *o.target;
     const double x0 = t[0], x1 = t[1], y0 = t[2], y1 = t[3];
     if (x0 == x1 && y0 == y1) {
       Style s{"#d55e00", "", 5.0, 1.0, Marker::diamond};
-      plot.points({{x0, y0}}, s, "target");
+      pl.points({{x0, y0}}, s, "target");
     } else {
-      plot.line({{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}, {x0, y0}}, "#d55e00", 2.0, "target");
+      pl.line({{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}, {x0, y0}}, "#d55e00", 2.0, "target");
     }
-  }
+  };
+  mark_target(plot);
   if (first_cons) plot.note("kernel: empty");
-  return plot.render(820, 620);
+  if (r.capture.empty()) return plot.render(820, 620);
+  // Capture basins: each kernel node coloured by the fewest steps that bring it to the target's nodes
+  // for every sequence of ground changes.
+  SvgPlot basins("Capture basins of the target (fewest steps, every dh sequence)",
+                 std::string(n0.name) + " [" + n0.unit + "]", std::string(n1.name) + " [" + n1.unit + "]");
+  const int kCats = 5;  // 0 (target), 1, 2, 3, 4 or more
+  std::vector<bool> labelled(kCats + 1, false);
+  for (int i = 0; i < g.nodes(); ++i) {
+    if (!r.conservative.viable[i]) continue;
+    const int steps = r.capture[i];
+    const int cat = steps < 0 ? kCats : std::min(steps, kCats - 1);
+    Style s = series_style(static_cast<size_t>(cat));
+    s.width = 0;
+    s.opacity = steps < 0 ? 0.15 : 0.75;
+    if (steps < 0) s.color = "#999999";
+    std::string label;
+    if (!labelled[cat]) {
+      labelled[cat] = true;
+      label = steps < 0 ? "not captured" : cat == 0 ? "target nodes" : cat == kCats - 1 ? "4 or more steps"
+                                                    : std::to_string(cat) + (cat == 1 ? " step" : " steps");
+    }
+    basins.polygon(rect(i), s, label);
+  }
+  mark_target(basins);
+  return svg_document({plot, basins}, 820, 560);
 }
 
 }  // namespace seahop::viability

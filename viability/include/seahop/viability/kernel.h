@@ -39,6 +39,9 @@ struct KernelOptions {
   Rule rule = Rule::conservative;
   bool sensed = false;   // the action may depend on the disturbance
   int workers = 1;       // threads; the kernel does not depend on it
+  // The largest set searched: the kernel inside these nodes (null: every node), e.g. with nodes removed that
+  // a check at finer disturbances rejected.
+  const std::vector<uint8_t>* within = nullptr;
   Progress progress;     // "kernel round R": (state, action) tasks done of the round's
 };
 

@@ -47,6 +47,12 @@ struct ViabilityOptions {
   StepOptions step;                  // the simulator's tolerances
   std::optional<std::array<double, 4>> target;  // [lo0, hi0, lo1, hi1] in the grid's coordinates
   int capture_max_steps = 50;
+  // Capture basins aim at the target box; a target smaller than a cell (a point) is widened to the nodes
+  // within this many cells of it, since no finite family of motions hits one cell for every dh.
+  int capture_cells = 2;
+  // The policy checked at this many times finer terrain (dh between the grid's values): a node that fails is
+  // removed and the kernel computed again without it, until every node passes; 1: no check.
+  int verify_factor = 4;
   bool full_report = true;           // false: the conservative kernel alone (max_terrain's bisection)
   int workers = 1;
   Progress progress;
@@ -72,9 +78,17 @@ struct ViabilityResult {
   std::vector<double> measure;               // per node: fraction of the angles that keep it viable (conservative)
   std::vector<PolicyEntry> policy;           // per conservative-kernel node
   std::vector<int> capture;                  // per node (with a target): fewest steps to the target, -1 none
-  std::vector<uint8_t> target_nodes;         // the nodes the target covers
+  std::vector<uint8_t> target_nodes;         // the nodes the target covers (a point: its cell's corners)
+  std::vector<uint8_t> capture_nodes;        // the nodes capture basins aim at
   double area_conservative = 0;              // area of the cells whose corners are all in the kernel
   double area_optimistic = 0;                // ... any of whose corners is in the optimistic kernel
+  struct Verification {
+    int factor = 1;          // the finer terrain grid's factor (1: not checked)
+    int dh_values = 0;       // its dh values
+    int removed = 0;         // nodes removed from the kernel because their policy failed there
+    int iterations = 0;      // kernels computed again
+    long transitions = 0;    // apex maps of the checks
+  } verification;
   long transitions = 0;                      // apex maps evaluated
   double time_s = 0;
 };
