@@ -1,0 +1,69 @@
+#pragma once
+// SvgPlot: one panel of a figure, the series it draws and its axes (the behaviour every figure shares is
+// described in seahop/plot/svg.h).
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "seahop/base/geometry.h"
+#include "seahop/plot/style.h"
+
+namespace seahop {
+
+class SvgPlot {
+ public:
+  SvgPlot(std::string title, std::string x_label, std::string y_label);
+
+  // Filled polygon (closed automatically). The legend swatch shows its fill and outline style.
+  SvgPlot& polygon(const std::vector<Point2>& pts, const std::string& color, double fill_opacity = 0.25,
+                   const std::string& label = "", bool dashed = false);
+  SvgPlot& polygon(const std::vector<Point2>& pts, const Style& s, const std::string& label = "");
+  // Polyline; NaN points make gaps.
+  SvgPlot& line(const std::vector<Point2>& pts, const std::string& color, double width = 1.5,
+                const std::string& label = "", bool dashed = false);
+  SvgPlot& line(const std::vector<Point2>& pts, const Style& s, const std::string& label = "");
+  // Markers (Style::marker; width is the radius).
+  SvgPlot& points(const std::vector<Point2>& pts, const std::string& color, double radius = 1.5,
+                  const std::string& label = "");
+  SvgPlot& points(const std::vector<Point2>& pts, const Style& s, const std::string& label = "");
+  // Markers on the bottom edge of the frame at the given x values (nodes where nothing was computed).
+  SvgPlot& x_markers(const std::vector<double>& xs, const Style& s, const std::string& label = "");
+  // Reference lines across the whole frame; their value is kept inside the axis range.
+  SvgPlot& hline(double y, const Style& s, const std::string& label = "");
+  SvgPlot& vline(double x, const Style& s, const std::string& label = "");
+  // A legend entry with no series (e.g. "accel with limit: empty").
+  SvgPlot& note(const std::string& text);
+  // A boxed block of text lines (fitted values, settings), placed in a free corner.
+  SvgPlot& caption(std::vector<std::string> lines);
+  // Logarithmic axes (for Bode plots); non-positive values make gaps.
+  SvgPlot& log_x(bool on = true);
+  SvgPlot& log_y(bool on = true);
+  // Fixes the x range (in data units) instead of fitting it to the data.
+  SvgPlot& x_range(double lo, double hi);
+  // The x range of the data (finite points, reference lines), lo > hi when empty.
+  std::pair<double, double> data_x_range() const;
+  const std::string& x_label() const { return x_label_; }
+  bool is_log_x() const { return log_x_; }
+
+  // The plot as an <svg> element of the given size in pixels.
+  std::string render(double width = 720, double height = 540) const;
+
+ private:
+  // One rendering with `headroom` (a fraction of the data's y range) added above the data; *covered: how
+  // many drawn points the legend and caption boxes hide.
+  std::string render_with(double width, double height, double headroom, double* covered) const;
+  struct Series {
+    enum Kind { Polygon, Line, Points, XMarkers, HLine, VLine, Note } kind;
+    std::vector<Point2> pts;
+    Style style;
+    std::string label;
+  };
+  std::string title_, x_label_, y_label_;
+  std::vector<Series> series_;
+  std::vector<std::string> caption_;
+  bool log_x_ = false, log_y_ = false;
+  bool fixed_x_ = false;
+  double x_lo_ = 0, x_hi_ = 1;
+};
+
+}  // namespace seahop
