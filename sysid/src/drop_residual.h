@@ -11,6 +11,13 @@ namespace seahop::sysid {
 // covariance's rank test all see comparable columns.
 constexpr double kPhysScale[5] = {1000.0, 0.01, 10.0, 10.0, 1.0};  // k, p, M, c, F_c
 
+// The drop parameters of a log with `added` mass [kg] over the base, from the scaled physical block theta.
+template <class T>
+DropParams<T> physical(const T* theta, double added, double g) {
+  return {theta[0] * kPhysScale[0], theta[1] * kPhysScale[1], theta[2] * kPhysScale[2] + added,
+          theta[3] * kPhysScale[3], theta[4] * kPhysScale[4], g};
+}
+
 // Huber as a per-sample residual transform: r -> sign(r) sqrt(rho(r^2)), rho(s) = s (s <= d^2),
 // 2 d sqrt(s) - d^2 otherwise. The sum of squares of the transformed residuals is the Huber cost, so the
 // minimiser is the Huber estimate. (A ceres::LossFunction acts on a whole residual block, i.e. a whole log,
@@ -53,8 +60,7 @@ struct DropResidual {
   // theta: scaled (k, p, M_base, c, F_c); nuisance: (t_release [s], height_offset [m]).
   template <class T>
   bool operator()(const T* theta, const T* nuisance, T* residual) const {
-    DropParams<T> d{theta[0] * kPhysScale[0], theta[1] * kPhysScale[1], theta[2] * kPhysScale[2] + log->added_mass,
-                    theta[3] * kPhysScale[3], theta[4] * kPhysScale[4], g};
+    const DropParams<T> d = physical(theta, log->added_mass, g);
     const T& h = nuisance[1];
     const std::vector<double>& comp = log->leg_compression;
     const std::vector<double>& body = log->body_height;
