@@ -17,7 +17,9 @@ class Problem;
 namespace seahop::sysid {
 
 // The unknowns: theta, the physical block scaled by kPhysScale (k, p, M_base, c, F_c), and per log its
-// release time [s] and body-height offset [m]. Ceres' problems point into it while they live.
+// release time [s] and body-height offset [m]. Ceres' problems point into it while they live. theta stays
+// inline (fit_drops holds it on its stack) and the nuisance in a vector: ceres::Covariance orders the
+// Jacobian's columns by the blocks' addresses, so where they live can change the last bits of the sigmas.
 struct FitParameters {
   double theta[5];
   std::vector<std::array<double, 2>> nuisance;
