@@ -85,7 +85,8 @@ void run_fit(const FitArgs& a) {
   opt.progress = output().progress(a.progress);
   const sysid::FitResult r = sysid::fit_drops(logs, opt);
   const nlohmann::json j = sysid::to_json(r);
-  if (opt.covariance == sysid::FitOptions::Covariance::per_log_robust && r.covariance_model == "white")
+  if (opt.covariance == sysid::FitOptions::Covariance::per_log_robust &&
+      r.covariance_model == sysid::FitOptions::Covariance::white)
     cli_stderr() << "note: --covariance per-log needs at least 10 logs, " << logs.size()
               << " given: the sigmas use the white-noise model (solver.covariance_model = white)\n";
   write_text_file(a.out, "fit.svg", sysid::fit_plot_svg(logs, r, a.opt.g));

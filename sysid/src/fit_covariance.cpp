@@ -75,7 +75,7 @@ void set_covariance(ceres::Problem& problem, FitParameters& p, const FitOptions&
   const Eigen::Matrix<double, 5, 5> C_white = S * C0 * S * s2;
   for (int a = 0; a < 5; ++a) r.white_sigmas[a].sigma = C_white(a, a) > 0 ? std::sqrt(C_white(a, a)) : kNaN;
   const bool robust = opt.covariance == FitOptions::Covariance::per_log_robust && p.nuisance.size() >= 10;
-  r.covariance_model = robust ? "per_log_robust" : "white";
+  r.covariance_model = robust ? FitOptions::Covariance::per_log_robust : FitOptions::Covariance::white;
   if (robust) {
     const Eigen::Matrix<double, 5, 5> B = per_log_meat(problem, p);
     C = S * (C0 * B * C0) * S;

@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <string>
 
 #include <nlohmann/json.hpp>
 
@@ -13,6 +14,11 @@ namespace {
 
 nlohmann::json estimate(const Estimate& e) {
   return {{"value", finite_or_null(e.value)}, {"sigma", finite_or_null(e.sigma)}};
+}
+
+// "" where the fit or its covariance stopped before a model was chosen.
+std::string covariance_model_text(const FitResult& r) {
+  return r.covariance_model ? to_string(*r.covariance_model) : "";
 }
 
 }  // namespace
@@ -53,7 +59,7 @@ nlohmann::json to_json(const FitResult& r) {
                  {"time", r.time},
                  {"covariance", to_string(r.covariance_status)},
                  {"covariance_time", r.covariance_time},
-                 {"covariance_model", r.covariance_model},
+                 {"covariance_model", covariance_model_text(r)},
                  {"white_noise_sigmas",
                   {{"k", finite_or_null(r.white_sigmas[0].sigma)},
                    {"precompression", finite_or_null(r.white_sigmas[1].sigma)},
@@ -118,7 +124,7 @@ std::string fit_plot_svg(const std::vector<DropLog>& logs, const FitResult& r, d
   fit.caption({value("k", r.k, 1, "N/m"), value("precompression", r.precompression, 1e3, "mm"),
                value("M", r.mass, 1, "kg"), value("c_k", r.damping, 1, "N s/m"), value("F_k", r.friction, 1, "N"),
                value("omega_n", r.omega_n, 1, "rad/s"), value("zeta", r.zeta, 1, ""),
-               std::string("fit ") + to_string(r.status) + ", sigmas: " + r.covariance_model + " (1 sigma)"});
+               std::string("fit ") + to_string(r.status) + ", sigmas: " + covariance_model_text(r) + " (1 sigma)"});
   return svg_document({fit, res});
 }
 

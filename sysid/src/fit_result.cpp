@@ -32,6 +32,14 @@ const char* to_string(CovarianceStatus s) {
   return "unknown";
 }
 
+const char* to_string(FitOptions::Covariance c) {
+  switch (c) {
+    case FitOptions::Covariance::per_log_robust: return "per_log_robust";
+    case FitOptions::Covariance::white: return "white";
+  }
+  return "unknown";
+}
+
 FitResult unfitted_result() {
   FitResult r;
   r.covariance.setConstant(kNaN);

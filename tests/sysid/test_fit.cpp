@@ -170,6 +170,8 @@ TEST(Fit, SingleAddedMassIsReportedRankDeficient) {
   EXPECT_TRUE(j["k"]["sigma"].is_null());
   EXPECT_TRUE(j["correlation"].is_null());
   EXPECT_EQ(j["solver"]["covariance"], "rank_deficient");
+  EXPECT_FALSE(r.covariance_model.has_value());  // no sigmas, so no model they were computed under
+  EXPECT_EQ(j["solver"]["covariance_model"], "");
   EXPECT_EQ(j.dump().find("NaN"), std::string::npos);
 }
 
@@ -220,6 +222,21 @@ TEST(Fit, JsonHasTheDocumentedKeys) {
   ASSERT_EQ(j["logs"].size(), 12u);
   EXPECT_TRUE(j["logs"][0].contains("file") && j["logs"][0].contains("fit_percent") && j["logs"][0].contains("rms"));
   for (const char* key : {"status", "iterations", "time"}) EXPECT_TRUE(j["solver"].contains(key)) << key;
+  // 12 logs: the default per-log sandwich applies.
+  EXPECT_EQ(r.covariance_model, FitOptions::Covariance::per_log_robust);
+  EXPECT_EQ(j["solver"]["covariance_model"], "per_log_robust");
+}
+
+// The per-log sandwich needs at least 10 logs; with 8 the sigmas fall back to the white model and say so.
+TEST(Fit, FewerThanTenLogsFallBackToTheWhiteCovariance) {
+  DropTruth truth;
+  SimulateOptions o;
+  o.drops_per_mass = 4;
+  const FitResult r = fit_drops(logs_of(simulate_drops(truth, o)));
+  ASSERT_EQ(r.covariance_status, CovarianceStatus::ok) << r.message;
+  EXPECT_EQ(r.covariance_model, FitOptions::Covariance::white);
+  EXPECT_EQ(to_json(r)["solver"]["covariance_model"], "white");
+  EXPECT_STREQ(to_string(FitOptions::Covariance::per_log_robust), "per_log_robust");
 }
 
 TEST(Simulate, SameSeedSameLogsOtherSeedOtherLogs) {

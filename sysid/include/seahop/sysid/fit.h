@@ -7,6 +7,7 @@
 //
 // Follows Ceres' own pattern: Options with documented defaults in, a Result that says what happened out;
 // numerical trouble (no convergence, rank-deficient covariance) is a status, never an exception or a NaN.
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -56,6 +57,7 @@ enum class FitStatus { converged, no_convergence, failed };
 enum class CovarianceStatus { ok, rank_deficient, failed, not_computed };
 const char* to_string(FitStatus s);
 const char* to_string(CovarianceStatus s);
+const char* to_string(FitOptions::Covariance c);  // "per_log_robust" or "white"
 
 struct LogFit {
   std::string file;
@@ -74,7 +76,9 @@ struct FitResult {
   std::vector<LogFit> logs;
   FitStatus status = FitStatus::failed;
   CovarianceStatus covariance_status = CovarianceStatus::not_computed;
-  std::string covariance_model;  // "per_log_robust" or "white" (what was used)
+  // The covariance model the sigmas use: FitOptions::covariance, or white with fewer than 10 logs; none
+  // where the fit or its covariance stopped before one was chosen (written as "").
+  std::optional<FitOptions::Covariance> covariance_model;
   Estimate white_sigmas[5];      // the white-noise sigmas for comparison (value unused)
   std::string message;        // Ceres' termination message / why the covariance is missing
   int iterations = 0;
