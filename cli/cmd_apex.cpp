@@ -20,6 +20,7 @@ struct ApexArgs {
   std::string motion = "none";
   double t0 = 0, amp = 0;
   double rtol = 1e-10;
+  double dh = 0;
   std::string trajectory;
   bool json = false;
 };
@@ -38,10 +39,15 @@ void add_apex_command(CLI::App& app) {
   cmd->add_option("--amp", args->amp, "motion amplitude A [m] (positive lengthens the actuator)")
       ->check(in_range({-10.0, 10.0, "m"}))
       ->capture_default_str();
+  cmd->add_option("--dh", args->dh,
+                  "the ground of the stance this far above the one the step left [m] (an unsensed step: the angle "
+                  "is committed for the apex above the old ground; the next apex is above the new one)")
+      ->check(in_range({-5.0, 5.0, "m"}))
+      ->capture_default_str();
   cmd->add_option("--rtol", args->rtol, "integrator relative tolerance")->capture_default_str();
   cmd->add_option("--trajectory", args->trajectory, "write the stance trajectory to FILE.csv");
   cmd->add_flag("--json", args->json, "print the result as JSON");
-  cmd->callback([args] {
+  cmd->callback([args, cmd] {
     const Params p = args->params.resolve();
     const auto a = parse_apex(args->apex, "--apex");
     if (!std::isfinite(args->t0) || args->t0 < 0) throw InputError("--t0: expected a time >= 0 [s]");
@@ -56,11 +62,17 @@ void add_apex_command(CLI::App& app) {
     StepOptions opt;
     opt.rtol = args->rtol;
     opt.record_trajectory = !args->trajectory.empty();
-    const StepResult r =
-        apex_step(p, a[0], a[1], alpha, ActuatorProfile::step(mc, args->t0, args->amp, p.v_max, p.a_max), opt);
+    const StepResult r = apex_step(p, a[0], a[1] - args->dh, alpha,
+                                   ActuatorProfile::step(mc, args->t0, args->amp, p.v_max, p.a_max), opt);
+    const bool has_dh = cmd->count("--dh") > 0;
     if (!args->trajectory.empty()) write_output_file(args->trajectory, trajectory_csv(r));
     if (args->json) {
-      print_json_result(with_provenance(to_json(r)));
+      nlohmann::json j = to_json(r);
+      if (has_dh) {
+        j["dh_m"] = args->dh;
+        j["apex_in"]["y"] = a[1];  // above the ground the step left; the step ran from y - dh
+      }
+      print_json_result(with_provenance(j));
       return;
     }
     cli_stdout() << "status: " << to_string(r.status) << "\n"

@@ -8,6 +8,7 @@
 #include "seahop/base/errors.h"
 #include "seahop/base/io.h"
 #include "seahop/deadbeat/terrain.h"
+#include "seahop/viability/policy.h"
 
 namespace seahop::cli {
 namespace {
@@ -24,7 +25,45 @@ struct RunArgs {
   std::string out;
   bool json = false;
   std::string progress = "auto";
+  std::string policy;       // viability.json: run the kernel's policy instead of the deadbeat controller
+  std::string apex = "1.0,0.7";
+  double uniform = -1;      // --uniform-terrain D
 };
+
+// `run --policy`: the viability kernel's policy in closed loop over footholds drawn uniformly within +-D of
+// the last (viability/policy.h).
+void run_policy_command(const RunArgs& a, const CLI::App* cmd) {
+  for (const char* name : {"--preset", "--config", "--set", "--target", "--terrain", "--random-terrain", "--motion",
+                           "--spring-limit"})
+    if (cmd->count(name) > 0)
+      throw InputError(std::string(name) + " has no effect with --policy: the policy file fixes the parameters, the "
+                                           "motions and the limits (give --apex, --uniform-terrain, --steps, --seed)");
+  const viability::KernelPolicy k = viability::read_policy(a.policy);
+  const auto start = parse_apex(a.apex, "--apex");
+  if (a.steps < 1 || a.steps > 1000000) throw InputError("--steps: expected 1..1000000 hops");
+  viability::PolicyRunOptions o;
+  o.xdot = start[0];
+  o.y = start[1];
+  o.terrain = a.uniform >= 0 ? a.uniform : k.terrain;
+  o.steps = a.steps;
+  o.seed = a.seed;
+  o.progress = output().progress(a.progress);
+  check_output_dir(a.out);
+  const viability::PolicyRun run = viability::run_policy(k, o);
+  nlohmann::json j = viability::to_json(run);
+  j["policy"] = a.policy;
+  j["apex_start"] = {{"xdot", o.xdot}, {"y", o.y}};
+  j["terrain"] = {{"uniform_D_m", o.terrain}, {"kernel_D_m", k.terrain}, {"seed", a.seed}};
+  j["hops_requested"] = o.steps;
+  j["parameters"] = to_json(k.params);
+  output().end_progress();
+  write_text_file(a.out, "run.csv", viability::policy_run_csv(run));
+  write_json_result(j, a.out, "run.json", a.json);
+  if (!a.json)
+    cli_stdout() << "status: " << viability::to_string(run.status) << " (start " << (run.start_in_kernel ? "inside" : "outside")
+                 << " the kernel)\nhops completed: " << run.hops_completed << " of " << o.steps << ", "
+                 << run.left_kernel << " left the kernel\nwrote " << a.out << "/run.csv, run.json\n";
+}
 
 }  // namespace
 
@@ -44,10 +83,20 @@ void add_run_command(CLI::App& app) {
   cmd->add_option("--seed", args->seed, "seed of --random-terrain")->capture_default_str();
   cmd->add_option("--motion", args->motion, "actuator step class: unit|ramp|accel")->capture_default_str();
   cmd->add_option("--spring-limit", args->spring_limit, "spring-travel limit L_k >= Lk_min on every hop: on|off")->capture_default_str();
+  cmd->add_option("--policy", args->policy,
+                  "viability.json of `seahop viability`: follow its kernel's policy (the angle of the nearest kernel "
+                  "state, the motion landing deepest in the kernel) instead of the deadbeat controller");
+  cmd->add_option("--apex", args->apex, "[policy] start apex XDOT_MPS,Y_M")->capture_default_str();
+  cmd->add_option("--uniform-terrain", args->uniform,
+                  "[policy] each foothold drawn uniformly within +-D of the last [m] (default: the kernel's D)")
+      ->check(in_range({0.0, 5.0, "m"}));
   cmd->add_option("--out", args->out, "output folder")->required();
   cmd->add_flag("--json", args->json, "also print run.json");
   add_progress_option(cmd, &args->progress);
-  cmd->callback([args] {
+  cmd->callback([args, cmd] {
+    if (!args->policy.empty()) return run_policy_command(*args, cmd);
+    for (const char* name : {"--apex", "--uniform-terrain"})
+      if (cmd->count(name) > 0) throw InputError(std::string(name) + " belongs to --policy; the deadbeat run starts at --target");
     const Params p = args->params.resolve();
     const auto target = parse_apex(args->target, "--target");
     if (!(target[1] > 0)) throw InputError("--target '" + args->target + "': expected an apex height > 0");

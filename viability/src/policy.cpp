@@ -86,7 +86,12 @@ KernelPolicy policy_of(const Params& p, const ViabilityResult& r) {
   k.kernel = r.conservative.viable;
   k.depth = kernel_depth(k.grid, k.kernel);
   k.alpha_td.assign(k.grid.nodes(), NAN);
-  for (const PolicyEntry& e : r.policy) k.alpha_td[e.node] = e.alpha_td;
+  k.angles = r.options.alpha_td;
+  k.viable.assign(static_cast<size_t>(k.grid.nodes()) * k.angles.size(), 0);
+  for (const PolicyEntry& e : r.policy) {
+    k.alpha_td[e.node] = e.alpha_td;
+    std::copy(e.viable.begin(), e.viable.end(), k.viable.begin() + static_cast<long>(e.node) * k.angles.size());
+  }
   k.motion = r.options.motion;
   k.controls = r.controls;
   k.terrain = r.options.terrain;
@@ -133,6 +138,9 @@ KernelPolicy read_policy(const std::string& path) {
     }
     k.depth = kernel_depth(k.grid, k.kernel);
     k.alpha_td.assign(k.grid.nodes(), NAN);
+    for (double a : key(key(j, "actions", where), "alpha_td_deg", where + ": actions").get<std::vector<double>>())
+      k.angles.push_back(a * M_PI / 180);
+    k.viable.assign(static_cast<size_t>(k.grid.nodes()) * k.angles.size(), 0);
     for (const nlohmann::json& e : key(j, "policy", where)) {
       const auto s = key(e, "state", where + ": policy").get<std::vector<double>>();
       const CellCode c = k.grid.cell(s.at(0), s.at(1));
@@ -140,6 +148,9 @@ KernelPolicy read_policy(const std::string& path) {
       const int node = c / 4;
       const nlohmann::json& a = key(e, "alpha_td_deg", where + ": policy");
       if (a.is_number()) k.alpha_td[node] = a.get<double>() * M_PI / 180;
+      for (double v : key(e, "viable_alpha_deg", where + ": policy").get<std::vector<double>>())
+        for (size_t q = 0; q < k.angles.size(); ++q)
+          if (std::fabs(k.angles[q] * 180 / M_PI - v) < 1e-9) k.viable[node * k.angles.size() + q] = 1;
     }
     const nlohmann::json& motion = key(j, "motion", where);
     k.motion = parse_motion_class(key(motion, "class", where + ": motion").get<std::string>());
@@ -167,6 +178,30 @@ PolicyStep policy_step(const KernelPolicy& k, double xdot, double y, double dh) 
     return s;
   }
   s.alpha_td = k.alpha_td[s.node];
+  // An angle every kernel corner of the apex's cell keeps: by continuity of the apex map the best guess for a
+  // state between nodes, where the nearest node's own angle can sit at the edge of what its neighbours allow.
+  const CellCode here = k.grid.cell(c[0], c[1]);
+  const size_t A = k.angles.size();
+  if (here >= 0 && A > 0) {
+    std::array<int, 4> corners{};
+    const int n = k.grid.corners(here, corners);
+    std::vector<uint8_t> common(A, 1);
+    int used = 0;
+    for (int q = 0; q < n; ++q) {
+      if (!k.kernel[corners[q]]) continue;
+      ++used;
+      for (size_t a = 0; a < A; ++a) common[a] &= k.viable[corners[q] * A + a];
+    }
+    int best = -1, best_margin = -1;
+    for (size_t a = 0; a < A && used > 0; ++a) {
+      if (!common[a]) continue;
+      int left = 0, right = 0;
+      while (static_cast<int>(a) - left - 1 >= 0 && common[a - left - 1]) ++left;
+      while (a + right + 1 < A && common[a + right + 1]) ++right;
+      if (std::min(left, right) > best_margin) best_margin = std::min(left, right), best = static_cast<int>(a);
+    }
+    if (best >= 0) s.alpha_td = k.angles[best];
+  }
   const Params& p = k.params;
   int best_depth = -1;
   bool have_ok = false;
@@ -285,34 +320,51 @@ PolicyCheck check_policy(const KernelPolicy& k, int factor, int workers) {
   c.factor = factor;
   c.dh = k.terrain > 0 && k.terrain_grid > 1 ? linspace(-k.terrain, k.terrain, (k.terrain_grid - 1) * factor + 1)
                                              : std::vector<double>{0.0};
+  const int N = k.grid.nodes(), A = static_cast<int>(k.angles.size());
   std::vector<int> nodes;
-  for (int i = 0; i < k.grid.nodes(); ++i)
+  for (int i = 0; i < N; ++i)
     if (k.kernel[i]) nodes.push_back(i);
-  std::vector<uint8_t> fails(nodes.size(), 0);
+  c.alpha_td.assign(N, NAN);
   std::vector<long> maps(nodes.size(), 0);
   std::vector<ActuatorProfile> profiles;
   for (const auto& m : k.controls) profiles.push_back(ActuatorProfile::step(k.motion, m[0], m[1], k.params.v_max, k.params.a_max));
   detail::for_each_task(static_cast<int>(nodes.size()), workers, [&](int t) {
     const int i = nodes[t];
     const auto apex = apex_of(k.params, k.coords, k.grid.value(i, 0), k.grid.value(i, 1));
-    for (double dh : c.dh) {
-      bool found = false;
-      for (size_t m = 0; m < profiles.size() && !found; ++m) {
-        ++maps[t];
-        const StepResult r = apex_step(k.params, apex[0], apex[1] - dh, k.alpha_td[i], profiles[m], k.step);
-        if (r.status != StepStatus::ok || (k.spring_limit && r.bottomed_out) || (!k.allow_reversal && !(r.xdot > 0)))
-          continue;
-        const auto nc = coords_of(k.params, k.coords, r.xdot, r.y);
-        found = inside(k.grid, k.grid.cell(nc[0], nc[1]), k.kernel, Rule::conservative);
+    auto holds = [&](double alpha) {
+      for (double dh : c.dh) {
+        bool found = false;
+        for (size_t m = 0; m < profiles.size() && !found; ++m) {
+          ++maps[t];
+          const StepResult r = apex_step(k.params, apex[0], apex[1] - dh, alpha, profiles[m], k.step);
+          if (r.status != StepStatus::ok || (k.spring_limit && r.bottomed_out) || (!k.allow_reversal && !(r.xdot > 0)))
+            continue;
+          const auto nc = coords_of(k.params, k.coords, r.xdot, r.y);
+          found = inside(k.grid, k.grid.cell(nc[0], nc[1]), k.kernel, Rule::conservative);
+        }
+        if (!found) return false;
       }
-      if (!found) {
-        fails[t] = 1;
+      return true;
+    };
+    // The policy angle, then the node's other viable angles from the middle of their runs outwards.
+    std::vector<std::pair<int, double>> order;  // (-margin, angle)
+    for (int a = 0; a < A; ++a) {
+      if (!k.viable[static_cast<size_t>(i) * A + a] || k.angles[a] == k.alpha_td[i]) continue;
+      int left = 0, right = 0;
+      while (a - left - 1 >= 0 && k.viable[static_cast<size_t>(i) * A + a - left - 1]) ++left;
+      while (a + right + 1 < A && k.viable[static_cast<size_t>(i) * A + a + right + 1]) ++right;
+      order.push_back({-std::min(left, right), k.angles[a]});
+    }
+    std::stable_sort(order.begin(), order.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+    if (std::isfinite(k.alpha_td[i])) order.insert(order.begin(), {0, k.alpha_td[i]});
+    for (const auto& [margin, alpha] : order)
+      if (holds(alpha)) {
+        c.alpha_td[i] = alpha;
         return;
       }
-    }
   }, {});
   for (size_t t = 0; t < nodes.size(); ++t) {
-    if (fails[t]) c.failing.push_back(nodes[t]);
+    if (std::isnan(c.alpha_td[nodes[t]])) c.failing.push_back(nodes[t]);
     c.transitions += maps[t];
   }
   return c;

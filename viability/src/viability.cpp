@@ -95,6 +95,8 @@ void fill_policy(ViabilityResult& r) {
     e.node = i;
     const int a = o.sensed ? -1 : policy_angle(r.conservative, i, A);
     e.alpha_td = a >= 0 ? o.alpha_td[a] : NAN;
+    e.viable.assign(r.conservative.action_viable.begin() + static_cast<long>(i) * A,
+                    r.conservative.action_viable.begin() + static_cast<long>(i + 1) * A);
     if (a >= 0)
       for (int j = 0; j < J; ++j) {
         const int m = r.conservative.witness[(static_cast<size_t>(i) * A + a) * J + j];
@@ -152,7 +154,22 @@ ViabilityResult viability(const Params& p, const ViabilityOptions& o) {
       const PolicyCheck c = check_policy(policy_of(p, r), o.verify_factor, o.workers);
       r.verification.dh_values = static_cast<int>(c.dh.size());
       r.verification.transitions += c.transitions;
-      if (c.failing.empty()) break;
+      if (c.failing.empty()) {
+        // The policy keeps the angles that passed (the policy angle itself, where it did).
+        const int A = map.actions, J = map.disturbances;
+        for (PolicyEntry& e : r.policy) {
+          const double alpha = c.alpha_td[e.node];
+          if (alpha == e.alpha_td) continue;
+          e.alpha_td = alpha;
+          const int a = static_cast<int>(std::find(o.alpha_td.begin(), o.alpha_td.end(), alpha) - o.alpha_td.begin());
+          e.motions.clear();
+          for (int j = 0; j < J; ++j) {
+            const int m = r.conservative.witness[(static_cast<size_t>(e.node) * A + a) * J + j];
+            e.motions.push_back({r.dh[j], r.controls[m][0], r.controls[m][1]});
+          }
+        }
+        break;
+      }
       r.verification.removed += static_cast<int>(c.failing.size());
       ++r.verification.iterations;
       within = r.conservative.viable;

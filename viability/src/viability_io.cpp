@@ -73,8 +73,12 @@ nlohmann::json to_json(const ViabilityResult& r) {
   for (const PolicyEntry& e : r.policy) {
     nlohmann::json motions = nlohmann::json::array();
     for (const PolicyMotion& m : e.motions) motions.push_back({{"dh", m.dh}, {"t0", m.t0}, {"amp", m.A}});
+    nlohmann::json viable = nlohmann::json::array();
+    for (size_t a = 0; a < e.viable.size(); ++a)
+      if (e.viable[a]) viable.push_back(o.alpha_td[a] * kDeg);
     policy.push_back({{"state", {g.value(e.node, 0), g.value(e.node, 1)}},
                       {"alpha_td_deg", finite_or_null(e.alpha_td * kDeg)},
+                      {"viable_alpha_deg", viable},
                       {"motions", motions}});
   }
   j["policy"] = policy;

@@ -2,8 +2,9 @@
 // A kernel's policy in closed loop: the angle committed at each apex, the stance motion chosen once
 // touchdown has revealed the ground, and its checks.
 //
-// At an apex anywhere in the grid's box (not only at a node) the policy takes the angle of the nearest
-// kernel node; at touchdown it tries every motion of the family and keeps, of those whose next apex lands in
+// At an apex anywhere in the grid's box (not only at a node) the policy takes an angle that keeps every
+// kernel corner of the apex's cell in the kernel (the one with the most such neighbours on its weaker side),
+// or, where the corners share none, the angle of the nearest kernel node; at touchdown it tries every motion of the family and keeps, of those whose next apex lands in
 // a cell inside the kernel, the one deepest inside it (the most grid steps to the nearest node outside the
 // kernel, or outside the box). So a run started in the kernel stays in it as long as some motion keeps it
 // there, and says so when none does.
@@ -27,6 +28,8 @@ struct KernelPolicy {
   std::vector<uint8_t> kernel;                  // conservative, per node
   std::vector<int> depth;                       // grid steps to the nearest node outside (0 outside)
   std::vector<double> alpha_td;                 // per node [rad], NaN outside the kernel
+  std::vector<double> angles;                   // the angle grid [rad]
+  std::vector<uint8_t> viable;                  // per node and angle (row-major): the angle keeps it in the kernel
   MotionClass motion = MotionClass::accel;
   std::vector<std::array<double, 2>> controls;  // (t0, A)
   double terrain = 0;                           // the D the kernel was computed for [m]
@@ -84,12 +87,14 @@ PolicyRun run_policy(const KernelPolicy& k, const PolicyRunOptions& o);
 nlohmann::json to_json(const PolicyRun& r);
 std::string policy_run_csv(const PolicyRun& r);
 
-// The policy checked at a finer terrain grid than the kernel's: every kernel node, its angle, factor times
-// as many dh values over [-D, D]; the nodes where no motion keeps the next apex in the kernel.
+// The policy checked at a finer terrain grid than the kernel's (factor times as many dh values over [-D, D]):
+// for every kernel node, its policy angle first, then its other viable angles by margin, the first angle for
+// which every finer dh has a motion that keeps the next apex in the kernel; the nodes where none has.
 struct PolicyCheck {
   int factor = 4;
   std::vector<double> dh;
-  std::vector<int> failing;  // nodes
+  std::vector<int> failing;      // nodes
+  std::vector<double> alpha_td;  // per node: the angle that passed [rad] (NaN: failing or outside)
   long transitions = 0;
 };
 PolicyCheck check_policy(const KernelPolicy& k, int factor, int workers = 1);

@@ -66,6 +66,7 @@ struct PolicyMotion {
 struct PolicyEntry {
   int node = 0;
   double alpha_td = 0;  // [rad]
+  std::vector<uint8_t> viable;  // per angle of the grid: it keeps the node in the kernel
   std::vector<PolicyMotion> motions;
 };
 
