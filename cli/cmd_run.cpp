@@ -57,12 +57,12 @@ void run_policy_command(const RunArgs& a, const CLI::App* cmd) {
   j["hops_requested"] = o.steps;
   j["parameters"] = to_json(k.params);
   output().end_progress();
-  write_text_file(a.out, "run.csv", viability::policy_run_csv(run));
-  write_json_result(j, a.out, "run.json", a.json);
+  write_text_file(a.out, "policy_run.csv", viability::policy_run_csv(run));
+  write_json_result(j, a.out, "policy_run.json", a.json);
   if (!a.json)
     cli_stdout() << "status: " << viability::to_string(run.status) << " (start " << (run.start_in_kernel ? "inside" : "outside")
                  << " the kernel)\nhops completed: " << run.hops_completed << " of " << o.steps << ", "
-                 << run.left_kernel << " left the kernel\nwrote " << a.out << "/run.csv, run.json\n";
+                 << run.left_kernel << " left the kernel\nwrote " << a.out << "/policy_run.csv, policy_run.json\n";
 }
 
 }  // namespace

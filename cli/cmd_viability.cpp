@@ -176,6 +176,9 @@ void add_viability_command(CLI::App& app) {
       if (!(lo > 0 && hi < 180 && lo <= hi)) throw InputError("--alpha '" + printable(a) + "': expected 0 < LO <= HI < 180 [deg]");
       for (double v : viability::linspace(lo, hi, static_cast<int>(n))) o.alpha_td.push_back(v * M_PI / 180);
     }
+    if (args->motion == "ocp")
+      throw InputError("--motion ocp: the kernel under the true limits is not computed by this version; the "
+                       "families unit|ramp|accel give kernels inside it (their motions satisfy the limits)");
     o.motion = parse_motion_class(args->motion);
     const bool family = o.motion != MotionClass::none;
     for (const char* name : {"--family-grid", "--t0-range", "--amp-range"})

@@ -113,6 +113,11 @@ TEST(CliJsonDocs, EveryWrittenKeyIsDocumentedAndEveryDocumentedKeyWritten) {
   files["deadbeat.json"] = parse_file(d + "/db/deadbeat.json");
   run("run --preset new --random-terrain 0.03 --steps 3 --seed 1 --out " + d + "/run");
   files["run.json"] = parse_file(d + "/run/run.json");
+  run("viability --grid 7x7 --alpha 90:118:5 --family-grid 3x3 --terrain 0.05 --terrain-grid 3 --max-terrain "
+      "--max-terrain-hi 0.1 --out " + d + "/via");
+  files["viability.json"] = parse_file(d + "/via/viability.json");
+  run("run --policy " + d + "/via/viability.json --steps 5 --out " + d + "/prun");
+  files["policy_run.json"] = parse_file(d + "/prun/policy_run.json");
   run("symmetry --preset symmetry --grid 3x3 --out " + d + "/sym");
   files["symmetry.json"] = parse_file(d + "/sym/symmetry.json");
   files["design.json"] = nlohmann::json::parse(run("design spring --sprung-mass 6 --hop 0.25 --deflection 0.25").out);
