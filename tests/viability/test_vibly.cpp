@@ -17,42 +17,12 @@
 #include <fstream>
 #include <sstream>
 
-#include "seahop/models/params.h"
-#include "seahop/viability/viability.h"
+#include "seahop/viability/reference_case.h"
 
 using namespace seahop;
 using namespace seahop::viability;
 
 namespace {
-
-Params vibly_slip() {
-  Params p = preset("initial");
-  set_param(p, "M", 80);
-  set_param(p, "m_f", 0);
-  set_param(p, "k", 8200);
-  set_param(p, "L0", 1);
-  set_param(p, "L_f", 0);
-  set_param(p, "L_k0", 1);
-  set_param(p, "La_min", 0);
-  set_param(p, "g", 9.81);
-  set_param(p, "t_max", 5);
-  validate(p, "vibly case");
-  return p;
-}
-
-ViabilityOptions vibly_options(const Params& p) {
-  ViabilityOptions o;
-  o.coords = Coords::energy;
-  o.axis0 = {apex_energy(p, 5.5, 0.85)};
-  o.axis1 = linspace(0.1, 1, 181);
-  o.axis1.pop_back();
-  for (double aoa : linspace(-10.0 / 180 * M_PI, 70.0 / 180 * M_PI, 161)) o.alpha_td.push_back(M_PI / 2 + aoa);
-  o.motion = MotionClass::none;
-  o.edges = EdgeRule::clamp;
-  o.spring_limit = false;
-  o.workers = 2;
-  return o;
-}
 
 std::vector<double> read_array(const std::string& path) {
   std::ifstream in(path);
@@ -66,8 +36,10 @@ std::vector<double> read_array(const std::string& path) {
 }  // namespace
 
 TEST(Vibly, PassiveSlipKernelMatchesTheReference) {
-  const Params p = vibly_slip();
-  const ViabilityResult r = viability::viability(p, vibly_options(p));
+  const Params p = reference_slip();
+  ViabilityOptions o = reference_slip_options(p);
+  o.workers = 2;
+  const ViabilityResult r = viability::viability(p, o);
   const int N = 180, A = 161;
   ASSERT_EQ(r.grid.nodes(), N);
   int first = -1, last = -1, pairs = 0;

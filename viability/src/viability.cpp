@@ -108,6 +108,17 @@ void fill_policy(ViabilityResult& r) {
 
 }  // namespace
 
+ViabilityOptions default_viability_options(const Params& p) {
+  ViabilityOptions o;
+  o.axis0 = linspace(0.2, 2.0, 41);
+  o.axis1 = linspace(p.L0, 2 * p.L0, 41);
+  for (double a : linspace(90, 120, 31)) o.alpha_td.push_back(a * M_PI / 180);
+  o.terrain = 0.05;
+  o.terrain_grid = 9;
+  o.target = std::array<double, 4>{1.0, 1.0, 0.7, 0.7};
+  return o;
+}
+
 ViabilityResult viability(const Params& p, const ViabilityOptions& o) {
   const auto t_start = std::chrono::steady_clock::now();
   ViabilityResult r;

@@ -99,6 +99,11 @@ std::array<double, 2> apex_of(const Params& p, Coords c, double v0, double v1);
 // The grid coordinates of an apex.
 std::array<double, 2> coords_of(const Params& p, Coords c, double xdot, double y);
 
+// What `seahop viability` computes without options: apex states xdot in [0.2, 2] m/s by y in [L0, 2 L0] (41
+// x 41), 31 angles from 90 to 120 deg, accelerated steps on an 11 x 11 family, D = 0.05 m on 9 dh values, the
+// target apex (1.0 m/s, 0.7 m).
+ViabilityOptions default_viability_options(const Params& p);
+
 ViabilityResult viability(const Params& p, const ViabilityOptions& o);
 
 // Does the conservative kernel contain every target node? (false without a target)
