@@ -45,8 +45,9 @@ struct ViabilityArgs {
   std::string progress = "auto";
 };
 
-// "NAME=LO:HI,NAME=LO:HI" for the two axes of `coords`, in that order.
-std::array<std::array<double, 2>, 2> parse_range(const std::string& text, const std::array<const char*, 2>& names) {
+// "NAME=LO:HI,NAME=LO:HI" for the two axes of `coords`, in that order; with `only_second`, the second alone.
+std::array<std::array<double, 2>, 2> parse_range(const std::string& text, const std::array<const char*, 2>& names,
+                                                 bool only_second = false) {
   std::array<std::array<double, 2>, 2> r{};
   std::array<bool, 2> seen{false, false};
   size_t at = 0;
@@ -67,7 +68,8 @@ std::array<std::array<double, 2>, 2> parse_range(const std::string& text, const 
     if (comma == std::string::npos) break;
     at = comma + 1;
   }
-  if (!seen[0] || !seen[1])
+  if (only_second && seen[0]) throw InputError("--range " + std::string(names[0]) + ": fixed by --energy; give " + names[1] + "=LO:HI");
+  if ((!seen[0] && !only_second) || !seen[1])
     throw InputError("--range '" + printable(text) + "': expected " + names[0] + "=LO:HI," + names[1] + "=LO:HI");
   return r;
 }
@@ -148,7 +150,7 @@ void add_viability_command(CLI::App& app) {
     const std::array<const char*, 2> names = o.coords == viability::Coords::apex ? std::array<const char*, 2>{"xdot", "y"}
                                                                                    : std::array<const char*, 2>{"E", "s"};
     if (!args->range.empty()) {
-      box = parse_range(args->range, names);
+      box = parse_range(args->range, names, slice);
     } else if (o.coords == viability::Coords::apex) {
       box = {xd, yy};
     } else {
@@ -227,8 +229,11 @@ void add_viability_command(CLI::App& app) {
       }
       const bool in0 = o.axis0.size() == 1 || (t[0] >= o.axis0.front() && t[1] <= o.axis0.back());
       const bool in1 = t[2] >= o.axis1.front() && t[3] <= o.axis1.back();
-      if (!in0 || !in1) throw InputError("--target: outside the state box (--range)");
-      o.target = t;
+      if (!args->target.empty() && (!in0 || !in1)) throw InputError("--target: outside the state box (--range)");
+      // The default target only where the box holds it.
+      if (in0 && in1) o.target = t;
+      else if (args->max_terrain)
+        throw InputError("--max-terrain: the target apex 1.0,0.7 is outside the state box; give --target");
       if (o.coords == viability::Coords::apex && !args->target.empty()) {
         o.xdot_ref = 0.5 * (t[0] + t[1]);
         o.y_ref = 0.5 * (t[2] + t[3]);
