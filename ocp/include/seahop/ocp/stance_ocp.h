@@ -165,7 +165,6 @@ class StanceOcp {
   std::array<double, 4> apex_of(const StanceTrajectory& t) const;
 
  private:
-  Nlp build_nlp_unit(const ApexGoal& goal, const StanceTrajectory& guess, double spring_margin) const;
   Params p_;
   double xdot_, y_, alpha_td_;
   StanceOcpOptions opt_;
