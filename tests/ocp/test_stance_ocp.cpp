@@ -132,6 +132,34 @@ TEST(StanceOcp, OptimalMotionLandsWhereTheOptimiserSaid) {
   }
 }
 
+// A solved motion given back as the guess loads exactly the point the solver stopped at: reading a solution
+// out of the NLP's variables and loading a guess into them agree on where every knot's state, every
+// interval's control and the duration are, for both transcriptions (L_a'' as the control; L_a itself under
+// unit limits) and on a mesh that is not uniform.
+TEST(StanceOcp, SolutionGivenBackAsGuessIsTheSolversPoint) {
+  Apex0 s;
+  for (ActuatorLimits lim : {ActuatorLimits::accel, ActuatorLimits::ramp, ActuatorLimits::unit}) {
+    StanceOcpOptions o;
+    o.limits = lim;
+    o.mesh = {0, 0.05, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.85, 0.9, 0.95, 1};
+    StanceOcp ocp(s.p, s.xdot, s.y, s.alpha, o);
+    ApexGoal goal;
+    goal.minimise = {0, -0.5, -1};
+    goal.rows.push_back({{0, 1, 0}, 0.0, 10.0});
+    const StanceSolution sol = ocp.solve(goal, ocp.passive_guess());
+    ASSERT_TRUE(sol.summary.success()) << to_string(lim) << ": " << sol.summary.ipopt_status;
+    ASSERT_EQ(sol.trajectory.intervals(), 13);
+    const Nlp nlp = ocp.build_nlp(goal, sol.trajectory, sol.spring_margin);
+    const double* x = nlp.initial().data();
+    // The solver's own measure of its final point, and its objective through the collocation apex.
+    EXPECT_EQ(nlp.max_violation(x), sol.summary.constraint_violation) << to_string(lim);
+    EXPECT_LT(nlp.max_violation(x), 1e-8) << to_string(lim);
+    const double objective = -0.5 * sol.apex[1] - sol.apex[2];
+    EXPECT_NEAR(nlp.objective(x), objective, 1e-12) << to_string(lim);
+    EXPECT_NEAR(sol.summary.objective, objective, 1e-9) << to_string(lim);
+  }
+}
+
 // Unit limits, new set, lowest next apex: the optimum takes off by a retraction jump at the lowest leg
 // length from which a full retraction still frees the foot, with the COM barely rising. The replay (the
 // piecewise-linear L_a with its final jump) must take off at T and land where the optimiser said.
