@@ -9,6 +9,7 @@
 #include "seahop/base/io.h"
 #include "edge.h"
 #include "seahop/ocp/trajectory_bytes.h"
+#include "seahop/parallel/batch.h"
 
 namespace seahop {
 
@@ -68,32 +69,37 @@ DeadbeatOcpResult deadbeat_ocp_for_dh(const Params& p, double alpha_td, double x
 
 namespace {
 
-// Bit-exact bytes of a task's result (forked_batch.h): a grid node's solve, or an edge search.
-template <class IO>
-void result_fields(IO& io, DeadbeatOcpResult& r) {
-  io.raw(r.status);
-  io.str(r.solver_status);
-  io.raw(r.residual);
-  io.raw(r.duration);
-  io.raw(r.attempts);
-  io.raw(r.iterations);
-  io.raw(r.time_s);
-  detail::trajectory_fields(io, r.trajectory);
-}
+// A grid node's solve on the wire (seahop/parallel/wire.h), bit for bit.
+struct ResultCodec {
+  template <class IO, class R>
+  static void fields(IO& io, R& r) {
+    io.raw(r.status);
+    io.str(r.solver_status);
+    io.raw(r.residual);
+    io.raw(r.duration);
+    io.raw(r.attempts);
+    io.raw(r.iterations);
+    io.raw(r.time_s);
+    io.template with<ocp::TrajectoryCodec>(r.trajectory);
+  }
+};
 
 struct EdgeSearch {
   DhEdge edge;
   int solves = 0;
 };
 
-template <class IO>
-void edge_fields(IO& io, EdgeSearch& e) {
-  io.raw(e.edge.dh);
-  io.raw(e.edge.bracket);
-  io.raw(e.edge.beyond);
-  io.raw(e.edge.at_limit);
-  io.raw(e.solves);
-}
+// An edge search on the wire.
+struct EdgeCodec {
+  template <class IO, class E>
+  static void fields(IO& io, E& e) {
+    io.raw(e.edge.dh);
+    io.raw(e.edge.bracket);
+    io.raw(e.edge.beyond);
+    io.raw(e.edge.at_limit);
+    io.raw(e.solves);
+  }
+};
 
 // The edge in direction dir from dh = 0, each solve continuing from the last reachable dh's solution.
 EdgeSearch search_edge(const Params& p, double alpha_td, double xt, double yt, const DeadbeatOcpOptions& opt,
@@ -137,32 +143,24 @@ OcpTolerance terrain_tolerance_ocp(const Params& p, double xt, double yt, const 
   std::vector<ocp::StanceTrajectory> grid_warm;
   if (flat.status == DeadbeatStatus::ok) grid_warm.push_back(flat.trajectory);
   auto task = [&](int i) {
-    detail::ByteWriter w;
-    if (i < n_edges) {
-      EdgeSearch e = search_edge(p, t.alpha_td, xt, yt, opt, flat.trajectory, task_topt, i == 0 ? +1.0 : -1.0);
-      edge_fields(w, e);
-    } else {
-      const int k = i - n_edges;
-      DeadbeatOcpResult r = deadbeat_ocp_for_dh(p, t.alpha_td, xt, yt, grid_dh(topt, k), opt, grid_warm);
-      result_fields(w, r);
-      report(task_topt.progress, "dh grid", k + 1, topt.grid_count);
-    }
-    return std::move(w.out);
+    if (i < n_edges)
+      return wire::encode<EdgeCodec>(
+          search_edge(p, t.alpha_td, xt, yt, opt, flat.trajectory, task_topt, i == 0 ? +1.0 : -1.0));
+    const int k = i - n_edges;
+    const DeadbeatOcpResult r = deadbeat_ocp_for_dh(p, t.alpha_td, xt, yt, grid_dh(topt, k), opt, grid_warm);
+    report(task_topt.progress, "dh grid", k + 1, topt.grid_count);
+    return wire::encode<ResultCodec>(r);
   };
-  const std::vector<std::string> bytes = detail::run_forked_batch(n, opt.workers, task, [&](int done, int total) {
+  const std::vector<std::string> bytes = parallel::run_in_processes(n, opt.workers, task, [&](int done, int total) {
     if (forked) report(topt.progress, "dh solves", done, total);
   });
   for (int i = 0; i < n; ++i) {
-    detail::ByteReader r{bytes[i]};
     if (i < n_edges) {
-      EdgeSearch e;
-      edge_fields(r, e);
+      const EdgeSearch e = wire::decode<EdgeCodec, EdgeSearch>(bytes[i]);
       set_edge(t, e.edge, i == 0 ? +1.0 : -1.0);
       t.solves += e.solves;
     } else {
-      OcpToleranceEntry g{grid_dh(topt, i - n_edges), {}};
-      result_fields(r, g.result);
-      t.grid.push_back(std::move(g));
+      t.grid.push_back({grid_dh(topt, i - n_edges), wire::decode<ResultCodec, DeadbeatOcpResult>(bytes[i])});
       ++t.solves;
     }
   }

@@ -1,6 +1,6 @@
 file(GLOB SEAHOP_TEST_DEADBEAT CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 add_executable(seahop_tests_deadbeat ${SEAHOP_TEST_DEADBEAT})
 seahop_driver_code(seahop_tests_deadbeat)
-target_link_libraries(seahop_tests_deadbeat PRIVATE seahop::deadbeat seahop::parallel GTest::gtest_main)
+target_link_libraries(seahop_tests_deadbeat PRIVATE seahop::deadbeat GTest::gtest_main)
 target_compile_definitions(seahop_tests_deadbeat PRIVATE SEAHOP_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/../data")
 gtest_discover_tests(seahop_tests_deadbeat DISCOVERY_TIMEOUT 60)

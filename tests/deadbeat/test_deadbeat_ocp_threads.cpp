@@ -1,87 +1,17 @@
-// The true-limits deadbeat tolerance on worker processes: the same result bit for bit on 1 and 2 workers,
-// and the forked batch underneath it (results in task order whoever ran them, lost tasks rerun here).
-#include <unistd.h>
-
+// The true-limits deadbeat tolerance on worker processes: the same result bit for bit on 1 and 2 workers
+// (the batch underneath it: tests/parallel).
+#include <array>
 #include <cmath>
 #include <cstring>
-#include <stdexcept>
-#include <string>
-#include <thread>
 #include <vector>
 
 #include <gtest/gtest.h>
 
-#include "seahop/parallel/forked_batch.h"
 #include "seahop/models/params.h"
 #include "seahop/deadbeat/deadbeat_ocp.h"
 
 namespace seahop {
 namespace {
-
-std::string pid_bytes() {
-  const pid_t pid = ::getpid();
-  return std::string(reinterpret_cast<const char*>(&pid), sizeof pid);
-}
-
-pid_t pid_of(const std::string& bytes) {
-  pid_t pid = 0;
-  EXPECT_EQ(bytes.size(), sizeof pid + sizeof(int));
-  if (bytes.size() >= sizeof pid) std::memcpy(&pid, bytes.data(), sizeof pid);
-  return pid;
-}
-
-// Each task returns (the pid that ran it, its index): the batch returns them in task order, tasks run in the
-// workers (not here), progress is heard here, on this thread, once per task and in increasing order.
-TEST(ForkedBatch, ResultsInTaskOrderFromWorkersAndProgressHere) {
-  const pid_t parent = ::getpid();
-  const auto caller = std::this_thread::get_id();
-  std::vector<int> heard;
-  const int n = 9;
-  const auto out = detail::run_forked_batch(
-      n, 2,
-      [](int i) {
-        ::usleep(1000 * (i % 3));  // uneven tasks: completion order differs from task order
-        return pid_bytes() + std::string(reinterpret_cast<const char*>(&i), sizeof i);
-      },
-      [&](int done, int total) {
-        EXPECT_EQ(std::this_thread::get_id(), caller);
-        EXPECT_EQ(total, n);
-        heard.push_back(done);
-      });
-  ASSERT_EQ(out.size(), static_cast<size_t>(n));
-  for (int i = 0; i < n; ++i) {
-    EXPECT_NE(pid_of(out[i]), parent) << "task " << i << " ran in the parent";
-    int idx = -1;
-    std::memcpy(&idx, out[i].data() + sizeof(pid_t), sizeof idx);
-    EXPECT_EQ(idx, i);
-  }
-  std::vector<int> expect;
-  for (int i = 1; i <= n; ++i) expect.push_back(i);
-  EXPECT_EQ(heard, expect);
-  // One worker: everything in this process.
-  const auto here = detail::run_forked_batch(3, 1, [](int i) { return pid_bytes() + std::string(sizeof i, '\0'); });
-  for (const auto& b : here) EXPECT_EQ(pid_of(b), parent);
-}
-
-// A worker that dies (or whose task throws) takes its task with it: the parent runs that task itself; the
-// worker's other tasks are taken by the other worker, and every result is there, in order.
-TEST(ForkedBatch, TasksLostWithADeadWorkerRunInTheParent) {
-  const pid_t parent = ::getpid();
-  const auto out = detail::run_forked_batch(8, 2, [parent](int i) {
-    if (::getpid() != parent && i == 2) ::_exit(3);
-    if (::getpid() != parent && i == 5) throw std::runtime_error("lost in a worker");
-    return pid_bytes() + std::string(reinterpret_cast<const char*>(&i), sizeof i);
-  });
-  ASSERT_EQ(out.size(), 8u);
-  for (int i = 0; i < 8; ++i) {
-    int idx = -1;
-    std::memcpy(&idx, out[i].data() + sizeof(pid_t), sizeof idx);
-    EXPECT_EQ(idx, i);
-    if (i == 2 || i == 5) {
-      EXPECT_EQ(pid_of(out[i]), parent) << i;
-    }
-  }
-}
 
 bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 

@@ -1,6 +1,7 @@
-// Forked workers for batches of independent solves (forked_batch.h).
-#include "seahop/parallel/forked_batch.h"
-
+// Batches in forked worker processes (batch.h): results back through pipes, lost tasks rerun in the caller.
+//
+// Each worker runs on a copy-on-write image of the parent (the problem, the guesses), claims tasks from a
+// counter in shared memory and sends each result through its pipe as the bytes the task made.
 #include <poll.h>
 #include <signal.h>
 #include <sys/mman.h>
@@ -11,10 +12,13 @@
 #include <atomic>
 #include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <iostream>
 #include <new>
 
-namespace seahop::detail {
+#include "seahop/parallel/batch.h"
+
+namespace seahop::parallel {
 
 namespace {
 
@@ -141,8 +145,9 @@ void run_in_workers(int n, int W, const std::function<std::string(int)>& task,
 
 }  // namespace
 
-std::vector<std::string> run_forked_batch(int n, int workers, const std::function<std::string(int)>& task,
-                                          const std::function<void(int, int)>& on_done) {
+std::vector<std::string> run_in_processes(int n, int workers, const std::function<std::string(int)>& task,
+                                          const OnDone& on_done) {
+  if (n <= 0) return {};
   std::vector<std::string> out(n);
   std::vector<bool> have(n, false);
   int done = 0;
@@ -158,4 +163,4 @@ std::vector<std::string> run_forked_batch(int n, int workers, const std::functio
   return out;
 }
 
-}  // namespace seahop::detail
+}  // namespace seahop::parallel

@@ -1,0 +1,5 @@
+file(GLOB SEAHOP_TEST_PARALLEL CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+add_executable(seahop_tests_parallel ${SEAHOP_TEST_PARALLEL})
+seahop_driver_code(seahop_tests_parallel)
+target_link_libraries(seahop_tests_parallel PRIVATE seahop::parallel GTest::gtest_main)
+gtest_discover_tests(seahop_tests_parallel DISCOVERY_TIMEOUT 60)
