@@ -6,11 +6,8 @@
 #include <pybind11/stl.h>
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
-#include <exception>
-#include <mutex>
 #include <thread>
 
 #include <nlohmann/json.hpp>
@@ -18,6 +15,7 @@
 #include "common.h"
 #include "seahop/base/errors.h"
 #include "seahop/models/simulator.h"
+#include "seahop/parallel/batch.h"
 
 namespace py = pybind11;
 
@@ -60,61 +58,32 @@ py::dict apex_batch(const std::string& preset, const std::string& config, const 
     alpha = seahop::cli::resolve_touchdown_angle(p, a[0], a[1], alpha_td);
     seahop::StepOptions opt;
     opt.rtol = rtol;
-    // Dynamic scheduling: steps with no touchdown are much cheaper than full stances.
-    std::atomic<size_t> next{0}, done{0}, running{0};
-    std::exception_ptr failure;
-    std::mutex failure_mutex;
-    auto work = [&] {
-      try {
-        for (size_t i; (i = next++) < n;) {
-          const auto r = seahop::apex_step(p, a[0], a[1], alpha,
-                                           seahop::ActuatorProfile::step(mc, t0[i], amp[i], p.v_max, p.a_max), opt);
-          const nlohmann::json j = to_json(r);  // the values `seahop apex --json` gives (null -> NaN)
-          x[i] = number_or_nan(j["apex_out"]["x"]);
-          xdot[i] = number_or_nan(j["apex_out"]["xdot"]);
-          y[i] = number_or_nan(j["apex_out"]["y"]);
-          lk[i] = number_or_nan(j["min_spring_length"]);
-          status[i] = j["status"].get<std::string>();
-          ++done;
-        }
-      } catch (...) {
-        const std::lock_guard<std::mutex> lock(failure_mutex);
-        if (!failure) failure = std::current_exception();
-        next = n;
-      }
-      --running;
-    };
     if (threads < 0 || threads > 256) throw InputError("threads: expected 0 (all cores) .. 256");
-    const size_t nt = std::min<size_t>(std::max<size_t>(1, n), threads > 0 ? threads : std::max(1u, std::thread::hardware_concurrency()));
-    std::vector<std::thread> pool;
-    running = nt;  // workers not yet finished
-    if (progress.is_none()) {
-      for (size_t k = 1; k < nt; ++k) pool.emplace_back(work);
-      work();
-    } else {
-      // The calling thread reports instead of working: progress(done, total, "apex_batch") about every 0.2 s and at the
-      // end, with the GIL held only for the call. An exception from the callback stops the batch.
-      for (size_t k = 0; k < nt; ++k) pool.emplace_back(work);
-      auto report = [&](size_t d) {
+    const int nt = threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    auto step = [&](int i) {
+      const auto r = seahop::apex_step(p, a[0], a[1], alpha,
+                                       seahop::ActuatorProfile::step(mc, t0[i], amp[i], p.v_max, p.a_max), opt);
+      const nlohmann::json j = to_json(r);  // the values `seahop apex --json` gives (null -> NaN)
+      x[i] = number_or_nan(j["apex_out"]["x"]);
+      xdot[i] = number_or_nan(j["apex_out"]["xdot"]);
+      y[i] = number_or_nan(j["apex_out"]["y"]);
+      lk[i] = number_or_nan(j["min_spring_length"]);
+      status[i] = j["status"].get<std::string>();
+    };
+    // progress(done, total, "apex_batch") about every 0.2 s and at the end, on the calling thread, with the
+    // GIL held only for the call. An exception from the callback stops the batch.
+    auto last = std::chrono::steady_clock::now();
+    seahop::parallel::OnDone on_done;
+    if (!progress.is_none())
+      on_done = [&](int d, int total) {
+        const auto now = std::chrono::steady_clock::now();
+        if (d < total && now - last < std::chrono::milliseconds(200)) return;
+        last = now;
         py::gil_scoped_acquire gil;
-        progress(d, n, "apex_batch");
+        progress(d, total, "apex_batch");
       };
-      try {
-        for (int tick = 0; running > 0; ++tick) {
-          if (tick % 20 == 0) report(done);
-          std::this_thread::sleep_for(std::chrono::milliseconds(10));
-        }
-        for (auto& t : pool) t.join();
-        pool.clear();
-        if (!failure) report(done);
-      } catch (...) {
-        next = n;  // the workers finish their current step and stop
-        for (auto& t : pool) t.join();
-        throw;
-      }
-    }
-    for (auto& t : pool) t.join();
-    if (failure) std::rethrow_exception(failure);
+    // Dynamic scheduling: steps with no touchdown are much cheaper than full stances.
+    seahop::parallel::run_on_threads(static_cast<int>(n), nt, step, on_done);
   }
   py::dict out;
   out["x"] = py::array_t<double>(n, x.data());

@@ -4,8 +4,6 @@
 #include <atomic>
 #include <cmath>
 #include <cstdio>
-#include <exception>
-#include <thread>
 #include <utility>
 #include <vector>
 
@@ -13,6 +11,7 @@
 
 #include "seahop/base/errors.h"
 #include "seahop/base/io.h"
+#include "seahop/parallel/batch.h"
 #include "seahop/region/region_io.h"
 
 namespace seahop {
@@ -58,35 +57,9 @@ struct FamilySampler {
 };
 
 // Nodes differ in cost (late starts end early, large steps take more steps): threads take chunks of nodes
-// from a shared counter instead of fixed halves, so none idles while another still works.
+// from a shared counter (parallel::run_on_threads) instead of fixed halves, so none idles while another
+// still works. A chunk, not a node, is a task: the counter is not touched once per node.
 constexpr int kChunk = 8;
-
-// Runs work(i) for i = 0 .. n-1 on `threads` threads, the calling one included, each taking the next i from a
-// shared counter. `on_caller()` runs on the calling thread after each of its items (progress is reported from
-// there only); should it throw, the workers take no more items, and it is rethrown once they are joined.
-template <class Work, class OnCaller>
-void run_pool(int n, int threads, Work&& work, OnCaller&& on_caller) {
-  std::atomic<int> next{0};
-  std::atomic<bool> stop{false};
-  auto loop = [&](bool caller) {
-    for (int i; !stop && (i = next.fetch_add(1)) < n;) {
-      work(i);
-      if (caller) on_caller();
-    }
-  };
-  std::vector<std::thread> pool;
-  for (int i = 1; i < std::max(1, std::min(threads, n)); ++i) pool.emplace_back(loop, false);
-  std::exception_ptr error;
-  try {
-    loop(true);
-  } catch (...) {
-    error = std::current_exception();
-    stop = true;
-  }
-  for (auto& t : pool) t.join();
-  if (error) std::rethrow_exception(error);
-}
-
 }  // namespace
 
 std::vector<FamilyPoint> sample_family(const Params& p, const ApexStart& start, MotionClass motion,
@@ -94,14 +67,14 @@ std::vector<FamilyPoint> sample_family(const Params& p, const ApexStart& start, 
   FamilySampler s(p, start, motion, grid);
   const int n = s.size(), chunks = (n + kChunk - 1) / kChunk;
   std::atomic<int> finished{0};
-  run_pool(
+  parallel::run_on_threads(
       chunks, grid.workers,
       [&](int c) {
         const int begin = c * kChunk, end = std::min(begin + kChunk, n);
         for (int k = begin; k < end; ++k) s.node(k);
         finished += end - begin;
       },
-      [&] { report(grid.progress, "sampling", finished, n); });
+      [&](int, int) { report(grid.progress, "sampling", finished, n); });
   report(grid.progress, "sampling", n, n);
   return std::move(s.pts);
 }
@@ -157,7 +130,7 @@ std::vector<FamilyRegions> family_regions(const Params& p, const ApexStart& star
     total += samplers[c].size();
   }
   std::atomic<long> finished{0};
-  run_pool(
+  parallel::run_on_threads(
       static_cast<int>(chunks.size()), grid.workers,
       [&](int i) {
         const auto [c, begin] = chunks[i];
@@ -171,7 +144,7 @@ std::vector<FamilyRegions> family_regions(const Params& p, const ApexStart& star
           build_hulls(out[c], 1);
         }
       },
-      [&] { report(grid.progress, "sampling", finished, total); });
+      [&](int, int) { report(grid.progress, "sampling", finished, total); });
   report(grid.progress, "sampling", total, total);
   report(grid.progress, "hulls", 2L * classes, 2L * classes);
   return out;

@@ -1,14 +1,14 @@
 // The fixed-point iteration of robust viability kernels and capture basins (kernel.h).
 #include "seahop/viability/kernel.h"
 
-#include "tasks.h"
+#include "seahop/parallel/batch.h"
 
 #include <algorithm>
 #include <string>
 
 namespace seahop::viability {
 
-using detail::for_each_task;
+using parallel::run_on_threads;
 
 namespace {
 
@@ -74,7 +74,7 @@ KernelResult viability_kernel(TransitionCache& cache, const KernelOptions& o) {
         if (r.action_viable[i * A + a]) tasks.push_back(i * A + a);
     }
     const std::string stage = "kernel round " + std::to_string(r.rounds);
-    for_each_task(static_cast<int>(tasks.size()), o.workers, [&](int k) {
+    run_on_threads(static_cast<int>(tasks.size()), o.workers, [&](int k) {
       const int i = tasks[k] / A, a = tasks[k] % A;
       bool any = false;
       for (int jj = 0; jj < J; ++jj) {
@@ -104,7 +104,7 @@ KernelResult viability_kernel(TransitionCache& cache, const KernelOptions& o) {
         }
       }
       if (o.sensed && !any) r.action_viable[i * A + a] = 0;
-    }, [&](int done) { report(o.progress, stage, done, static_cast<long>(tasks.size())); });
+    }, [&](int done, int) { report(o.progress, stage, done, static_cast<long>(tasks.size())); });
     // The new K: a node keeps an action (unsensed), or a witness for every disturbance (sensed).
     bool shrunk = false;
     for (int i = 0; i < N; ++i) {
@@ -152,7 +152,7 @@ std::vector<int> capture_steps(TransitionCache& cache, const KernelResult& withi
       if (!B[i] && within.viable[i]) tasks.push_back(i);
     std::vector<uint8_t> reached(tasks.size(), 0);
     const std::vector<uint8_t> Bk = B;
-    for_each_task(static_cast<int>(tasks.size()), o.workers, [&](int t) {
+    run_on_threads(static_cast<int>(tasks.size()), o.workers, [&](int t) {
       const int i = tasks[t];
       for (int a = 0; a < A && !reached[t]; ++a) {
         if (!within.action_viable[i * A + a]) continue;
@@ -169,7 +169,7 @@ std::vector<int> capture_steps(TransitionCache& cache, const KernelResult& withi
         }
         reached[t] = all;
       }
-    }, [&](int done) { report(o.progress, "capture step " + std::to_string(k), done, static_cast<long>(tasks.size())); });
+    }, [&](int done, int) { report(o.progress, "capture step " + std::to_string(k), done, static_cast<long>(tasks.size())); });
     bool any = false;
     for (size_t t = 0; t < tasks.size(); ++t)
       if (reached[t]) B[tasks[t]] = 1, steps[tasks[t]] = k, any = true;

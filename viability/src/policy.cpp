@@ -17,7 +17,7 @@
 #include "seahop/base/validate.h"
 #include "seahop/models/simulator.h"
 
-#include "tasks.h"
+#include "seahop/parallel/batch.h"
 
 namespace seahop::viability {
 
@@ -328,7 +328,7 @@ PolicyCheck check_policy(const KernelPolicy& k, int factor, int workers) {
   std::vector<long> maps(nodes.size(), 0);
   std::vector<ActuatorProfile> profiles;
   for (const auto& m : k.controls) profiles.push_back(ActuatorProfile::step(k.motion, m[0], m[1], k.params.v_max, k.params.a_max));
-  detail::for_each_task(static_cast<int>(nodes.size()), workers, [&](int t) {
+  parallel::run_on_threads(static_cast<int>(nodes.size()), workers, [&](int t) {
     const int i = nodes[t];
     const auto apex = apex_of(k.params, k.coords, k.grid.value(i, 0), k.grid.value(i, 1));
     auto holds = [&](double alpha) {
