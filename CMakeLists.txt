@@ -60,6 +60,11 @@ function(seahop_driver_code target)
   endif()
 endfunction()
 
+option(SEAHOP_WITH_MPI "Build the MPI engine of the farmed commands (seahop sweep) when MPI (Open MPI) is found" ON)
+if(SEAHOP_WITH_MPI)
+  set(MPI_CXX_SKIP_MPICXX ON)  # the C API only (no deprecated C++ bindings)
+  find_package(MPI COMPONENTS CXX)
+endif()
 # Modules, each one capability with its own library target; dependencies only point down, in this order
 # (docs/architecture.md): base -> plot, models, region, parallel -> ocp -> reach, deadbeat, symmetry, sysid,
 # viability -> sweep -> cli, python.
@@ -72,11 +77,6 @@ add_library(seahop::seahop ALIAS seahop_all)
 target_link_libraries(seahop_all INTERFACE seahop::base seahop::plot seahop::models seahop::region seahop::parallel
                       seahop::ocp seahop::reach seahop::deadbeat seahop::symmetry seahop::sysid seahop::viability
                       seahop::sweep)
-option(SEAHOP_WITH_MPI "Build the MPI engine of 'seahop sweep' when MPI (Open MPI) is found" ON)
-if(SEAHOP_WITH_MPI)
-  set(MPI_CXX_SKIP_MPICXX ON)  # the C API only (no deprecated C++ bindings)
-  find_package(MPI COMPONENTS CXX)
-endif()
 add_subdirectory(cli)
 if(SEAHOP_PYTHON)
   add_subdirectory(python)

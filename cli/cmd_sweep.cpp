@@ -3,34 +3,28 @@
 
 #include <csignal>
 #include <iostream>
-#include <thread>
 
 #include "commands.h"
 #include "common.h"
+#include "farm_command.h"
 #include "seahop/base/errors.h"
 #include "seahop/base/io.h"
 #include "seahop/sweep/sweep.h"
-#include "sweep_mpi.h"
 
 namespace seahop::cli {
 namespace {
 
-volatile std::sig_atomic_t g_signal = 0;
-extern "C" void on_signal(int sig) { g_signal = sig; }
-
-bool interrupted() { return g_signal != 0; }
-
-void install_signal_handlers() {
-  struct sigaction sa {};
-  sa.sa_handler = on_signal;
-  sigemptyset(&sa.sa_mask);
-  sigaction(SIGINT, &sa, nullptr);
-  sigaction(SIGTERM, &sa, nullptr);
-}
+struct SweepCommandOptions {
+  std::string spec, out;
+  FarmCommandOptions farm;
+  bool resume = false;
+  bool time_column = true;
+  std::string progress = "auto";  // --progress on|off|auto
+};
 
 // Rank 0 or the only process: journal, run, files. `remote` is null for the threads engine.
 int coordinate(const SweepCommandOptions& o, const SweepSpec& spec, const std::vector<SweepDesign>& designs,
-               RemoteWorkers* remote, int threads) {
+               parallel::RemoteWorkers* remote, int threads) {
   const Progress progress = output().progress(o.progress);  // checks the mode before anything is written
   ensure_directory(o.out);
   SweepJournal journal(o.out, spec, static_cast<int>(designs.size()), o.resume);
@@ -42,20 +36,20 @@ int coordinate(const SweepCommandOptions& o, const SweepSpec& spec, const std::v
   if (const char* t = std::getenv("SEAHOP_SWEEP_TEST_SIGNAL_AFTER")) signal_after = std::atoi(t);
   SweepRunOptions run;
   run.threads = threads;
-  run.on_start = test_worker_exit(0);
-  run.interrupted = interrupted;
+  if (const auto hook = farm_test_hooks()) run.on_start = [hook](int index, int attempt) { hook(0, index, attempt); };
+  run.interrupted = farm_interrupted;
   run.on_result = [&](int done, int total, const SweepResult&) {
     report(progress, "designs", done, total);
     if (signal_after >= 0 && done - already == signal_after) std::raise(SIGTERM);
   };
   const std::vector<SweepResult> results = run_sweep(spec, designs, journal, run, remote);
   output().end_progress();
-  if (interrupted()) {
+  if (farm_interrupted()) {
     int done = 0;
     for (const auto& r : results) done += r.index >= 0;
-    std::cerr << "seahop sweep: interrupted (signal " << g_signal << "): " << done << " of " << n
+    std::cerr << "seahop sweep: interrupted (signal " << farm_signal() << "): " << done << " of " << n
               << " designs are in " << journal.path() << "; run again with --resume for the rest\n";
-    std::_Exit(128 + g_signal);  // designs in flight are abandoned, not waited for
+    std::_Exit(128 + farm_signal());  // designs in flight are abandoned, not waited for
   }
   // Pictures and sweep.json first, sweep.csv last: a folder with sweep.csv is complete.
   for (const auto& [name, svg] : sweep_pictures(spec, designs, results)) write_text_file(o.out, name, svg);
@@ -81,7 +75,7 @@ void add_sweep_command(CLI::App& app) {
   cmd->add_option("spec", o->spec, "sweep spec (YAML): preset/config/set, apex, alpha_td, vary, combine, metrics, options")
       ->required();
   cmd->add_option("--out", o->out, "output folder (required unless --dry-run)");
-  cmd->add_option("--threads", o->threads,
+  cmd->add_option("--threads", o->farm.threads,
                   "worker threads per process (default: all cores; under MPI the cores of a node shared among its ranks)");
   cmd->add_flag("--resume", o->resume, "continue the sweep whose journal is in DIR: compute only the missing designs");
   auto no_time = std::make_shared<bool>(false);
@@ -90,21 +84,14 @@ void add_sweep_command(CLI::App& app) {
   auto dry_run = std::make_shared<bool>(false);
   add_progress_option(cmd, &o->progress);
   cmd->add_flag("--dry-run", *dry_run, "check the spec and every design, print the designs and columns, compute nothing");
-  cmd->add_option("--engine", o->engine, "auto (MPI when started by mpirun/srun, else threads), threads or mpi")
+  cmd->add_option("--engine", o->farm.engine, "auto (MPI when started by mpirun/srun, else threads), threads or mpi")
       ->capture_default_str();
-  cmd->add_option("--worker-timeout", o->worker_timeout_s,
+  cmd->add_option("--worker-timeout", o->farm.worker_timeout_s,
                   "[mpi] seconds without a heartbeat after which a worker's designs are handed out again")
       ->capture_default_str();
   cmd->callback([o, no_time, dry_run] {
     o->time_column = !*no_time;
-    if (o->engine != "auto" && o->engine != "threads" && o->engine != "mpi")
-      throw InputError("--engine '" + o->engine + "': expected auto, threads or mpi");
-    if (o->threads < 0 || o->threads > 1024) throw InputError("--threads: expected 1..1024");
-    if (!(o->worker_timeout_s > 0)) throw InputError("--worker-timeout: expected seconds > 0");
-    if (o->engine != "threads" && launched_by_mpi() && !mpi_engine_available())
-      throw InputError("started by an MPI launcher, but this seahop was built without MPI (install libopenmpi-dev and "
-                       "rebuild, or pass --engine threads)");
-    const bool mpi = o->engine == "mpi" || (o->engine == "auto" && launched_by_mpi());
+    check_farm_options(o->farm);
     // The spec and every design are checked before MPI starts or anything is written.
     const SweepSpec spec = load_sweep_spec(o->spec);
     const std::vector<SweepDesign> designs = sweep_designs(spec);
@@ -120,16 +107,12 @@ void add_sweep_command(CLI::App& app) {
       return;
     }
     if (o->out.empty()) throw InputError("--out DIR is required");
-    install_signal_handlers();
-    int code = 0;
-    if (mpi) {
-      code = run_sweep_mpi(*o, spec, designs,
-                           [&](RemoteWorkers* remote, int threads) { return coordinate(*o, spec, designs, remote, threads); },
-                           interrupted);
-    } else {
-      const int threads = o->threads > 0 ? o->threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-      code = coordinate(*o, spec, designs, nullptr, threads);
-    }
+    install_farm_signal_handlers();
+    parallel::FarmTasks tasks = sweep_tasks(spec, designs);  // what the worker ranks run
+    tasks.on_start = farm_test_hooks();
+    const int code = run_farm_command(o->farm, tasks, [&](parallel::RemoteWorkers* remote, int threads) {
+      return coordinate(*o, spec, designs, remote, threads);
+    });
     if (code != 0) std::exit(code);
   });
 }

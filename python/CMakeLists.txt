@@ -12,7 +12,7 @@ find_package(pybind11 2.6 CONFIG REQUIRED)
 
 pybind11_add_module(seahop_python MODULE NO_EXTRAS seahop_module.cpp apex_batch.cpp)
 seahop_driver_code(seahop_python)
-target_link_libraries(seahop_python PRIVATE seahop_cli seahop_cli_sweep_no_mpi)  # the sweep without its MPI engine
+target_link_libraries(seahop_python PRIVATE seahop_cli seahop_parallel_no_mpi)  # the commands without their MPI engine
 set_target_properties(seahop_python PROPERTIES OUTPUT_NAME _seahop CXX_VISIBILITY_PRESET hidden
                                                LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/seahop)
 configure_file(seahop/__init__.py ${CMAKE_CURRENT_BINARY_DIR}/seahop/__init__.py COPYONLY)

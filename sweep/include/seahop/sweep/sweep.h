@@ -14,8 +14,9 @@
 // load_sweep_spec checks all of it, and every design's parameters, before any work: a bad spec throws
 // InputError "FILE:LINE: key: what was expected".
 //
-// Results are plain data (SweepResult) so that any engine (threads here, MPI in the command) produces the
-// same rows: a result travels as one JSON line (the journal format), and the CSV is written from it.
+// Results are plain data (SweepResult) so that any engine of the farm (threads or processes here, MPI in the
+// command) produces the same rows: a result travels as one JSON line (the journal format), and the CSV is
+// written from it.
 #include <functional>
 #include <memory>
 #include <string>
@@ -24,6 +25,8 @@
 #include <nlohmann/json.hpp>
 
 #include "seahop/models/params.h"
+#include "seahop/parallel/farm.h"
+#include "seahop/parallel/journal.h"
 
 namespace seahop {
 
@@ -118,84 +121,46 @@ std::vector<std::pair<std::string, std::string>> sweep_pictures(const SweepSpec&
                                                                 const std::vector<SweepDesign>& designs,
                                                                 const std::vector<SweepResult>& results);
 
-// The journal DIR/journal.jsonl: a header line naming the spec, then one line per finished design, each
-// written, flushed and fsynced at once. Reading skips a torn last line (a run killed while writing).
+// The journal DIR/journal.jsonl (seahop/parallel/journal.h): a header line naming the spec, then one line per
+// finished design, each written, flushed and fsynced at once. Reading skips a torn last line (a run killed
+// while writing).
 class SweepJournal {
  public:
   // Opens DIR/journal.jsonl. With resume, the existing journal must belong to this spec (else InputError);
-  // without resume an existing journal is an InputError (nothing is overwritten).
+  // without resume an existing journal is an InputError (nothing is overwritten), and so is a journal path
+  // that is not a file.
   SweepJournal(const std::string& dir, const SweepSpec& spec, int designs, bool resume);
-  ~SweepJournal();
-  SweepJournal(const SweepJournal&) = delete;
-  SweepJournal& operator=(const SweepJournal&) = delete;
   const std::vector<SweepResult>& done() const { return done_; }  // read back on resume
   void append(const SweepResult& r);
-  std::string path() const { return path_; }
+  std::string path() const { return file_.path(); }
+  parallel::JournalFile& file() { return file_; }
 
  private:
-  std::string path_;
-  int fd_ = -1;
+  parallel::JournalFile file_;
   std::vector<SweepResult> done_;
 };
 
 // Identity of a sweep (spec and designs) for the journal header.
 std::string sweep_identity(const SweepSpec& spec, int designs);
 
-// What the engines share: the coordinator hands designs out one at a time as workers become free. Local
-// worker threads compute in this process; a RemoteWorkers (the MPI engine) adds workers elsewhere.
-class RemoteWorkers {
- public:
-  struct Event {
-    enum Kind { none, free_slot, finished, lost } kind = none;
-    int worker = 0;
-    SweepResult result;  // kind == finished
-    int lost_index = -1; // kind == lost: a design the worker held (one event per design)
-  };
-  virtual ~RemoteWorkers() = default;
-  virtual Event poll() = 0;                      // non-blocking
-  virtual void assign(int worker, int index) = 0;
-  virtual void finish() = 0;                     // no more work: tell every worker to stop
-  virtual bool any_alive() const = 0;
-};
+// The designs as the tasks of a farm (seahop/parallel/farm.h): a task's result is its journal line; the
+// local workers are processes when a metric is not thread-safe. The engines (threads here, MPI in the
+// command) run these same tasks.
+parallel::FarmTasks sweep_tasks(const SweepSpec& spec, const std::vector<SweepDesign>& designs);
 
 struct SweepRunOptions {
-  int threads = 1;                    // local worker threads
+  int threads = 1;                    // local workers (threads, or processes when a metric is not thread-safe)
   std::function<bool()> interrupted;  // polled; true: stop handing out, return (journal kept)
   std::function<void(int done, int total, const SweepResult&)> on_result;  // after each journal line
-  std::function<void(int index, int attempt)> on_start;  // SweepWorkerPool::on_start of the local workers
+  std::function<void(int index, int attempt)> on_start;  // FarmTasks::on_start of the local workers
 };
 
-// Runs every design not yet in the journal; returns the results in design order (entries of designs not run,
-// when interrupted, have index -1). Results come back in any order and are journaled as they arrive.
+// Runs every design not yet in the journal on the farm; returns the results in design order (entries of
+// designs not run, when interrupted, have index -1). Results come back in any order and are journaled as
+// they arrive.
 std::vector<SweepResult> run_sweep(const SweepSpec& spec, const std::vector<SweepDesign>& designs,
                                    SweepJournal& journal, const SweepRunOptions& opt,
-                                   RemoteWorkers* remote = nullptr);
-
-// The workers of one process: evaluates designs on `threads` threads (or, when a metric is not thread-safe,
-// as many child processes) as they are given (give(index)), and hands back finished results (take(),
-// non-blocking). A child process that dies mid-design is replaced and the design run again; a design that
-// kills two workers gets the status worker_died.
-class SweepWorkerPool {
- public:
-  SweepWorkerPool(const SweepSpec& spec, const std::vector<SweepDesign>& designs, int threads);
-  ~SweepWorkerPool();
-  void give(int index);
-  bool take(SweepResult* r);  // false if none is ready
-  int busy() const;           // designs given and not yet taken
-  void wait(double seconds);  // until a result is ready, at most this long
-  // Called on the worker as a design starts, with the number of workers that died on it before (the tests'
-  // hook for a worker dying mid-design). Set it before the first give().
-  void on_start(std::function<void(int index, int attempt)> f);
-  // Interrupted: the destructor leaves designs in flight running (detached) instead of waiting for them;
-  // the process is about to exit.
-  void abandon() { abandon_ = true; }
-  bool uses_processes() const;
-
- private:
-  struct Impl;
-  std::unique_ptr<Impl> impl_;
-  bool abandon_ = false;
-};
+                                   parallel::RemoteWorkers* remote = nullptr);
 
 // Number formatting shared by the CSV and the tests: the shortest text that reads back as the same double.
 std::string shortest_number(double v);

@@ -1,13 +1,11 @@
-// The MPI engine of `seahop sweep`: rank 0 hands designs out one at a time as workers free up (a design's cost
-// varies by 100x), collects the results and writes every file; each worker computes on its own threads.
-// A worker that stops sending heartbeats (it died, or its node did) loses its designs to the queue.
-#include "sweep_mpi.h"
+// The MPI engine of a farm (farm_mpi.h): rank 0 hands tasks out one at a time as workers free up (a task's
+// cost varies by 100x), collects the results and writes every file; each worker computes on its own threads.
+// A worker that stops sending heartbeats (it died, or its node did) loses its tasks to the queue.
+#include "seahop/parallel/farm_mpi.h"
 
-#include <atomic>
-#include <chrono>
-#include <cstdio>
+#include <algorithm>
 #include <cstdlib>
-#include <memory>
+#include <stdexcept>
 #include <thread>
 
 #ifdef SEAHOP_HAVE_MPI
@@ -28,10 +26,7 @@
 #include <set>
 #endif
 
-#include "output_session.h"
-#include "seahop/base/errors.h"
-
-namespace seahop::cli {
+namespace seahop::parallel {
 
 bool launched_by_mpi() {
   for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMIX_RANK", "PMI_RANK", "PMI_SIZE"})
@@ -39,24 +34,11 @@ bool launched_by_mpi() {
   return false;
 }
 
-std::function<void(int, int)> test_worker_exit(int rank) {
-  const char* t = std::getenv("SEAHOP_SWEEP_TEST_WORKER_EXIT");
-  int r = -1, i = -1;
-  if (!t || std::sscanf(t, "%d:%d", &r, &i) != 2 || r != rank) return {};
-  auto first = std::make_shared<std::atomic<bool>>(true);
-  return [i, first](int index, int attempt) {
-    if ((i >= 0 && index != i) || (i < 0 && !first->exchange(false)) || attempt > 0) return;
-    std::this_thread::sleep_for(std::chrono::milliseconds(200));  // mid-design
-    std::_Exit(3);
-  };
-}
-
 #ifndef SEAHOP_HAVE_MPI
 
 bool mpi_engine_available() { return false; }
-int run_sweep_mpi(const SweepCommandOptions&, const SweepSpec&, const std::vector<SweepDesign>&,
-                  const std::function<int(RemoteWorkers*, int)>&, const std::function<bool()>&) {
-  throw InputError("--engine mpi: this seahop was built without MPI (install libopenmpi-dev and rebuild)");
+int run_farm_mpi(const FarmTasks&, const MpiFarmOptions&, const std::function<int(RemoteWorkers*, int)>&) {
+  throw std::logic_error("run_farm_mpi: this build has no MPI engine (check mpi_engine_available() first)");
 }
 
 #else
@@ -72,7 +54,7 @@ using Clock = std::chrono::steady_clock;
 // Ipopt's sequential MUMPS carries its own MPI stubs: the Fortran mpi_*_ it calls, and C MPI_Init,
 // MPI_Comm_rank, MPI_Finalize, MPI_Wtime that nothing calls. Open MPI's libmpi defines only C names, so MUMPS
 // keeps its stubs; this checks it before MPI starts (a build that also loaded Open MPI's Fortran library would
-// send MUMPS's calls to the real MPI). The sweep calls the PMPI_ names of the four C symbols both define.
+// send MUMPS's calls to the real MPI). The farm calls the PMPI_ names of the four C symbols both define.
 void check_mumps_stubs() {
   void* ipopt = dlopen("libipopt.so.1", RTLD_NOW | RTLD_NOLOAD);
   if (!ipopt) return;
@@ -119,7 +101,7 @@ int comm_rank() {
 // Rank 0's view of the other ranks.
 class MpiWorkers : public RemoteWorkers {
  public:
-  MpiWorkers(int size, double timeout_s) : timeout_s_(timeout_s) {
+  MpiWorkers(const FarmTasks& tasks, int size, double timeout_s) : tasks_(tasks), timeout_s_(timeout_s) {
     for (int w = 1; w < size; ++w) workers_[w] = Worker{true, Clock::now(), {}};
   }
   Event poll() override {
@@ -137,7 +119,7 @@ class MpiWorkers : public RemoteWorkers {
       return;
     }
     k.held.insert(index);
-    if (k.held.size() == 1) k.heard = Clock::now();  // the timeout counts from the first design held
+    if (k.held.size() == 1) k.heard = Clock::now();  // the timeout counts from the first task held
     MPI_Send(&index, 1, MPI_INT, w, kAssign, MPI_COMM_WORLD);
   }
   void finish() override {
@@ -176,7 +158,7 @@ class MpiWorkers : public RemoteWorkers {
     Event e;
     e.kind = Event::lost;
     e.worker = w;
-    e.lost_index = index;
+    e.index = index;
     events_.push_back(std::move(e));
   }
   void receive() {
@@ -190,19 +172,20 @@ class MpiWorkers : public RemoteWorkers {
       std::string buf(static_cast<size_t>(count), '\0');
       MPI_Recv(buf.data(), count, MPI_CHAR, st.MPI_SOURCE, st.MPI_TAG, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
       auto it = workers_.find(st.MPI_SOURCE);
-      if (it == workers_.end() || !it->second.alive) continue;  // declared lost: its designs run elsewhere
+      if (it == workers_.end() || !it->second.alive) continue;  // declared lost: its tasks run elsewhere
       Worker& k = it->second;
       k.heard = Clock::now();
       if (st.MPI_TAG == kReady) {
         int slots = 1;
         std::memcpy(&slots, buf.data(), std::min<size_t>(sizeof slots, buf.size()));
         for (int i = 0; i < slots; ++i) events_.push_back(free_slot(st.MPI_SOURCE));
-      } else if (st.MPI_TAG == kResult) {
+      } else if (st.MPI_TAG == kResult && buf.size() >= sizeof(int)) {  // [task index][result line]
         Event e;
         e.kind = Event::finished;
         e.worker = st.MPI_SOURCE;
-        e.result = sweep_result_from_json(nlohmann::json::parse(buf));
-        k.held.erase(e.result.index);
+        std::memcpy(&e.index, buf.data(), sizeof e.index);
+        e.line = buf.substr(sizeof e.index);
+        k.held.erase(e.index);
         events_.push_back(std::move(e));
         events_.push_back(free_slot(st.MPI_SOURCE));
       }
@@ -220,27 +203,29 @@ class MpiWorkers : public RemoteWorkers {
     for (auto& [w, k] : workers_)
       if (k.alive && !k.held.empty() && std::chrono::duration<double>(now - k.heard).count() > timeout_s_) {
         k.alive = false;
-        std::fprintf(stderr, "seahop sweep: worker rank %d silent for %.0f s: its %zu design(s) go back to the queue\n",
-                     w, timeout_s_, k.held.size());
+        std::fprintf(stderr, "seahop %s: worker rank %d silent for %.0f s: its %zu %s(s) go back to the queue\n",
+                     tasks_.name.c_str(), w, timeout_s_, k.held.size(), tasks_.task.c_str());
         for (int index : k.held) lost(index, w);
         k.held.clear();
       }
   }
+  const FarmTasks& tasks_;
   double timeout_s_;
   bool finished_ = false;
   std::map<int, Worker> workers_;
   std::deque<Event> events_;
 };
 
-// A worker rank: designs in, results out, a heartbeat every second while it holds designs.
-int work(const SweepSpec& spec, const std::vector<SweepDesign>& designs, int threads, int rank,
-         const std::function<bool()>& interrupted) {
-  SweepWorkerPool pool(spec, designs, threads);
-  pool.on_start(test_worker_exit(rank));
+// A worker rank: tasks in, results out, a heartbeat while it holds tasks: every timeout/4, at most every
+// second, from this loop, which only waits for messages and results (the tasks run on the local workers), so
+// a long task never delays it.
+int work(const FarmTasks& tasks, int threads, int rank, const MpiFarmOptions& o) {
+  LocalWorkers pool(tasks, threads, rank);
   MPI_Send(&threads, 1, MPI_INT, 0, kReady, MPI_COMM_WORLD);
+  const auto period = std::chrono::duration<double>(std::min(1.0, o.worker_timeout_s / 4));
   auto beat = Clock::now();
   for (;;) {
-    if (interrupted()) std::_Exit(128 + 15);
+    if (o.interrupted && o.interrupted()) std::_Exit(128 + 15);
     int flag = 0;
     MPI_Status st;
     MPI_Iprobe(0, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &st);
@@ -251,13 +236,15 @@ int work(const SweepSpec& spec, const std::vector<SweepDesign>& designs, int thr
       pool.give(index);
       continue;
     }
-    SweepResult r;
-    if (pool.take(&r)) {
-      const std::string line = to_json(r).dump();
-      MPI_Send(line.data(), static_cast<int>(line.size()), MPI_CHAR, 0, kResult, MPI_COMM_WORLD);
+    int index = -1;
+    std::string line;
+    if (pool.take(&index, &line)) {
+      std::string msg(reinterpret_cast<const char*>(&index), sizeof index);
+      msg += line;
+      MPI_Send(msg.data(), static_cast<int>(msg.size()), MPI_CHAR, 0, kResult, MPI_COMM_WORLD);
       continue;
     }
-    if (pool.busy() > 0 && Clock::now() - beat > std::chrono::seconds(1)) {
+    if (pool.busy() > 0 && Clock::now() - beat > period) {
       MPI_Send(nullptr, 0, MPI_CHAR, 0, kHeartbeat, MPI_COMM_WORLD);
       beat = Clock::now();
     }
@@ -268,8 +255,8 @@ int work(const SweepSpec& spec, const std::vector<SweepDesign>& designs, int thr
 
 }  // namespace
 
-int run_sweep_mpi(const SweepCommandOptions& o, const SweepSpec& spec, const std::vector<SweepDesign>& designs,
-                  const std::function<int(RemoteWorkers*, int)>& coordinate, const std::function<bool()>& interrupted) {
+int run_farm_mpi(const FarmTasks& tasks, const MpiFarmOptions& o,
+                 const std::function<int(RemoteWorkers*, int)>& coordinate) {
   check_mumps_stubs();
   init_mpi();
   int size = 1;
@@ -287,23 +274,23 @@ int run_sweep_mpi(const SweepCommandOptions& o, const SweepSpec& spec, const std
     std::_Exit(code);
   };
   if (rank != 0) {
-    const int code = work(spec, designs, threads, rank, interrupted);
+    const int code = work(tasks, threads, rank, o);
     if (code == kSkipFinalize) end_without_finalize(0);
     finalize_mpi();
     return code;
   }
-  MpiWorkers remote(size, o.worker_timeout_s);
+  MpiWorkers remote(tasks, size, o.worker_timeout_s);
   int code = 0;
   try {
     code = coordinate(&remote, threads);
   } catch (...) {
-    remote.finish();  // the workers must not wait for designs that never come
+    remote.finish();  // the workers must not wait for tasks that never come
     if (remote.lost_any()) throw;  // (the exception ends the process without MPI_Finalize)
     finalize_mpi();
     throw;
   }
   if (remote.lost_any()) {
-    commit_output_before_exit();  // main() would move the files into place, but the process ends here
+    if (o.before_exit) o.before_exit();  // the caller's exit path is not taken: the process ends here
     end_without_finalize(code);
   }
   finalize_mpi();
@@ -312,4 +299,4 @@ int run_sweep_mpi(const SweepCommandOptions& o, const SweepSpec& spec, const std
 
 #endif
 
-}  // namespace seahop::cli
+}  // namespace seahop::parallel
