@@ -51,10 +51,12 @@ void run_on_threads(int n, int workers, const std::function<void(int)>& task, co
   std::vector<std::thread> pool;
   pool.reserve(w - 1);
   for (int t = 1; t < w; ++t) pool.emplace_back(helper);
-  int reported = 0;
+  int reported = 0;  // what the caller has seen (and told on_done): the wait below sleeps until it changes
   auto report = [&] {
     const int f = finished.load();
-    if (on_done && !stop && f > reported) on_done(reported = f, n);
+    if (f <= reported) return;
+    reported = f;
+    if (on_done && !stop) on_done(f, n);
   };
   try {
     for (int i; (i = claim()) < n;) {
