@@ -7,18 +7,24 @@
 // Goal: seahop in at most a third of the time of the faster Odeint stepper. The last line reads
 //   ratio seahop / odeint_best = X (seahop T1 us, odeint_best T2 us, stepper NAME)
 // CPU time per map, the minimum over repetitions (--benchmark_repetitions=N) on a shared machine.
+// Before it, the batch of maps (seahop::apex_batch on parallel/ threads): its wall time per map on one thread
+// against the single map above (goal: at most 1.3x) and its speed-up on two threads (goal: 1.8x; on a loaded
+// machine only reported), both measured in this run.
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <map>
 #include <string>
+#include <thread>
 
 #include <benchmark/benchmark.h>
 #include <boost/numeric/odeint.hpp>
 
 #include "seahop/models/roots.h"
 #include "seahop/models/simulator.h"
+#include "seahop/reach/apex_batch.h"
 
 namespace {
 
@@ -189,26 +195,68 @@ struct Entry {
   double rtol;
 };
 
-// Minimum CPU time per iteration over repetitions, by benchmark name.
+// Minimum CPU (and wall) time per iteration over repetitions, by benchmark name.
 class MinCpuReporter : public benchmark::ConsoleReporter {
  public:
   void ReportRuns(const std::vector<Run>& runs) override {
     ConsoleReporter::ReportRuns(runs);
     for (const auto& r : runs)
       if (r.run_type == Run::RT_Iteration && r.iterations > 0) {
-        const double us = r.GetAdjustedCPUTime() / benchmark::GetTimeUnitMultiplier(r.time_unit) * 1e6;
-        auto it = us_.find(r.run_name.function_name);
-        if (it == us_.end() || us < it->second) us_[r.run_name.function_name] = us;
+        const double scale = 1e6 / benchmark::GetTimeUnitMultiplier(r.time_unit);
+        keep_min(us_, r.run_name.function_name, r.GetAdjustedCPUTime() * scale);
+        keep_min(wall_us_, r.run_name.function_name, r.GetAdjustedRealTime() * scale);
       }
   }
-  double us(const std::string& name) const {
-    const auto it = us_.find(name);
-    return it == us_.end() ? NAN : it->second;
-  }
+  double us(const std::string& name) const { return find(us_, name); }
+  double wall_us(const std::string& name) const { return find(wall_us_, name); }
 
  private:
-  std::map<std::string, double> us_;
+  static void keep_min(std::map<std::string, double>& m, const std::string& name, double us) {
+    auto it = m.find(name);
+    if (it == m.end() || us < it->second) m[name] = us;
+  }
+  static double find(const std::map<std::string, double>& m, const std::string& name) {
+    const auto it = m.find(name);
+    return it == m.end() ? NAN : it->second;
+  }
+  std::map<std::string, double> us_, wall_us_;
 };
+
+// The batch: kBatch copies of the map above (the same motion through ActuatorProfile::step), so its time per
+// map compares with the single map's.
+constexpr int kBatch = 1024;
+seahop::Params batch_params() {
+  seahop::Params p = kParams;
+  p.v_max = 0.5;  // kMotion's limits
+  p.a_max = 10.0;
+  return p;
+}
+// What two threads can get on this machine now (it may be shared): two copies of a fixed amount of arithmetic
+// side by side against one, as throughput; 2.0 on two idle cores. The batch's speed-up is read against it.
+double two_thread_capacity() {
+  auto spin = [] {
+    volatile double s = 0;
+    for (int i = 0; i < 20000000; ++i) s = s + 1e-9 * i;
+  };
+  auto wall = [](auto&& f) {
+    const auto t = std::chrono::steady_clock::now();
+    f();
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+  };
+  const double one = wall(spin);
+  const double two = wall([&] {
+    std::thread other(spin);
+    spin();
+    other.join();
+  });
+  return 2 * one / two;
+}
+
+seahop::ApexBatchResult run_batch(const seahop::StepOptions& opt, int threads) {
+  static const std::vector<double> t0(kBatch, 0.05), amp(kBatch, 0.08);
+  return seahop::apex_batch(batch_params(), kXdot, kY, kAlpha, seahop::MotionClass::accel, t0.data(), amp.data(),
+                            kBatch, opt, threads);
+}
 
 }  // namespace
 
@@ -242,6 +290,15 @@ int main(int argc, char** argv) {
       benchmark::DoNotOptimize(r.y);
     }
   });
+  for (int threads : {1, 2})
+    benchmark::RegisterBenchmark(threads == 1 ? "apex_batch_1thread" : "apex_batch_2threads",
+                                 [seahop_tuned, threads](benchmark::State& st) {
+                                   for (auto _ : st) {
+                                     seahop::ApexBatchResult r = run_batch(seahop_tuned, threads);
+                                     benchmark::DoNotOptimize(r.y.data());
+                                   }
+                                 })
+        ->UseRealTime();
   for (const Entry& e : odeint_entries)
     benchmark::RegisterBenchmark(e.label.c_str(), [e](benchmark::State& st) {
       for (auto _ : st) {
@@ -276,6 +333,15 @@ int main(int argc, char** argv) {
   if (best_cart)
     std::printf("for comparison, Odeint on seahop's Cartesian form: ratio seahop / %s = %.3f\n",
                 best_cart->label.c_str(), t_seahop / reporter.us(best_cart->label));
+  const seahop::ApexBatchResult batch = run_batch(seahop_tuned, 2);
+  const bool batch_same = batch.status[kBatch - 1] == seahop_run.status && batch.y[kBatch - 1] == seahop_run.y &&
+                          batch.xdot[kBatch - 1] == seahop_run.xdot;
+  const double batch1 = reporter.wall_us("apex_batch_1thread") / kBatch;
+  const double batch2 = reporter.wall_us("apex_batch_2threads") / kBatch;
+  std::printf("apex_batch (%d maps, the map above: %s): %.3g us per map on 1 thread = %.3f x the single map's wall time "
+              "(goal <= 1.3); 2 threads: speed-up %.2f (goal >= 1.8; two threads of plain arithmetic get %.2f here now)\n",
+              kBatch, batch_same ? "same result" : "DIFFERENT RESULT", batch1,
+              batch1 / reporter.wall_us("seahop_apex_map"), batch1 / batch2, two_thread_capacity());
   if (best)
     std::printf("ratio seahop / odeint_best = %.3f (seahop %.3g us, odeint_best %.3g us, stepper %s)\n",
                 t_seahop / reporter.us(best->label), t_seahop, reporter.us(best->label), name(best->stepper));

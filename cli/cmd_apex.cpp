@@ -9,6 +9,7 @@
 #include "seahop/base/io.h"
 #include "seahop/base/provenance.h"
 #include "seahop/models/simulator.h"
+#include "seahop/reach/apex_batch.h"
 
 namespace seahop::cli {
 namespace {
@@ -37,7 +38,7 @@ void add_apex_command(CLI::App& app) {
       ->check(in_range(ranges::time_span))
       ->capture_default_str();
   cmd->add_option("--amp", args->amp, "motion amplitude A [m] (positive lengthens the actuator)")
-      ->check(in_range({-10.0, 10.0, "m"}))
+      ->check(in_range(kApexAmplitudeRange))  // the range seahop::apex_batch checks each element against
       ->capture_default_str();
   cmd->add_option("--dh", args->dh,
                   "the ground of the stance this far above the one the step left [m] (an unsensed step: the angle "

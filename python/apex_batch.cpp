@@ -1,6 +1,7 @@
-// seahop.apex_batch: the apex step of `seahop apex` over arrays of motion start times and amplitudes, on
-// threads, without the GIL. The scalar options are resolved by the same functions as the command's, and
-// each element is checked with the command's rule for --t0 and --amp (the message names the element).
+// seahop.apex_batch: seahop::apex_batch (reach/apex_batch.h), the apex step of `seahop apex` over arrays of
+// motion start times and amplitudes on threads, without the GIL. The scalar options are resolved by the same
+// functions as the command's, and each element is checked with the command's rule for --t0 and --amp (the
+// message names the element).
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
@@ -8,22 +9,19 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <thread>
-
-#include <nlohmann/json.hpp>
 
 #include "common.h"
 #include "seahop/base/errors.h"
 #include "seahop/models/simulator.h"
-#include "seahop/parallel/batch.h"
+#include "seahop/reach/apex_batch.h"
 
 namespace py = pybind11;
 
 namespace {
 
 using seahop::InputError;
-
-double number_or_nan(const nlohmann::json& j) { return j.is_number() ? j.get<double>() : std::nan(""); }
 
 py::dict apex_batch(const std::string& preset, const std::string& config, const std::vector<std::string>& set,
                     const std::string& apex, const std::string& alpha_td, const std::string& motion, double rtol,
@@ -34,8 +32,7 @@ py::dict apex_batch(const std::string& preset, const std::string& config, const 
   const std::vector<double> t0(t0_in.data(), t0_in.data() + t0_in.size());
   const std::vector<double> amp(amp_in.data(), amp_in.data() + amp_in.size());
   const size_t n = t0.size();
-  std::vector<double> x(n), xdot(n), y(n), lk(n);
-  std::vector<std::string> status(n);
+  seahop::ApexBatchResult r;
   double alpha = 0;
   {
     py::gil_scoped_release nogil;
@@ -47,33 +44,16 @@ py::dict apex_batch(const std::string& preset, const std::string& config, const 
     const auto a = seahop::cli::parse_list(apex, "--apex", 2);
     if (!(rtol > 0 && rtol < 1e-2)) throw InputError("--rtol: expected a tolerance in (0, 1e-2)");
     const seahop::MotionClass mc = seahop::parse_motion_class(motion);
-    for (size_t i = 0; i < n; ++i) {
-      const std::string at = "[" + std::to_string(i) + "]";
-      if (!std::isfinite(t0[i]) || t0[i] < 0) throw InputError("--t0" + at + ": expected a time >= 0 [s]");
-      if (!std::isfinite(amp[i])) throw InputError("--amp" + at + ": expected a finite amplitude [m]");
-      if (amp[i] < p.La_min || amp[i] > p.La_max)
-        throw InputError("--amp" + at + " " + std::to_string(amp[i]) + ": outside the actuator travel [La_min, La_max] = [" +
-                         std::to_string(p.La_min) + ", " + std::to_string(p.La_max) + "] m");
-    }
+    seahop::check_apex_batch_inputs(p, t0.data(), amp.data(), n);  // before the angle, as the command does
     alpha = seahop::cli::resolve_touchdown_angle(p, a[0], a[1], alpha_td);
     seahop::StepOptions opt;
     opt.rtol = rtol;
     if (threads < 0 || threads > 256) throw InputError("threads: expected 0 (all cores) .. 256");
     const int nt = threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-    auto step = [&](int i) {
-      const auto r = seahop::apex_step(p, a[0], a[1], alpha,
-                                       seahop::ActuatorProfile::step(mc, t0[i], amp[i], p.v_max, p.a_max), opt);
-      const nlohmann::json j = to_json(r);  // the values `seahop apex --json` gives (null -> NaN)
-      x[i] = number_or_nan(j["apex_out"]["x"]);
-      xdot[i] = number_or_nan(j["apex_out"]["xdot"]);
-      y[i] = number_or_nan(j["apex_out"]["y"]);
-      lk[i] = number_or_nan(j["min_spring_length"]);
-      status[i] = j["status"].get<std::string>();
-    };
     // progress(done, total, "apex_batch") about every 0.2 s and at the end, on the calling thread, with the
     // GIL held only for the call. An exception from the callback stops the batch.
     auto last = std::chrono::steady_clock::now();
-    seahop::parallel::OnDone on_done;
+    std::function<void(int, int)> on_done;
     if (!progress.is_none())
       on_done = [&](int d, int total) {
         const auto now = std::chrono::steady_clock::now();
@@ -82,14 +62,16 @@ py::dict apex_batch(const std::string& preset, const std::string& config, const 
         py::gil_scoped_acquire gil;
         progress(d, total, "apex_batch");
       };
-    // Dynamic scheduling: steps with no touchdown are much cheaper than full stances.
-    seahop::parallel::run_on_threads(static_cast<int>(n), nt, step, on_done);
+    r = seahop::apex_batch(p, a[0], a[1], alpha, mc, t0.data(), amp.data(), n, opt, nt, on_done);
   }
+  std::vector<std::string> status;
+  status.reserve(n);
+  for (const seahop::StepStatus s : r.status) status.push_back(seahop::to_string(s));
   py::dict out;
-  out["x"] = py::array_t<double>(n, x.data());
-  out["xdot"] = py::array_t<double>(n, xdot.data());
-  out["y"] = py::array_t<double>(n, y.data());
-  out["min_spring_length"] = py::array_t<double>(n, lk.data());
+  out["x"] = py::array_t<double>(n, r.x.data());
+  out["xdot"] = py::array_t<double>(n, r.xdot.data());
+  out["y"] = py::array_t<double>(n, r.y.data());
+  out["min_spring_length"] = py::array_t<double>(n, r.min_spring_length.data());
   out["status"] = status;
   out["alpha_td_deg"] = alpha * 180 / M_PI;
   return out;

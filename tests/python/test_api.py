@@ -44,6 +44,13 @@ def test_apex_batch_bad_element_names_it():
         seahop.apex_batch(t0=[0.0, 0.1, -1.0], amp=0.05, motion="accel")
     with pytest.raises(ValueError, match="--alpha-td"):
         seahop.apex_batch(t0=[0.0], amp=0.05, alpha_td="200")
+    # The command's own ranges: --t0 in [0, 100] s, --amp in [-10, 10] m (then the actuator travel).
+    with pytest.raises(ValueError, match=r"--t0\[1\]: '1e\+308': expected a finite number in \[0, 100\] s"):
+        seahop.apex_batch(t0=[0.0, 1e308], amp=0.05, motion="accel")
+    with pytest.raises(ValueError, match=r"--amp\[0\]: '20': expected a finite number in \[-10, 10\] m"):
+        seahop.apex_batch(t0=[0.0], amp=20.0, motion="accel")
+    with pytest.raises(ValueError, match=r"--amp\[1\] .*outside the actuator travel"):
+        seahop.apex_batch(t0=[0.0, 0.0], amp=[0.05, 5.0], motion="accel")
 
 
 @pytest.mark.parametrize("kwargs, args, key", [
