@@ -68,14 +68,11 @@ parallel::JournalWords sweep_words() {
 
 }  // namespace
 
-SweepJournal::SweepJournal(const std::string& dir, const SweepSpec& spec, int designs, bool resume)
-    : file_(dir + "/journal.jsonl", {{"journal", "seahop sweep"}, {"designs", designs}, {"spec", spec.file}},
-            "sweep_identity", sweep_identity(spec, designs), designs, resume,
-            [](const nlohmann::json& j) { return sweep_result_from_json(j).index; }, sweep_words()) {
-  for (const nlohmann::json& j : file_.done()) done_.push_back(sweep_result_from_json(j));
-}
+nlohmann::json SweepCodec::to_json(const SweepResult& r) { return seahop::to_json(r); }
 
-void SweepJournal::append(const SweepResult& r) { file_.append(to_json(r).dump()); }
+SweepJournal::SweepJournal(const std::string& dir, const SweepSpec& spec, int designs, bool resume)
+    : Journal(dir + "/journal.jsonl", {{"journal", "seahop sweep"}, {"designs", designs}, {"spec", spec.file}},
+              "sweep_identity", sweep_identity(spec, designs), designs, resume, sweep_words()) {}
 
 parallel::FarmTasks sweep_tasks(const SweepSpec& spec, const std::vector<SweepDesign>& designs) {
   parallel::FarmTasks t;

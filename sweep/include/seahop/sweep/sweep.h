@@ -121,23 +121,23 @@ std::vector<std::pair<std::string, std::string>> sweep_pictures(const SweepSpec&
                                                                 const std::vector<SweepDesign>& designs,
                                                                 const std::vector<SweepResult>& results);
 
+// A design's result as a journal line (the codec of parallel::Journal and of the farm's results).
+struct SweepCodec {
+  using Result = SweepResult;
+  static nlohmann::json to_json(const SweepResult& r);
+  static SweepResult from_json(const nlohmann::json& j) { return sweep_result_from_json(j); }
+  static int index(const SweepResult& r) { return r.index; }
+};
+
 // The journal DIR/journal.jsonl (seahop/parallel/journal.h): a header line naming the spec, then one line per
 // finished design, each written, flushed and fsynced at once. Reading skips a torn last line (a run killed
-// while writing).
-class SweepJournal {
+// while writing). done() holds the designs read back on resume; append(r) journals one.
+class SweepJournal : public parallel::Journal<SweepCodec> {
  public:
   // Opens DIR/journal.jsonl. With resume, the existing journal must belong to this spec (else InputError);
   // without resume an existing journal is an InputError (nothing is overwritten), and so is a journal path
   // that is not a file.
   SweepJournal(const std::string& dir, const SweepSpec& spec, int designs, bool resume);
-  const std::vector<SweepResult>& done() const { return done_; }  // read back on resume
-  void append(const SweepResult& r);
-  std::string path() const { return file_.path(); }
-  parallel::JournalFile& file() { return file_; }
-
- private:
-  parallel::JournalFile file_;
-  std::vector<SweepResult> done_;
 };
 
 // Identity of a sweep (spec and designs) for the journal header.
