@@ -121,4 +121,20 @@ ActuatorProfile ActuatorProfile::hermite(const std::vector<double>& t, const std
   return p;
 }
 
+ActuatorProfile ActuatorProfile::piecewise(const std::vector<double>& knots,
+                                           const std::vector<std::array<double, 4>>& coeffs) {
+  if (knots.empty() || knots.size() != coeffs.size() || knots[0] != 0.0)
+    throw InputError("piecewise actuator profile: expected knots from 0 and one polynomial per knot");
+  ActuatorProfile p;
+  for (size_t i = 0; i < knots.size(); ++i) {
+    if (!std::isfinite(knots[i]) || (i > 0 && !(knots[i] > knots[i - 1])))
+      throw InputError("piecewise actuator profile: knots must increase (knot " + std::to_string(i) + ")");
+    for (double c : coeffs[i])
+      if (!std::isfinite(c)) throw InputError("piecewise actuator profile: piece " + std::to_string(i) + " is not finite");
+    p.knots_.push_back(knots[i]);
+    p.coeffs_.push_back(coeffs[i]);
+  }
+  return p;
+}
+
 }  // namespace seahop

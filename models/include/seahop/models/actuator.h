@@ -30,6 +30,11 @@ class ActuatorProfile {
   // at its first value before t[0] and at its last value after t.back(). Throws InputError on bad samples.
   static ActuatorProfile hermite(const std::vector<double>& t, const std::vector<double>& La,
                                  const std::vector<double>& dLa);
+  // Piece i is coeffs[i] in local time t - knots[i] on [knots[i], knots[i+1]); the last one extends to
+  // infinity. Knots strictly increasing from knots[0] = 0; L_a may jump or kink at any knot. For motions
+  // built from exact arcs (a ramp's kinks, a bang-bang motion's switches) that no Hermite interpolation
+  // through samples reproduces. Throws InputError on bad knots.
+  static ActuatorProfile piecewise(const std::vector<double>& knots, const std::vector<std::array<double, 4>>& coeffs);
 
   // Right-continuous values at time t >= 0 since touchdown.
   double position(double t) const { return eval(piece_index(t), t, 0); }

@@ -145,6 +145,10 @@ class StanceOcp {
   // The same problem on another mesh (normalised knot times, see StanceOcpOptions::mesh).
   StanceOcp on_mesh(std::vector<double> tau) const;
   const Params& params() const { return p_; }
+  // The apex the stance starts from and the touchdown angle (for re-simulating a motion from it).
+  double apex_speed() const { return xdot_; }
+  double apex_height() const { return y_; }
+  double alpha_td() const { return alpha_td_; }
 
   // A guess on this problem's mesh from simulating the stance with a given motion (fixed-step RK4 of
   // stance_rhs until the spring reaches its stop). Empty if that motion does not take off.
