@@ -136,6 +136,10 @@ ArcReading read_arcs(const StanceTrajectory& tr, const Params& p) {
       kept.push_back(run);
     }
   }
+  // The take-off knot: a switch inside the last interval leaves the last level at T alone (its samples
+  // sit on the way there), so the state at T counts as a run of its own.
+  const Level end = classify(tr.z.back()[4], tr.z.back()[5], tr.u.back()[1], p, tr.limits);
+  if (end.known && !kept.empty() && !(kept.back().level == end)) kept.push_back({end, tr.duration, tr.duration, 1});
   if (kept.empty()) {
     r.message = "no arc at a limit level (the motion is nowhere bang-bang)";
     return r;
@@ -149,6 +153,8 @@ ArcReading read_arcs(const StanceTrajectory& tr, const Params& p) {
   const double La_T = tr.z.back()[4], x_tol = 1e-6 * (p.La_max - p.La_min);
   if (La_T > p.La_max - x_tol) r.sequence.end_at_limit = 1;
   if (La_T < p.La_min + x_tol) r.sequence.end_at_limit = -1;
+  const Arc& last = r.sequence.arcs.back();
+  if (last.kind == ArcKind::rest && last.sign == r.sequence.end_at_limit) r.sequence.end_at_limit = 0;  // implied
   r.ok = true;
   return r;
 }

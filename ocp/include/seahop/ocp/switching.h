@@ -98,3 +98,22 @@ SwitchingSolution solve_switching(const StanceOcp& ocp, const ApexGoal& goal, co
                                   const SwitchingOptions& o = {});
 
 }  // namespace seahop::ocp
+
+namespace seahop::ocp {
+
+// The structure vertex from a solved collocation optimum of the same goal (on a coarse mesh): the arc
+// sequence read from it (read_arcs) and its local variants that a coarse mesh hides, each solved, the best
+// accepted one kept (lowest objective). Variants: where the motion ends on a travel limit while moving
+// onto it, the same with a rest on that limit appended (an arc shorter than the last interval); a candidate
+// whose motion breaks a limit at the end of a bang, again with the arc that holds it (accelerated limits: a
+// cruise after a bang past v_max; ramp limits: a rest after a ramp past a travel limit); and a candidate
+// whose solve shrank an arc to nothing, again without that arc. `candidates` counts the solves (at most 6).
+struct StructureSolution {
+  SwitchingSolution best;   // the best accepted candidate, or the first one's failure
+  int candidates = 0;
+  double time_s = 0;        // all candidates, reading included
+};
+StructureSolution solve_structure(const StanceOcp& ocp, const ApexGoal& goal, const StanceTrajectory& coarse,
+                                  const SwitchingOptions& o = {});
+
+}  // namespace seahop::ocp
