@@ -65,6 +65,31 @@ int shrunk_arc(const SwitchingSolution& s, const SwitchingOptions& o) {
   return -1;
 }
 
+
+// The opposite bang over the span where a certificate found the wrong sign on a bang arc (at least 0.5 ms, or
+// a quarter of the arc, inside it): the switches a coarse mesh missed.
+ArcSequence with_opposite_bang(const ArcSequence& s, const Certificate& c) {
+  ArcSequence r = s;
+  const size_t i = static_cast<size_t>(c.wrong_arc);
+  double t_i = 0;
+  for (size_t k = 0; k < i; ++k) t_i += s.arcs[k].duration;
+  const Arc a = s.arcs[i];
+  const double width = std::max(c.wrong_to - c.wrong_from, std::min(5e-4, 0.25 * a.duration));
+  const double mid = 0.5 * (c.wrong_from + c.wrong_to) - t_i;
+  const double from = std::clamp(mid - 0.5 * width, 0.0, a.duration - width);
+  const Arc before{a.kind, a.sign, from}, opposite{ArcKind::bang, -a.sign, width},
+      after{a.kind, a.sign, a.duration - from - width};
+  r.arcs.erase(r.arcs.begin() + i);
+  std::vector<Arc> pieces;
+  for (const Arc& piece : {before, opposite, after})
+    if (piece.duration > 1e-9) pieces.push_back(piece);
+  r.arcs.insert(r.arcs.begin() + i, pieces.begin(), pieces.end());
+  return r;
+}
+
+// Candidates rank: certified, then accepted, then by objective.
+int rank(const SwitchingSolution& s, const Certificate& c) { return s.ok ? (c.ok ? 2 : 1) : 0; }
+
 }  // namespace
 
 StructureSolution solve_structure(const StanceOcp& ocp, const ApexGoal& goal, const StanceTrajectory& coarse,
@@ -81,7 +106,7 @@ StructureSolution solve_structure(const StanceOcp& ocp, const ApexGoal& goal, co
   if (read.end_at_limit != 0 && !(read.arcs.back().kind == ArcKind::rest && read.arcs.back().sign == read.end_at_limit))
     todo.push_back(with_final_rest(read));
   bool have = false;
-  while (!todo.empty() && out.candidates < 6) {
+  while (!todo.empty() && out.candidates < 8 && !(have && out.certificate.ok)) {
     const ArcSequence seq = todo.front();
     todo.pop_front();
     // A variant starts farther from its optimum than the read sequence; one that does not converge in a
@@ -90,19 +115,22 @@ StructureSolution solve_structure(const StanceOcp& ocp, const ApexGoal& goal, co
     if (out.candidates > 0) vo.max_iterations = std::min(o.max_iterations, 12);
     SwitchingSolution s = solve_switching(ocp, goal, seq, vo);
     ++out.candidates;
+    Certificate c;
+    if (s.ok) c = certify(ocp, goal, s, 1e-6, o);
+    if (s.ok && !c.ok && c.wrong_arc >= 0) todo.push_front(with_opposite_bang(s.sequence, c));
+    ArcSequence held;
+    if (!s.ok && s.violation.max() > 1e-12 && with_limit_arc(s, ocp.params(), &held)) todo.push_back(held);
     const int gone = s.ok ? -1 : shrunk_arc(s, o);
     if (gone >= 0 && s.sequence.arcs.size() > 1) {  // again without it, from the durations reached
       ArcSequence fewer = s.sequence;
       fewer.arcs.erase(fewer.arcs.begin() + gone);
       todo.push_back(fewer);
     }
-    ArcSequence held;
-    if (!s.ok && s.violation.max() > 1e-12 && with_limit_arc(s, ocp.params(), &held)) todo.push_back(held);
-    if (s.ok && (!have || objective(goal, s.apex) < objective(goal, out.best.apex))) {
+    const int r = rank(s, c), r_best = rank(out.best, out.certificate);
+    if (!have || r > r_best || (r == r_best && r > 0 && objective(goal, s.apex) < objective(goal, out.best.apex))) {
       out.best = std::move(s);
+      out.certificate = std::move(c);
       have = true;
-    } else if (!have && out.candidates == 1) {
-      out.best = std::move(s);
     }
   }
   out.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

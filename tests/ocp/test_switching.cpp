@@ -2,6 +2,7 @@
 // structure vertex against the mesh-converged collocation vertex of the same ray, re-simulated by the
 // event-located simulator.
 #include <cmath>
+#include <memory>
 
 #include <gtest/gtest.h>
 
@@ -106,6 +107,8 @@ void expect_structure_vertex(const char* set, ActuatorLimits lim, double th) {
   const SwitchingSolution& s = st.best;
   ASSERT_TRUE(s.ok) << set << " " << th << ": " << s.message << " (" << s.sequence.describe() << ")";
   EXPECT_LE(s.kkt_residual, 1e-11);
+  EXPECT_TRUE(st.certificate.ok) << st.certificate.message;
+  EXPECT_LE(st.certificate.worst_sign, 1e-6);
 
   AccuracyOptions acc;
   acc.tol = 1e-7;
@@ -153,8 +156,8 @@ TEST(Switching, StructureVertexInitialAccel) {
   expect_structure_vertex("initial", ActuatorLimits::accel, 5.0);
 }
 TEST(Switching, StructureVertexInitialRamp) {
-  expect_structure_vertex("initial", ActuatorLimits::ramp, 3.5);
-  expect_structure_vertex("initial", ActuatorLimits::ramp, 5.0);  // a final 5 ms ramp inside the last interval
+  expect_structure_vertex("initial", ActuatorLimits::ramp, 2.0);  // a final 3 ms ramp inside the last interval
+  expect_structure_vertex("initial", ActuatorLimits::ramp, 5.0);
 }
 TEST(Switching, StructureVertexNewAccel) {
   expect_structure_vertex("new", ActuatorLimits::accel, 3.5);
@@ -163,6 +166,80 @@ TEST(Switching, StructureVertexNewAccel) {
 TEST(Switching, StructureVertexNewRamp) {
   expect_structure_vertex("new", ActuatorLimits::ramp, 3.5);  // a 4 ms rest on La_max the coarse mesh hides
   expect_structure_vertex("new", ActuatorLimits::ramp, 5.0);
+}
+
+struct RayCase {
+  Params p = preset("initial");
+  double xdot = 1.0, y = 0.7, alpha = 0;
+  StanceOcpOptions o;
+  std::unique_ptr<StanceOcp> ocp;
+  ApexGoal goal;
+  StanceSolution coarse;
+  RayCase(ActuatorLimits lim, double th) {
+    alpha = neutral_touchdown_angle(p, xdot, y).alpha_td;
+    o.limits = lim;
+    ocp = std::make_unique<StanceOcp>(p, xdot, y, alpha, o);
+    const StanceSolution passive = ocp->solve(ApexGoal{}, ocp->passive_guess());
+    goal = ray(passive.apex[1], passive.apex[2], th);
+    coarse = ocp->solve(goal, ocp->passive_guess());
+  }
+};
+
+// A deliberately wrong structure: the certified vertex of the initial set's ray at 5 rad under ramp limits
+// (ramp down, up, and down again for 5 ms before take-off) with its last switch removed. Its durations are
+// still a local optimum of that structure (every check of solve_switching passes), but the switching
+// function turns positive on its last ramp up, where the true motion ramps down, and its vertex lies
+// short of the certified one along the ray.
+TEST(Switching, CertificateRejectsAStructureWithASwitchRemoved) {
+  const RayCase c(ActuatorLimits::ramp, 5.0);
+  ASSERT_TRUE(c.coarse.ok());
+  const StructureSolution st = solve_structure(*c.ocp, c.goal, c.coarse.trajectory);
+  ASSERT_TRUE(st.best.ok) << st.best.message;
+  ASSERT_TRUE(st.certificate.ok) << st.certificate.message;
+  ASSERT_EQ(st.best.sequence.arcs.size(), 3u) << st.best.sequence.describe();
+  ArcSequence wrong = st.best.sequence;
+  wrong.arcs[1].duration += wrong.arcs[2].duration;
+  wrong.arcs.pop_back();
+  const SwitchingSolution w = solve_switching(*c.ocp, c.goal, wrong);
+  ASSERT_TRUE(w.ok) << w.message;
+  const Certificate cw = certify(*c.ocp, c.goal, w);
+  EXPECT_FALSE(cw.ok);
+  EXPECT_EQ(cw.wrong_arc, 1);
+  EXPECT_GT(cw.worst_sign, 1e-3);
+  EXPECT_GT(dot(c.goal.minimise, w.apex), dot(c.goal.minimise, st.best.apex) + 1e-5);
+}
+
+// The initial set's ray at 3.5 rad under ramp limits ends with a 0.3 ms ramp back up that the collocation
+// refined to 1e-7 (188 intervals) does not resolve: its vertex agrees to 3e-9 with the two-arc structure,
+// which the certificate rejects (the switching function changes sign in the last 0.5 ms). The certified
+// three-arc motion, replayed by the event-located simulator, lands farther along the ray than the
+// collocation vertex by more than the collocation's error estimate: that vertex lies inside the true set.
+TEST(Switching, CertifiedVertexBeyondTheRefinedCollocation) {
+  SEAHOP_SKIP_IN_SANITIZER_PASS("a reference refinement to 1e-7");
+  const RayCase c(ActuatorLimits::ramp, 3.5);
+  ASSERT_TRUE(c.coarse.ok());
+  const StructureSolution st = solve_structure(*c.ocp, c.goal, c.coarse.trajectory);
+  ASSERT_TRUE(st.best.ok && st.certificate.ok) << st.best.message << " " << st.certificate.message;
+  ASSERT_EQ(st.best.sequence.arcs.size(), 3u) << st.best.sequence.describe();
+  EXPECT_LT(st.best.sequence.arcs[2].duration, 1e-3);
+  AccuracyOptions acc;
+  acc.tol = 1e-7;
+  acc.max_intervals = 2048;
+  const RefinedSolution ref = refine_to_tolerance(*c.ocp, c.goal, c.coarse, acc, ErrorMeasure::apex_distance);
+  ASSERT_TRUE(ref.converged) << ref.message;
+  const StepResult r = apex_step(c.p, c.xdot, c.y, c.alpha, arc_profile(st.best.sequence, c.p));
+  ASSERT_EQ(r.status, StepStatus::ok);
+  const std::array<double, 3> replayed{r.x, r.xdot, r.y};
+  EXPECT_NEAR(dot(c.goal.rows[0].a, replayed), c.goal.rows[0].lo, 1e-8);  // on the ray
+  // Along the ray (the objective is minus the distance in the scaled plane) the replayed motion is ahead.
+  EXPECT_LT(dot(c.goal.minimise, replayed), dot(c.goal.minimise, ref.solution.apex) - 10 * ref.error_estimate);
+  ArcSequence two = st.best.sequence;
+  two.arcs[1].duration += two.arcs[2].duration;
+  two.arcs.pop_back();
+  const SwitchingSolution w = solve_switching(*c.ocp, c.goal, two);
+  ASSERT_TRUE(w.ok) << w.message;
+  EXPECT_NEAR(w.apex[1], ref.solution.apex[1], 1e-7);
+  EXPECT_FALSE(certify(*c.ocp, c.goal, w).ok);
 }
 
 }  // namespace

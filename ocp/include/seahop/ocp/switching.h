@@ -101,17 +101,51 @@ SwitchingSolution solve_switching(const StanceOcp& ocp, const ApexGoal& goal, co
 
 namespace seahop::ocp {
 
+// Pontryagin's conditions along a structure vertex, as a certificate of its structure. The adjoint of the
+// structure's Lagrangian (objective, take-off, equality rows and end-on-limit condition with the solve's
+// multipliers at T; the junction multipliers as jumps of the adjoint where their arcs begin) is integrated
+// backward along the stance, and gives the switching function sigma(t) = dLagrangian / d(control at t):
+// L_a'' under accelerated limits, L_a' under ramp limits. The minimum principle: on a bang arc of sign s the
+// control sits at its bound because moving it off would raise the Lagrangian, s * sigma <= 0 on the whole
+// arc, and sigma crosses zero where two opposite bangs meet. A structure with a switch missing shows it as
+// sigma changing sign inside an arc. Not checked: the cruise and rest arcs (state-constrained: their sign
+// conditions need the constraint's own multiplier along the arc, which this transcription does not carry).
+struct Certificate {
+  bool ok = false;
+  std::string message;        // which condition failed, where
+  double worst_sign = 0;      // max of s * sigma over the bang arcs' RK4 nodes, over max |sigma| (<= ~0)
+  double worst_switch = 0;    // max |sigma| at a switch between opposite bangs, over max |sigma|
+  std::vector<double> t, sigma;  // sigma at the RK4 nodes, arc by arc (a switch time twice: either side)
+  // The first bang arc with the wrong sign, and the span of its nodes where it is wrong [s] (-1: none).
+  int wrong_arc = -1;
+  double wrong_from = NAN, wrong_to = NAN;
+};
+// tol: on worst_sign and worst_switch (relative to max |sigma|; the adjoint is integrated by RK4 on the
+// forward pass's nodes, so both hold to its accuracy).
+Certificate certify(const StanceOcp& ocp, const ApexGoal& goal, const SwitchingSolution& s, double tol = 1e-6,
+                    const SwitchingOptions& o = {});
+
+}  // namespace seahop::ocp
+
+namespace seahop::ocp {
+
 // The structure vertex from a solved collocation optimum of the same goal (on a coarse mesh): the arc
-// sequence read from it (read_arcs) and its local variants that a coarse mesh hides, each solved, the best
-// accepted one kept (lowest objective). Variants: where the motion ends on a travel limit while moving
-// onto it, the same with a rest on that limit appended (an arc shorter than the last interval); a candidate
-// whose motion breaks a limit at the end of a bang, again with the arc that holds it (accelerated limits: a
-// cruise after a bang past v_max; ramp limits: a rest after a ramp past a travel limit); and a candidate
-// whose solve shrank an arc to nothing, again without that arc. `candidates` counts the solves (at most 6).
+// sequence read from it (read_arcs), solved and certified; while the best candidate is not certified, its
+// local variants that a coarse mesh hides are solved too, and the best certified one is kept (else the best
+// accepted one, else the first one's failure). Variants:
+//  - where the switching function has the wrong sign on part of a bang arc, the opposite bang there (a
+//    switch the coarse mesh missed: the initial set's ray at 3.5 rad, ramp limits, ends with a 0.3 ms
+//    ramp back that gains 2.2e-6 along the ray);
+//  - where the motion ends on a travel limit while moving onto it, a rest on that limit appended;
+//  - where a bang breaks a limit at its end, the arc that holds it (accelerated limits: a cruise after a
+//    bang past v_max; ramp limits: a rest after a ramp past a travel limit);
+//  - where a solve shrank an arc to nothing, the same without that arc.
+// `candidates` counts the solves (at most 8).
 struct StructureSolution {
-  SwitchingSolution best;   // the best accepted candidate, or the first one's failure
+  SwitchingSolution best;
+  Certificate certificate;  // of best
   int candidates = 0;
-  double time_s = 0;        // all candidates, reading included
+  double time_s = 0;        // all candidates and certificates, reading included
 };
 StructureSolution solve_structure(const StanceOcp& ocp, const ApexGoal& goal, const StanceTrajectory& coarse,
                                   const SwitchingOptions& o = {});
