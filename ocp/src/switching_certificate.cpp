@@ -1,5 +1,5 @@
 // Pontryagin's conditions along a structure vertex (switching.h, certify): the adjoint integrated backward,
-// the switching function's sign on every bang arc and its zeros at the switches between opposite bangs.
+// the switching function's sign on every arc and its zeros at the switches between opposite bangs.
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -167,7 +167,6 @@ Certificate certify(const StanceOcp& ocp, const ApexGoal& goal, const SwitchingS
     c.t.insert(c.t.end(), ts[i].begin(), ts[i].end());
     c.sigma.insert(c.sigma.end(), sig[i].begin(), sig[i].end());
     const Arc& a = seq.arcs[i];
-    if (a.kind != ArcKind::bang) continue;
     for (size_t k = 0; k < sig[i].size(); ++k) {
       const double w = a.sign * sig[i][k] / scale;
       if (w > c.worst_sign) c.worst_sign = w;

@@ -66,25 +66,40 @@ int shrunk_arc(const SwitchingSolution& s, const SwitchingOptions& o) {
 }
 
 
-// The opposite bang over the span where a certificate found the wrong sign on a bang arc (at least 0.5 ms, or
-// a quarter of the arc, inside it): the switches a coarse mesh missed.
-ArcSequence with_opposite_bang(const ArcSequence& s, const Certificate& c) {
-  ArcSequence r = s;
+// Where a certificate found the wrong sign on an arc of sign s, a pulse of the other sign there: the arcs a
+// coarse mesh missed. On a bang the opposite bang over the span (at least 0.5 ms or a quarter of the arc);
+// at the end of a final cruise or rest, a final bang of the other sign; inside a cruise, a dip and a return
+// (bang -s, bang s). false: no such variant (the wrong sign inside a rest).
+bool with_pulse(const ArcSequence& s, const Certificate& c, ArcSequence* out) {
   const size_t i = static_cast<size_t>(c.wrong_arc);
   double t_i = 0;
   for (size_t k = 0; k < i; ++k) t_i += s.arcs[k].duration;
   const Arc a = s.arcs[i];
   const double width = std::max(c.wrong_to - c.wrong_from, std::min(5e-4, 0.25 * a.duration));
-  const double mid = 0.5 * (c.wrong_from + c.wrong_to) - t_i;
-  const double from = std::clamp(mid - 0.5 * width, 0.0, a.duration - width);
-  const Arc before{a.kind, a.sign, from}, opposite{ArcKind::bang, -a.sign, width},
-      after{a.kind, a.sign, a.duration - from - width};
-  r.arcs.erase(r.arcs.begin() + i);
-  std::vector<Arc> pieces;
-  for (const Arc& piece : {before, opposite, after})
-    if (piece.duration > 1e-9) pieces.push_back(piece);
-  r.arcs.insert(r.arcs.begin() + i, pieces.begin(), pieces.end());
-  return r;
+  // Near take-off (within the span's own width, or 1 ms): the initial set's ray at 2 rad, accelerated
+  // limits, ends with a 2.5 ms bang after its last cruise, and sigma is wrong over 2 ms up to 0.5 ms before T.
+  const bool at_end = i + 1 == s.arcs.size() &&
+                      t_i + a.duration - c.wrong_to < std::max(1e-3, c.wrong_to - c.wrong_from);
+  double from = std::clamp(0.5 * (c.wrong_from + c.wrong_to) - t_i - 0.5 * width, 0.0, a.duration - width);
+  if (at_end) from = a.duration - width;
+  std::vector<Arc> pieces{{a.kind, a.sign, from}};
+  if (a.kind == ArcKind::bang || at_end) {
+    pieces.push_back({ArcKind::bang, -a.sign, width});
+  } else if (a.kind == ArcKind::cruise) {
+    pieces.push_back({ArcKind::bang, -a.sign, 0.5 * width});
+    pieces.push_back({ArcKind::bang, a.sign, 0.5 * width});
+  } else {
+    return false;
+  }
+  if (!at_end) pieces.push_back({a.kind, a.sign, a.duration - from - width});
+  *out = s;
+  out->arcs.erase(out->arcs.begin() + i);
+  std::vector<Arc> kept;
+  for (const Arc& piece : pieces)
+    if (piece.duration > 1e-9) kept.push_back(piece);
+  out->arcs.insert(out->arcs.begin() + i, kept.begin(), kept.end());
+  if (at_end) out->end_at_limit = 0;  // it leaves the limit it rested on
+  return true;
 }
 
 // Candidates rank: certified, then accepted, then by objective.
@@ -117,8 +132,8 @@ StructureSolution solve_structure(const StanceOcp& ocp, const ApexGoal& goal, co
     ++out.candidates;
     Certificate c;
     if (s.ok) c = certify(ocp, goal, s, 1e-6, o);
-    if (s.ok && !c.ok && c.wrong_arc >= 0) todo.push_front(with_opposite_bang(s.sequence, c));
     ArcSequence held;
+    if (s.ok && !c.ok && c.wrong_arc >= 0 && with_pulse(s.sequence, c, &held)) todo.push_front(held);
     if (!s.ok && s.violation.max() > 1e-12 && with_limit_arc(s, ocp.params(), &held)) todo.push_back(held);
     const int gone = s.ok ? -1 : shrunk_arc(s, o);
     if (gone >= 0 && s.sequence.arcs.size() > 1) {  // again without it, from the durations reached

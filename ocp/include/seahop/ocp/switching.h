@@ -105,18 +105,22 @@ namespace seahop::ocp {
 // structure's Lagrangian (objective, take-off, equality rows and end-on-limit condition with the solve's
 // multipliers at T; the junction multipliers as jumps of the adjoint where their arcs begin) is integrated
 // backward along the stance, and gives the switching function sigma(t) = dLagrangian / d(control at t):
-// L_a'' under accelerated limits, L_a' under ramp limits. The minimum principle: on a bang arc of sign s the
-// control sits at its bound because moving it off would raise the Lagrangian, s * sigma <= 0 on the whole
-// arc, and sigma crosses zero where two opposite bangs meet. A structure with a switch missing shows it as
-// sigma changing sign inside an arc. Not checked: the cruise and rest arcs (state-constrained: their sign
-// conditions need the constraint's own multiplier along the arc, which this transcription does not carry).
+// L_a'' under accelerated limits, L_a' under ramp limits. By the envelope theorem sigma(t) dt is the first-
+// order change of the structure's optimum when a pulse of control is added at t and the durations are
+// re-optimised. On an arc of sign s (a bang at +-its bound, a cruise at +-v_max, a rest on the upper or lower
+// travel limit) the only admissible pulses point the other way, so the minimum principle asks
+// s * sigma <= 0 on every arc, and sigma = 0 where two opposite bangs meet. A structure with an arc missing
+// shows it as sigma with the wrong sign inside an arc (a switch missing in a bang, a final bang missing
+// after a cruise). Not covered: pulses that a later state-constrained arc would not admit (a pulse that
+// pushes a later cruise past v_max makes the condition sufficient-side only there), second-order conditions
+// across structures.
 struct Certificate {
   bool ok = false;
   std::string message;        // which condition failed, where
-  double worst_sign = 0;      // max of s * sigma over the bang arcs' RK4 nodes, over max |sigma| (<= ~0)
+  double worst_sign = 0;      // max of s * sigma over every arc's RK4 nodes, over max |sigma| (<= ~0)
   double worst_switch = 0;    // max |sigma| at a switch between opposite bangs, over max |sigma|
   std::vector<double> t, sigma;  // sigma at the RK4 nodes, arc by arc (a switch time twice: either side)
-  // The first bang arc with the wrong sign, and the span of its nodes where it is wrong [s] (-1: none).
+  // The first arc with the wrong sign, and the span of its nodes where it is wrong [s] (-1: none).
   int wrong_arc = -1;
   double wrong_from = NAN, wrong_to = NAN;
 };
