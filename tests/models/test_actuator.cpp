@@ -69,6 +69,23 @@ TEST(Actuator, HermiteReproducesACubicExactly) {
   EXPECT_EQ(p.position(2.0), f(1.0));
 }
 
+// Arbitrary pieces, jumps and kinks at the knots included: each piece is its polynomial in local time, the
+// last one extends past its knot, and values are right-continuous.
+TEST(Actuator, PiecewiseHoldsEachPieceFromItsKnot) {
+  const auto p = ActuatorProfile::piecewise({0.0, 0.1, 0.25}, {{{0, -0.5, 0, 0}}, {{-0.05, 0, 0, 0}}, {{0.02, 0.5, 5, 0}}});
+  EXPECT_DOUBLE_EQ(p.position(0.05), -0.025);
+  EXPECT_DOUBLE_EQ(p.velocity(0.0999), -0.5);  // the kink at 0.1
+  EXPECT_DOUBLE_EQ(p.velocity(0.1), 0.0);
+  EXPECT_DOUBLE_EQ(p.position(0.25), 0.02);    // a jump at 0.25
+  EXPECT_NEAR(p.position(0.35), 0.02 + 0.05 + 0.05, 1e-15);
+  EXPECT_DOUBLE_EQ(p.acceleration(1.0), 10.0);
+  EXPECT_EQ(p.piece_count(), 3u);
+  EXPECT_THROW(ActuatorProfile::piecewise({0.1}, {{{0, 0, 0, 0}}}), InputError);  // must start at 0
+  EXPECT_THROW(ActuatorProfile::piecewise({0.0, 0.0}, {{{0, 0, 0, 0}}, {{0, 0, 0, 0}}}), InputError);
+  EXPECT_THROW(ActuatorProfile::piecewise({0.0, 0.1}, {{{0, 0, 0, 0}}}), InputError);
+  EXPECT_THROW(ActuatorProfile::piecewise({0.0}, {{{0, NAN, 0, 0}}}), InputError);
+}
+
 TEST(Actuator, RejectsBadInput) {
   EXPECT_THROW(ActuatorProfile::hermite({0.0, 0.0}, {0, 0}, {0, 0}), InputError);
   EXPECT_THROW(ActuatorProfile::hermite({0.0, 1.0}, {0, NAN}, {0, 0}), InputError);
