@@ -97,10 +97,6 @@ struct SwitchingSolution {
 SwitchingSolution solve_switching(const StanceOcp& ocp, const ApexGoal& goal, const ArcSequence& start,
                                   const SwitchingOptions& o = {});
 
-}  // namespace seahop::ocp
-
-namespace seahop::ocp {
-
 // Pontryagin's conditions along a structure vertex, as a certificate of its structure. The adjoint of the
 // structure's Lagrangian (objective, take-off, equality rows and end-on-limit condition with the solve's
 // multipliers at T; the junction multipliers as jumps of the adjoint where their arcs begin) is integrated
@@ -111,9 +107,9 @@ namespace seahop::ocp {
 // travel limit) the only admissible pulses point the other way, so the minimum principle asks
 // s * sigma <= 0 on every arc, and sigma = 0 where two opposite bangs meet. A structure with an arc missing
 // shows it as sigma with the wrong sign inside an arc (a switch missing in a bang, a final bang missing
-// after a cruise). Not covered: pulses that a later state-constrained arc would not admit (a pulse that
-// pushes a later cruise past v_max makes the condition sufficient-side only there), second-order conditions
-// across structures.
+// after a cruise). A first-order necessary condition: it does not compare structures (two certified ones
+// are two local optima), and where a pulse would push a later cruise past v_max (not admissible after all)
+// it asks more than the minimum principle, so a true optimum could be refused there.
 struct Certificate {
   bool ok = false;
   std::string message;        // which condition failed, where
@@ -128,10 +124,6 @@ struct Certificate {
 // forward pass's nodes, so both hold to its accuracy).
 Certificate certify(const StanceOcp& ocp, const ApexGoal& goal, const SwitchingSolution& s, double tol = 1e-6,
                     const SwitchingOptions& o = {});
-
-}  // namespace seahop::ocp
-
-namespace seahop::ocp {
 
 // The structure vertex from a solved collocation optimum of the same goal (on a coarse mesh): the arc
 // sequence read from it (read_arcs), solved and certified; while the best candidate is not certified, its
