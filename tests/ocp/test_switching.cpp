@@ -242,5 +242,42 @@ TEST(Switching, CertifiedVertexBeyondTheRefinedCollocation) {
   EXPECT_FALSE(certify(*c.ocp, c.goal, w).ok);
 }
 
+// The new set's max-speed extreme under ramp limits reaches La_max 1.2 ms before take-off and rests there;
+// 32 intervals of 8 ms read it as a ramp that ends on La_max at T. That structure solves (a vertex of its
+// own, fully determined by its conditions) but the switching function turns positive over the last 7 ms of
+// its ramp up; the search appends the rest, certified, farther, and replayed to the same apex.
+TEST(Switching, CertificateFindsTheFinalRestOnATravelLimit) {
+  const Params p = preset("new");
+  const double xdot = 1.0, y = 0.7;
+  const double alpha = neutral_touchdown_angle(p, xdot, y).alpha_td;
+  StanceOcpOptions o;
+  o.limits = ActuatorLimits::ramp;
+  const StanceOcp ocp(p, xdot, y, alpha, o);
+  ApexGoal goal;
+  goal.minimise = {0, -1, 0};
+  const StanceSolution coarse = ocp.solve(goal, ocp.passive_guess());
+  ASSERT_TRUE(coarse.ok());
+  const ArcReading read = read_arcs(coarse.trajectory, p);
+  ASSERT_TRUE(read.ok);
+  ASSERT_EQ(read.sequence.end_at_limit, 1) << read.sequence.describe();
+  ASSERT_EQ(read.sequence.arcs.back().kind, ArcKind::bang);
+  const SwitchingSolution as_read = solve_switching(ocp, goal, read.sequence);
+  ASSERT_TRUE(as_read.ok) << as_read.message;
+  EXPECT_FALSE(certify(ocp, goal, as_read).ok);
+
+  const StructureSolution st = solve_structure(ocp, goal, coarse.trajectory);
+  ASSERT_TRUE(st.best.ok && st.certificate.ok) << st.best.message << " " << st.certificate.message;
+  const Arc& last = st.best.sequence.arcs.back();
+  EXPECT_EQ(last.kind, ArcKind::rest);
+  EXPECT_EQ(last.sign, 1);
+  EXPECT_GT(last.duration, 5e-4);
+  EXPECT_LT(last.duration, 2e-3);
+  EXPECT_GT(st.best.apex[1], as_read.apex[1] + 1e-4);
+  const StepResult r = apex_step(p, xdot, y, alpha, arc_profile(st.best.sequence, p));
+  ASSERT_EQ(r.status, StepStatus::ok);
+  EXPECT_NEAR(r.xdot, st.best.apex[1], 1e-8);
+  EXPECT_GT(r.xdot, coarse.apex[1]);
+}
+
 }  // namespace
 }  // namespace seahop::ocp
