@@ -14,17 +14,18 @@ import sys
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 # The library modules and the two front ends, with what each one owns (one line each).
 MODULES = {
-    "base": "errors, input files, strict YAML, validation, atomic outputs, provenance, Progress",
+    "base": "errors, input files, strict YAML, checks, outputs, Progress",
     "plot": "the SVG layer of every figure",
-    "models": "parameters, ALSLIP equations, actuator motions, simulator, Hopper B",
+    "models": "parameters, ALSLIP equations, motions, simulator, Hopper B",
     "region": "CGAL regions: hulls, Booleans, Hausdorff",
-    "parallel": "tasks on threads or worker processes",
-    "ocp": "direct collocation of the stance, Ipopt",
+    "parallel": "threads, worker processes, the journaled farm, MPI",
+    "ocp": "stance OCP: collocation, switching structure, Ipopt",
     "reach": "sampled families, true boundaries",
     "deadbeat": "deadbeat controller, terrain tolerance, runs",
     "symmetry": "enforced-symmetry stance",
     "sysid": "drop logs, Ceres fits",
     "sweep": "design sweeps over parameters",
+    "viability": "viability kernels over unsensed terrain, policy",
     "cli": "the seahop command",
     "python": "the Python module",
 }
@@ -71,7 +72,7 @@ def transitive(deps):
 
 
 def svg(deps, level):
-    W, box_w, box_h, gap_y, margin = 1100, 150, 46, 80, 30
+    W, box_w, box_h, gap_y, margin = 1100, 196, 58, 72, 30
     rows = {}
     for m in MODULES:
         rows.setdefault(level[m], []).append(m)
@@ -131,13 +132,16 @@ def svg(deps, level):
                    f'text-anchor="middle">{m}/</text>')
         words, lines, line = MODULES[m].split(), [], ""
         for w in words:
-            if len(line) + len(w) > 26:
+            if line and len(line) + len(w) > 34:
                 lines.append(line)
                 line = ""
             line = (line + " " + w).strip()
         lines.append(line)
-        out.append(f'<text x="{x + box_w / 2:.1f}" y="{y + 33:.1f}" font-size="9" text-anchor="middle">'
-                   f'{lines[0]}{"..." if len(lines) > 1 else ""}</text>')
+        if len(lines) > 2:
+            sys.exit(f"{m}: its description takes more than two lines in its box; shorten it")
+        for k, text in enumerate(lines):
+            out.append(f'<text x="{x + box_w / 2:.1f}" y="{y + 36 + 12 * k:.1f}" font-size="10" '
+                       f'text-anchor="middle">{text}</text>')
     out.append(f'<text x="{margin}" y="{H - 14}" font-size="12" fill="#333">An arrow points from a module to one '
                'it builds on (implied arrows left out); every dependency points down.</text>')
     out.append("</svg>")
@@ -145,6 +149,8 @@ def svg(deps, level):
 
 
 def main():
+    if len(sys.argv) > 2 or (len(sys.argv) == 2 and sys.argv[1].startswith("-")):
+        sys.exit(__doc__)
     path = sys.argv[1] if len(sys.argv) > 1 else os.path.join(ROOT, "docs", "architecture.svg")
     deps = dependencies()
     level = floors(deps)
