@@ -3,7 +3,7 @@ if(SEAHOP_SANITIZE)
   add_compile_definitions(SEAHOP_SANITIZER_PASS)  # tests/support/sanitizer_pass.h
 endif()
 # One test executable per module folder (tests/<module>/CMakeLists.txt), each owned by its module.
-foreach(module plot models region ocp reach deadbeat symmetry sweep sysid viability examples cli)
+foreach(module base plot models region ocp reach deadbeat symmetry sweep sysid viability examples cli)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()

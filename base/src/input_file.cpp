@@ -2,11 +2,14 @@
 #include "seahop/base/input_file.h"
 
 #include <cerrno>
+#include <cfloat>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
-#include <filesystem>
-#include <fstream>
-#include <sstream>
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <yaml-cpp/yaml.h>
 
@@ -23,41 +26,98 @@ std::string trim(const std::string& s) {
   return s.substr(a, b - a + 1);
 }
 
-double parse_number(const std::string& text, const std::string& what) {
-  size_t used = 0;
-  double v = 0;
-  try {
-    v = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
+bool read_number(const std::string& text, double* v, std::string* why) {
+  const char* begin = text.c_str();
+  char* end = nullptr;
+  errno = 0;
+  *v = std::strtod(begin, &end);
+  why->clear();
+  if (end == begin || end != begin + text.size()) return false;  // trailing garbage ("1.0x") is no number
+  if (errno == ERANGE && std::fabs(*v) > 1) {
+    *why = " (beyond the largest double, about 1.8e+308)";
+    return false;
   }
-  // Trailing garbage ("1.0x") and "nan"/"inf" are rejected alike.
-  if (used == 0 || used != text.size() || !std::isfinite(v))
-    throw InputError(what + ": expected a finite number, got '" + printable(text) + "'");
+  // strtod reports a subnormal result as a range error too; either way it is not a value anyone measured.
+  if (errno == ERANGE || (*v != 0 && std::fabs(*v) < DBL_MIN)) {
+    *why = " (a subnormal number: nonzero, but below 2.2e-308, the smallest normal double; write 0 for zero)";
+    return false;
+  }
+  return std::isfinite(*v);  // "nan" and "inf" read, but are no finite numbers
+}
+
+double parse_number(const std::string& text, const std::string& what) {
+  double v = 0;
+  std::string why;
+  if (!read_number(text, &v, &why))
+    throw InputError(what + ": expected a finite number, got '" + printable(text) + "'" + why);
   return v;
 }
 
-std::string read_input_file(const std::string& path, const std::string& what) {
-  namespace fs = std::filesystem;
+namespace {
+
+// The kind of a file that is not a regular file, for "is a FIFO (expected a regular file)".
+const char* kind_of(mode_t mode) {
+  if (S_ISDIR(mode)) return "a directory";
+  if (S_ISFIFO(mode)) return "a FIFO";
+  if (S_ISSOCK(mode)) return "a socket";
+  if (S_ISCHR(mode)) return "a character device";
+  if (S_ISBLK(mode)) return "a block device";
+  return "not a regular file";
+}
+
+std::string not_regular(mode_t mode) {
+  // Only regular files are read: a FIFO or a terminal would block the command until someone writes to it,
+  // and a device such as /dev/zero never ends.
+  return std::string("is ") + kind_of(mode) + " (expected a regular file)";
+}
+
+std::string size_text(std::size_t bytes) {
+  return bytes % (1u << 20) == 0 ? std::to_string(bytes >> 20) + " MiB" : std::to_string(bytes) + " bytes";
+}
+
+// Closes the descriptor on every way out of read_input_file.
+struct Fd {
+  int fd;
+  ~Fd() {
+    if (fd >= 0) ::close(fd);
+  }
+};
+
+}  // namespace
+
+std::string input_file_problem(const std::string& path) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0) return errno == ENOENT ? "no such file" : std::strerror(errno);
+  return S_ISREG(st.st_mode) ? "" : not_regular(st.st_mode);
+}
+
+std::string read_input_file(const std::string& path, const std::string& what, std::size_t max_bytes) {
   const std::string name = printable(path, 200);
   auto fail = [&](const std::string& why) -> void { throw InputError(name + ": cannot open " + what + ": " + why); };
-  std::error_code ec;
-  const fs::file_status st = fs::status(path, ec);  // follows symlinks: a loop is an error here
-  if (ec && ec != std::errc::no_such_file_or_directory) fail(ec.message());
-  if (!fs::exists(st)) fail("no such file");
-  if (fs::is_directory(st)) fail("is a directory (expected a file)");
-  if (fs::is_regular_file(st)) {
-    const auto size = fs::file_size(path, ec);
-    if (!ec && size > limits::kMaxInputBytes) fail("larger than 256 MiB");
+  // The type first, without opening (opening a device can have effects of its own; a symlink loop is ELOOP).
+  const std::string problem = input_file_problem(path);
+  if (!problem.empty()) fail(problem);
+  // O_NONBLOCK: should the path have become a FIFO since, open() returns at once and fstat() rejects it.
+  const Fd in{::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY)};
+  if (in.fd < 0) fail(errno == ENOENT ? "no such file" : std::strerror(errno));
+  struct stat st {};
+  if (::fstat(in.fd, &st) != 0) fail(std::strerror(errno));
+  if (!S_ISREG(st.st_mode)) fail(not_regular(st.st_mode));
+  const std::string too_big = "larger than " + size_text(max_bytes);
+  if (std::uint64_t(st.st_size) > max_bytes) fail(too_big);  // before reading a byte
+  // Read to the end (files under /proc say size 0), never more than max_bytes + 1: a file that grows while it
+  // is read is refused as well. A failing read (EIO from /proc/self/mem) is an error, not an empty file.
+  std::string text;
+  char buf[1 << 16];
+  for (;;) {
+    const ssize_t n = ::read(in.fd, buf, sizeof buf);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) fail(std::string("read error: ") + std::strerror(errno));
+    if (n == 0) break;
+    text.append(buf, std::size_t(n));
+    if (text.size() > max_bytes) fail(too_big);
   }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) fail(std::strerror(errno));
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) fail("read error");
-  std::string s = text.str();
-  if (s.size() > limits::kMaxInputBytes) fail("larger than 256 MiB");
-  return strip_utf8_bom(s);
+  return strip_utf8_bom(text);
 }
 
 std::string strip_utf8_bom(const std::string& text) {
@@ -72,7 +132,7 @@ void reject_json_result(const std::string& path, const std::string& what) {
 
 std::vector<YamlEntry> read_yaml_mapping(const std::string& path, const std::string& what) {
   reject_json_result(path, what);
-  return parse_yaml_mapping(read_input_file(path, "YAML file"), path, what);
+  return parse_yaml_mapping(read_input_file(path, "YAML file", limits::kMaxYamlBytes), path, what);
 }
 
 std::vector<YamlEntry> parse_yaml_mapping(const std::string& text, const std::string& source, const std::string& what) {

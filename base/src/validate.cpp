@@ -1,7 +1,10 @@
 #include "seahop/base/validate.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 
 #include "seahop/base/input_file.h"
 #include "seahop/base/errors.h"
@@ -39,7 +42,10 @@ std::string printable(const std::string& text, std::size_t max) {
 
 std::string format_value(double v) {
   char b[32];
-  std::snprintf(b, sizeof b, "%.6g", v);
+  for (int digits = 6; digits <= 17; ++digits) {
+    std::snprintf(b, sizeof b, "%.*g", digits, v);
+    if (!std::isfinite(v) || std::strtod(b, nullptr) == v) break;  // 17 digits always read back
+  }
   return b;
 }
 
@@ -52,14 +58,31 @@ double parse_in_range(const std::string& text, const std::string& name, const Ra
   return check_range(parse_number(text, name), name, r);
 }
 
-long parse_count(const std::string& text, const std::string& name, long lo, long hi) {
+std::uint64_t parse_whole(const std::string& text, const std::string& name, std::uint64_t lo, std::uint64_t hi) {
   const std::string expected = ": expected a whole number in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
-  bool digits = !text.empty() && text.size() <= 12;
+  bool digits = !text.empty();
   for (char c : text) digits = digits && c >= '0' && c <= '9';
   if (!digits) throw InputError(name + " '" + printable(text) + "'" + expected);
-  const long v = std::stol(text);
-  if (v < lo || v > hi) throw InputError(name + " = " + text + expected);
+  std::uint64_t v = 0;
+  bool overflow = false;
+  for (char c : text) {
+    const std::uint64_t d = std::uint64_t(c - '0');
+    overflow = overflow || v > (UINT64_MAX - d) / 10;
+    if (!overflow) v = v * 10 + d;
+  }
+  if (overflow || v < lo || v > hi) throw InputError(name + " = " + printable(text) + expected);
   return v;
+}
+
+long parse_count(const std::string& text, const std::string& name, long lo, long hi) {
+  return static_cast<long>(parse_whole(text, name, std::uint64_t(std::max(lo, 0L)), std::uint64_t(std::max(hi, 0L))));
+}
+
+std::pair<long, long> parse_grid_size(const std::string& text, const std::string& name, const std::string& first,
+                                      const std::string& second, long hi) {
+  const auto x = text.find('x');
+  if (x == std::string::npos) throw InputError(name + " '" + printable(text) + "': expected " + first + "x" + second + ", e.g. 41x41");
+  return {parse_count(text.substr(0, x), name + " " + first, 1, hi), parse_count(text.substr(x + 1), name + " " + second, 1, hi)};
 }
 
 }  // namespace seahop

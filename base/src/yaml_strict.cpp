@@ -2,6 +2,8 @@
 
 #include <set>
 #include <sstream>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include <yaml-cpp/eventhandler.h>
@@ -12,7 +14,8 @@
 namespace seahop {
 namespace {
 
-// Aliases share nodes, so a small file can expand to an exponential tree ("billion laughs"): count visits.
+// The nodes a file may hold (as written, and again as expanded through its aliases: aliases share nodes, so
+// a small file can expand to an exponential tree, the "billion laughs").
 constexpr long kMaxNodes = 200000;
 constexpr int kMaxDepth = 64;
 
@@ -34,27 +37,49 @@ void check_node(const YAML::Node& n, const std::string& path, int depth, long* v
   }
 }
 
-// Counts documents without building them. YAML::LoadAll is not used: on some malformed inputs (",L*")
-// yaml-cpp 0.7's parser reports a new document forever without consuming input (found by the fuzz target),
-// so documents are counted with a bounded number of HandleNextDocument calls instead.
-struct IgnoreEvents : YAML::EventHandler {
+// Counts the nodes of the text as the parser reads them, before any tree is built: a large file (a 62 MiB
+// config of 5.5 million keys) is refused after its first 200000 nodes instead of after building them all,
+// and nesting is refused at the level it passes 64.
+struct CountNodes : YAML::EventHandler {
+  std::string path;
+  long nodes = 0;
+  int depth = 0;
+  explicit CountNodes(std::string p) : path(std::move(p)) {}
+  void node(const YAML::Mark& m) {
+    if (++nodes > kMaxNodes)
+      throw InputError(path + ":" + std::to_string(m.line + 1) + ": more than " + std::to_string(kMaxNodes) +
+                       " YAML nodes (keys, values, lists, mappings): expected a small file");
+  }
+  void open(const YAML::Mark& m) {
+    node(m);
+    if (++depth > kMaxDepth)
+      throw InputError(path + ":" + std::to_string(m.line + 1) + ": YAML nested deeper than " +
+                       std::to_string(kMaxDepth) + " levels");
+  }
   void OnDocumentStart(const YAML::Mark&) override {}
   void OnDocumentEnd() override {}
-  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
-  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
-  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {}
-  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
-  void OnSequenceEnd() override {}
-  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
-  void OnMapEnd() override {}
+  void OnNull(const YAML::Mark& m, YAML::anchor_t) override { node(m); }
+  void OnAlias(const YAML::Mark& m, YAML::anchor_t) override { node(m); }
+  void OnScalar(const YAML::Mark& m, const std::string&, YAML::anchor_t, const std::string&) override { node(m); }
+  void OnSequenceStart(const YAML::Mark& m, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
+    open(m);
+  }
+  void OnSequenceEnd() override { --depth; }
+  void OnMapStart(const YAML::Mark& m, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
+    open(m);
+  }
+  void OnMapEnd() override { --depth; }
 };
 
-// Whether `text` holds a second document: at most two HandleNextDocument calls, whatever the input.
-bool has_second_document(const std::string& text) {
+// Reads the text's events once, counting them (CountNodes), and says whether it holds a second document.
+// YAML::LoadAll is not used: on some malformed inputs (",L*") yaml-cpp 0.7's parser reports a new document
+// forever without consuming input (found by the fuzz target), so at most two HandleNextDocument calls are
+// made, whatever the input.
+bool count_nodes_and_documents(const std::string& text, const std::string& path) {
   std::istringstream in(text);
   YAML::Parser parser(in);
-  IgnoreEvents ignore;
-  return parser.HandleNextDocument(ignore) && parser.HandleNextDocument(ignore);
+  CountNodes count(path);
+  return parser.HandleNextDocument(count) && parser.HandleNextDocument(count);
 }
 
 }  // namespace
@@ -64,8 +89,9 @@ std::string yaml_line(const YAML::Node& n) { return std::to_string(n.Mark().line
 YAML::Node load_yaml_strict(const std::string& text, const std::string& path) {
   std::vector<YAML::Node> docs;
   try {
+    if (count_nodes_and_documents(text, path))
+      throw InputError(path + ": a second YAML document ('---'): expected exactly one");
     docs.push_back(YAML::Load(text));
-    if (has_second_document(text)) throw InputError(path + ": a second YAML document ('---'): expected exactly one");
     long visited = 0;
     check_node(docs[0], path, 0, &visited);
   } catch (const YAML::Exception& e) {

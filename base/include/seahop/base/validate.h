@@ -5,7 +5,9 @@
 // wide (a toy robot to a large walking machine) but bounded, so that no finite extreme such as 1e308 ever
 // reaches an integrator, and work sizes are bounded before any work starts.
 #include <cstddef>
+#include <cstdint>
 #include <string>
+#include <utility>
 
 namespace seahop {
 
@@ -22,15 +24,27 @@ struct Range {
 // Text fit for one line of a message: control bytes and non-ASCII bytes as \xNN escapes, at most `max`
 // characters (longer ones end in "... (N bytes)").
 std::string printable(const std::string& text, std::size_t max = 60);
-// %.6g, for values in messages.
+// A value for a message or a help text: %.6g where that reads back as the same double (every range and
+// most values), else the fewest significant digits up to 17 that do, so that -1000001 is not shown as the
+// -1e+06 it falls outside of, and 1e308 is "1e+308", never 309 digits.
 std::string format_value(double v);
 
 // Throws InputError("<name> = <v>: expected a value in <range>") unless v is finite and inside `r`.
 double check_range(double v, const std::string& name, const Range& r);
 // parse_number (config.h) followed by check_range.
 double parse_in_range(const std::string& text, const std::string& name, const Range& r);
-// A whole number written in digits only (no exponent, sign, fraction or blanks) in [lo, hi].
+// The one parser of whole numbers (every count, size and seed of options, config keys and spec files):
+// decimal digits only, not empty (no sign, blank, exponent, fraction, or 0x/0 prefix read as hex or octal:
+// leading zeros are decimal), and in [lo, hi]. Throws InputError "<name> '<text>': expected a whole number
+// in [lo, hi]" (or "<name> = <text>: ..." for digits outside the range), so a seed of -1 or 1e20 is an
+// error, not 2^64-1.
+std::uint64_t parse_whole(const std::string& text, const std::string& name, std::uint64_t lo, std::uint64_t hi);
+// parse_whole for counts that fit a long (0 <= lo <= hi).
 long parse_count(const std::string& text, const std::string& name, long lo, long hi);
+// A grid size "NxM" (e.g. 41x41): both sides parse_count'ed in [1, hi], named "<name> <first>" and
+// "<name> <second>" in messages ("--grid N_T0 '1e3': expected a whole number in [1, 100000]").
+std::pair<long, long> parse_grid_size(const std::string& text, const std::string& name, const std::string& first,
+                                      const std::string& second, long hi);
 
 // Ranges shared by several commands (the per-parameter ones live with their parameter tables).
 namespace ranges {
@@ -47,7 +61,8 @@ constexpr long kMaxSamples = 2000000;         // samples one simulation records 
 constexpr long kMaxBodePoints = 100000;       // frequencies of a Bode sweep
 constexpr long kMaxDrops = 2000;              // synthetic drop logs per run
 constexpr long kMaxLogSamples = 10000000;     // rows of one drop log
-constexpr std::size_t kMaxInputBytes = 256u << 20;  // one input file
+constexpr std::size_t kMaxInputBytes = 256u << 20;  // one input file (a drop log of 1e7 rows is ~250 MiB)
+constexpr std::size_t kMaxYamlBytes = 16u << 20;    // one YAML file (configs, truths, manifests, sweep specs)
 }  // namespace limits
 
 }  // namespace seahop
