@@ -148,7 +148,7 @@ DropLog parse_drop_log(const std::string& text, const std::string& source, const
 }
 
 std::vector<DropLog> read_manifest(const std::string& path) {
-  return parse_manifest(read_input_file(path, "manifest"), path);
+  return parse_manifest(read_input_file(path, "manifest", limits::kMaxYamlBytes), path);
 }
 
 std::vector<DropLog> parse_manifest(const std::string& text, const std::string& source) {
@@ -194,8 +194,9 @@ std::vector<DropLog> parse_manifest(const std::string& text, const std::string& 
     if (!has_mass) throw InputError(where + ": log '" + file + "': missing key 'added_mass' [kg]");
     const std::filesystem::path full = std::filesystem::path(file).is_absolute() ? std::filesystem::path(file) : base / file;
     std::error_code ec;
-    if (!std::filesystem::is_regular_file(full, ec))
-      throw InputError(where + ": log '" + printable(file, 200) + "': no such file " + printable(full.string(), 200));
+    const std::string problem = input_file_problem(full.string());  // a folder or a FIFO says so, not "no such file"
+    if (!problem.empty())
+      throw InputError(where + ": log '" + printable(file, 200) + "': " + printable(full.string(), 200) + ": " + problem);
     // The same file under two names (drop_00.csv, ./drop_00.csv, a symlink) would count its data twice.
     const std::filesystem::path canonical = std::filesystem::weakly_canonical(full, ec);
     if (!seen.insert(ec ? full.lexically_normal().string() : canonical.string()).second)

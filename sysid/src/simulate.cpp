@@ -21,6 +21,15 @@ const Range kTruthK{1.0, 1e7, "N/m"}, kTruthPre{-1.0, 1.0, "m"}, kTruthMass{1e-3
 // Synthetic-log options.
 const Range kSimAddedMass{0.0, 1e3, "kg"}, kSimRate{1.0, 1e6, "Hz"}, kSimSensor{0.0, 0.01, "m"},
     kSimLength{0.0, 3600.0, "s", true};
+
+// A reading rounded to the encoder's resolution q (0: none). Where v / q exceeds 2^52 every double is already
+// a multiple of q's scale and rounding changes nothing; past the double range (a resolution of 1e-320 divides
+// to inf) it would write inf, so such readings stay as they are.
+double quantize(double v, double q) {
+  if (!(q > 0)) return v;
+  const double steps = v / q;
+  return std::fabs(steps) < 0x1p52 ? q * std::round(steps) : v;
+}
 }  // namespace
 
 void validate(const DropTruth& t, const std::string& where) {
@@ -43,7 +52,7 @@ void validate(const DropTruth& t, const std::string& where) {
 
 DropTruth load_drop_truth(const std::string& path) {
   const std::string name = printable(path, 200);
-  const YAML::Node root = load_yaml_strict(read_input_file(path, "truth file"), name);
+  const YAML::Node root = load_yaml_strict(read_input_file(path, "truth file", limits::kMaxYamlBytes), name);
   if (!root.IsMap())
     throw InputError(name + ": expected a mapping of k, precompression, M, c_k or zeta, F_k, g");
   DropTruth t;
@@ -88,7 +97,8 @@ void validate(const SimulateOptions& o) {
   if (!(o.spikes >= 0 && o.spikes < 1)) fail("--spikes: expected a fraction in [0, 1)");
   if (!(o.hold_min > 0 && o.hold_max >= o.hold_min)) fail("hold time: expected 0 < min <= max [s]");
   if (!(o.length_min > o.hold_max && o.length_max >= o.length_min))
-    fail("--duration: expected log lengths longer than the hold before release [s]");
+    fail("--duration: log lengths " + format_value(o.length_min) + " to " + format_value(o.length_max) +
+         " s: expected lengths longer than the hold before release (up to " + format_value(o.hold_max) + " s)");
   check_range(o.length_max, "log length (--duration + 0.5)", kSimLength);
   if (o.length_max * o.rate > 1e6) fail("--duration x --rate: more than 1e6 samples per log");
   if (drops * o.length_max * o.rate > 2e7)
@@ -106,7 +116,7 @@ std::vector<SimulatedDrop> simulate_drops(const DropTruth& truth, const Simulate
     v += opt.noise * rng.normal();
     if (opt.spikes > 0 && rng.uniform() < opt.spikes)
       v += (rng.uniform() < 0.5 ? -1.0 : 1.0) * rng.uniform(opt.spike_min, opt.spike_max);
-    return opt.quantization > 0 ? opt.quantization * std::round(v / opt.quantization) : v;
+    return quantize(v, opt.quantization);
   };
   int index = 0;
   for (double added : opt.added_masses) {

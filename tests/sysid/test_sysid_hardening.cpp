@@ -35,7 +35,7 @@ std::vector<DropLog> small_logs() {
 TEST(SysidHardening, LogCellsOutsideTheRigsRangeNameLineAndColumn) {
   const std::string ok = "t,body_height,leg_compression\n0,0.45,0\n";
   EXPECT_NE(message_of([&] { parse_drop_log(ok + "0.001,0.45,2147483648\n", "d.csv"); })
-                .find("d.csv:3: column 'leg_compression' = 2.14748e+09: expected a value in [-1, 1] m"),
+                .find("d.csv:3: column 'leg_compression' = 2147483648: expected a value in [-1, 1] m"),
             std::string::npos);
   EXPECT_NE(message_of([&] { parse_drop_log(ok + "0.001,1e308,0\n", "d.csv"); }).find("d.csv:3: column 'body_height'"),
             std::string::npos);
@@ -94,4 +94,39 @@ TEST(SysidHardening, FitOptionsHaveRanges) {
   s = SimulateOptions();
   s.added_masses = {0.0, 1e308};
   EXPECT_NE(message_of([&] { validate(s); }).find("--added-masses"), std::string::npos);
+}
+
+// A resolution far below what a double resolves beside the reading (1e-320 divides a reading to inf) leaves
+// the readings as they are: the logs equal those of quantization 0 with the same seed, and nothing is inf.
+TEST(SysidHardening, QuantizationBelowTheDoubleResolutionChangesNoReading) {
+  SimulateOptions o;
+  o.drops_per_mass = 1;
+  o.added_masses = {0.0};
+  o.rate = 200;
+  o.length_min = o.length_max = 1.2;
+  o.quantization = 1e-320;
+  const std::vector<SimulatedDrop> tiny = simulate_drops(DropTruth(), o);
+  o.quantization = 0;
+  const std::vector<SimulatedDrop> none = simulate_drops(DropTruth(), o);
+  ASSERT_EQ(tiny.size(), 1u);
+  ASSERT_EQ(tiny[0].log.size(), none[0].log.size());
+  for (size_t j = 0; j < tiny[0].log.size(); ++j) {
+    ASSERT_TRUE(std::isfinite(tiny[0].log.body_height[j]) && std::isfinite(tiny[0].log.leg_compression[j])) << j;
+    EXPECT_EQ(tiny[0].log.body_height[j], none[0].log.body_height[j]) << j;
+    EXPECT_EQ(tiny[0].log.leg_compression[j], none[0].log.leg_compression[j]) << j;
+  }
+  // An encoder's resolution still rounds every reading to a whole number of steps.
+  o.quantization = 15e-6;
+  for (double v : simulate_drops(DropTruth(), o)[0].log.leg_compression)
+    EXPECT_NEAR(v / 15e-6, std::round(v / 15e-6), 1e-6) << v;
+}
+
+// Logs are --duration +- 0.5 s after a hold of up to 0.5 s: a length that leaves no time after the release
+// is refused with the lengths it would have had.
+TEST(SysidHardening, LogsTooShortForTheHoldNameTheirLengths) {
+  SimulateOptions o;
+  o.length_min = 0.3;
+  o.length_max = 1.3;
+  EXPECT_EQ(message_of([&] { validate(o); }),
+            "--duration: log lengths 0.3 to 1.3 s: expected lengths longer than the hold before release (up to 0.5 s)");
 }
