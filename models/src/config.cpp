@@ -11,7 +11,7 @@ namespace seahop {
 
 Params load_config(const std::string& path, const Params& base) {
   reject_json_result(path, "parameter keys to numbers");
-  return parse_config(read_input_file(path, "YAML file"), path, base);
+  return parse_config(read_input_file(path, "YAML file", limits::kMaxYamlBytes), path, base);
 }
 
 Params parse_config(const std::string& text, const std::string& source, const Params& base) {

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "seahop/base/errors.h"
+#include "seahop/base/validate.h"
 
 namespace seahop {
 namespace {
@@ -12,7 +13,7 @@ namespace {
 void check(const std::optional<double>& v, const char* option, bool allow_zero) {
   if (!v) return;
   if (!std::isfinite(*v) || *v < 0 || (!allow_zero && *v == 0))
-    throw InputError(std::string(option) + " " + std::to_string(*v) + ": expected a " +
+    throw InputError(std::string(option) + " " + format_value(*v) + ": expected a " +
                      (allow_zero ? "non-negative" : "positive") + " finite value");
 }
 
@@ -44,7 +45,7 @@ SpringSizingResult size_spring(const SpringSizing& in) {
     r.rate = *in.rate, r.sprung_mass = *in.sprung_mass, r.deflection = *in.deflection;
     r.hop = 0.5 * r.rate * r.deflection * r.deflection / (r.sprung_mass * g) - r.deflection;
     if (r.hop < 0)
-      throw InputError("design spring: --rate " + std::to_string(r.rate) +
+      throw InputError("design spring: --rate " + format_value(r.rate) +
                        " cannot even hold the sprung mass over --deflection (hop would be negative)");
   } else {
     r.solved_for = "deflection";

@@ -66,7 +66,7 @@ double HopperBParams::force_per_amp() const { return N_bs() * eta * K_t; }
 
 HopperBParams hopper_b_preset(double pitch_mm) {
   if (!(pitch_mm == 2.0 || pitch_mm == 5.0))
-    throw InputError("hopper-b: ball-screw pitch " + std::to_string(pitch_mm) + " mm: expected 2 or 5 (Table IV)");
+    throw InputError("hopper-b: ball-screw pitch " + format_value(pitch_mm) + " mm: expected 2 or 5 (Table IV)");
   HopperBParams p;
   p.pitch = pitch_mm * 1e-3;
   return p;
