@@ -14,6 +14,7 @@
 
 #include "seahop/base/errors.h"
 #include "seahop/base/input_file.h"
+#include "seahop/base/validate.h"
 #include "seahop/models/simulator.h"
 #include "seahop/sweep/sweep.h"
 
@@ -39,12 +40,9 @@ class MetricOptions {
   double number(const std::string& k, double def) {
     return has(k) ? parse_number(text(k, ""), where_(k)) : def;
   }
+  // A count, read as the command line reads its counts (parse_count: digits only, in [lo, hi]).
   int integer(const std::string& k, int def, int lo, int hi) {
-    if (!has(k)) return def;
-    const double v = number(k, def);
-    if (v != std::floor(v) || v < lo || v > hi)
-      throw InputError(where_(k) + ": expected a whole number " + std::to_string(lo) + ".." + std::to_string(hi));
-    return static_cast<int>(v);
+    return has(k) ? static_cast<int>(parse_count(text(k, ""), where_(k), lo, hi)) : def;
   }
   std::string choice(const std::string& k, const std::string& def, const std::vector<std::string>& allowed) {
     const std::string v = text(k, def);
@@ -76,22 +74,22 @@ class MetricOptions {
     if (items.size() != 2) throw InputError(where_(k) + ": expected two numbers [A, B]");
     return {parse_number(items[0], where_(k)), parse_number(items[1], where_(k))};
   }
-  // "NxM" or [N, M], whole numbers >= 1 with N*M <= max_nodes.
-  std::pair<int, int> grid(const std::string& k, std::pair<int, int> def, double max_nodes) {
+  // "NxM" or [N, M], whole numbers >= 1 (parse_count, as the command line's --grid) with N*M <= max_nodes.
+  std::pair<int, int> grid(const std::string& k, std::pair<int, int> def, long max_nodes) {
     if (!has(k)) return def;
-    std::array<double, 2> n{};
+    std::pair<long, long> n;
     if (j_[k].is_array()) {
-      n = pair(k, {0, 0});
+      const auto& a = j_[k];
+      if (a.size() != 2 || !a[0].is_string() || !a[1].is_string()) throw InputError(where_(k) + ": expected [N, M]");
+      n = {parse_count(a[0].get<std::string>(), where_(k) + " N", 1, max_nodes),
+           parse_count(a[1].get<std::string>(), where_(k) + " M", 1, max_nodes)};
     } else {
-      const std::string s = text(k, "");
-      const auto x = s.find('x');
-      if (x == std::string::npos) throw InputError(where_(k) + ": '" + s + "': expected NxM, e.g. 41x41");
-      n = {parse_number(s.substr(0, x), where_(k)), parse_number(s.substr(x + 1), where_(k))};
+      n = parse_grid_size(text(k, ""), where_(k), "N", "M", max_nodes);
     }
-    if (n[0] < 1 || n[1] < 1 || n[0] != std::floor(n[0]) || n[1] != std::floor(n[1]) || n[0] * n[1] > max_nodes)
-      throw InputError(where_(k) + ": expected two positive whole numbers NxM (at most " +
-                       std::to_string(static_cast<long>(max_nodes)) + " nodes)");
-    return {static_cast<int>(n[0]), static_cast<int>(n[1])};
+    if (n.first * n.second > max_nodes)
+      throw InputError(where_(k) + ": " + std::to_string(n.first) + "x" + std::to_string(n.second) +
+                       ": expected two positive whole numbers NxM (at most " + std::to_string(max_nodes) + " nodes)");
+    return {static_cast<int>(n.first), static_cast<int>(n.second)};
   }
   std::string where(const std::string& k) const { return where_(k); }
   void check_all_known(const std::string& metric) const {

@@ -1,7 +1,6 @@
 // Reading and checking a sweep spec, and expanding it into designs. Every message names the spec file and
 // the line of the offending key (yaml-cpp marks), and everything is checked before the first design runs.
 #include <cmath>
-#include <fstream>
 #include <map>
 #include <set>
 
@@ -9,6 +8,9 @@
 
 #include "seahop/models/config.h"
 #include "seahop/base/errors.h"
+#include "seahop/base/input_file.h"
+#include "seahop/base/validate.h"
+#include "seahop/base/yaml_strict.h"
 #include "seahop/sweep/sweep.h"
 
 namespace seahop {
@@ -84,10 +86,7 @@ SweepAxis read_axis(const Reader& r, const std::string& key, const YAML::Node& v
   for (const char* k : {"from", "to", "steps"})
     if (!v[k]) throw InputError(r.at(v, where) + ": missing '" + k + "' (expected {from: A, to: B, steps: N})");
   const double from = r.number(v["from"], where + ".from"), to = r.number(v["to"], where + ".to");
-  const double steps = r.number(v["steps"], where + ".steps");
-  if (steps != std::floor(steps) || steps < 1 || steps > 1e6)
-    throw InputError(r.at(v["steps"], where + ".steps") + ": " + v["steps"].Scalar() + ": expected a whole number >= 1");
-  const int n = static_cast<int>(steps);
+  const int n = static_cast<int>(parse_count(r.scalar(v["steps"], where + ".steps"), r.at(v["steps"], where + ".steps"), 1, 1000000));
   std::string scale = "linear";
   if (v["scale"]) scale = r.scalar(v["scale"], where + ".scale");
   if (scale != "linear" && scale != "log")
@@ -169,14 +168,9 @@ std::vector<SweepDesign> sweep_designs(const SweepSpec& s) {
 
 SweepSpec load_sweep_spec(const std::string& path) {
   Reader r{path};
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": cannot open the sweep spec");
-  YAML::Node root;
-  try {
-    root = YAML::Load(in);
-  } catch (const YAML::Exception& e) {
-    throw InputError(path + ":" + std::to_string(e.mark.line + 1) + ": malformed YAML: " + e.msg);
-  }
+  // The one reader of input files and strict YAML (base): a folder, a FIFO or an unreadable file is named,
+  // and a key given twice at any level (`vary: {k: [1000], k: [2000]}`) is an error, not the last one wins.
+  const YAML::Node root = load_yaml_strict(read_input_file(path, "sweep spec", limits::kMaxYamlBytes), printable(path, 200));
   if (!root.IsMap()) throw InputError(path + ": expected a mapping (preset, apex, vary, metrics, ...)");
   for (const auto& kv : root) {
     const std::string k = kv.first.Scalar();
