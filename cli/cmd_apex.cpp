@@ -25,6 +25,9 @@ struct ApexArgs {
   bool json = false;
 };
 
+// Below a few ulps the integrator's step control cannot meet the tolerance at all.
+const Range kRtol{1e-14, 1e-2, "", false, true};
+
 void add_apex_command(CLI::App& app) {
   auto args = std::make_shared<ApexArgs>();
   auto* cmd = app.add_subcommand("apex", "one apex-to-apex step of the actuated lossy SLIP");
@@ -44,7 +47,7 @@ void add_apex_command(CLI::App& app) {
                   "is committed for the apex above the old ground; the next apex is above the new one)")
       ->check(in_range({-5.0, 5.0, "m"}))
       ->capture_default_str();
-  cmd->add_option("--rtol", args->rtol, "integrator relative tolerance")->capture_default_str();
+  cmd->add_option("--rtol", args->rtol, "integrator relative tolerance")->check(in_range(kRtol))->capture_default_str();
   cmd->add_option("--trajectory", args->trajectory, "write the stance trajectory to FILE.csv");
   cmd->add_flag("--json", args->json, "print the result as JSON");
   cmd->callback([args, cmd] {
@@ -52,10 +55,10 @@ void add_apex_command(CLI::App& app) {
     const auto a = parse_apex(args->apex, "--apex");
     if (!std::isfinite(args->t0) || args->t0 < 0) throw InputError("--t0: expected a time >= 0 [s]");
     if (!std::isfinite(args->amp)) throw InputError("--amp: expected a finite amplitude [m]");
-    if (!(args->rtol > 0 && args->rtol < 1e-2)) throw InputError("--rtol: expected a tolerance in (0, 1e-2)");
+    check_range(args->rtol, "--rtol", kRtol);
     if (args->amp < p.La_min || args->amp > p.La_max)
-      throw InputError("--amp " + std::to_string(args->amp) + ": outside the actuator travel [La_min, La_max] = [" +
-                       std::to_string(p.La_min) + ", " + std::to_string(p.La_max) + "] m");
+      throw InputError("--amp " + format_value(args->amp) + ": outside the actuator travel [La_min, La_max] = [" +
+                       format_value(p.La_min) + ", " + format_value(p.La_max) + "] m");
     const MotionClass mc = parse_motion_class(args->motion);
     if (!args->trajectory.empty()) check_output_file(args->trajectory, "--trajectory");
     const double alpha = resolve_touchdown_angle(p, a[0], a[1], args->alpha);

@@ -33,6 +33,12 @@ struct DeadbeatArgs {
   std::string progress = "auto";
 };
 
+// Tolerances with a lower end: a residual or bracket below what the integrator resolves is never reached,
+// and the search would run to its iteration limits on every node.
+const Range kRootTol{1e-12, 1e-2, "m/s, m", false, true};
+const Range kBisectTol{1e-9, 0.1, "m", false, true};
+const Range kSearchLimit{0.0, 5.0, "m", true};
+
 // Shared by both pictures: failed nodes as crosses on the dh axis, the tolerance edges as vertical lines.
 void mark_failures_and_edges(SvgPlot& panel, const std::vector<double>& fail, const ToleranceEdges& t) {
   Style fs = series_style(4);
@@ -101,16 +107,25 @@ void add_deadbeat_command(CLI::App& app) {
                   "actuator step class unit|ramp|accel, or ocp: any L_a(t) within --limits (stance OCP with the "
                   "target as end constraint)")->capture_default_str();
   cmd->add_option("--limits", args->limits, "with --motion ocp: the limit set unit|ramp|accel (docs/model.md §2)")->capture_default_str();
-  cmd->add_option("--intervals", args->intervals, "with --motion ocp: collocation intervals")->capture_default_str();
+  cmd->add_option("--intervals", args->intervals, "with --motion ocp: collocation intervals")
+      ->transform(count_in(4, 400))
+      ->capture_default_str();
   cmd->add_option("--threads", args->threads,
                   "with --motion ocp: worker processes (default: all cores; the result does not depend on it)")
+      ->transform(count_in(1, 256))
       ->capture_default_str();
   cmd->add_option("--spring-limit", args->spring_limit, "on|off: commands must keep L_k >= Lk_min")->capture_default_str();
   cmd->add_option("--dh-range", args->dh_range, "grid of dh LO,HI [m]")->capture_default_str();
-  cmd->add_option("--dh-count", args->dh_count, "grid nodes")->capture_default_str();
-  cmd->add_option("--tol", args->tol, "residual tolerance of the root solve [m/s, m]")->capture_default_str();
-  cmd->add_option("--bisect-tol", args->bisect_tol, "dh_min/dh_max bracket width [m]")->capture_default_str();
-  cmd->add_option("--search-limit", args->search_limit, "largest |dh| searched [m]")->capture_default_str();
+  cmd->add_option("--dh-count", args->dh_count, "grid nodes")->transform(count_in(0, 2001))->capture_default_str();
+  cmd->add_option("--tol", args->tol, "residual tolerance of the root solve [m/s, m]")
+      ->check(in_range(kRootTol))
+      ->capture_default_str();
+  cmd->add_option("--bisect-tol", args->bisect_tol, "dh_min/dh_max bracket width [m]")
+      ->check(in_range(kBisectTol))
+      ->capture_default_str();
+  cmd->add_option("--search-limit", args->search_limit, "largest |dh| searched [m]")
+      ->check(in_range(kSearchLimit))
+      ->capture_default_str();
   cmd->add_option("--out", args->out, "also write DIR/deadbeat.json and DIR/deadbeat.svg");
   cmd->add_flag("--json", args->json, "print the result as JSON");
   add_progress_option(cmd, &args->progress);
@@ -129,29 +144,23 @@ void add_deadbeat_command(CLI::App& app) {
     opt.motion = ocp_mode ? MotionClass::accel : parse_motion_class(args->motion);
     if (opt.motion == MotionClass::none) throw InputError("--motion none: the controller needs an actuator class");
     opt.spring_limit = parse_on_off(args->spring_limit, "--spring-limit");
-    if (!(args->tol > 0 && args->tol < 1e-2)) throw InputError("--tol: expected a tolerance in (0, 1e-2)");
-    opt.tol = args->tol;
+    opt.tol = check_range(args->tol, "--tol", kRootTol);
     ToleranceOptions topt;
     const auto r = parse_list_in(args->dh_range, "--dh-range", 2, {-5.0, 5.0, "m"});
     if (!(r[0] <= r[1])) throw InputError("--dh-range '" + args->dh_range + "': expected LO <= HI");
     topt.grid_lo = r[0];
     topt.grid_hi = r[1];
-    if (args->dh_count < 0 || args->dh_count > 2001) throw InputError("--dh-count: expected 0..2001");
-    topt.grid_count = args->dh_count;
-    if (!(args->bisect_tol > 0 && args->bisect_tol < 0.1)) throw InputError("--bisect-tol: expected (0, 0.1) m");
-    topt.bisect_tol = args->bisect_tol;
-    if (!(args->search_limit > 0 && args->search_limit <= 5)) throw InputError("--search-limit: expected (0, 5] m");
-    topt.search_limit = args->search_limit;
+    topt.grid_count = args->dh_count;  // --dh-count, --intervals, --threads: count_in above
+    topt.bisect_tol = check_range(args->bisect_tol, "--bisect-tol", kBisectTol);
+    topt.search_limit = check_range(args->search_limit, "--search-limit", kSearchLimit);
     topt.progress = output().progress(args->progress);
 
     if (ocp_mode) {
       DeadbeatOcpOptions oo;
       oo.ocp.limits = ocp::parse_limits(args->limits, "--limits");
       oo.ocp.spring_limit = opt.spring_limit;
-      if (args->intervals < 4 || args->intervals > 400) throw InputError("--intervals: expected 4..400");
       oo.ocp.intervals = args->intervals;
-      if (args->threads < 1 || args->threads > 256) throw InputError("--threads: expected 1..256");
-      oo.workers = args->threads;
+      oo.workers = std::min(args->threads, 256);  // the default is the core count
       const OcpToleranceOptions to{topt, oo};
       const OcpTolerance t = terrain_tolerance_ocp(p, target[0], target[1], to);
       nlohmann::json j = to_json(t, to);

@@ -29,7 +29,9 @@ struct HopperBOptions {
   std::vector<std::string> overrides;
   void add_to(CLI::App* cmd, double default_pitch) {
     pitch_mm = default_pitch;
-    cmd->add_option("--pitch", pitch_mm, "ball-screw pitch [mm/rev]: 2 or 5 (Table IV)")->capture_default_str();
+    cmd->add_option("--pitch", pitch_mm, "ball-screw pitch [mm/rev]: 2 or 5 (Table IV)")
+        ->check(finite_number())
+        ->capture_default_str();
     cmd->add_option("--added-mass", added_mass, "load on the frame over the base configuration [kg]")
         ->check(in_range({0.0, 1e4, "kg"}))
         ->capture_default_str();
@@ -183,7 +185,7 @@ void add_hopper_b_commands(CLI::App& app) {
   bode->add_option("--f-min", ba->f_min, "lowest frequency [Hz]")->check(in_range(frequency))->capture_default_str();
   bode->add_option("--f-max", ba->f_max, "highest frequency [Hz]")->check(in_range(frequency))->capture_default_str();
   bode->add_option("--points", ba->points, "log-spaced frequencies")
-      ->check(count_in(2, limits::kMaxBodePoints))
+      ->transform(count_in(2, limits::kMaxBodePoints))
       ->capture_default_str();
   bode->add_option("--out", ba->out, "output folder")->capture_default_str();
   bode->callback([ba] { run_bode(*ba); });

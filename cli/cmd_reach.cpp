@@ -32,15 +32,14 @@ thread_local SampleArgs g_sample;  // per thread and reset per app: the Python m
 
 FamilyGrid parse_grid(const Params& p, const SampleArgs& s) {
   FamilyGrid g;
-  const auto x = s.grid.find('x');
-  if (x == std::string::npos) throw InputError("--grid '" + s.grid + "': expected N_T0xN_A, e.g. 41x41");
-  g.n_t0 = static_cast<int>(parse_count(s.grid.substr(0, x), "--grid N_T0", 1, 100000));
-  g.n_A = static_cast<int>(parse_count(s.grid.substr(x + 1), "--grid N_A", 1, 100000));
+  const auto n = parse_grid_size(s.grid, "--grid", "N_T0", "N_A", 100000);
+  g.n_t0 = static_cast<int>(n.first);
+  g.n_A = static_cast<int>(n.second);
   check_grid_size(long(g.n_t0) * g.n_A, "--grid " + s.grid);
   const auto amp = parse_list(s.amp_range, "--amp-range", 2);
   if (amp[0] > amp[1] || amp[0] < p.La_min - 1e-12 || amp[1] > p.La_max + 1e-12)
     throw InputError("--amp-range '" + s.amp_range + "': expected A_MIN,A_MAX [m] inside the actuator travel [" +
-                     std::to_string(p.La_min) + ", " + std::to_string(p.La_max) + "]");
+                     format_value(p.La_min) + ", " + format_value(p.La_max) + "]");
   g.A_min = amp[0];
   g.A_max = amp[1];
   if (!s.t0_range.empty()) {
@@ -99,7 +98,9 @@ void add_sample_options(CLI::App* cmd) {
   cmd->add_option("--grid", g_sample.grid, "[sample] grid N_T0xN_A over start time and amplitude")->capture_default_str();
   cmd->add_option("--amp-range", g_sample.amp_range, "[sample] amplitude range A_MIN,A_MAX [m]")->capture_default_str();
   cmd->add_option("--t0-range", g_sample.t0_range, "[sample] start-time range A,B [s] (default: TD .. passive take-off)");
-  cmd->add_option("--threads", g_sample.threads, "[sample, ocp] worker threads (ocp: processes)")->capture_default_str();
+  cmd->add_option("--threads", g_sample.threads, "[sample, ocp] worker threads (ocp: processes)")
+      ->transform(count_in(1, 256))
+      ->capture_default_str();
 }
 
 void run_sample(const ReachArgs& a) {
@@ -198,7 +199,7 @@ void add_precompression_command(CLI::App& app) {
   cmd->add_option("--motion", *motion, "actuator class drawn: unit|ramp|accel (areas are given for all)")->capture_default_str();
   cmd->add_option("--apex", args->apex, "apex start XDOT_MPS,Y_M")->capture_default_str();
   cmd->add_option("--grid", grid->grid, "grid N_T0xN_A")->capture_default_str();
-  cmd->add_option("--threads", grid->threads, "worker threads")->capture_default_str();
+  cmd->add_option("--threads", grid->threads, "worker threads")->transform(count_in(1, 256))->capture_default_str();
   cmd->add_option("--out", args->out, "output folder")->capture_default_str();
   cmd->add_flag("--json", args->json, "also print the JSON result on stdout");
   add_progress_option(cmd, &args->progress);
@@ -214,7 +215,7 @@ void add_precompression_command(CLI::App& app) {
     for (const double pc : o.values) {  // every value's parameters, named in the message, before any work
       Params p = base;
       set_param(p, "precompression", pc);
-      validate(p, "--values " + std::to_string(pc));
+      validate(p, "--values " + format_value(pc));
     }
     o.progress = output().progress(args->progress);
     const PrecompressionResult r = precompression_regions(base, o);

@@ -37,6 +37,12 @@ struct OcpArgs {
   double tol = 1e-5;
   std::string mesh = "adaptive";
 };
+// The accuracy asked of every vertex: an estimated discretisation error is the difference of two solves, each
+// converged to Ipopt's constraint tolerance of 1e-10, so a target below 1e-8 is never met and the mesh would
+// be refined to its limit on every vertex.
+const Range kAccuracyTol{1e-8, 1.0, "m, m/s", false, true};
+const Range kArcTol{1e-8, 1.0, "m, m/s", false, true};
+
 thread_local OcpArgs g_ocp;  // per thread and reset per app: the Python module runs commands in threads
 thread_local CLI::App* g_reach_cmd = nullptr;  // to read the shared --threads option of `reach`
 
@@ -44,19 +50,17 @@ thread_local CLI::App* g_reach_cmd = nullptr;  // to read the shared --threads o
 int ocp_threads() {
   const CLI::Option* opt = g_reach_cmd ? g_reach_cmd->get_option_no_throw("--threads") : nullptr;
   const int n = opt && opt->count() > 0 ? opt->as<int>() : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  if (n < 1 || n > 256) throw InputError("--threads: expected 1..256");
-  return n;
+  return std::min(n, 256);  // a given --threads is checked by its option (1..256); the default is the cores
 }
 
 FamilyGrid parse_compare_grid(const std::string& text) {
-  const auto x = text.find('x');
-  if (x == std::string::npos) throw InputError("--compare-grid '" + text + "': expected N_T0xN_A, e.g. 41x41");
-  const auto n = parse_list(text.substr(0, x) + "," + text.substr(x + 1), "--compare-grid", 2);
-  if (n[0] < 1 || n[1] < 1 || n[0] != std::floor(n[0]) || n[1] != std::floor(n[1]) || n[0] * n[1] > 1e6)
-    throw InputError("--compare-grid '" + text + "': expected two positive integers N_T0xN_A (at most 1e6 nodes)");
+  const auto n = parse_grid_size(text, "--compare-grid", "N_T0", "N_A", 1000000);
+  if (n.first * n.second > 1000000)
+    throw InputError("--compare-grid '" + printable(text) + "': " + std::to_string(n.first * n.second) +
+                     " nodes: expected at most 1000000");
   FamilyGrid g;
-  g.n_t0 = static_cast<int>(n[0]);
-  g.n_A = static_cast<int>(n[1]);
+  g.n_t0 = static_cast<int>(n.first);
+  g.n_A = static_cast<int>(n.second);
   return g;
 }
 
@@ -72,15 +76,19 @@ void add_reach_ocp_options(CLI::App* cmd) {
                   "vertices; boundary.json gets both and a cross-check) or auto (both for unit limits, whose "
                   "local optima have several branches; rays for accel and ramp limits)")
       ->capture_default_str();
-  cmd->add_option("--points", g_ocp.points, "[ocp] boundary rays (plus the 4 extremes)")->capture_default_str();
+  cmd->add_option("--points", g_ocp.points, "[ocp] boundary rays (plus the 4 extremes)")
+      ->transform(count_in(3, 4096))
+      ->capture_default_str();
   cmd->add_option("--trajectory", g_ocp.trajectory_dir, "[ocp] also write each vertex's optimal stance as "
                                                         "DIR/vertex_NNN.csv");
   cmd->add_option("--intervals", g_ocp.intervals,
                   "[ocp] collocation intervals (the fixed mesh with --mesh uniform, the starting mesh otherwise)")
+      ->transform(count_in(4, 1000))
       ->capture_default_str();
   cmd->add_option("--tol", g_ocp.tol,
                   "[ocp] accuracy [m, m/s]: the mesh is refined until every vertex's estimated discretisation "
                   "error is below it")
+      ->check(in_range(kAccuracyTol))
       ->capture_default_str();
   cmd->add_option("--mesh", g_ocp.mesh,
                   "[ocp] adaptive (refine the intervals holding a switch of the motion until --tol) or uniform "
@@ -100,8 +108,10 @@ void add_reach_ocp_options(CLI::App* cmd) {
                   "[ocp] with --trace both (and auto on unit limits): a vertex of one tracer farther than this "
                   "from the other's polygon [m, m/s] is part of an uncertain arc (the polygons' chords, not the "
                   "mesh, set the floor)")
+      ->check(in_range(kArcTol))
       ->capture_default_str();
   cmd->add_option("--refine-budget", g_ocp.refine_budget, "[ocp] extra refinement rays at most")
+      ->transform(count_in(0, 100000))
       ->capture_default_str();
 }
 
@@ -114,12 +124,9 @@ void run_reach_ocp(const ReachArgs& a) {
   o.alpha_td = resolve_touchdown_angle(p, o.xdot, o.y, a.alpha);
   o.ocp.limits = ocp::parse_limits(g_ocp.limits, "--limits");
   o.ocp.spring_limit = parse_on_off(a.spring_limit.empty() ? "off" : a.spring_limit, "--spring-limit (ocp)");
-  if (g_ocp.points < 3 || g_ocp.points > 4096) throw InputError("--points: expected 3..4096");
-  if (g_ocp.intervals < 4 || g_ocp.intervals > 1000) throw InputError("--intervals: expected 4..1000");
-  o.points = g_ocp.points;
+  o.points = g_ocp.points;  // --points, --intervals, --refine-budget: count_in on their options
   o.ocp.intervals = g_ocp.intervals;
-  if (!(g_ocp.tol > 0) || !(g_ocp.tol < 1)) throw InputError("--tol: expected a number in (0, 1) [m, m/s]");
-  o.accuracy.tol = g_ocp.tol;
+  o.accuracy.tol = check_range(g_ocp.tol, "--tol", kAccuracyTol);
   o.accuracy.mode = ocp::parse_mesh_mode(g_ocp.mesh, "--mesh");
   o.ocp.scheme = ocp::parse_scheme(g_ocp.scheme, "--scheme");
   if (g_ocp.hessian != "exact" && g_ocp.hessian != "lbfgs")
@@ -130,8 +137,7 @@ void run_reach_ocp(const ReachArgs& a) {
     throw InputError("--trace '" + g_ocp.trace + "': expected rays, sweep, both or auto");
   const bool step_length = parse_on_off(g_ocp.step_length, "--step-length");
   const bool refine = parse_on_off(g_ocp.refine, "--refine");
-  if (g_ocp.refine_budget < 0 || g_ocp.refine_budget > 100000) throw InputError("--refine-budget: expected 0..100000");
-  if (!(g_ocp.arc_tol > 0) || !(g_ocp.arc_tol < 1)) throw InputError("--arc-tol: expected a number in (0, 1) [m, m/s]");
+  check_range(g_ocp.arc_tol, "--arc-tol", kArcTol);
   if (g_ocp.trace != "both" && g_ocp.trace != "auto" && g_reach_cmd && g_reach_cmd->count("--arc-tol") > 0)
     throw InputError("--arc-tol belongs to --trace both or auto (it compares the two tracers); it has no effect "
                      "with --trace " + g_ocp.trace);

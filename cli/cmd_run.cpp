@@ -40,7 +40,6 @@ void run_policy_command(const RunArgs& a, const CLI::App* cmd) {
                                            "motions and the limits (give --apex, --uniform-terrain, --steps, --seed)");
   const viability::KernelPolicy k = viability::read_policy(a.policy);
   const auto start = parse_apex(a.apex, "--apex");
-  if (a.steps < 1 || a.steps > 1000000) throw InputError("--steps: expected 1..1000000 hops");
   viability::PolicyRunOptions o;
   o.xdot = start[0];
   o.y = start[1];
@@ -79,8 +78,10 @@ void add_run_command(CLI::App& app) {
   auto* r = cmd->add_option("--random-terrain", args->sigma, "random-walk foothold heights, step std. dev. SIGMA [m]")
                 ->check(in_range({0.0, 1.0, "m"}));
   t->excludes(r);
-  cmd->add_option("--steps", args->steps, "hops (at most the rows of --terrain)")->capture_default_str();
-  cmd->add_option("--seed", args->seed, "seed of --random-terrain")->capture_default_str();
+  cmd->add_option("--steps", args->steps, "hops (at most the rows of --terrain; --policy: up to 1000000)")
+      ->transform(count_in(1, 1000000))
+      ->capture_default_str();
+  cmd->add_option("--seed", args->seed, "seed of --random-terrain")->transform(seed_value())->capture_default_str();
   cmd->add_option("--motion", args->motion, "actuator step class: unit|ramp|accel")->capture_default_str();
   cmd->add_option("--spring-limit", args->spring_limit, "spring-travel limit L_k >= Lk_min on every hop: on|off")->capture_default_str();
   cmd->add_option("--policy", args->policy,
@@ -100,7 +101,9 @@ void add_run_command(CLI::App& app) {
     const Params p = args->params.resolve();
     const auto target = parse_apex(args->target, "--target");
     if (!(target[1] > 0)) throw InputError("--target '" + args->target + "': expected an apex height > 0");
-    if (args->steps < 1 || args->steps > 100000) throw InputError("--steps: expected 1..100000 hops");
+    if (args->steps > 100000)  // the option takes up to 1000000 (--policy); the deadbeat run stops at 100000
+      throw InputError("--steps = " + std::to_string(args->steps) + ": expected a whole number in [1, 100000] hops "
+                       "(up to 1000000 with --policy)");
     DeadbeatOptions opt;
     if (args->motion != "unit" && args->motion != "ramp" && args->motion != "accel")
       throw InputError("--motion '" + args->motion + "': expected unit, ramp or accel");

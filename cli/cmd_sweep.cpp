@@ -7,6 +7,7 @@
 
 #include "commands.h"
 #include "common.h"
+#include "option_checks.h"
 #include "seahop/base/errors.h"
 #include "seahop/base/io.h"
 #include "seahop/sweep/sweep.h"
@@ -14,6 +15,9 @@
 
 namespace seahop::cli {
 namespace {
+
+// Heartbeat silence before a worker counts as lost: bounded, so that the deadline it sets never overflows.
+const Range kWorkerTimeout{0.0, 1e6, "s", true};
 
 volatile std::sig_atomic_t g_signal = 0;
 extern "C" void on_signal(int sig) { g_signal = sig; }
@@ -82,7 +86,8 @@ void add_sweep_command(CLI::App& app) {
       ->required();
   cmd->add_option("--out", o->out, "output folder (required unless --dry-run)");
   cmd->add_option("--threads", o->threads,
-                  "worker threads per process (default: all cores; under MPI the cores of a node shared among its ranks)");
+                  "worker threads per process (default: all cores; under MPI the cores of a node shared among its ranks)")
+      ->transform(count_in(0, 1024));  // 0: all cores, as the default
   cmd->add_flag("--resume", o->resume, "continue the sweep whose journal is in DIR: compute only the missing designs");
   auto no_time = std::make_shared<bool>(false);
   cmd->add_flag("--no-time", *no_time,
@@ -94,13 +99,13 @@ void add_sweep_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--worker-timeout", o->worker_timeout_s,
                   "[mpi] seconds without a heartbeat after which a worker's designs are handed out again")
+      ->check(in_range(kWorkerTimeout))
       ->capture_default_str();
   cmd->callback([o, no_time, dry_run] {
     o->time_column = !*no_time;
     if (o->engine != "auto" && o->engine != "threads" && o->engine != "mpi")
       throw InputError("--engine '" + o->engine + "': expected auto, threads or mpi");
-    if (o->threads < 0 || o->threads > 1024) throw InputError("--threads: expected 1..1024");
-    if (!(o->worker_timeout_s > 0)) throw InputError("--worker-timeout: expected seconds > 0");
+    check_range(o->worker_timeout_s, "--worker-timeout", kWorkerTimeout);
     if (o->engine != "threads" && launched_by_mpi() && !mpi_engine_available())
       throw InputError("started by an MPI launcher, but this seahop was built without MPI (install libopenmpi-dev and "
                        "rebuild, or pass --engine threads)");

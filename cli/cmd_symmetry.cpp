@@ -25,23 +25,10 @@ struct SymmetryArgs {
   std::string progress = "auto";
 };
 
-// "NxM" -> {N, M}, each >= 1.
+// "NxM" -> {N, M}: N apex speeds by M apex heights, each in [1, 2000].
 std::pair<int, int> parse_grid(const std::string& text, const std::string& option) {
-  const auto x = text.find('x');
-  auto count = [&](const std::string& s) {
-    size_t used = 0;
-    int v = 0;
-    try {
-      v = std::stoi(s, &used);
-    } catch (...) {
-      used = 0;
-    }
-    if (used != s.size() || s.empty() || s.find_first_not_of("0123456789") != std::string::npos || v < 1 || v > 2000)
-      throw InputError(option + " '" + text + "': expected NxM with whole numbers 1..2000 (apex speeds x heights)");
-    return v;
-  };
-  if (x == std::string::npos) count("");
-  return {count(text.substr(0, x)), count(text.substr(x + 1))};
+  const auto n = parse_grid_size(text, option, "N", "M", 2000);
+  return {static_cast<int>(n.first), static_cast<int>(n.second)};
 }
 
 }  // namespace
@@ -62,7 +49,7 @@ void add_symmetry_command(CLI::App& app) {
   cmd->add_option("--vmax", args->vmax, "actuator speed limit for feasibility [m/s] (default: the preset's v_max)")
       ->check(in_range({0.0, 100.0, "m/s", true}));
   cmd->add_option("--samples", args->samples, "samples of L_a(t), L_a'(t), L_k(t) kept per start")
-      ->check(count_in(2, 10000))
+      ->transform(count_in(2, 10000))
       ->capture_default_str();
   cmd->add_option("--out", args->out, "output folder: symmetry.json, symmetry_fig7.svg, symmetry_fig8.svg")->required();
   cmd->add_flag("--json", args->json, "also print symmetry.json to stdout");

@@ -8,6 +8,7 @@
 
 #include "commands.h"
 #include "common.h"
+#include "option_checks.h"
 #include "seahop/base/errors.h"
 #include "seahop/base/io.h"
 #include "seahop/base/provenance.h"
@@ -25,6 +26,12 @@ struct SimulateArgs {
   double duration = 3.0;  // mean log length [s]
 };
 
+// Each log is --duration +- 0.5 s long and holds up to 0.5 s before the release, so the shortest log must be
+// longer than 0.5 s: --duration > 1 s.
+const Range kDuration{1.0, 600.0, "s", true};
+// The synthetic rig's sample rate and sensors (sysid/simulate.h checks the same ranges).
+const Range kRate{1.0, 1e6, "Hz"}, kSensor{0.0, 0.01, "m"}, kSpikes{0.0, 1.0, "", false, true};
+
 struct FitArgs {
   std::string manifest, out = ".";
   bool json = false;
@@ -38,8 +45,7 @@ void run_simulate(const SimulateArgs& a) {
   if (!a.truth.empty()) truth = sysid::load_drop_truth(a.truth);
   sysid::SimulateOptions opt = a.opt;
   opt.added_masses = parse_list(a.added, "--added-masses");
-  if (!(a.duration > 0.6 && a.duration <= 600))
-    throw InputError("--duration = " + format_value(a.duration) + ": expected a log length in (0.6, 600] s");
+  check_range(a.duration, "--duration", kDuration);
   opt.length_min = a.duration - 0.5;
   opt.length_max = a.duration + 0.5;
   const std::vector<sysid::SimulatedDrop> drops = sysid::simulate_drops(truth, opt);
@@ -115,15 +121,24 @@ void add_sysid_commands(CLI::App& app) {
   sim->add_option("--truth", sa->truth,
                   "YAML truth: k [N/m], precompression [m], M [kg], c_k [N s/m] or zeta [-], F_k [N], "
                   "g [m/s^2] (default: Table V, zeta 0.13, friction 2 N)");
-  sim->add_option("--drops", sa->opt.drops_per_mass, "drops per added mass")->capture_default_str();
-  sim->add_option("--added-masses", sa->added, "comma-separated added masses [kg]")->capture_default_str();
-  sim->add_option("--rate", sa->opt.rate, "sample rate [Hz]")->capture_default_str();
-  sim->add_option("--quantization", sa->opt.quantization, "encoder resolution [m] (0: none)")->capture_default_str();
-  sim->add_option("--noise", sa->opt.noise, "Gaussian noise sigma per channel [m]")->capture_default_str();
-  sim->add_option("--spikes", sa->opt.spikes, "fraction of samples hit by an outlier spike of 0.5-5 mm [0-1)")
+  sim->add_option("--drops", sa->opt.drops_per_mass, "drops per added mass")
+      ->transform(count_in(1, limits::kMaxDrops))
       ->capture_default_str();
-  sim->add_option("--duration", sa->duration, "mean log length [s] (each log is +-0.5 s of it)")->capture_default_str();
-  sim->add_option("--seed", sa->opt.seed, "random seed (same seed, same logs)")->capture_default_str();
+  sim->add_option("--added-masses", sa->added, "comma-separated added masses [kg]")->capture_default_str();
+  sim->add_option("--rate", sa->opt.rate, "sample rate [Hz]")->check(in_range(kRate))->capture_default_str();
+  sim->add_option("--quantization", sa->opt.quantization, "encoder resolution [m] (0: none)")
+      ->check(in_range(kSensor))
+      ->capture_default_str();
+  sim->add_option("--noise", sa->opt.noise, "Gaussian noise sigma per channel [m]")
+      ->check(in_range(kSensor))
+      ->capture_default_str();
+  sim->add_option("--spikes", sa->opt.spikes, "fraction of samples hit by an outlier spike of 0.5-5 mm [0-1)")
+      ->check(in_range(kSpikes))
+      ->capture_default_str();
+  sim->add_option("--duration", sa->duration, "mean log length [s] (each log is +-0.5 s of it)")
+      ->check(in_range(kDuration))
+      ->capture_default_str();
+  sim->add_option("--seed", sa->opt.seed, "random seed (same seed, same logs)")->transform(seed_value())->capture_default_str();
   sim->add_option("--out", sa->out, "output folder (logs, manifest.yaml, truth.json, drops.svg)")->capture_default_str();
   sim->callback([sa] { run_simulate(*sa); });
 
@@ -133,14 +148,18 @@ void add_sysid_commands(CLI::App& app) {
   fit->add_flag("--json", fa->json, "also print the result JSON on stdout");
   fit->add_option("--noise", fa->opt.noise,
                   "measurement noise sigma [m] in [0, 0.01]; 0: estimated, sigmas scaled by the residual variance")
+      ->check(finite_number())
       ->capture_default_str();
   fit->add_option("--huber", fa->opt.huber, "Huber threshold in noise sigmas, per sample, in [0.1, 100] (0: least "
                                             "squares; e.g. 1.345 for logs with spikes)")
+      ->check(finite_number())
       ->capture_default_str();
   fit->add_option("--max-iterations", fa->opt.max_iterations, "Levenberg-Marquardt iteration limit")
+      ->transform(count_in(1, 100000))
       ->capture_default_str();
   fit->add_option("--quantization", fa->opt.quantization,
                   "encoder resolution [m] in [0, 0.01]: -1 detects it from the readings, 0 treats them as unrounded")
+      ->check(finite_number())
       ->capture_default_str();
   fit->add_option("--covariance", fa->covariance,
                   "sigma model: per-log (sandwich over logs, default) or white (ceres::Covariance x residual variance)")
@@ -149,6 +168,7 @@ void add_sysid_commands(CLI::App& app) {
   fit->add_flag("--verbose", fa->opt.verbose, "let Ceres' own log messages through to stderr");
   fit->add_option("--nominal-mass", fa->opt.nominal_mass,
                   "starting base mass [kg] in [0.01, 1e4] when k and M are not separable")
+      ->check(finite_number())
       ->capture_default_str();
   fit->add_option("--out", fa->out, "output folder for fit.json, fitted.yaml (a --config file) and fit.svg")->capture_default_str();
   add_progress_option(fit, &fa->progress);

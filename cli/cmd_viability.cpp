@@ -75,10 +75,8 @@ std::array<std::array<double, 2>, 2> parse_range(const std::string& text, const 
 }
 
 std::pair<int, int> parse_pair_grid(const std::string& text, const std::string& option, long hi) {
-  const auto x = text.find('x');
-  if (x == std::string::npos) throw InputError(option + " '" + printable(text) + "': expected NxM, e.g. 41x41");
-  return {static_cast<int>(parse_count(text.substr(0, x), option + " N", 1, hi)),
-          static_cast<int>(parse_count(text.substr(x + 1), option + " M", 1, hi))};
+  const auto n = parse_grid_size(text, option, "N", "M", hi);
+  return {static_cast<int>(n.first), static_cast<int>(n.second)};
 }
 
 }  // namespace
@@ -113,7 +111,7 @@ void add_viability_command(CLI::App& app) {
       ->check(in_range({0.0, 5.0, "m"}))
       ->capture_default_str();
   cmd->add_option("--terrain-grid", args->terrain_grid, "dh values in [-D, D], both ends")
-      ->check(count_in(1, 1001))
+      ->transform(count_in(1, 1001))
       ->capture_default_str();
   cmd->add_flag("--sensed", args->sensed, "the angle may depend on dh (terrain seen ahead), for comparison");
   cmd->add_flag("--allow-reversal", args->allow_reversal, "a next apex speed <= 0 is not a failure");
@@ -130,7 +128,7 @@ void add_viability_command(CLI::App& app) {
       ->check(in_range({1e-3, 5.0, "m"}))
       ->capture_default_str();
   cmd->add_option("--threads", args->threads, "worker threads (the result does not depend on them)")
-      ->check(count_in(1, 256))
+      ->transform(count_in(1, 256))
       ->capture_default_str();
   cmd->add_option("--out", args->out, "output folder: viability.json, viability.csv, viability.svg")->capture_default_str();
   cmd->add_flag("--json", args->json, "also print viability.json on stdout");

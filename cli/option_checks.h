@@ -1,6 +1,7 @@
 #pragma once
 // CLI11 checks built on the one validation layer (seahop/base/validate.h): the range shows in --help and
 // a value outside it is a parse error (exit 2) naming the option, the value and the range.
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -9,30 +10,45 @@
 
 #include "common.h"
 #include "seahop/base/errors.h"
+#include "seahop/base/input_file.h"
 #include "seahop/base/validate.h"
 
 namespace seahop::cli {
 
-// A finite number in `r`.
+// A finite number in `r` (parse_number's reading: a subnormal or an overflowing value says so).
 inline CLI::Validator in_range(const Range& r) {
   return CLI::Validator(
       [r](std::string& text) -> std::string {
-        try {
-          parse_in_range(text, "value", r);
-        } catch (const InputError&) {
-          return "'" + printable(text) + "': expected a finite number in " + r.text();
-        }
+        double v = 0;
+        std::string why;
+        if (!read_number(text, &v, &why) || !r.contains(v))
+          return "'" + printable(text) + "': expected a finite number in " + r.text() + why;
         return "";
       },
       r.text());
 }
 
-// A whole number (digits only) in [lo, hi].
-inline CLI::Validator count_in(long lo, long hi) {
+// A finite number, for options whose range the command checks itself (it depends on other options, or is
+// a set such as 2 or 5): '' and "1e-320" are errors here rather than CLI11's 0 and a subnormal.
+inline CLI::Validator finite_number() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        double v = 0;
+        std::string why;
+        if (!read_number(text, &v, &why)) return "'" + printable(text) + "': expected a finite number" + why;
+        return "";
+      },
+      "");
+}
+
+// A whole number in [lo, hi] read by parse_whole (validate.h): every count and seed of the command line.
+// The text is handed on in canonical decimal, since CLI11 itself would read "010" as octal 8; so add it with
+// ->transform(count_in(...)): ->check() gives a validator a copy, and CLI11 would convert the text as given.
+inline CLI::Validator count_in(std::uint64_t lo, std::uint64_t hi) {
   return CLI::Validator(
       [lo, hi](std::string& text) -> std::string {
         try {
-          parse_count(text, "value", lo, hi);
+          text = std::to_string(parse_whole(text, "value", lo, hi));
         } catch (const InputError&) {
           return "'" + printable(text) + "': expected a whole number in [" + std::to_string(lo) + ", " +
                  std::to_string(hi) + "]";
@@ -41,6 +57,9 @@ inline CLI::Validator count_in(long lo, long hi) {
       },
       "[" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
 }
+
+// A seed of the random draws: any whole number a 64-bit seed holds.
+inline CLI::Validator seed_value() { return count_in(0, UINT64_MAX); }
 
 // An output file path given by the user (e.g. --trajectory): not a folder, and its folder exists. Checked
 // before any work, so a typo costs no computation and is exit 2.

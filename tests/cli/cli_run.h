@@ -44,10 +44,13 @@ inline std::string write_file(const std::string& path, const std::string& text) 
   return path;
 }
 
-inline CliResult run_seahop(const std::string& args) {
+// Runs "PREFIX seahop ARGS" through the shell (a prefix such as "timeout 60 ").
+inline CliResult run_seahop_with_prefix(const std::string& prefix, const std::string& args) {
   static int n = 0;
   const std::string base = ::testing::TempDir() + "seahop_cli_" + std::to_string(::getpid()) + "_" + std::to_string(++n);
-  const std::string cmd = std::string(SEAHOP_BIN) + " " + args + " >" + base + ".out 2>" + base + ".err";
+  const std::string cmd = prefix + std::string(SEAHOP_BIN) + " " + args + " >" + base + ".out 2>" + base + ".err";
   const int status = std::system(cmd.c_str());
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(base + ".out"), slurp(base + ".err")};
 }
+
+inline CliResult run_seahop(const std::string& args) { return run_seahop_with_prefix("", args); }
