@@ -1,5 +1,7 @@
 // Drop-test manifest YAML (sysid/drop_log.h). The manifest sits in a scratch folder that holds one valid
-// log, drop_00.csv, so entries naming it reach the log reader and the duplicate check.
+// log, drop_00.csv, so entries naming it reach the log reader and the duplicate check, and two paths that
+// are no logs: pipe.csv, a FIFO (an entry naming it must be refused, not block the target until -timeout),
+// and folder.csv, a folder.
 #include <cstdio>
 #include <fstream>
 #include <string>
@@ -18,6 +20,8 @@ std::string scratch_manifest() {
     std::ofstream log(dir + "/drop_00.csv");
     log << "t,body_height,leg_compression\n";
     for (int j = 0; j < 20; ++j) log << j * 0.001 << ",0.45," << (j > 5 ? 0.001 * (j - 5) : 0.0) << "\n";
+    ::mkfifo((dir + "/pipe.csv").c_str(), 0600);
+    ::mkdir((dir + "/folder.csv").c_str(), 0700);
     return dir + "/manifest.yaml";
   }();
   return path;

@@ -1,0 +1,2 @@
+logs:
+  - {file: a.csv, added_mass: 0, added_mass: 1}

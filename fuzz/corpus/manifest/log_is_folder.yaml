@@ -1,0 +1,2 @@
+logs:
+  - {file: folder.csv, added_mass: 0}

@@ -1,0 +1,2 @@
+logs:
+  - {file: drop_00.csv, added_mass: 1e-320}
