@@ -105,9 +105,11 @@ std::string read_input_file(const std::string& path, const std::string& what, st
   if (!S_ISREG(st.st_mode)) fail(not_regular(st.st_mode));
   const std::string too_big = "larger than " + size_text(max_bytes);
   if (std::uint64_t(st.st_size) > max_bytes) fail(too_big);  // before reading a byte
-  // Read to the end (files under /proc say size 0), never more than max_bytes + 1: a file that grows while it
-  // is read is refused as well. A failing read (EIO from /proc/self/mem) is an error, not an empty file.
+  // Read to the end (files under /proc say size 0), stopping as soon as more than max_bytes have come: a file
+  // that grows while it is read is refused as well. A failing read (EIO from /proc/self/mem) is an error,
+  // not an empty file.
   std::string text;
+  text.reserve(std::size_t(st.st_size));
   char buf[1 << 16];
   for (;;) {
     const ssize_t n = ::read(in.fd, buf, sizeof buf);
