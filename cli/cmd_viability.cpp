@@ -98,7 +98,8 @@ void add_viability_command(CLI::App& app) {
                   "box of apex speeds 0.2..2 m/s at heights L0..2 L0, s=0.1:1)");
   cmd->add_option("--grid", args->grid, "state nodes NxM (first axis, second axis; with --energy: M, the s values)")
       ->capture_default_str();
-  cmd->add_option("--energy", args->energy, "[energy] a single apex energy [J]: the states are s values at it");
+  cmd->add_option("--energy", args->energy, "[energy] a single apex energy [J]: the states are s values at it")
+      ->check(finite_number());  // 'nan' is no "not given", '' no 0
   cmd->add_option("--alpha", args->alpha, "touchdown angles LO:HI:N [deg] (counter-clockwise from the ground)")
       ->capture_default_str();
   cmd->add_option("--motion", args->motion, "stance motion: none (passive), unit, ramp or accel (that family's grid)")
