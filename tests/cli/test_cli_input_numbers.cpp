@@ -121,6 +121,8 @@ TEST(CliInputNumbers, SysidDurationRangeIsTheCheckedOne) {
 TEST(CliInputNumbers, MessagesShowTheValueThatWasGiven) {
   const std::string d = fresh_dir("message_values");
   expect_rejected("hopper-b limits --pitch ''", {"--pitch", "'': expected a finite number"});
+  expect_rejected("viability --energy nan --out " + d + "/o", {"--energy", "'nan': expected a finite number"});
+  expect_rejected("viability --energy '' --out " + d + "/o", {"--energy", "'': expected a finite number"});
   CliResult r = run_bounded("hopper-b limits --pitch 1e308");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("ball-screw pitch 1e+308 mm: expected 2 or 5"), std::string::npos) << r.err;
