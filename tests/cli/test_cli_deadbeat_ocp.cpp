@@ -54,7 +54,8 @@ TEST(CliDeadbeatOcp, ThreadsBelongsToMotionOcpAndIsChecked) {
   for (const char* bad : {"0", "257"}) {
     const CliResult r = run_seahop(std::string("deadbeat --motion ocp --dh-count 0 --threads ") + bad);
     EXPECT_EQ(r.code, 2) << bad;
-    EXPECT_NE(r.err.find("--threads: expected 1..256"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("--threads: '" + std::string(bad) + "': expected a whole number in [1, 256]"), std::string::npos)
+        << r.err;
   }
 }
 
