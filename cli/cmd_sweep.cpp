@@ -7,6 +7,7 @@
 #include "commands.h"
 #include "common.h"
 #include "farm_command.h"
+#include "option_checks.h"
 #include "seahop/base/errors.h"
 #include "seahop/base/io.h"
 #include "seahop/sweep/sweep.h"
@@ -21,6 +22,9 @@ struct SweepCommandOptions {
   bool time_column = true;
   std::string progress = "auto";  // --progress on|off|auto
 };
+
+// Heartbeat silence before a worker counts as lost: bounded, so that the deadline it sets never overflows.
+const Range kWorkerTimeout{0.0, 1e6, "s", true};
 
 // Rank 0 or the only process: journal, run, files. `remote` is null for the threads engine.
 int coordinate(const SweepCommandOptions& o, const SweepSpec& spec, const std::vector<SweepDesign>& designs,
@@ -76,7 +80,8 @@ void add_sweep_command(CLI::App& app) {
       ->required();
   cmd->add_option("--out", o->out, "output folder (required unless --dry-run)");
   cmd->add_option("--threads", o->farm.threads,
-                  "worker threads per process (default: all cores; under MPI the cores of a node shared among its ranks)");
+                  "worker threads per process (default: all cores; under MPI the cores of a node shared among its ranks)")
+      ->transform(count_in(0, 1024));  // 0: all cores, as the default
   cmd->add_flag("--resume", o->resume, "continue the sweep whose journal is in DIR: compute only the missing designs");
   auto no_time = std::make_shared<bool>(false);
   cmd->add_flag("--no-time", *no_time,
@@ -88,6 +93,7 @@ void add_sweep_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--worker-timeout", o->farm.worker_timeout_s,
                   "[mpi] seconds without a heartbeat after which a worker's designs are handed out again")
+      ->check(in_range(kWorkerTimeout))
       ->capture_default_str();
   cmd->callback([o, no_time, dry_run] {
     o->time_column = !*no_time;

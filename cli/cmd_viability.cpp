@@ -75,10 +75,8 @@ std::array<std::array<double, 2>, 2> parse_range(const std::string& text, const 
 }
 
 std::pair<int, int> parse_pair_grid(const std::string& text, const std::string& option, long hi) {
-  const auto x = text.find('x');
-  if (x == std::string::npos) throw InputError(option + " '" + printable(text) + "': expected NxM, e.g. 41x41");
-  return {static_cast<int>(parse_count(text.substr(0, x), option + " N", 1, hi)),
-          static_cast<int>(parse_count(text.substr(x + 1), option + " M", 1, hi))};
+  const auto n = parse_grid_size(text, option, "N", "M", hi);
+  return {static_cast<int>(n.first), static_cast<int>(n.second)};
 }
 
 }  // namespace
@@ -100,7 +98,8 @@ void add_viability_command(CLI::App& app) {
                   "box of apex speeds 0.2..2 m/s at heights L0..2 L0, s=0.1:1)");
   cmd->add_option("--grid", args->grid, "state nodes NxM (first axis, second axis; with --energy: M, the s values)")
       ->capture_default_str();
-  cmd->add_option("--energy", args->energy, "[energy] a single apex energy [J]: the states are s values at it");
+  cmd->add_option("--energy", args->energy, "[energy] a single apex energy [J]: the states are s values at it")
+      ->check(finite_number());  // 'nan' is no "not given", '' no 0
   cmd->add_option("--alpha", args->alpha, "touchdown angles LO:HI:N [deg] (counter-clockwise from the ground)")
       ->capture_default_str();
   cmd->add_option("--motion", args->motion, "stance motion: none (passive), unit, ramp or accel (that family's grid)")
@@ -113,7 +112,7 @@ void add_viability_command(CLI::App& app) {
       ->check(in_range({0.0, 5.0, "m"}))
       ->capture_default_str();
   cmd->add_option("--terrain-grid", args->terrain_grid, "dh values in [-D, D], both ends")
-      ->check(count_in(1, 1001))
+      ->transform(count_in(1, 1001))
       ->capture_default_str();
   cmd->add_flag("--sensed", args->sensed, "the angle may depend on dh (terrain seen ahead), for comparison");
   cmd->add_flag("--allow-reversal", args->allow_reversal, "a next apex speed <= 0 is not a failure");
@@ -130,7 +129,7 @@ void add_viability_command(CLI::App& app) {
       ->check(in_range({1e-3, 5.0, "m"}))
       ->capture_default_str();
   cmd->add_option("--threads", args->threads, "worker threads (the result does not depend on them)")
-      ->check(count_in(1, 256))
+      ->transform(count_in(1, 256))
       ->capture_default_str();
   cmd->add_option("--out", args->out, "output folder: viability.json, viability.csv, viability.svg")->capture_default_str();
   cmd->add_flag("--json", args->json, "also print viability.json on stdout");
