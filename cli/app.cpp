@@ -10,6 +10,22 @@
 
 namespace seahop::cli {
 
+namespace {
+
+// An empty --out would name no folder: the files would land in the working directory under their bare
+// names and the JSON would be dropped. Every command's --out is checked the same way, at parse time (exit 2).
+void require_folder_names(CLI::App& app) {
+  for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) {
+    require_folder_names(*sub);
+    if (CLI::Option* out = sub->get_option_no_throw("--out"))
+      out->check(CLI::Validator(
+          [](std::string& text) { return text.empty() ? std::string("empty: expected a folder name") : std::string(); },
+          ""));  // no description: --help stays as it is
+  }
+}
+
+}  // namespace
+
 std::unique_ptr<CLI::App> make_app() {
   auto app = std::make_unique<CLI::App>(
       "seahop: reachable apex sets, optimal actuator motions and system identification for "
@@ -21,6 +37,7 @@ std::unique_ptr<CLI::App> make_app() {
                    add_reach_commands, add_region_commands, add_run_command, add_sweep_command,
                    add_symmetry_command, add_sysid_commands, add_viability_command})
     add(*app);
+  require_folder_names(*app);
   return app;
 }
 

@@ -44,10 +44,11 @@ inline std::string write_file(const std::string& path, const std::string& text) 
   return path;
 }
 
-inline CliResult run_seahop(const std::string& args) {
+// `prefix` goes before the command line (e.g. "cd DIR && " or "NAME=VALUE ").
+inline CliResult run_seahop(const std::string& args, const std::string& prefix = "") {
   static int n = 0;
   const std::string base = ::testing::TempDir() + "seahop_cli_" + std::to_string(::getpid()) + "_" + std::to_string(++n);
-  const std::string cmd = std::string(SEAHOP_BIN) + " " + args + " >" + base + ".out 2>" + base + ".err";
+  const std::string cmd = prefix + std::string(SEAHOP_BIN) + " " + args + " >" + base + ".out 2>" + base + ".err";
   const int status = std::system(cmd.c_str());
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(base + ".out"), slurp(base + ".err")};
 }

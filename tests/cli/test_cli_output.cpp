@@ -175,3 +175,22 @@ TEST(CliOutput, UnconvergedFitRetiresTheEarlierFittedYaml) {
   EXPECT_EQ(names(root / "fit"), (std::vector<std::string>{"fit.json", "fit.svg"}));
   EXPECT_NE(slurp(d + "/fit/fit.json").find("\"status\": \"no_convergence\""), std::string::npos);
 }
+
+// `--out ''` names no folder: refused before any work (exit 2, the option named), and nothing is written
+// into the working directory, where the bare file names would otherwise land.
+TEST(CliOutput, EmptyOutFolderIsRefusedAndWritesNothing) {
+  const fs::path cwd = fresh_dir("output_empty");
+  const std::string manifest = kData + "/sysid/manifest_malformed.yaml";  // never read: the option fails first
+  for (const std::string& cmd : std::vector<std::string>{
+           "hopper-b step --duration 0.05", "hopper-b bode --points 5", "hopper-b limits", "reach --grid 5x5",
+        "reach --method ocp --points 6", "precompression --values 0 --grid 5x5", "run --preset new --steps 1",
+        "symmetry --grid 3x3 --samples 3", "sysid simulate --drops 1", "sysid fit " + manifest,
+        "deadbeat --target 1.0,0.7", "viability"}) {
+    const CliResult r = run_seahop(cmd + " --out ''", "cd " + cwd.string() + " && ");
+    EXPECT_EQ(r.code, 2) << cmd << "\n" << r.err;
+    EXPECT_NE(r.err.find("--out: empty: expected a folder name"), std::string::npos) << cmd << "\n" << r.err;
+    EXPECT_EQ(r.err.find("wrote"), std::string::npos) << cmd << "\n" << r.err;
+    EXPECT_TRUE(r.out.empty()) << cmd << "\n" << r.out;
+    EXPECT_TRUE(names(cwd).empty()) << cmd;
+  }
+}
