@@ -84,7 +84,7 @@ void describe(const CLI::App* app, std::vector<std::string> path, nlohmann::json
                                                                                           : o->get_lnames().front();
       name.erase(0, name.find_first_not_of('-'));
       c["options"].push_back({{"name", name},
-                              {"flag", o->get_type_size() == 0},
+                              {"flag", o->get_expected_max() == 0},  // takes no value (a bool flag's type size is 1)
                               {"positional", o->get_positional()},
                               {"required", o->get_required()},
                               {"repeatable", o->get_items_expected_max() > 1},

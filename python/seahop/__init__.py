@@ -12,7 +12,7 @@ checks and messages are those of the command line::
     r["apex_out"]["xdot"]
 
 Values: numbers and strings as on the command line; a tuple or list is a comma-separated list
-(``apex=(1.0, 0.7)``); a flag is ``True``; an on/off option also takes ``True``/``False``; parameter
+(``apex=(1.0, 0.7)``); a flag is ``True`` (``False`` leaves it out; any other value is a TypeError); an on/off option also takes ``True``/``False``; parameter
 overrides are ``set={"k": 1800, "precompression": 0.03}``; ``config=`` is a YAML path or a dict of
 parameter keys. Files are written only when ``out=`` (or another output path such as ``trajectory=``) is
 given, all together once the command has succeeded. Lists of numbers in the result (points, vertices,
@@ -169,7 +169,9 @@ class _Command:
             flag = "--" + o["name"]
             if o["positional"]:
                 args.append(_text(v))
-            elif o["flag"]:
+            elif o["flag"]:  # a bare flag: True gives it, False leaves it out
+                if not isinstance(v, (bool, _np.bool_)):
+                    raise TypeError("%s() argument '%s' is a flag: expected True or False, got %r" % (self.name, key, v))
                 if v:
                     args.append(flag)
             elif key == "set" and isinstance(v, dict):
