@@ -116,8 +116,11 @@ nlohmann::json edges_json(const ToleranceEdges& t, const ToleranceOptions& topt)
   j["dh_max"] = ok ? finite_or_null(t.dh_max) : nlohmann::json();
   j["dh_min_bracket_m"] = ok ? finite_or_null(t.dh_min_bracket) : nlohmann::json();
   j["dh_max_bracket_m"] = ok ? finite_or_null(t.dh_max_bracket) : nlohmann::json();
-  j["beyond_dh_min"] = ok && !t.dh_min_at_search_limit ? nlohmann::json(to_string(t.beyond_min)) : nlohmann::json();
-  j["beyond_dh_max"] = ok && !t.dh_max_at_search_limit ? nlohmann::json(to_string(t.beyond_max)) : nlohmann::json();
+  // Beyond an edge that is the search limit nothing was searched, so there is no status to give: the key is
+  // left out (dh_*_at_search_limit says why) rather than null beside status ok.
+  if (!ok) j["beyond_dh_min"] = j["beyond_dh_max"] = nullptr;
+  if (ok && !t.dh_min_at_search_limit) j["beyond_dh_min"] = to_string(t.beyond_min);
+  if (ok && !t.dh_max_at_search_limit) j["beyond_dh_max"] = to_string(t.beyond_max);
   j["dh_min_at_search_limit"] = t.dh_min_at_search_limit;
   j["dh_max_at_search_limit"] = t.dh_max_at_search_limit;
   j["bisect_tol_m"] = topt.bisect_tol;

@@ -24,7 +24,9 @@ nlohmann::json to_json(const BoundarySolve& s) {
   j["apex_error"] = finite_or_null(s.apex_error);
   j["limit_violation"] = finite_or_null(s.limit_violation);
   j["constraint_violation"] = finite_or_null(s.constraint_violation);
-  j["error_estimate"] = finite_or_null(s.error_estimate);
+  // Only a refined vertex solve has an estimate: for the others (centre, probes, a failed refinement) the
+  // key is left out, so that an ok solve never carries a null.
+  if (std::isfinite(s.error_estimate)) j["error_estimate"] = s.error_estimate;
   j["intervals"] = s.intervals;
   j["mesh_refinements"] = s.refinements;
   j["refine_solves"] = s.refine_solves;
