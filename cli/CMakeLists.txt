@@ -4,7 +4,8 @@
 # Python module link the same objects.
 file(GLOB SEAHOP_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
 list(REMOVE_ITEM SEAHOP_CLI_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/cmd_sweep_mpi.cpp)  # below
-add_library(seahop_cli OBJECT app.cpp common.cpp output_session.cpp progress_line.cpp ${SEAHOP_CLI_SOURCES})
+add_library(seahop_cli OBJECT app.cpp common.cpp folder_swap.cpp output_session.cpp progress_line.cpp
+                               ${SEAHOP_CLI_SOURCES})
 seahop_driver_code(seahop_cli)
 set_target_properties(seahop_cli PROPERTIES POSITION_INDEPENDENT_CODE ON)  # also in the Python module
 target_include_directories(seahop_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -91,10 +91,7 @@ void write_text_file(const std::string& dir, const std::string& name, const std:
   output().stage(dir, name, content);
 }
 
-void write_output_file(const std::string& path, const std::string& content) {
-  const std::filesystem::path p(path);
-  write_text_file(p.has_parent_path() ? p.parent_path().string() : ".", p.filename().string(), content);
-}
+void write_output_file(const std::string& path, const std::string& content) { output().stage_file(path, content); }
 
 std::ostream& cli_stdout() { return output().text(); }
 std::ostream& cli_stderr() { return output().note(); }

@@ -8,6 +8,8 @@
 #include <fstream>
 #include <iostream>
 
+#include "folder_swap.h"
+
 namespace fs = std::filesystem;
 
 namespace seahop::cli {
@@ -20,6 +22,11 @@ fs::path normalised(const std::string& dir) {
   fs::path p = fs::absolute(dir.empty() ? "." : dir).lexically_normal();
   if (p.filename().empty() && p.has_parent_path() && p != p.root_path()) p = p.parent_path();  // "a/b/" -> "a/b"
   return p;
+}
+
+bool within(const fs::path& inner, const fs::path& outer) {
+  auto [o, i] = std::mismatch(outer.begin(), outer.end(), inner.begin(), inner.end());
+  return o == outer.end();
 }
 
 // Creates `dir` and its missing parents; appends the ones it made (outermost first) to *created.
@@ -68,22 +75,33 @@ std::string OutputSession::take(std::ostringstream& s) {
   return t;
 }
 
-OutputSession::Folder& OutputSession::folder_for(const std::string& dir) {
+OutputSession::Folder& OutputSession::folder_for(const std::string& dir, bool in_place_file) {
   const fs::path key = normalised(dir);
   auto it = folders_.find(key.string());
   if (it != folders_.end()) return it->second;
   static std::atomic<unsigned> counter{0};
-  const std::string tag = ".staging-" + std::to_string(::getpid()) + "-" + std::to_string(++counter);
+  const std::string tag = "staging-" + std::to_string(::getpid()) + "-" + std::to_string(++counter);
   Folder f;
   std::error_code ec;
-  // Next to the output folder (so that the final moves are renames within one file system) ...
-  fs::path staging = key.parent_path() / ("." + key.filename().string() + tag);
-  bool ok = make_dirs(key.parent_path(), &f.created, ec) && fs::create_directory(staging, ec);
-  // ... or, where its parent is not writable, inside the existing output folder.
-  if (!ok && fs::is_directory(key)) {
+  fs::path target = key;  // a link to a folder: the folder it names is the one replaced
+  if (fs::is_symlink(fs::symlink_status(key, ec)) && fs::is_directory(key, ec)) target = fs::canonical(key, ec);
+  if (ec) target = key;
+  f.target = target.string();
+  folder_swap::remove_stale(target);  // what runs killed before the end of their commit left here
+  // A folder that others use too (the working directory, /tmp, a mount point, ...) and the folder of a file
+  // the user named (in_place_file) are not swapped away: their files are moved in one by one.
+  f.in_place = in_place_file || (fs::exists(target, ec) && folder_swap::stays_in_place(target));
+  // The new folder is built beside the old one (so that it replaces it by one rename) ...
+  fs::path staging = target.parent_path() / folder_swap::staging_name(target.filename().string(), tag);
+  ec.clear();
+  bool ok = !f.in_place && make_dirs(target.parent_path(), &f.created, ec) && fs::create_directory(staging, ec);
+  // ... or, in place or where its parent is not writable, the files wait inside the existing folder and
+  // are moved in one by one.
+  if (!ok && fs::is_directory(target)) {
     remove_if_empty(f.created);
     f.created.clear();
-    staging = key / ("." + tag.substr(1));
+    f.in_place = true;
+    staging = target / folder_swap::staging_name("", tag);
     ec.clear();
     ok = fs::create_directory(staging, ec);
   }
@@ -95,10 +113,16 @@ OutputSession::Folder& OutputSession::folder_for(const std::string& dir) {
   return folders_.emplace(key.string(), f).first->second;
 }
 
-void OutputSession::stage(const std::string& dir, const std::string& name, const std::string& content) {
+void OutputSession::stage_file(const std::string& path, const std::string& content) {
+  const fs::path p(path);
+  stage(p.has_parent_path() ? p.parent_path().string() : ".", p.filename().string(), content, true);
+}
+
+void OutputSession::stage(const std::string& dir, const std::string& name, const std::string& content,
+                          bool in_place_file) {
   if (!write_files_) return;
   const std::string shown = display(dir, name);
-  const Folder& f = folder_for(dir);
+  const Folder& f = folder_for(dir, in_place_file);
   const fs::path staged = fs::path(f.staging) / name;
   std::error_code ec;
   fs::create_directories(staged.parent_path(), ec);
@@ -114,7 +138,7 @@ void OutputSession::stage(const std::string& dir, const std::string& name, const
       s.retire = false;
       return;
     }
-  files_.push_back({final_path, staged.string()});
+  files_.push_back({normalised(dir).string(), name, final_path, staged.string()});
 }
 
 void OutputSession::retire(const std::string& dir, const std::string& name) {
@@ -125,7 +149,8 @@ void OutputSession::retire(const std::string& dir, const std::string& name) {
       s.retire = true;
       return;
     }
-  files_.push_back({final_path, (fs::path(folder_for(dir).staging) / name).string(), true});
+  const std::string staged = (fs::path(folder_for(dir).staging) / name).string();
+  files_.push_back({normalised(dir).string(), name, final_path, staged, true});
 }
 
 Progress OutputSession::progress(const std::string& mode, const std::string& option) {
@@ -141,69 +166,138 @@ void OutputSession::end_progress() {
   if (progress_line_) progress_line_->finish();
 }
 
+// A folder inside another that is built whole (reach --trajectory DIR/sub --out DIR): its files join the
+// outer folder's new copy, so that the one swap of the outer folder carries both.
+void OutputSession::merge_nested_folders() {
+  for (auto inner = folders_.begin(); inner != folders_.end();) {
+    auto outer = std::find_if(folders_.begin(), folders_.end(), [&](const auto& o) {
+      return &o != &*inner && !o.second.in_place && within(inner->second.target, o.second.target);
+    });
+    if (outer == folders_.end()) {
+      ++inner;
+      continue;
+    }
+    const fs::path rel = fs::path(inner->second.target).lexically_relative(outer->second.target);
+    for (Staged& s : files_) {
+      if (s.folder != inner->first) continue;
+      const fs::path moved = fs::path(outer->second.staging) / rel / s.name;
+      if (!s.retire) {
+        fs::create_directories(moved.parent_path());
+        fs::rename(s.staged_path, moved);
+      }
+      s.folder = outer->first;
+      s.name = (rel / s.name).string();
+      s.staged_path = moved.string();
+    }
+    std::error_code ec;
+    fs::remove_all(inner->second.staging, ec);
+    remove_if_empty(inner->second.created);
+    inner = folders_.erase(inner);
+  }
+}
+
+// The files of the in-place folders, one rename each, the replaced ones kept aside in the staging folder
+// until the commit stands (*moved: what undo_in_place() puts back).
+void OutputSession::move_in_place(std::vector<Moved>* moved, std::vector<std::string>* created) {
+  for (const Staged& s : files_) {
+    if (!folders_.at(s.folder).in_place) continue;
+    const fs::path final_path(s.final_path), staged(s.staged_path);
+    std::error_code ec;
+    if (s.retire && !fs::is_regular_file(fs::symlink_status(final_path, ec))) continue;  // nothing to remove
+    if (!make_dirs(final_path.parent_path(), created, ec))
+      throw folder_swap::Failure{final_path.parent_path().string(), ec.message()};
+    fs::path backup;
+    const auto st = fs::symlink_status(final_path, ec);
+    if (fs::is_directory(st)) throw folder_swap::Failure{s.final_path, "a folder is in the way"};
+    if (fs::exists(st)) {
+      backup = staged.parent_path() / (".replaced." + staged.filename().string());
+      fs::rename(final_path, backup, ec);
+      if (ec) throw folder_swap::Failure{s.final_path, ec.message()};
+    }
+    if (!s.retire) {  // a retired file, if any, now waits as the backup: restored on failure, else dropped
+      fs::rename(staged, final_path, ec);
+      if (ec) {
+        if (!backup.empty()) fs::rename(backup, final_path, ec);
+        throw folder_swap::Failure{s.final_path, ec.message()};
+      }
+    }
+    moved->push_back({final_path, backup});
+  }
+}
+
 void OutputSession::commit() {
   end_progress();
   if (!write_files_ || files_.empty()) {
     discard();
     return;
   }
-  struct Moved {
-    fs::path final_path, backup;
+  folder_swap::abort_point("before_fill");
+  struct Swap {
+    const Folder* folder;
+    std::unique_ptr<folder_swap::Lock> lock;
+    fs::path old;      // where the old folder went (empty: there was none)
+    bool done = false;
   };
+  std::vector<Swap> swaps;
   std::vector<Moved> moved;
   std::vector<std::string> created;
-  std::string failed, reason;
-  for (const Staged& s : files_) {
-    const fs::path final_path(s.final_path), staged(s.staged_path);
-    std::error_code ec;
-    if (s.retire && !fs::is_regular_file(fs::symlink_status(final_path, ec))) continue;  // nothing to remove
-    if (!make_dirs(final_path.parent_path(), &created, ec)) {
-      failed = final_path.parent_path().string();
-      reason = ec.message();
-      break;
+  try {
+    merge_nested_folders();
+    // 1. Each new folder built whole beside the old one (its files and the old ones it keeps); nothing that
+    //    a reader sees has changed yet.
+    for (auto& [key, f] : folders_) {
+      if (f.in_place) continue;
+      std::set<std::string> retired;
+      for (const Staged& s : files_)
+        if (s.folder == key && s.retire) retired.insert(fs::path(s.name).lexically_normal().generic_string());
+      swaps.push_back({&f, std::make_unique<folder_swap::Lock>(f.target), {}, false});
+      if (swaps.back().lock->held()) folder_swap::fill_from(f.target, f.staging, retired);
     }
-    fs::path backup;
-    const auto st = fs::symlink_status(final_path, ec);
-    if (fs::is_directory(st)) {
-      failed = s.final_path;
-      reason = "a folder is in the way";
-      break;
-    }
-    if (fs::exists(st)) {
-      backup = staged.parent_path() / (".replaced." + staged.filename().string());
-      fs::rename(final_path, backup, ec);
-      if (ec) {
-        failed = s.final_path;
-        reason = ec.message();
-        break;
+    folder_swap::abort_point("before_swap");
+    // 2. In-place folders (the working directory), file by file.
+    move_in_place(&moved, &created);
+    // 3. One rename per folder: wholly old before it, wholly new after it.
+    for (Swap& s : swaps) {
+      for (int attempt = 0;; ++attempt) {
+        std::error_code ec;
+        if (folder_swap::swap_in(s.folder->staging, s.folder->target, s.lock->held(), &s.old, ec)) break;
+        if (ec != std::errc::file_exists || s.lock->held() || attempt == 2)
+          throw folder_swap::Failure{s.folder->target, ec.message()};
+        // Made by another run meanwhile: build on what it wrote.
+        s.lock = std::make_unique<folder_swap::Lock>(s.folder->target);
+        if (s.lock->held()) folder_swap::fill_from(s.folder->target, s.folder->staging, {});
       }
+      s.done = true;
     }
-    if (s.retire) {  // the earlier file, if any, now waits as the backup: restored on failure, else dropped
-      moved.push_back({final_path, backup});
-      continue;
-    }
-    fs::rename(staged, final_path, ec);
-    if (ec) {
-      if (!backup.empty()) fs::rename(backup, final_path, ec);
-      failed = s.final_path;
-      reason = ec.message();
-      break;
-    }
-    moved.push_back({final_path, backup});
+  } catch (const folder_swap::Failure& e) {
+    for (auto it = swaps.rbegin(); it != swaps.rend(); ++it)
+      if (it->done) folder_swap::swap_back(it->folder->staging, it->folder->target, it->old);
+    undo_in_place(moved);
+    remove_if_empty(created);
+    swaps.clear();
+    discard();
+    throw OutputError("cannot write " + e.path + ": " + e.reason + " (no output of this command was written)");
+  } catch (const fs::filesystem_error& e) {  // in merging nested folders: nothing is in place yet
+    swaps.clear();
+    discard();
+    throw OutputError("cannot write " + e.path1().string() + ": " + e.code().message() +
+                      " (no output of this command was written)");
   }
-  if (failed.empty()) {
-    discard();  // the staging folders now hold only the replaced files
-    return;
+  folder_swap::abort_point("before_cleanup");
+  for (const Swap& s : swaps) {  // the old folders (at the staging paths after an exchange: discard())
+    std::error_code ec;
+    if (!s.old.empty() && s.old != s.folder->staging) fs::remove_all(s.old, ec);
   }
-  // Put everything back as it was.
+  swaps.clear();  // the locks, before the folders they name go
+  discard();      // the staging folders now hold only the replaced files, or the old folders
+}
+
+void OutputSession::undo_in_place(const std::vector<Moved>& moved) {
   for (auto it = moved.rbegin(); it != moved.rend(); ++it) {
     std::error_code ec;
     fs::remove(it->final_path, ec);
     if (!it->backup.empty()) fs::rename(it->backup, it->final_path, ec);
   }
-  remove_if_empty(created);
-  discard();
-  throw OutputError("cannot write " + failed + ": " + reason + " (no output of this command was written)");
 }
 
 void OutputSession::discard() {

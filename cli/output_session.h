@@ -1,11 +1,16 @@
 #pragma once
 // The output session of one command run: everything a command writes (files, its JSON result, its text
 // on stdout and stderr) goes through the session of the thread that runs it, so that
-//  - a command's files appear all together or not at all: they are staged in a folder next to the output
-//    folder and moved into place only after the command returned; a failed run leaves the earlier outputs
-//    whole and creates no folder;
+//  - a command's files appear all together or not at all: the new output folder is built whole beside the
+//    old one (the new files, and hard links to the old files it keeps) and, once the command returned, put
+//    in its place by one rename (folder_swap.h). A reader, or a run killed at any moment, sees the old
+//    folder or the new one, never a mix; a failed run leaves the earlier outputs whole and creates no
+//    folder; the next run removes what a killed one left beside the folder. The working directory (or a
+//    folder holding it, or one whose parent cannot be written) is not swapped away under the process: its
+//    files are moved in one by one, each by one rename;
 //  - the Python module can run the very same command in-process and get the result as a dict, with files
 //    written only when the caller asked for them.
+#include <filesystem>
 #include <map>
 #include <set>
 #include <memory>
@@ -35,13 +40,19 @@ class OutputSession {
   OutputSession& operator=(const OutputSession&) = delete;
 
   // Stages DIR/NAME. The content goes to disk at once (into the staging folder), so memory stays small.
-  void stage(const std::string& dir, const std::string& name, const std::string& content);
+  void stage(const std::string& dir, const std::string& name, const std::string& content) {
+    stage(dir, name, content, false);
+  }
+  // Stages a file the user named by its path (apex --trajectory FILE): its folder is not an output folder
+  // of its own, so the file is moved in by one rename and the folder is not swapped.
+  void stage_file(const std::string& path, const std::string& content);
   // DIR/NAME, an earlier output that this run's outputs would contradict, is removed by commit() with the
   // rest (all or nothing: a failed commit puts it back). Staging the same name later writes it instead.
   void retire(const std::string& dir, const std::string& name);
-  // Moves every staged file into place, creating the output folders. All or nothing: if any move fails,
-  // the moved ones are put back, the replaced ones restored and the created folders removed, then it
-  // throws OutputError naming the path.
+  // Puts every staged file into place, creating the output folders: one swap per folder (a folder inside
+  // another goes with the outer one's swap), file by file in place. All or nothing: if any step fails,
+  // the swapped folders are swapped back, the moved files put back, the replaced ones restored and the
+  // created folders removed, then it throws OutputError naming the path.
   void commit();
   // Removes the staging folders (and any folder created for them).
   void discard();
@@ -76,15 +87,26 @@ class OutputSession {
 
  private:
   struct Staged {
+    std::string folder;  // key of its output folder in folders_
+    std::string name;    // its path below that folder
     std::string final_path, staged_path;
     bool retire = false;  // remove final_path instead of writing it
   };
   struct Folder {
-    std::string staging;                // where its files wait
+    std::string target;                 // the folder replaced (a link to a folder: the folder it names)
+    std::string staging;                // the new folder being built, or (in place) where its files wait
+    bool in_place = false;              // files moved in one by one instead of one swap
     std::vector<std::string> created;   // folders made for the staging folder, outermost first
   };
+  struct Moved {
+    std::filesystem::path final_path, backup;  // backup: the replaced file (empty: none)
+  };
   static std::string take(std::ostringstream& s);
-  Folder& folder_for(const std::string& dir);
+  Folder& folder_for(const std::string& dir, bool in_place_file = false);
+  void stage(const std::string& dir, const std::string& name, const std::string& content, bool in_place_file);
+  void merge_nested_folders();
+  void move_in_place(std::vector<Moved>* moved, std::vector<std::string>* created);
+  static void undo_in_place(const std::vector<Moved>& moved);
 
   bool write_files_;
   std::map<std::string, Folder> folders_;  // by normalised output folder

@@ -50,7 +50,9 @@ TEST(CliNoNull, OcpCentreAndProbeSolvesLeaveTheErrorEstimateOut) {
   for (const auto& s : j["solves"]) {
     if (s["role"] == "center") ++centre;
     if (s["role"] == "probe") ++probes;
-    if (s["role"] == "center" || s["role"] == "probe") EXPECT_FALSE(s.contains("error_estimate")) << s.dump();
+    if (s["role"] == "center" || s["role"] == "probe") {
+      EXPECT_FALSE(s.contains("error_estimate")) << s.dump();
+    }
     if (s.contains("error_estimate")) {
       ++estimated;
       EXPECT_TRUE(s["error_estimate"].is_number()) << s.dump();
