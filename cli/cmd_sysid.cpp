@@ -95,7 +95,8 @@ void run_fit(const FitArgs& a) {
     write_text_file(a.out, "fitted.yaml", sysid::fitted_yaml(r, a.opt.g));
   else {  // and an earlier converged fit's fitted.yaml must not stand beside this fit.json
     output().retire(a.out, "fitted.yaml");
-    cli_stderr() << "fitted.yaml not written: fit status " << to_string(r.status) << "\n";
+    cli_stderr() << "fitted.yaml not written: fit status " << to_string(r.status)
+                 << (r.status == sysid::FitStatus::implausible ? ": " + r.message : std::string()) << "\n";
   }
   write_json_result(j, a.out, "fit.json", a.json);
   if (!a.json)

@@ -63,6 +63,7 @@ FitResult fit_drops(const std::vector<DropLog>& logs, const FitOptions& opt) {
   set_estimates(p, r);
   set_log_fits(logs, p, opt, dof, r);
   if (opt.compute_covariance) set_covariance(*problem, p, opt, r);
+  check_plausible(logs, r, opt.g);
   return r;
 }
 

@@ -115,7 +115,19 @@ LogShape log_shape(const DropLog& log, double noise) {
   return sh;
 }
 
+// omega^2 = omega_d^2 + sigma^2, sigma = ln(E) / half period (E = 0.66 at zeta 0.13).
+double inverse_omega_squared(const LogShape& sh) {
+  const double wd = M_PI / sh.half_period, sigma = sh.decay ? std::log(sh.E) / sh.half_period : 0.0;
+  return 1.0 / (wd * wd + sigma * sigma);
+}
+
 }  // namespace
+
+std::vector<double> inverse_omega_squared(const std::vector<DropLog>& logs, double noise) {
+  std::vector<double> v;
+  for (const DropLog& log : logs) v.push_back(inverse_omega_squared(log_shape(log, noise)));
+  return v;
+}
 
 InitialGuess initial_guess(const std::vector<DropLog>& logs, double noise, double g, double nominal_mass) {
   InitialGuess ig{};
@@ -123,9 +135,7 @@ InitialGuess initial_guess(const std::vector<DropLog>& logs, double noise, doubl
   std::vector<double> inv_w2, added;
   for (const DropLog& log : logs) {
     const LogShape sh = log_shape(log, noise);
-    // omega^2 = omega_d^2 + sigma^2, sigma = ln(E) / half period (E = 0.66 at zeta 0.13).
-    const double wd = M_PI / sh.half_period, sigma = sh.decay ? std::log(sh.E) / sh.half_period : 0.0;
-    inv_w2.push_back(1.0 / (wd * wd + sigma * sigma));
+    inv_w2.push_back(inverse_omega_squared(sh));
     added.push_back(log.added_mass);
     ig.t_release.push_back(sh.t_release);
     ig.height_offset.push_back(sh.height_offset);

@@ -69,6 +69,7 @@ nlohmann::json to_json(const FitResult& r) {
                  {"final_cost", finite_or_null(r.final_cost)},
                  {"residuals", r.residuals},
                  {"message", r.message}};
+  if (!r.suspect_log.empty()) j["solver"]["suspect_log"] = r.suspect_log;
   j["noise"] = {{"sigma", finite_or_null(r.noise)},
                 {"source", r.noise_given ? "given" : "estimated"},
                 {"quantization", r.quantization},

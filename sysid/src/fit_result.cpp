@@ -17,6 +17,7 @@ const char* to_string(FitStatus s) {
   switch (s) {
     case FitStatus::converged: return "converged";
     case FitStatus::no_convergence: return "no_convergence";
+    case FitStatus::implausible: return "implausible";
     case FitStatus::failed: return "failed";
   }
   return "unknown";

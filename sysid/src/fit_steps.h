@@ -72,6 +72,13 @@ void set_estimates(const FitParameters& p, FitResult& r);
 void set_log_fits(const std::vector<DropLog>& logs, const FitParameters& p, const FitOptions& opt, int dof,
                   FitResult& r);
 
+// --- plausibility (fit_plausible.cpp)
+// The log whose 1/omega^2 the line through the other logs misses by far the most (index), or -1.
+int suspect_log(const std::vector<DropLog>& logs, double noise);
+// A converged fit whose estimates a parameter file refuses becomes implausible, its message naming the
+// estimate and the suspect log (r.suspect_log) or why none stands out.
+void check_plausible(const std::vector<DropLog>& logs, FitResult& r, double g);
+
 // --- covariance models (fit_covariance.cpp)
 // The sigmas, covariance and correlation under opt.covariance (per-log sandwich or white), on the problem of
 // the last stage; sets r's covariance_status, covariance_model, white_sigmas and covariance_time.

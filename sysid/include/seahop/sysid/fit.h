@@ -53,7 +53,9 @@ struct Estimate {
   double sigma = 0;  // NaN when the covariance is unavailable (written as null)
 };
 
-enum class FitStatus { converged, no_convergence, failed };
+// implausible: Ceres converged, but to an estimate outside the physical range (a parameter file would refuse
+// it), e.g. from a log with a wrong added mass or time unit; the message names the estimate and the log.
+enum class FitStatus { converged, no_convergence, implausible, failed };
 enum class CovarianceStatus { ok, rank_deficient, failed, not_computed };
 const char* to_string(FitStatus s);
 const char* to_string(CovarianceStatus s);
@@ -80,7 +82,8 @@ struct FitResult {
   // where the fit or its covariance stopped before one was chosen (written as "").
   std::optional<FitOptions::Covariance> covariance_model;
   Estimate white_sigmas[5];      // the white-noise sigmas for comparison (value unused)
-  std::string message;        // Ceres' termination message / why the covariance is missing
+  std::string message;        // Ceres' termination message / why the covariance is missing / implausible
+  std::string suspect_log;    // implausible: the log that disagrees with the others ("" if none stands out)
   int iterations = 0;
   double time = 0;            // solver wall time [s]
   double covariance_time = 0; // [s]
