@@ -12,9 +12,9 @@ checks and messages are those of the command line::
     r["apex_out"]["xdot"]
 
 Values: numbers and strings as on the command line; a tuple or list is a comma-separated list
-(``apex=(1.0, 0.7)``); a flag is ``True`` (``False`` leaves it out; any other value is a TypeError); an on/off option also takes ``True``/``False``; parameter
-overrides are ``set={"k": 1800, "precompression": 0.03}``; ``config=`` is a YAML path or a dict of
-parameter keys. Files are written only when ``out=`` (or another output path such as ``trajectory=``) is
+(``apex=(1.0, 0.7)``); a flag is ``True`` (``False`` leaves it out; any other value is a TypeError); an
+on/off option also takes ``True``/``False``; parameter overrides are ``set={"k": 1800, "precompression":
+0.03}``; ``config=`` is a YAML path or a dict of parameter keys. Files are written only when ``out=`` (or another output path such as ``trajectory=``) is
 given, all together once the command has succeeded. Lists of numbers in the result (points, vertices,
 trajectories) are numpy arrays (JSON null -> NaN), a list of records (the sampled points)
 a dict of column arrays: see ``from_json``. Bad input raises ValueError with the message the command
