@@ -11,18 +11,18 @@ checks and messages are those of the command line::
     r = seahop.apex(preset="initial", apex=(1.0, 0.7), alpha_td="neutral", motion="accel", t0=0.05, amp=0.08)
     r["apex_out"]["xdot"]
 
-Values: numbers and strings as on the command line; a tuple or list is a comma-separated list
-(``apex=(1.0, 0.7)``); a flag is ``True`` (``False`` leaves it out; any other value is a TypeError); an
-on/off option also takes ``True``/``False``; parameter overrides are ``set={"k": 1800, "precompression":
-0.03}``; ``config=`` is a YAML path or a dict of parameter keys. Files are written only when ``out=`` (or another output path such as ``trajectory=``) is
-given, all together once the command has succeeded. Lists of numbers in the result (points, vertices,
-trajectories) are numpy arrays (JSON null -> NaN), a list of records (the sampled points)
-a dict of column arrays: see ``from_json``. Bad input raises ValueError with the message the command
-line prints; an output that cannot be written raises OSError; numerical failures are statuses in the
-result. The calls release the GIL, so Python threads run commands concurrently. Progress is off by
-default; ``progress=f`` (for the commands with a ``--progress`` option) calls ``f(done, total, stage)`` as
-the command goes, on the calling thread; ``progress="on"`` draws the command line's progress line on
-stderr. An exception raised by ``f`` is raised once the command has returned.
+Values: numbers and strings as on the command line; a tuple or list is a comma-separated list (``apex=(1.0,
+0.7)``); a flag is ``True`` (``False`` leaves it out; any other value is a TypeError); an on/off option also
+takes ``True``/``False``; parameter overrides are ``set={"k": 1800, "precompression": 0.03}``; ``config=`` is
+a YAML path or a dict of parameter keys. Files are written only when ``out=`` (or another output path such as
+``trajectory=``) is given, all together once the command has succeeded. Lists of numbers in the result
+(points, vertices, trajectories) are numpy arrays (JSON null -> NaN), a list of records (the sampled points) a
+dict of column arrays: see ``from_json``. Bad input raises ValueError with the message the command line
+prints; an output that cannot be written raises OSError; numerical failures are statuses in the result. The
+calls release the GIL, so Python threads run commands concurrently. Progress is off by default; ``progress=f``
+(for the commands with a ``--progress`` option) calls ``f(done, total, stage)`` as the command goes, on the
+calling thread; ``progress="on"`` draws the command line's progress line on stderr. An exception raised by
+``f`` is raised once the command has returned.
 
 ``seahop.apex_batch(t0=..., amp=..., threads=0, ...)`` is the vectorised apex step over arrays.
 ``seahop.from_json(obj)`` applies the array conversion to JSON that the command line wrote.
@@ -171,7 +171,8 @@ class _Command:
                 args.append(_text(v))
             elif o["flag"]:  # a bare flag: True gives it, False leaves it out
                 if not isinstance(v, (bool, _np.bool_)):
-                    raise TypeError("%s() argument '%s' is a flag: expected True or False, got %r" % (self.name, key, v))
+                    raise TypeError("%s() argument '%s' is a flag: expected True or False, got %r"
+                                    % (self.name, key, v))
                 if v:
                     args.append(flag)
             elif key == "set" and isinstance(v, dict):
