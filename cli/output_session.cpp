@@ -235,7 +235,8 @@ void OutputSession::commit() {
   struct Swap {
     const Folder* folder;
     std::unique_ptr<folder_swap::Lock> lock;
-    fs::path old;      // where the old folder went (empty: there was none)
+    std::set<std::string> retired;  // old files left out of the new folder (relative paths)
+    fs::path old;                   // where the old folder went (empty: there was none)
     bool done = false;
   };
   std::vector<Swap> swaps;
@@ -250,8 +251,8 @@ void OutputSession::commit() {
       std::set<std::string> retired;
       for (const Staged& s : files_)
         if (s.folder == key && s.retire) retired.insert(fs::path(s.name).lexically_normal().generic_string());
-      swaps.push_back({&f, std::make_unique<folder_swap::Lock>(f.target), {}, false});
-      if (swaps.back().lock->held()) folder_swap::fill_from(f.target, f.staging, retired);
+      swaps.push_back({&f, std::make_unique<folder_swap::Lock>(f.target), std::move(retired), {}, false});
+      if (swaps.back().lock->held()) folder_swap::fill_from(f.target, f.staging, swaps.back().retired);
     }
     folder_swap::abort_point("before_swap");
     // 2. In-place folders (the working directory), file by file.
@@ -265,7 +266,7 @@ void OutputSession::commit() {
           throw folder_swap::Failure{s.folder->target, ec.message()};
         // Made by another run meanwhile: build on what it wrote.
         s.lock = std::make_unique<folder_swap::Lock>(s.folder->target);
-        if (s.lock->held()) folder_swap::fill_from(s.folder->target, s.folder->staging, {});
+        if (s.lock->held()) folder_swap::fill_from(s.folder->target, s.folder->staging, s.retired);
       }
       s.done = true;
     }
