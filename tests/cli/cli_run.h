@@ -54,3 +54,5 @@ inline CliResult run_seahop_with_prefix(const std::string& prefix, const std::st
 }
 
 inline CliResult run_seahop(const std::string& args) { return run_seahop_with_prefix("", args); }
+// `prefix` goes before the command line (e.g. "cd DIR && " or "NAME=VALUE ").
+inline CliResult run_seahop(const std::string& args, const std::string& prefix) { return run_seahop_with_prefix(prefix, args); }
