@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "seahop/models/inline_vector.h"
+
 namespace seahop {
 
 enum class MotionClass { none, unit, ramp, accel };
@@ -67,8 +69,9 @@ class ActuatorProfile {
  private:
   // Appends the piece a + b tau + c tau^2 + d tau^3, tau = t - t_start.
   void add_piece(double t_start, std::array<double, 4> c);
-  std::vector<double> knots_;
-  std::vector<std::array<double, 4>> coeffs_;
+  // Inline up to 8 pieces: the step classes need at most six, so building one allocates nothing.
+  InlineVector<double, 8> knots_;
+  InlineVector<std::array<double, 4>, 8> coeffs_;
 };
 
 }  // namespace seahop
