@@ -4,18 +4,19 @@
 #include "seahop/parallel/batch.h"
 
 #include <algorithm>
+#include <stdexcept>
 #include <string>
 
 namespace seahop::viability {
 
 using parallel::run_on_threads;
 
-namespace {
-
 // The disturbances from both ends inwards (0, J-1, 1, J-2, ...): the extreme ones fail first, and a failure
 // ends an action's evaluation.
-int ends_first(int k, int J) { return k % 2 == 0 ? k / 2 : J - 1 - k / 2; }
+int disturbance_order(int k, int J) { return k % 2 == 0 ? k / 2 : J - 1 - k / 2; }
 
+namespace {
+int ends_first(int k, int J) { return disturbance_order(k, J); }
 }  // namespace
 
 bool inside(const StateGrid& g, CellCode c, const std::vector<uint8_t>& set, Rule rule) {
@@ -37,6 +38,45 @@ CellCode TransitionCache::at(int i, int a, int j, int m) {
   std::vector<CellCode>& r = rows_[row(i, a, j)];
   while (static_cast<int>(r.size()) <= m) r.push_back(map_.next(i, a, j, static_cast<int>(r.size())));
   return r[m];
+}
+
+void TransitionCache::preload(int i, int a, int j, const std::vector<CellCode>& cells) {
+  std::vector<CellCode>& r = rows_[row(i, a, j)];
+  if (r.size() + cells.size() > static_cast<size_t>(map_.controls))
+    throw std::invalid_argument("TransitionCache::preload: more cells than controls");
+  r.insert(r.end(), cells.begin(), cells.end());
+}
+
+std::vector<FirstRoundRows> first_round(const TransitionMap& map, int begin, int end, const KernelOptions& o) {
+  const StateGrid& g = *map.grid;
+  const int A = map.actions, J = map.disturbances, M = map.controls;
+  std::vector<uint8_t> every;
+  if (!o.within) every.assign(g.nodes(), 1);
+  const std::vector<uint8_t>& K = o.within ? *o.within : every;
+  std::vector<FirstRoundRows> out;
+  for (int t = begin; t < end; ++t) {
+    const int i = t / A, a = t % A;
+    FirstRoundRows rows;
+    // As viability_kernel's first round: a node outside K has no task, and with no witness yet every search
+    // starts at control 0.
+    if (K[i]) {
+      for (int jj = 0; jj < J; ++jj) {
+        const int j = ends_first(jj, J);
+        std::vector<CellCode> cells;
+        int m = 0;
+        for (; m < M; ++m) {
+          const CellCode c = map.next(i, a, j, m);
+          cells.push_back(c);
+          if (c == kFailedForAll) m = M - 1;
+          else if (inside(g, c, K, o.rule)) break;
+        }
+        rows.push_back(std::move(cells));
+        if (m == M && !o.sensed) break;
+      }
+    }
+    out.push_back(std::move(rows));
+  }
+  return out;
 }
 
 long TransitionCache::transitions() const {

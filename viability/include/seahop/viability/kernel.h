@@ -54,6 +54,10 @@ class TransitionCache {
   // The cell of control m for (i, a, j), evaluated now if it was not (the row grows in control order).
   CellCode at(int i, int a, int j, int m);
   int evaluated(int i, int a, int j) const { return static_cast<int>(rows_[row(i, a, j)].size()); }
+  // Appends cells evaluated elsewhere (another process of a farm) to the row of (i, a, j): they must be
+  // exactly the cells next() gives for the controls from evaluated(i, a, j) on, in order, so that the cache
+  // holds what it would have evaluated itself. Throws std::invalid_argument past the last control.
+  void preload(int i, int a, int j, const std::vector<CellCode>& cells);
   long transitions() const;  // evaluated in all
   int row(int i, int a, int j) const { return (i * map_.actions + a) * map_.disturbances + j; }
 
@@ -75,6 +79,17 @@ struct KernelResult {
 };
 
 KernelResult viability_kernel(TransitionCache& cache, const KernelOptions& o);
+
+// The first round of viability_kernel (K = `within`, or every node) for the (state, action) pairs
+// [begin, end) in row-major order, evaluated with map.next and no cache: per pair, per disturbance in the
+// order the round searches them (the extremes first), the cells of controls 0, 1, ... up to the first that
+// lands inside K, a kFailedForAll, or the last control; a pair stops (unsensed) at its first disturbance
+// without one. Preloaded into a cache (TransitionCache::preload, disturbance_order), they are the
+// transitions the kernel's first round evaluates, so it evaluates nothing more. Thread-safe like next().
+using FirstRoundRows = std::vector<std::vector<CellCode>>;  // one pair's rows, in search order
+std::vector<FirstRoundRows> first_round(const TransitionMap& map, int begin, int end, const KernelOptions& o);
+// The disturbance searched k-th: 0, J-1, 1, J-2, ... (extreme ground fails first and ends a search).
+int disturbance_order(int k, int J);
 
 // Robust capture: steps[i] is the fewest steps after which every sequence of disturbances has brought node i
 // into `target` (a node set) while every step's next state stays on the grid, using only the actions of
