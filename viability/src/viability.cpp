@@ -119,36 +119,54 @@ ViabilityOptions default_viability_options(const Params& p) {
   return o;
 }
 
-ViabilityResult viability(const Params& p, const ViabilityOptions& o) {
-  const auto t_start = std::chrono::steady_clock::now();
-  ViabilityResult r;
-  r.options = o;
-  r.grid = StateGrid(o.axis0, o.axis1, o.edges);
-  r.dh = o.terrain > 0 ? linspace(-o.terrain, o.terrain, std::max(1, o.terrain_grid)) : std::vector<double>{0.0};
-  r.controls = control_grid(p, o);
-  std::vector<ActuatorProfile> profiles;  // built once: a profile allocates, an apex map must not
-  for (const auto& c : r.controls) profiles.push_back(ActuatorProfile::step(o.motion, c[0], c[1], p.v_max, p.a_max));
-  // The apex of every node, once.
-  const StateGrid& g = r.grid;
-  std::vector<std::array<double, 2>> apex(g.nodes());
-  for (int i = 0; i < g.nodes(); ++i) apex[i] = apex_of(p, o.coords, g.value(i, 0), g.value(i, 1));
-
-  TransitionMap map;
-  map.grid = &r.grid;
-  map.actions = static_cast<int>(o.alpha_td.size());
-  map.disturbances = static_cast<int>(r.dh.size());
-  map.controls = static_cast<int>(r.controls.size());
-  map.next = [&](int i, int a, int j, int m) -> CellCode {
+ViabilityProblem::ViabilityProblem(const Params& p, const ViabilityOptions& o)
+    : p_(p), o_(o), grid_(o.axis0, o.axis1, o.edges) {
+  dh_ = o.terrain > 0 ? linspace(-o.terrain, o.terrain, std::max(1, o.terrain_grid)) : std::vector<double>{0.0};
+  controls_ = control_grid(p, o);
+  for (const auto& c : controls_) profiles_.push_back(ActuatorProfile::step(o.motion, c[0], c[1], p.v_max, p.a_max));
+  apex_.resize(grid_.nodes());
+  for (int i = 0; i < grid_.nodes(); ++i) apex_[i] = apex_of(p, o.coords, grid_.value(i, 0), grid_.value(i, 1));
+  map_.grid = &grid_;
+  map_.actions = static_cast<int>(o.alpha_td.size());
+  map_.disturbances = static_cast<int>(dh_.size());
+  map_.controls = static_cast<int>(controls_.size());
+  map_.next = [this](int i, int a, int j, int m) -> CellCode {
     // The apex is above the ground the step left; the stance happens on ground dh higher.
-    const StepResult s = apex_step(p, apex[i][0], apex[i][1] - r.dh[j], o.alpha_td[a], profiles[m], o.step);
+    const StepResult s = apex_step(p_, apex_[i][0], apex_[i][1] - dh_[j], o_.alpha_td[a], profiles_[m], o_.step);
     if (s.status == StepStatus::no_touchdown) return kFailedForAll;
     if (s.status != StepStatus::ok) return kFailed;
-    if (o.spring_limit && s.bottomed_out) return kFailed;
-    if (!o.allow_reversal && !(s.xdot > 0)) return kFailed;
-    const auto c = coords_of(p, o.coords, s.xdot, s.y);
-    return g.cell(c[0], c[1]);
+    if (o_.spring_limit && s.bottomed_out) return kFailed;
+    if (!o_.allow_reversal && !(s.xdot > 0)) return kFailed;
+    const auto c = coords_of(p_, o_.coords, s.xdot, s.y);
+    return grid_.cell(c[0], c[1]);
   };
-  TransitionCache cache(map);
+}
+
+KernelOptions ViabilityProblem::first_round_options() const {
+  KernelOptions ko;
+  ko.sensed = o_.sensed;
+  ko.rule = Rule::conservative;
+  return ko;
+}
+
+ViabilityResult viability(const Params& p, const ViabilityOptions& o) {
+  const ViabilityProblem problem(p, o);
+  TransitionCache cache(problem.map());
+  return viability(problem, cache, o.workers);
+}
+
+ViabilityResult viability(const ViabilityProblem& problem, TransitionCache& cache, int workers) {
+  const auto t_start = std::chrono::steady_clock::now();
+  const Params& p = problem.params();
+  ViabilityOptions o = problem.options();
+  o.workers = workers;
+  ViabilityResult r;
+  r.options = o;
+  r.grid = problem.grid();
+  r.dh = problem.dh();
+  r.controls = problem.controls();
+  const StateGrid& g = r.grid;
+  const TransitionMap& map = problem.map();
   KernelOptions ko;
   ko.sensed = o.sensed;
   ko.workers = o.workers;

@@ -106,6 +106,39 @@ ViabilityOptions default_viability_options(const Params& p);
 
 ViabilityResult viability(const Params& p, const ViabilityOptions& o);
 
+// The hopper's transition map for a set of options: the grid, the terrain grid, the controls and next().
+// Every process of a farm builds the same one from the same options, so a transition evaluated by any of
+// them is the one the others would evaluate.
+class ViabilityProblem {
+ public:
+  ViabilityProblem(const Params& p, const ViabilityOptions& o);
+  ViabilityProblem(const ViabilityProblem&) = delete;
+  ViabilityProblem& operator=(const ViabilityProblem&) = delete;
+  const Params& params() const { return p_; }
+  const ViabilityOptions& options() const { return o_; }
+  const StateGrid& grid() const { return grid_; }
+  const std::vector<double>& dh() const { return dh_; }
+  const std::vector<std::array<double, 2>>& controls() const { return controls_; }
+  const TransitionMap& map() const { return map_; }
+  // The options of the kernel's first round (the conservative kernel of every node).
+  KernelOptions first_round_options() const;
+
+ private:
+  Params p_;
+  ViabilityOptions o_;
+  StateGrid grid_;
+  std::vector<double> dh_;
+  std::vector<std::array<double, 2>> controls_;
+  std::vector<ActuatorProfile> profiles_;  // built once: a profile allocates, an apex map must not
+  std::vector<std::array<double, 2>> apex_;  // of every node
+  TransitionMap map_;
+};
+
+// viability() on a problem whose cache may hold transitions already (preloaded from a farm's first round):
+// the same result, since next() is deterministic and the cache's rows are its cells in control order.
+// `workers` replaces the options' (the problem is shared by the processes, the threads are this one's).
+ViabilityResult viability(const ViabilityProblem& problem, TransitionCache& cache, int workers);
+
 // Does the conservative kernel contain every target node? (false without a target)
 bool contains_target(const ViabilityResult& r);
 
