@@ -31,9 +31,7 @@ int coordinate(const SweepCommandOptions& o, const SweepSpec& spec, const std::v
   const int n = static_cast<int>(designs.size());
   const int already = static_cast<int>(journal.done().size());
   if (already > 0) std::cerr << "resuming: " << already << " of " << n << " designs in " << journal.path() << "\n";
-  // Tests: SEAHOP_SWEEP_TEST_SIGNAL_AFTER=K sends this process SIGTERM after K designs of this run.
-  int signal_after = -1;
-  if (const char* t = std::getenv("SEAHOP_SWEEP_TEST_SIGNAL_AFTER")) signal_after = std::atoi(t);
+  const int signal_after = farm_test_signal_after();  // tests: SIGTERM after that many designs
   SweepRunOptions run;
   run.threads = threads;
   if (const auto hook = farm_test_hooks()) run.on_start = [hook](int index, int attempt) { hook(0, index, attempt); };

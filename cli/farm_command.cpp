@@ -88,4 +88,9 @@ std::function<void(int, int, int)> farm_test_hooks() {
   };
 }
 
+int farm_test_signal_after() {
+  const char* t = std::getenv("SEAHOP_SWEEP_TEST_SIGNAL_AFTER");
+  return t ? std::atoi(t) : -1;
+}
+
 }  // namespace seahop::cli

@@ -38,5 +38,8 @@ int run_farm_command(const FarmCommandOptions& o, const parallel::FarmTasks& tas
 //   SEAHOP_SWEEP_TEST_TASK_DELAY=SECONDS      a worker of a rank > 0 sleeps that long as each task starts
 //       (a task longer than --worker-timeout).
 std::function<void(int rank, int index, int attempt)> farm_test_hooks();
+// SEAHOP_SWEEP_TEST_SIGNAL_AFTER=K: the coordinator sends itself SIGTERM after K tasks of this run (the path
+// a real kill takes); -1 when unset.
+int farm_test_signal_after();
 
 }  // namespace seahop::cli

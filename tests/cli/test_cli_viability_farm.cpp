@@ -1,0 +1,130 @@
+// `seahop viability` on its farm: the same viability.json from 1 and 2 threads and from mpirun -n 2, a run
+// killed in its first round resumed to the same file (a SIGTERM, and a process that dies mid-chunk), a
+// journal of another problem refused, and the farm's options checked as for `seahop sweep`.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "cli_run.h"
+
+namespace viability_farm {  // (a name of its own: the unity build joins this file with the other CLI tests)
+namespace {
+
+struct Env {
+  Env() {
+    // Open MPI refuses to start as root without these; the tests may run as root in containers.
+    setenv("OMPI_ALLOW_RUN_AS_ROOT", "1", 1);
+    setenv("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1", 1);
+  }
+} const g_env;
+
+int sh(const std::string& cmd, std::string* out = nullptr) {
+  static int n = 0;
+  const std::string log = ::testing::TempDir() + "seahop_vfarm_sh_" + std::to_string(::getpid()) + "_" + std::to_string(++n);
+  const int st = std::system(("(" + cmd + ") >" + log + " 2>&1").c_str());
+  if (out) *out = slurp(log);
+  return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+}
+
+const std::string kBin = SEAHOP_BIN;
+// 9 x 9 states and 8 angles: 648 (state, angle) pairs, 11 chunks of the first round.
+const std::string kProblem =
+    " viability --grid 9x9 --alpha 90:118:8 --family-grid 4x4 --terrain 0.1 --terrain-grid 5 --progress off";
+
+bool have_mpirun() { return sh("command -v mpirun") == 0; }
+std::string mpirun(int n) { return "timeout -k 5 240 mpirun -n " + std::to_string(n) + " --oversubscribe "; }
+
+// viability.json without what says when and how it was run.
+std::string result(const std::string& dir) {
+  nlohmann::json j = nlohmann::json::parse(slurp(dir + "/viability.json"));
+  for (const char* k : {"seahop_version", "git_commit", "command_line", "time_s"}) j.erase(k);
+  return j.dump();
+}
+
+std::string run(const std::string& prefix, const std::string& dir, const std::string& extra, std::string* log = nullptr) {
+  std::string l;
+  const int code = sh(prefix + kBin + kProblem + " --out " + dir + " " + extra, &l);
+  if (log) *log = l;
+  EXPECT_EQ(code, 0) << l;
+  return code == 0 ? result(dir) : std::string();
+}
+
+TEST(CliViabilityFarm, OneResultFromThreadsOneAndTwoAndMpirunTwo) {
+  const std::string d = fresh_dir("vfarm_engines");
+  const std::string ref = run("", d + "/t1", "--threads 1");
+  ASSERT_FALSE(ref.empty());
+  EXPECT_EQ(run("", d + "/t2", "--threads 2"), ref);
+  EXPECT_EQ(run("", d + "/e2", "--engine threads --threads 2"), ref);
+  // The journal: a header and one line per chunk of 64 (state, angle) pairs.
+  std::ifstream journal(d + "/t2/journal.jsonl");
+  int lines = 0;
+  for (std::string line; std::getline(journal, line);) ++lines;
+  EXPECT_EQ(lines, 1 + (81 * 8 + 63) / 64);
+  if (!have_mpirun()) GTEST_SKIP() << "mpirun not installed";
+  std::string log;
+  EXPECT_EQ(run(mpirun(2), d + "/m2", "--threads 1", &log), ref);
+  EXPECT_NE(log.find("of them in the first round on the farm"), std::string::npos) << log;
+}
+
+TEST(CliViabilityFarm, KilledRunResumesToTheSameResult) {
+  const std::string d = fresh_dir("vfarm_resume");
+  const std::string ref = run("", d + "/ref", "--threads 1");
+  ASSERT_FALSE(ref.empty());
+  const std::string out = d + "/run";
+  // SIGTERM after 3 chunks: the journal keeps them, no viability.json is written.
+  std::string log;
+  EXPECT_EQ(sh("SEAHOP_SWEEP_TEST_SIGNAL_AFTER=3 " + kBin + kProblem + " --out " + out + " --threads 1", &log), 128 + 15)
+      << log;
+  EXPECT_NE(log.find("--resume"), std::string::npos) << log;
+  EXPECT_FALSE(std::ifstream(out + "/viability.json").good());
+  // Without --resume the journal is not overwritten.
+  EXPECT_EQ(sh(kBin + kProblem + " --out " + out, &log), 2);
+  EXPECT_NE(log.find("journal.jsonl"), std::string::npos) << log;
+  // A torn last line (killed while writing) is dropped and that chunk runs again.
+  std::ofstream(out + "/journal.jsonl", std::ios::app) << "{\"index\":7,\"pai";
+  EXPECT_EQ(run("", out, "--threads 2 --resume", &log), ref);
+  EXPECT_NE(log.find("resuming: 3 of 11 chunks"), std::string::npos) << log;
+  // A finished run resumes evaluating nothing of the first round, to the same file.
+  EXPECT_EQ(run("", out, "--resume --threads 1"), ref);
+  // A process that dies in the middle of chunk 5 (no signal handler runs) resumes the same way.
+  const std::string died = d + "/died";
+  EXPECT_EQ(sh("SEAHOP_SWEEP_TEST_WORKER_EXIT=0:5 " + kBin + kProblem + " --out " + died + " --threads 1", &log), 3) << log;
+  EXPECT_FALSE(std::ifstream(died + "/viability.json").good());
+  EXPECT_EQ(run("", died, "--threads 2 --resume"), ref);
+  // Another problem does not resume from this journal.
+  EXPECT_EQ(sh(kBin + kProblem + " --spring-limit off --out " + out + " --resume", &log), 2);
+  EXPECT_NE(log.find("--resume needs the same problem"), std::string::npos) << log;
+  if (!have_mpirun()) GTEST_SKIP() << "mpirun not installed";
+  const std::string m = d + "/mpi";
+  EXPECT_NE(sh("SEAHOP_SWEEP_TEST_SIGNAL_AFTER=3 " + mpirun(2) + kBin + kProblem + " --out " + m + " --threads 1", &log), 0);
+  EXPECT_NE(log.find("interrupted"), std::string::npos) << log;
+  EXPECT_FALSE(std::ifstream(m + "/viability.json").good());
+  EXPECT_EQ(run(mpirun(2), m, "--threads 1 --resume", &log), ref);
+  EXPECT_NE(log.find("resuming"), std::string::npos) << log;
+}
+
+TEST(CliViabilityFarm, FarmOptionsAreCheckedAsForTheSweep) {
+  const std::string d = fresh_dir("vfarm_bad");
+  struct Case {
+    std::string args, names;
+  };
+  const Case cases[] = {
+      {"--engine cluster", "--engine 'cluster'"},
+      {"--worker-timeout 0.1", "--worker-timeout 0.1: expected at least 0.5 s"},
+      {"--threads -1", "--threads"},
+  };
+  for (const Case& c : cases) {
+    std::string log;
+    EXPECT_EQ(sh(kBin + kProblem + " " + c.args + " --out " + d + "/out", &log), 2) << c.args << "\n" << log;
+    EXPECT_NE(log.find(c.names), std::string::npos) << c.args << ": " << log;
+    EXPECT_FALSE(std::ifstream(d + "/out/journal.jsonl").good()) << c.args;  // refused before anything is written
+  }
+}
+
+}  // namespace
+}  // namespace viability_farm
