@@ -10,7 +10,11 @@
 
 #include <nlohmann/json.hpp>
 
+#include <CLI/CLI.hpp>
+
+#include "app.h"
 #include "cli_run.h"
+#include "seahop/base/errors.h"
 
 namespace viability_farm {  // (a name of its own: the unity build joins this file with the other CLI tests)
 namespace {
@@ -124,6 +128,31 @@ TEST(CliViabilityFarm, FarmOptionsAreCheckedAsForTheSweep) {
     EXPECT_NE(log.find(c.names), std::string::npos) << c.args << ": " << log;
     EXPECT_FALSE(std::ifstream(d + "/out/journal.jsonl").good()) << c.args;  // refused before anything is written
   }
+}
+
+// In-process without files (the Python module without out=): the journal goes to a folder of its own and is
+// removed, so nothing appears under --out, a second run does not meet a journal, and --resume has nothing.
+TEST(CliViabilityFarm, ARunWithoutFilesLeavesNoJournal) {
+  const std::string d = fresh_dir("vfarm_nofiles") + "/out";
+  std::vector<std::string> args{"viability", "--grid", "5x5", "--alpha", "90:118:4", "--family-grid", "3x3",
+                                "--terrain-grid", "3", "--progress", "off", "--threads", "2", "--out", d};
+  nlohmann::json first;
+  for (int k = 0; k < 2; ++k) {
+    seahop::cli::OutputSession session(/*write_files=*/false);
+    const auto app = seahop::cli::make_app();
+    seahop::cli::run_command(*app, args, session);
+    ASSERT_TRUE(session.has_result());
+    nlohmann::json j = session.result();
+    j.erase("time_s");
+    if (k == 0) first = j;
+    else EXPECT_EQ(j.dump(), first.dump());
+    EXPECT_FALSE(std::ifstream(d + "/journal.jsonl").good());
+  }
+  EXPECT_EQ(first["counts"]["nodes"], 25);
+  args.push_back("--resume");
+  seahop::cli::OutputSession session(/*write_files=*/false);
+  const auto app = seahop::cli::make_app();
+  EXPECT_THROW(seahop::cli::run_command(*app, args, session), seahop::InputError);
 }
 
 }  // namespace
