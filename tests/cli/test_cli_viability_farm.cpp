@@ -1,6 +1,7 @@
 // `seahop viability` on its farm: the same viability.json from 1 and 2 threads and from mpirun -n 2, a run
 // killed in its first round resumed to the same file (a SIGTERM, and a process that dies mid-chunk), a
-// journal of another problem refused, and the farm's options checked as for `seahop sweep`.
+// journal of another problem refused (another target resumes only where it leaves the transitions), no
+// journal left by a run without files, and the farm's options checked as for `seahop sweep`.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -128,6 +129,22 @@ TEST(CliViabilityFarm, FarmOptionsAreCheckedAsForTheSweep) {
     EXPECT_NE(log.find(c.names), std::string::npos) << c.args << ": " << log;
     EXPECT_FALSE(std::ifstream(d + "/out/journal.jsonl").good()) << c.args;  // refused before anything is written
   }
+}
+
+// The capture target does not change a transition where the family's start times are given, so another
+// target resumes the journal (to the result of a fresh run with it); without --t0-range the target apex sets
+// the start times, and the journal is another problem's.
+TEST(CliViabilityFarm, AnotherTargetResumesOnlyWhereItLeavesTheTransitions) {
+  const std::string d = fresh_dir("vfarm_target");
+  const std::string t0 = " --t0-range 0,0.2", target = " --target 1.2,0.8";
+  ASSERT_FALSE(run("", d + "/a", "--threads 1" + t0).empty());
+  std::string log;
+  const std::string resumed = run("", d + "/a", "--threads 2 --resume" + t0 + target, &log);
+  EXPECT_NE(log.find("resuming: 11 of 11 chunks"), std::string::npos) << log;
+  EXPECT_EQ(resumed, run("", d + "/fresh", "--threads 1" + t0 + target));
+  ASSERT_FALSE(run("", d + "/b", "--threads 1").empty());
+  EXPECT_EQ(sh(kBin + kProblem + " --out " + d + "/b --resume" + target, &log), 2);
+  EXPECT_NE(log.find("--resume needs the same problem"), std::string::npos) << log;
 }
 
 // In-process without files (the Python module without out=): the journal goes to a folder of its own and is

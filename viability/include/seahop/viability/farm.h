@@ -43,7 +43,8 @@ parallel::FarmTasks first_round_farm_tasks(const ViabilityProblem& problem);
 void preload(TransitionCache& cache, const FirstRoundResult& r);
 
 // Identity of the first round (every option that changes a transition, and the tasks), for the journal:
-// options that only change what is made of the transitions (target, verification) resume the same journal.
+// options that only change what is made of the transitions (the capture target, the verification) resume the
+// same journal; a target that sets the family's default start times changes the controls, and so the identity.
 std::string first_round_identity(const ViabilityProblem& problem);
 
 // DIR/journal.jsonl of the first round (seahop/parallel/journal.h).
