@@ -1,5 +1,6 @@
 // `seahop viability` on its farm: the same viability.json from 1 and 2 threads and from mpirun -n 2, a run
-// killed in its first round resumed to the same file (a SIGTERM, and a process that dies mid-chunk), a
+// killed in its first round resumed to the same file (a SIGTERM, and a process that dies mid-chunk), an MPI
+// worker rank lost mid-chunk survived, a
 // journal of another problem refused (another target resumes only where it leaves the transitions), no
 // journal left by a run without files, and the farm's options checked as for `seahop sweep`.
 #include <gtest/gtest.h>
@@ -74,6 +75,20 @@ TEST(CliViabilityFarm, OneResultFromThreadsOneAndTwoAndMpirunTwo) {
   std::string log;
   EXPECT_EQ(run(mpirun(2), d + "/m2", "--threads 1", &log), ref);
   EXPECT_NE(log.find("of them in the first round on the farm"), std::string::npos) << log;
+}
+
+TEST(CliViabilityFarm, MpiWorkerRankThatDiesMidChunkIsSurvived) {
+  if (!have_mpirun()) GTEST_SKIP() << "mpirun not installed";
+  const std::string d = fresh_dir("vfarm_rankdies");
+  const std::string ref = run("", d + "/ref", "--threads 1");
+  ASSERT_FALSE(ref.empty());
+  // Open MPI keeps the job alive after a rank dies only with --enable-recovery; rank 0 notices the missing
+  // heartbeats and hands the chunk to another worker.
+  std::string log;
+  EXPECT_EQ(run("SEAHOP_SWEEP_TEST_WORKER_EXIT=1:-1 " + mpirun(3) + "--enable-recovery ", d + "/m3",
+                "--threads 1 --worker-timeout 2", &log),
+            ref);
+  EXPECT_NE(log.find("worker rank 1 silent"), std::string::npos) << log;
 }
 
 TEST(CliViabilityFarm, KilledRunResumesToTheSameResult) {

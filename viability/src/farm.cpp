@@ -47,7 +47,7 @@ parallel::FarmTasks first_round_farm_tasks(const ViabilityProblem& problem) {
     r.pairs = first_round(problem.map(), static_cast<int>(begin), static_cast<int>(end), problem.first_round_options());
     return FirstRoundCodec::to_json(r).dump();
   };
-  // Apex maps do not crash a worker; should one die twice on a chunk anyway, the run cannot be completed.
+  // Only worker processes die on a task and get this, and these tasks run on threads (thread_safe): a guard.
   t.died = [](int index) -> std::string {
     throw std::runtime_error("seahop viability: two workers died on the transition maps of chunk " +
                              std::to_string(index));
