@@ -1,8 +1,8 @@
 // `seahop viability` on its farm: the same viability.json from 1 and 2 threads and from mpirun -n 2, a run
 // killed in its first round resumed to the same file (a SIGTERM, and a process that dies mid-chunk), an MPI
-// worker rank lost mid-chunk survived, a
-// journal of another problem refused (another target resumes only where it leaves the transitions), no
-// journal left by a run without files, and the farm's options checked as for `seahop sweep`.
+// worker rank lost mid-chunk survived, a journal of another problem refused (another target resumes only
+// where it leaves the transitions), no journal left by a run without files, and the farm's options checked
+// as for `seahop sweep`.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
