@@ -12,6 +12,7 @@
 
 #include "output_session.h"
 #include "seahop/base/errors.h"
+#include "seahop/base/validate.h"
 #include "seahop/parallel/farm_mpi.h"
 
 namespace seahop::cli {
@@ -39,6 +40,8 @@ void check_farm_options(const FarmCommandOptions& o) {
                   o.worker_timeout_s, parallel::kMinWorkerTimeout);
     throw InputError(b);
   }
+  // Bounded, so that the deadline it sets never overflows.
+  if (o.worker_timeout_s > 1e6) throw InputError("--worker-timeout " + format_value(o.worker_timeout_s) + ": expected at most 1e6 s");
   if (o.engine != "threads" && parallel::launched_by_mpi() && !parallel::mpi_engine_available())
     throw InputError("started by an MPI launcher, but this seahop was built without MPI (install libopenmpi-dev and "
                      "rebuild, or pass --engine threads)");
@@ -86,6 +89,11 @@ std::function<void(int, int, int)> farm_test_hooks() {
     std::this_thread::sleep_for(std::chrono::milliseconds(200));  // mid-task
     std::_Exit(3);
   };
+}
+
+int farm_test_signal_after() {
+  const char* t = std::getenv("SEAHOP_SWEEP_TEST_SIGNAL_AFTER");
+  return t ? std::atoi(t) : -1;
 }
 
 }  // namespace seahop::cli
