@@ -33,7 +33,7 @@ run() {
 
 run help --help
 for c in apex neutral deadbeat "design spring" "hopper-b step" "hopper-b bode" "hopper-b limits" reach precompression \
-         "region compare" run sweep symmetry "sysid simulate" "sysid fit"; do
+         "region compare" run sweep symmetry "sysid simulate" "sysid fit" viability; do
   # shellcheck disable=SC2086
   run "help_${c// /_}" $c --help
 done
@@ -71,6 +71,10 @@ options:
   symmetry_feasible_fraction: {grid: 5x4, samples: 5}
 YAML
 run sweep sweep "$work/spec.yaml" --out "$work/sweep" --threads 2 --no-time
+run viability viability --preset new --grid 9x9 --alpha 95:110:4 --terrain-grid 3 --family-grid 3x3 --threads 2 \
+  --max-terrain --out "$work/viability"
+run viability_policy run --policy "$work/viability/viability.json" --apex 1.0,0.7 --uniform-terrain 0.03 --steps 20 \
+  --seed 2 --out "$work/viability_policy"
 run bad_set apex --set k=-1
 run bad_config apex --config "$root/tests/data/sysid/manifest_malformed.yaml"
 

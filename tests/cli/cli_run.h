@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -52,6 +53,26 @@ inline CliResult run_seahop_with_prefix(const std::string& prefix, const std::st
   const int status = std::system(cmd.c_str());
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(base + ".out"), slurp(base + ".err")};
 }
+
+// Open MPI refuses to start as root without these; the tests may run as root in containers. A test file that
+// starts mpirun holds one: `const AllowMpiAsRoot g_env;`.
+struct AllowMpiAsRoot {
+  AllowMpiAsRoot() {
+    setenv("OMPI_ALLOW_RUN_AS_ROOT", "1", 1);
+    setenv("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1", 1);
+  }
+};
+
+// Runs a shell command line; its stdout and stderr together into *out when given. The exit code.
+inline int sh(const std::string& cmd, std::string* out = nullptr) {
+  static int n = 0;
+  const std::string log = ::testing::TempDir() + "seahop_sh_" + std::to_string(::getpid()) + "_" + std::to_string(++n);
+  const int st = std::system(("(" + cmd + ") >" + log + " 2>&1").c_str());
+  if (out) *out = slurp(log);
+  return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+}
+
+inline bool have_mpirun() { return sh("command -v mpirun") == 0; }
 
 inline CliResult run_seahop(const std::string& args) { return run_seahop_with_prefix("", args); }
 // `prefix` goes before the command line (e.g. "cd DIR && " or "NAME=VALUE ").

@@ -13,26 +13,11 @@
 
 namespace {
 
-struct Env {
-  Env() {
-    // Open MPI refuses to start as root without these; the tests may run as root in containers.
-    setenv("OMPI_ALLOW_RUN_AS_ROOT", "1", 1);
-    setenv("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1", 1);
-  }
-} const g_env;
+const AllowMpiAsRoot g_env;
 
-// Runs a shell command line; output goes to `log` (read back into *out when given).
-int sh(const std::string& cmd, std::string* out = nullptr) {
-  static int n = 0;
-  const std::string log = ::testing::TempDir() + "seahop_sweep_sh_" + std::to_string(::getpid()) + "_" + std::to_string(++n);
-  const int st = std::system(("(" + cmd + ") >" + log + " 2>&1").c_str());
-  if (out) *out = slurp(log);
-  return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-}
 
 const std::string kBin = SEAHOP_BIN;
 
-bool have_mpirun() { return sh("command -v mpirun") == 0; }
 // Bounded: a hung MPI job fails the test instead of stalling CI.
 std::string mpirun(int n) { return "timeout -k 5 240 mpirun -n " + std::to_string(n) + " --oversubscribe "; }
 

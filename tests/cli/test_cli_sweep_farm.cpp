@@ -13,26 +13,12 @@
 namespace sweep_farm {  // (a name of its own: the unity build joins this file with test_cli_sweep.cpp)
 namespace {
 
-struct Env {
-  Env() {
-    // Open MPI refuses to start as root without these; the tests may run as root in containers.
-    setenv("OMPI_ALLOW_RUN_AS_ROOT", "1", 1);
-    setenv("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1", 1);
-  }
-} const g_env;
+const AllowMpiAsRoot g_env;
 
-int sh(const std::string& cmd, std::string* out = nullptr) {
-  static int n = 0;
-  const std::string log = ::testing::TempDir() + "seahop_farm_sh_" + std::to_string(::getpid()) + "_" + std::to_string(++n);
-  const int st = std::system(("(" + cmd + ") >" + log + " 2>&1").c_str());
-  if (out) *out = slurp(log);
-  return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-}
 
 const std::string kBin = SEAHOP_BIN;
 const char* const kSpec = "preset: initial\nvary:\n  k: [1800, 2000, 2200]\nmetrics: [neutral_alpha_td]\n";
 
-bool have_mpirun() { return sh("command -v mpirun") == 0; }
 std::string mpirun(int n) { return "timeout -k 5 240 mpirun -n " + std::to_string(n) + " --oversubscribe "; }
 
 TEST(CliSweepFarm, AJournalPathThatIsADirectoryIsNamed) {

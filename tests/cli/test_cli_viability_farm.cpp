@@ -21,28 +21,14 @@
 namespace viability_farm {  // (a name of its own: the unity build joins this file with the other CLI tests)
 namespace {
 
-struct Env {
-  Env() {
-    // Open MPI refuses to start as root without these; the tests may run as root in containers.
-    setenv("OMPI_ALLOW_RUN_AS_ROOT", "1", 1);
-    setenv("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1", 1);
-  }
-} const g_env;
+const AllowMpiAsRoot g_env;
 
-int sh(const std::string& cmd, std::string* out = nullptr) {
-  static int n = 0;
-  const std::string log = ::testing::TempDir() + "seahop_vfarm_sh_" + std::to_string(::getpid()) + "_" + std::to_string(++n);
-  const int st = std::system(("(" + cmd + ") >" + log + " 2>&1").c_str());
-  if (out) *out = slurp(log);
-  return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-}
 
 const std::string kBin = SEAHOP_BIN;
 // 9 x 9 states and 8 angles: 648 (state, angle) pairs, 11 chunks of the first round.
 const std::string kProblem =
     " viability --grid 9x9 --alpha 90:118:8 --family-grid 4x4 --terrain 0.1 --terrain-grid 5 --progress off";
 
-bool have_mpirun() { return sh("command -v mpirun") == 0; }
 std::string mpirun(int n) { return "timeout -k 5 240 mpirun -n " + std::to_string(n) + " --oversubscribe "; }
 
 // viability.json without what says when and how it was run.
