@@ -22,16 +22,8 @@ namespace {
 using namespace seahop;
 using namespace seahop::ocp;
 
-// A ray from the passive motion's apex as the tracer poses it (scaled plane, reach/src/boundary/trace.cpp).
-ApexGoal ray(double cx, double cy, double th) {
-  const double sx = 0.5, sy = 0.2, ct = std::cos(th), st = std::sin(th);
-  ApexGoal g;
-  const double b = -st * cx / sx + ct * cy / sy;
-  g.rows.push_back({{0, -st / sx, ct / sy}, b, b});
-  g.rows.push_back({{0, ct / sx, st / sy}, ct * cx / sx + st * cy / sy, kInf});
-  g.minimise = {0, -ct / sx, -st / sy};
-  return g;
-}
+// A ray from the passive motion's apex as the tracer poses it (its scaled plane).
+ApexGoal ray(double cx, double cy, double th) { return ray_goal({cx, cy}, {0.5, 0.2}, th); }
 
 struct Case {
   Params p;

@@ -72,16 +72,8 @@ TEST(Switching, ReaderFindsTheArcsOfAStep) {
   EXPECT_NEAR(r.sequence.switch_times()[1], t0 + ta + tc, h);
 }
 
-// A ray from c (scaled by s) at angle th, as the tracer poses it (reach/src/boundary/trace.cpp).
-ApexGoal ray(double cx, double cy, double th) {
-  const double sx = 0.5, sy = 0.2, ct = std::cos(th), st = std::sin(th);
-  ApexGoal g;
-  const double b = -st * cx / sx + ct * cy / sy;
-  g.rows.push_back({{0, -st / sx, ct / sy}, b, b});
-  g.rows.push_back({{0, ct / sx, st / sy}, ct * cx / sx + st * cy / sy, kInf});
-  g.minimise = {0, -ct / sx, -st / sy};
-  return g;
-}
+// A ray from the passive motion's apex as the tracer poses it (its scaled plane).
+ApexGoal ray(double cx, double cy, double th) { return ray_goal({cx, cy}, {0.5, 0.2}, th); }
 
 double dot(const std::array<double, 3>& a, const std::array<double, 3>& b) {
   return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];

@@ -1,5 +1,5 @@
 // Ray-shooting trace of the true reachable-apex boundary (see boundary.h for the method): its stages in
-// order (ray_trace.h), and the goal of one ray.
+// order (ray_trace.h).
 #include "seahop/reach/boundary.h"
 
 #include <chrono>
@@ -11,17 +11,6 @@ namespace seahop {
 
 using namespace boundary_detail;
 using ocp::ApexGoal;
-
-ApexGoal ray_goal(Point2 c, std::array<double, 2> s, double th) {
-  const double ct = std::cos(th), st = std::sin(th);
-  ApexGoal g;
-  g.rows.push_back({{0, -st / s[0], ct / s[1]}, -st * c.first / s[0] + ct * c.second / s[1],
-                    -st * c.first / s[0] + ct * c.second / s[1]});
-  const double along0 = ct * c.first / s[0] + st * c.second / s[1];
-  g.rows.push_back({{0, ct / s[0], st / s[1]}, along0, ocp::kInf});
-  g.minimise = {0, -ct / s[0], -st / s[1]};
-  return g;
-}
 
 namespace boundary_detail {
 double scaled_angle(Point2 c, std::array<double, 2> s, double xdot, double y) {

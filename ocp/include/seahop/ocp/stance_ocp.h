@@ -24,6 +24,8 @@
 #include <string>
 #include <vector>
 
+#include "seahop/base/geometry.h"
+
 #include "seahop/models/actuator.h"
 #include "seahop/models/params.h"
 #include "seahop/models/simulator.h"
@@ -78,6 +80,10 @@ struct ApexGoal {
   std::array<double, 3> minimise{0, 0, 0};
   std::vector<Row> rows;
 };
+
+// The goal of the ray from c at angle th in the apex plane scaled by s (xdot / s[0], y / s[1]): the apex on
+// the ray, beyond c, as far as possible. The boundary tracer's vertex.
+ApexGoal ray_goal(Point2 c, std::array<double, 2> s, double th);
 
 // A stance motion on the collocation mesh.
 struct StanceTrajectory {

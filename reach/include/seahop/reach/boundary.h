@@ -161,9 +161,7 @@ struct BoundaryResult {
 
 BoundaryResult trace_boundary(const Params& p, const BoundaryOptions& o);
 
-// The goal of the ray from c at angle th in the plane scaled by s: the apex on the ray, beyond c, as far as
-// possible.
-ocp::ApexGoal ray_goal(Point2 c, std::array<double, 2> s, double th);
+using ocp::ray_goal;  // the goal of one ray (ocp/stance_ocp.h)
 
 // The slice tracer, the second one: the min- and max-speed extremes bound the speeds; at `lines` speeds
 // between them (cosine-spaced, denser towards the pointed ends) the lowest and the highest
