@@ -23,7 +23,9 @@ int main(int argc, char** argv) {
   }
   std::cout << "accelerated step, new set: dh_min = " << t.dh_min << " m, dh_max = " << t.dh_max << " m\n";
 
-  const RunResult run = run_terrain(p, random_terrain(30, 0.03, 1), 1.0, 0.7, {o.controller});
+  RunOptions ro;
+  ro.controller = o.controller;  // the same controller hop after hop
+  const RunResult run = run_terrain(p, random_terrain(30, 0.03, 1), 1.0, 0.7, ro);
   std::cout << "30 hops over random terrain: " << to_string(run.status) << ", " << run.hops_completed
             << " hops, max apex error " << run.max_apex_error << "\n";
   ensure_directory(out);

@@ -17,15 +17,15 @@ TEST(Terrain, ThirtyFlatHopsHoldTheTargetApex) {
   const std::vector<double> h = read_terrain_csv(kData + "flat30.csv");
   ASSERT_EQ(h.size(), 30u);
   const Params p = preset("new");
-  DeadbeatOptions opt;
-  const RunResult run = run_terrain(p, h, 1.0, 0.7, {opt});
+  RunOptions o;  // the default controller
+  const RunResult run = run_terrain(p, h, 1.0, 0.7, o);
   EXPECT_EQ(run.status, RunStatus::completed);
   ASSERT_EQ(run.hops_completed, 30);
   double xdot = 1.0, y = 0.7;
   for (const HopRecord& hop : run.hops) {
     // Re-simulate each hop from the previous hop's simulated apex: the chain holds the target every hop.
     const StepResult r = apex_step(p, xdot, y - hop.dh, run.alpha_td,
-                                   ActuatorProfile::step(opt.motion, hop.cmd.t0, hop.cmd.A, p.v_max, p.a_max));
+                                   ActuatorProfile::step(o.controller.motion, hop.cmd.t0, hop.cmd.A, p.v_max, p.a_max));
     ASSERT_EQ(r.status, StepStatus::ok) << hop.hop;
     EXPECT_NEAR(r.xdot, 1.0, 1e-6) << hop.hop;
     EXPECT_NEAR(r.y, 0.7, 1e-6) << hop.hop;

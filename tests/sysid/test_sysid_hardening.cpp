@@ -117,7 +117,8 @@ TEST(SysidHardening, QuantizationBelowTheDoubleResolutionChangesNoReading) {
   }
   // An encoder's resolution still rounds every reading to a whole number of steps.
   o.quantization = 15e-6;
-  for (double v : simulate_drops(DropTruth(), o)[0].log.leg_compression)
+  const std::vector<SimulatedDrop> coded = simulate_drops(DropTruth(), o);  // kept: the loop reads into it
+  for (double v : coded[0].log.leg_compression)
     EXPECT_NEAR(v / 15e-6, std::round(v / 15e-6), 1e-6) << v;
 }
 
