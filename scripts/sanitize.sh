@@ -6,11 +6,12 @@
 #           -g's compile time.
 #  Left out of this tree: the benchmarks (timings, not behaviour), the Python module and its tests (the
 #  interpreter and numpy are not instrumented, so ASan would have to be preloaded into a foreign process) and
-#  the install test (it builds a downstream project that would need the sanitizer runtime too).
+#  the install test (it builds a downstream project that would need the sanitizer runtime too), and the
+#  examples (they drive library code that the unit tests run here; the Release pass runs every example).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
-  -DSEAHOP_SANITIZE=ON -DSEAHOP_BUILD_BENCHMARKS=OFF -DSEAHOP_PYTHON=OFF
+  -DSEAHOP_SANITIZE=ON -DSEAHOP_BUILD_BENCHMARKS=OFF -DSEAHOP_BUILD_EXAMPLES=OFF -DSEAHOP_PYTHON=OFF
 cmake --build build-asan
 # Leak suppressions (.ci/lsan.supp) are for third-party allocations only, never seahop's own.
 #  quarantine_size_mb=16 (ASan's default: 256): Ipopt and MUMPS free and allocate large blocks every
