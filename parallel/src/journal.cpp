@@ -5,6 +5,8 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <cstdint>
+#include <cstdio>
 #include <fstream>
 #include <iterator>
 #include <stdexcept>
@@ -12,6 +14,15 @@
 #include "seahop/base/errors.h"
 
 namespace seahop::parallel {
+
+std::string journal_identity(const std::string& text) {
+  std::uint64_t h = 1469598103934665603ull;  // FNV-1a, 64 bits
+  for (unsigned char c : text) h = (h ^ c) * 1099511628211ull;
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+  return buf;
+}
+
 
 JournalFile::JournalFile(const std::string& path, const nlohmann::json& header, const std::string& identity_key,
                          const std::string& identity, int tasks, bool resume,

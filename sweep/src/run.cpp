@@ -2,7 +2,6 @@
 // them out one at a time to whichever worker is free, local or remote.
 #include <algorithm>
 #include <charconv>
-#include <cstdio>
 
 #include "seahop/base/errors.h"
 #include "seahop/sweep/sweep.h"
@@ -47,11 +46,7 @@ std::string sweep_identity(const SweepSpec& spec, int designs) {
   nlohmann::json metrics = nlohmann::json::object();
   for (const auto& m : spec.metrics) metrics[m->name()] = m->options_json();
   const std::string text = nlohmann::json({{"spec", spec.source}, {"metrics", metrics}, {"designs", designs}}).dump();
-  std::uint64_t h = 1469598103934665603ull;  // FNV-1a: a change of the spec is a different sweep
-  for (unsigned char c : text) h = (h ^ c) * 1099511628211ull;
-  char buf[17];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
-  return buf;
+  return parallel::journal_identity(text);  // a change of the spec is a different sweep
 }
 
 namespace {

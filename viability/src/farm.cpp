@@ -2,8 +2,6 @@
 #include "seahop/viability/farm.h"
 
 #include <algorithm>
-#include <cstdint>
-#include <cstdio>
 #include <stdexcept>
 
 #include "seahop/models/params.h"
@@ -93,11 +91,7 @@ std::string first_round_identity(const ViabilityProblem& problem) {
       {"pairs_per_task", kPairsPerTask},
       {"tasks", first_round_tasks(problem)}};
   const std::string text = id.dump();
-  std::uint64_t h = 1469598103934665603ull;  // FNV-1a: another problem is another journal
-  for (unsigned char c : text) h = (h ^ c) * 1099511628211ull;
-  char buf[17];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
-  return buf;
+  return parallel::journal_identity(text);  // another problem is another journal
 }
 
 namespace {

@@ -22,6 +22,10 @@
 namespace seahop::parallel {
 
 // How the messages name things (a sweep: "design", "a different spec or seahop build ...").
+// A run's identity for its journal header: 16 hex digits of the FNV-1a hash of `text` (what defines the run's
+// tasks, e.g. its spec as JSON), so that a journal of another run is told apart and never resumed.
+std::string journal_identity(const std::string& text);
+
 struct JournalWords {
   std::string task = "task";  // "design index out of range", "not a design result"
   std::string earlier_run = "a journal of an earlier run is here: pass resume to continue it";
