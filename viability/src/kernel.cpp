@@ -16,7 +16,20 @@ using parallel::run_on_threads;
 int disturbance_order(int k, int J) { return k % 2 == 0 ? k / 2 : J - 1 - k / 2; }
 
 namespace {
-int ends_first(int k, int J) { return disturbance_order(k, J); }
+
+// The first control from m on whose cell lies inside K under the rule, M for none; cell(m) gives control m's
+// cell. A kFailedForAll ends the search (no control can help). The one search of the kernel's rounds, of
+// the farmed first round and of the capture basins.
+template <class Cell>
+int first_inside(int m, int M, Cell&& cell, const StateGrid& g, const std::vector<uint8_t>& K, Rule rule) {
+  for (; m < M; ++m) {
+    const CellCode c = cell(m);
+    if (c == kFailedForAll) return M;
+    if (inside(g, c, K, rule)) return m;
+  }
+  return M;
+}
+
 }  // namespace
 
 bool inside(const StateGrid& g, CellCode c, const std::vector<uint8_t>& set, Rule rule) {
@@ -61,15 +74,9 @@ std::vector<FirstRoundRows> first_round(const TransitionMap& map, int begin, int
     // starts at control 0.
     if (K[i]) {
       for (int jj = 0; jj < J; ++jj) {
-        const int j = ends_first(jj, J);
+        const int j = disturbance_order(jj, J);
         std::vector<CellCode> cells;
-        int m = 0;
-        for (; m < M; ++m) {
-          const CellCode c = map.next(i, a, j, m);
-          cells.push_back(c);
-          if (c == kFailedForAll) m = M - 1;
-          else if (inside(g, c, K, o.rule)) break;
-        }
+        const int m = first_inside(0, M, [&](int c) { return cells.emplace_back(map.next(i, a, j, c)); }, g, K, o.rule);
         rows.push_back(std::move(cells));
         if (m == M && !o.sensed) break;
       }
@@ -118,19 +125,15 @@ KernelResult viability_kernel(TransitionCache& cache, const KernelOptions& o) {
       const int i = tasks[k] / A, a = tasks[k] % A;
       bool any = false;
       for (int jj = 0; jj < J; ++jj) {
-        const int j = ends_first(jj, J);
+        const int j = disturbance_order(jj, J);
         const size_t w = (static_cast<size_t>(i) * A + a) * J + j;
         if (o.sensed && !alive_ij[w]) continue;
         if (r.witness[w] >= 0 && inside(g, cache.at(i, a, j, r.witness[w]), K, o.rule)) {
           any = true;
           continue;
         }
-        int m = r.witness[w] >= 0 ? r.witness[w] + 1 : cursor[w];
-        for (; m < M; ++m) {
-          const CellCode c = cache.at(i, a, j, m);
-          if (c == kFailedForAll) m = M - 1;  // no control can help: the search ends here
-          else if (inside(g, c, K, o.rule)) break;
-        }
+        const int m = first_inside(r.witness[w] >= 0 ? r.witness[w] + 1 : cursor[w], M,
+                                   [&](int c) { return cache.at(i, a, j, c); }, g, K, o.rule);
         cursor[w] = static_cast<int16_t>(m);
         r.witness[w] = static_cast<int16_t>(m < M ? m : -1);
         if (m < M) {
@@ -198,14 +201,8 @@ std::vector<int> capture_steps(TransitionCache& cache, const KernelResult& withi
         if (!within.action_viable[i * A + a]) continue;
         bool all = true;
         for (int jj = 0; jj < J && all; ++jj) {
-          const int j = ends_first(jj, J);
-          bool some = false;
-          for (int m = 0; m < M && !some; ++m) {
-            const CellCode c = cache.at(i, a, j, m);
-            if (c == kFailedForAll) break;
-            some = inside(g, c, Bk, o.rule);
-          }
-          all = some;
+          const int j = disturbance_order(jj, J);
+          all = first_inside(0, M, [&](int c) { return cache.at(i, a, j, c); }, g, Bk, o.rule) < M;
         }
         reached[t] = all;
       }
