@@ -5,9 +5,12 @@
 #  -O1 -g1: the sanitizers' findings with line numbers in the reports, at a fraction of -O0's test time and of
 #           -g's compile time.
 #  Left out of this tree: the benchmarks (timings, not behaviour), the Python module and its tests (the
-#  interpreter and numpy are not instrumented, so ASan would have to be preloaded into a foreign process) and
-#  the install test (it builds a downstream project that would need the sanitizer runtime too), and the
-#  examples (they drive library code that the unit tests run here; the Release pass runs every example).
+#  interpreter and numpy are not instrumented, so ASan would have to be preloaded into a foreign process),
+#  the install test (it builds a downstream project that would need the sanitizer runtime too), the
+#  examples (they drive library code that the unit tests run here; the Release pass runs every example), and
+#  the command-line tests that run workloads through the command (tests/cli/CMakeLists.txt says which stay).
+#  Each test executable runs as a few shards of one process each, not one process per test
+#  (seahop_add_gtests in tests/CMakeLists.txt): starting an instrumented process costs more than most tests.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \

@@ -4,4 +4,4 @@ file(GLOB SEAHOP_TEST_BASE CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.
 add_executable(seahop_tests_base ${SEAHOP_TEST_BASE})
 seahop_driver_code(seahop_tests_base)
 target_link_libraries(seahop_tests_base PRIVATE seahop::base GTest::gtest_main)
-gtest_discover_tests(seahop_tests_base DISCOVERY_TIMEOUT 60)
+seahop_add_gtests(seahop_tests_base)

@@ -10,7 +10,6 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_run.h"
-#include "../support/sanitizer_pass.h"
 
 namespace {
 
@@ -91,7 +90,6 @@ nlohmann::json parse_file(const std::string& path) { return nlohmann::json::pars
 }  // namespace
 
 TEST(CliJsonDocs, EveryWrittenKeyIsDocumentedAndEveryDocumentedKeyWritten) {
-  SEAHOP_SKIP_IN_SANITIZER_PASS("a check of the docs against the output; each command it runs has its own CLI test");
   const std::string d = ::testing::TempDir() + "json_docs_" + std::to_string(::getpid());
   std::map<std::string, nlohmann::json> files;
   auto run = [&](const std::string& args) {

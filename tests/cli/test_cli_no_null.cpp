@@ -8,7 +8,6 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_run.h"
-#include "../support/sanitizer_pass.h"
 
 namespace {
 
@@ -38,7 +37,6 @@ void expect_finite_text(const std::string& text) {
 }  // namespace
 
 TEST(CliNoNull, OcpCentreAndProbeSolvesLeaveTheErrorEstimateOut) {
-  SEAHOP_SKIP_IN_SANITIZER_PASS("refined vertex solves; the command's OCP path runs under the sanitizers in CliReachOcp.BoundaryJsonLayout");
   const std::string d = fresh_dir("no_null_ocp");
   const CliResult r = run_seahop("reach --method ocp --points 6 --intervals 12 --limits accel --preset new "
                                  "--spring-limit off --compare-grid 5x5 --step-length off --threads 2 --out " + d);

@@ -8,7 +8,6 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_run.h"
-#include "../support/sanitizer_pass.h"
 
 TEST(CliReachOcp, BoundaryJsonLayout) {
   const std::string dir = out_dir("reach_ocp");
@@ -67,7 +66,6 @@ TEST(CliReachOcp, BoundaryJsonLayout) {
 // --trace both: the sweep runs too, its polygon is written beside the rays' with a cross-check, and the
 // two areas agree.
 TEST(CliReachOcp, TraceBothWritesTheSweepAndACrossCheck) {
-  SEAHOP_SKIP_IN_SANITIZER_PASS("two tracers' solves; the slice tracer runs under the sanitizers in Boundary.SweepAndRaysAgree");
   const std::string dir = out_dir("reach_ocp_both");
   const CliResult r = run_seahop(
       "reach --method ocp --trace both --points 12 --intervals 16 --limits accel --preset initial "
@@ -102,7 +100,6 @@ TEST(CliReachOcp, TraceBothWritesTheSweepAndACrossCheck) {
 // The default --trace auto: the rays alone for accelerated (and ramp) limits, both tracers for unit limits,
 // whose local optima have several branches; options says what was asked for and what ran.
 TEST(CliReachOcp, TraceAutoRunsBothTracersForUnitLimitsOnly) {
-  SEAHOP_SKIP_IN_SANITIZER_PASS("three boundaries' solves; the command's OCP path runs under the sanitizers in CliReachOcp.BoundaryJsonLayout");
   const std::string common = "reach --method ocp --points 6 --intervals 12 --preset initial --spring-limit off "
                              "--compare-grid 5x5 --step-length off --probe off --refine off --mesh uniform --json ";
   const CliResult accel = run_seahop(common + "--limits accel --out " + out_dir("reach_ocp_auto_accel"));

@@ -16,6 +16,7 @@
 
 #include "app.h"
 #include "cli_run.h"
+#include "../support/sanitizer_pass.h"
 #include "seahop/base/errors.h"
 
 namespace viability_farm {  // (a name of its own: the unity build joins this file with the other CLI tests)
@@ -78,6 +79,8 @@ TEST(CliViabilityFarm, MpiWorkerRankThatDiesMidChunkIsSurvived) {
 }
 
 TEST(CliViabilityFarm, KilledRunResumesToTheSameResult) {
+  SEAHOP_SKIP_IN_SANITIZER_PASS("a killed run and its resume; the journal and the resume run in "
+                                "Farm.AResumedFarmRunsOnlyWhatTheJournalLacks and Journal.* (tests/parallel)");
   const std::string d = fresh_dir("vfarm_resume");
   const std::string ref = run("", d + "/ref", "--threads 1");
   ASSERT_FALSE(ref.empty());
@@ -136,6 +139,8 @@ TEST(CliViabilityFarm, FarmOptionsAreCheckedAsForTheSweep) {
 // target resumes the journal (to the result of a fresh run with it); without --t0-range the target apex sets
 // the start times, and the journal is another problem's.
 TEST(CliViabilityFarm, AnotherTargetResumesOnlyWhereItLeavesTheTransitions) {
+  SEAHOP_SKIP_IN_SANITIZER_PASS("a second kernel over one journal; the resume runs in "
+                                "Farm.AResumedFarmRunsOnlyWhatTheJournalLacks (tests/parallel)");
   const std::string d = fresh_dir("vfarm_target");
   const std::string t0 = " --t0-range 0,0.2", target = " --target 1.2,0.8";
   ASSERT_FALSE(run("", d + "/a", "--threads 1" + t0).empty());

@@ -9,6 +9,7 @@
 
 #include "seahop/models/params.h"
 #include "seahop/deadbeat/deadbeat_ocp.h"
+#include "../support/sanitizer_pass.h"
 
 namespace seahop {
 namespace {
@@ -27,6 +28,8 @@ bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
 // The two edge searches and the grid as one batch on 2 workers give what 1 worker (this process) gives: the
 // edges, the solve count, every node's status, iterations, residual and motion, bit for bit.
 TEST(DeadbeatOcpThreads, OneAndTwoWorkersGiveIdenticalTolerance) {
+  SEAHOP_SKIP_IN_SANITIZER_PASS("worker processes and their task order run in RunInProcesses.* (tests/parallel), "
+                                "deadbeat OCP solves on one worker in DeadbeatOcp.TrueLimitsCommandReplaysOntoTheTarget");
   const Params p = preset("new");
   DeadbeatOcpOptions opt;
   opt.ocp.limits = ocp::ActuatorLimits::unit;

@@ -2,4 +2,4 @@ file(GLOB SEAHOP_TEST_OCP CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.c
 add_executable(seahop_tests_ocp ${SEAHOP_TEST_OCP})
 seahop_driver_code(seahop_tests_ocp)
 target_link_libraries(seahop_tests_ocp PRIVATE seahop::ocp GTest::gtest_main)
-gtest_discover_tests(seahop_tests_ocp DISCOVERY_TIMEOUT 60)
+seahop_add_gtests(seahop_tests_ocp)

@@ -2,4 +2,4 @@ file(GLOB SEAHOP_TEST_PARALLEL CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tes
 add_executable(seahop_tests_parallel ${SEAHOP_TEST_PARALLEL})
 seahop_driver_code(seahop_tests_parallel)
 target_link_libraries(seahop_tests_parallel PRIVATE seahop::parallel GTest::gtest_main)
-gtest_discover_tests(seahop_tests_parallel DISCOVERY_TIMEOUT 60)
+seahop_add_gtests(seahop_tests_parallel)

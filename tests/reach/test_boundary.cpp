@@ -127,6 +127,8 @@ void expect_identical(const BoundaryResult& a, const BoundaryResult& b) {
 // Worker processes: the ray chains, the sag-ray batch, the probes and the sweep's chains run in 2 processes,
 // their results come back through pipes; the vertices are the same bit for bit as on 1 (in this process).
 TEST(BoundaryThreads, OneAndTwoWorkersGiveIdenticalVertices) {
+  SEAHOP_SKIP_IN_SANITIZER_PASS("worker processes and their task order run in RunInProcesses.* (tests/parallel), "
+                                "the boundary's solves on one worker in Boundary.*");
   const Params p = preset("initial");
   BoundaryOptions o = coarse(ocp::ActuatorLimits::accel, false);
   o.points = 12;  // 8 rays in two chains, then a batch of 4 sag rays
@@ -151,7 +153,7 @@ TEST(BoundaryThreads, OneAndTwoWorkersGiveIdenticalVertices) {
 // per gap and round, their probes and first propagation steps) on 1 and 2 workers: the same vertices, error
 // estimates and solve records, bit for bit.
 TEST(BoundaryThreads, AdaptiveMeshAndRefinementRoundsGiveIdenticalVertices) {
-  SEAHOP_SKIP_IN_SANITIZER_PASS("the worker batches run in BoundaryThreads.OneAndTwoWorkersGiveIdenticalVertices, "
+  SEAHOP_SKIP_IN_SANITIZER_PASS("worker processes and their task order run in RunInProcesses.* (tests/parallel), "
                                 "the adaptive mesh in BoundaryAccuracy.*, refinement rounds in Boundary.Refinement*");
   const Params p = preset("initial");
   BoundaryOptions o;

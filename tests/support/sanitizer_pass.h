@@ -1,9 +1,9 @@
 #pragma once
-// The sanitizer pass (a SEAHOP_SANITIZE build, scripts/sanitize.sh) runs the whole suite but a few tests
-// whose cost is the size of their problem, not code of their own: under AddressSanitizer a boundary solve
-// is 10-12x slower (Ipopt and MUMPS allocate afresh every iteration), and CI has 25 minutes on 2 cores for
-// both passes. Such a test says here why, and names the lighter tests that run its code under the
-// sanitizers; the Release pass runs it in full.
+// The sanitizer pass (a SEAHOP_SANITIZE build, scripts/sanitize.sh) runs the module tests and the command's
+// tests of its own code (tests/cli/CMakeLists.txt lists them) but a few tests whose cost is the size of their
+// problem, not code of their own: under AddressSanitizer a boundary solve is 10-12x slower (Ipopt and MUMPS
+// allocate afresh every iteration), and CI has 25 minutes on 2 cores for both passes. Such a test says here
+// why, and names the lighter tests that run its code under the sanitizers; the Release pass runs it in full.
 #include <gtest/gtest.h>
 
 #ifdef SEAHOP_SANITIZER_PASS
