@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <thread>
 
 #include <nlohmann/json.hpp>
 
@@ -72,7 +73,14 @@ int coordinate(const ViabilityArgs& args, const viability::ViabilityProblem& pro
   viability::TransitionCache cache(problem.map());
   for (const std::string& line : lines) viability::preload(cache, viability::FirstRoundCodec::from_json(nlohmann::json::parse(line)));
   const long farmed = cache.transitions();
-  viability::ViabilityResult r = viability::viability(problem, cache, threads);
+  // Phase 2 is rank 0's alone. Under MPI with the threads left to seahop (--threads 0), each rank had its share
+  // of its node's cores during the farm; the node's other ranks are idle now, so rank 0 takes all of its cores,
+  // as a run on threads does (on 2 cores, `mpirun -n 2` would otherwise run the later rounds on one).
+  const int phase2_threads = remote && args.farm.threads == 0
+                                 ? static_cast<int>(std::max(1u, std::thread::hardware_concurrency()))
+                                 : threads;
+  o.workers = phase2_threads;  // --max-terrain's kernels too
+  viability::ViabilityResult r = viability::viability(problem, cache, phase2_threads);
   r.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
   nlohmann::json j = viability::to_json(r);
   if (args.max_terrain) {
