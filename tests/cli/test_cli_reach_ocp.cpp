@@ -60,7 +60,10 @@ TEST(CliReachOcp, BoundaryJsonLayout) {
   ASSERT_EQ(j["boundary"]["error_estimate"].size(), j["boundary"]["vertices"].size());
   double worst = 0;
   for (const auto& e : j["boundary"]["error_estimate"]) worst = std::max(worst, e.get<double>());
-  EXPECT_EQ(worst, acc["max_error_estimate"].get<double>());
+  EXPECT_EQ(worst, acc["max_vertex_error"].get<double>());
+  // The polygon's estimate covers its edges too: the larger of the vertices' and the chord sag's.
+  ASSERT_TRUE(acc["max_chord_sag"].is_number());
+  EXPECT_EQ(acc["max_error_estimate"].get<double>(), std::max(worst, acc["max_chord_sag"].get<double>()));
 }
 
 // --trace both: the sweep runs too, its polygon is written beside the rays' with a cross-check, and the

@@ -2,6 +2,7 @@
 // accelerated family, whose motions all satisfy the accelerated limits and so must lie inside.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <utility>
 
 #include <gtest/gtest.h>
@@ -73,6 +74,35 @@ TEST(Boundary, AcceleratedFamilyLiesInsideTheAcceleratedLimitsBoundary) {
   EXPECT_GT(c.area_ratio, 1.0);
 }
 
+// The polygon's chord-sag estimate against a finer trace of the same discrete set (the same fixed mesh, so
+// the vertices of both lie on one boundary and differ by the polygon alone): every vertex of the 4x finer
+// polygon lies inside the coarse one or within the coarse polygon's max_chord_sag of it, and the finer
+// polygon's own estimate is smaller. The polygon's estimate is the larger of its vertex and sag estimates.
+TEST(BoundaryAccuracy, ChordSagCoversTheCurveBetweenVerticesAndShrinksWithMorePoints) {
+  SEAHOP_SKIP_IN_SANITIZER_PASS("a 96-ray reference trace; every boundary test here computes the chord sag");
+  const Params p = preset("initial");
+  BoundaryOptions o = coarse(ocp::ActuatorLimits::accel, false);
+  o.points = 24;
+  const BoundaryResult b = trace_boundary(p, o);
+  o.points = 96;
+  const BoundaryResult fine = trace_boundary(p, o);
+  ASSERT_EQ(b.status, BoundaryStatus::ok);
+  ASSERT_EQ(fine.status, BoundaryStatus::ok);
+  ASSERT_TRUE(std::isfinite(b.accuracy.max_chord_sag));
+  EXPECT_GT(b.accuracy.max_chord_sag, 0.0);
+  double beyond = 0;
+  for (const auto& [x, y] : fine.vertices)
+    if (!b.region.contains(x, y)) beyond = std::max(beyond, b.region.distance_to_boundary(x, y));
+  EXPECT_GT(beyond, 0.0);  // the coarse polygon does cut the curve
+  EXPECT_LE(beyond, b.accuracy.max_chord_sag) << "coarse sag " << b.accuracy.max_chord_sag;
+  EXPECT_LT(fine.accuracy.max_chord_sag, 0.5 * b.accuracy.max_chord_sag);
+  std::printf("chord sag: 24 points %.3g (finer vertices beyond it by %.3g), 96 points %.3g\n",
+              b.accuracy.max_chord_sag, beyond, fine.accuracy.max_chord_sag);
+  // Without a vertex estimate (estimate off) the polygon has none either; with one, it is the larger.
+  EXPECT_TRUE(std::isnan(b.accuracy.max_vertex_error));
+  EXPECT_TRUE(std::isnan(b.accuracy.max_error_estimate));
+}
+
 // A boundary refined to tol: every vertex carries an estimate below tol, its mesh is finer than the start,
 // and the converged motions re-simulate to within 1e-6 of their apexes (the 32-interval start: 1e-4). The
 // estimate itself is checked against much finer uniform meshes in tests/ocp/test_mesh_refinement.cpp.
@@ -87,7 +117,8 @@ TEST(BoundaryAccuracy, EveryVertexIsRefinedBelowTolAndResimulatesTo1e6) {
   ASSERT_EQ(b.vertex_error.size(), b.vertices.size());
   EXPECT_GE(b.vertices.size(), 5u);
   for (double e : b.vertex_error) EXPECT_LE(e, o.accuracy.tol);  // false for NaN too
-  EXPECT_LE(b.accuracy.max_error_estimate, o.accuracy.tol);
+  EXPECT_LE(b.accuracy.max_vertex_error, o.accuracy.tol);
+  EXPECT_EQ(b.accuracy.max_error_estimate, std::max(b.accuracy.max_vertex_error, b.accuracy.max_chord_sag));
   EXPECT_GT(b.accuracy.intervals_min, o.ocp.intervals);
   EXPECT_EQ(b.accuracy.method, "adaptive");
   int vertices = 0;

@@ -60,6 +60,8 @@ nlohmann::json to_json(const BoundaryResult& r) {
   const BoundaryAccuracy& acc = r.accuracy;
   j["accuracy"] = {{"tol", acc.tol},
                    {"max_error_estimate", finite_or_null(acc.max_error_estimate)},
+                   {"max_vertex_error", finite_or_null(acc.max_vertex_error)},
+                   {"max_chord_sag", finite_or_null(acc.max_chord_sag)},
                    {"method", acc.method},
                    {"estimated", acc.estimated},
                    {"intervals_min", r.vertices.empty() ? 0 : acc.intervals_min},

@@ -11,27 +11,12 @@ using ocp::StanceTrajectory;
 
 namespace {
 
-// How far the boundary curve bulges beyond the chord b-c, in apex units (xdot, y): the chord length times
-// the angles it makes with the tangents at b and c (estimated by the secants a-c and b-d), over 8. Exact to
-// leading order for a circular arc, and it vanishes as the chord shrinks, so bisection converges.
 constexpr double kChordShare = 0.05;
 // Parallel work units of the base trace: uniform rays in warm-started chains of kChain, sag rays kBatch at a
 // time. Fixed numbers, so that the vertices do not depend on the thread count.
 constexpr int kChain = 4;
 constexpr int kBatch = 4;
 
-double sag_estimate(const std::array<double, 3>& a, const std::array<double, 3>& b, const std::array<double, 3>& c,
-                    const std::array<double, 3>& d) {
-  auto angle = [](double ux, double uy, double vx, double vy) {
-    return std::abs(std::atan2(ux * vy - uy * vx, ux * vx + uy * vy));
-  };
-  const double cx = c[1] - b[1], cy = c[2] - b[2];
-  const double len = std::hypot(cx, cy);
-  if (len == 0) return 0;
-  const double t1 = angle(cx, cy, c[1] - a[1], c[2] - a[2]);
-  const double t2 = angle(cx, cy, d[1] - b[1], d[2] - b[2]);
-  return len * (t1 + t2) / 8.0;
-}
 
 }  // namespace
 
@@ -264,7 +249,7 @@ void RayTrace::sag_rays() {
       // The sag estimate misses bulges that the neighbours do not show; a small share of the chord length
       // keeps long gaps from being starved.
       const double chord = std::hypot(c.apex[1] - b.apex[1], c.apex[2] - b.apex[2]);
-      const double sag = std::max(sag_estimate(a.apex, b.apex, c.apex, d.apex), kChordShare * chord);
+      const double sag = std::max(chord_sag({a.apex[1], a.apex[2]}, {b.apex[1], b.apex[2]}, {c.apex[1], c.apex[2]}, {d.apex[1], d.apex[2]}), kChordShare * chord);
       const double hi = i + 1 < n ? c.angle : c.angle + 2.0 * M_PI;
       const double mid = 0.5 * (b.angle + hi);
       bool tried = false;

@@ -24,6 +24,33 @@ std::string fmt(double v) {
   return buf;
 }
 
+double chord_sag(Point2 a, Point2 b, Point2 c, Point2 d) {
+  auto angle = [](double ux, double uy, double vx, double vy) {
+    return std::abs(std::atan2(ux * vy - uy * vx, ux * vx + uy * vy));
+  };
+  const double cx = c.first - b.first, cy = c.second - b.second;
+  const double len = std::hypot(cx, cy);
+  if (len == 0) return 0;
+  const double t1 = angle(cx, cy, c.first - a.first, c.second - a.second);
+  const double t2 = angle(cx, cy, d.first - b.first, d.second - b.second);
+  return len * (t1 + t2) / 8.0;
+}
+
+double chord_sag_bound(Point2 a, Point2 b, Point2 c, Point2 d) {
+  auto angle = [](double ux, double uy, double vx, double vy) {
+    return std::abs(std::atan2(ux * vy - uy * vx, ux * vx + uy * vy));
+  };
+  const double cx = c.first - b.first, cy = c.second - b.second;
+  const double len = std::hypot(cx, cy);
+  if (len == 0) return 0;
+  const double t1 = angle(cx, cy, c.first - a.first, c.second - a.second);
+  const double t2 = angle(cx, cy, d.first - b.first, d.second - b.second);
+  if (t1 == 0 || t2 == 0) return 0;
+  // Tangents turning by a right angle or more leave the triangle open: half the chord, a semicircle's sag.
+  if (t1 >= M_PI / 2 || t2 >= M_PI / 2) return len / 2;
+  return std::min(len / 2, len / (1 / std::tan(t1) + 1 / std::tan(t2)));
+}
+
 std::vector<Guess> family_guesses(const StanceOcp& ocp, const Params& p, ocp::ActuatorLimits lim) {
   std::vector<Guess> g;
   const StanceTrajectory passive = ocp.passive_guess();
@@ -198,17 +225,27 @@ void set_polygon(BoundaryResult& r, const std::vector<std::array<double, 3>>& ap
     r.accuracy.intervals_max = std::max(r.accuracy.intervals_max, motions[i].intervals());
     r.ray_motions.push_back(std::move(motions[i]));
   }
-  // The accuracy of the polygon: the largest vertex estimate (NaN when one is missing).
-  r.accuracy.max_error_estimate = 0;
+  // The accuracy of the polygon: the largest vertex estimate (NaN when one is missing), and how far the curve
+  // between two vertices may bulge beyond their chord. A user takes away the polygon (its area, its curve),
+  // not only its vertices, so the polygon's estimate is the larger of the two.
+  BoundaryAccuracy& acc = r.accuracy;
+  acc.max_vertex_error = 0;
   for (double e : r.vertex_error)
-    r.accuracy.max_error_estimate = std::isnan(e) || std::isnan(r.accuracy.max_error_estimate)
-                                        ? NAN
-                                        : std::max(r.accuracy.max_error_estimate, e);
-  if (r.vertex_error.empty()) r.accuracy.max_error_estimate = NAN;
-  for (const BoundarySolve& s : r.solves) r.accuracy.refinements = std::max(r.accuracy.refinements, s.refinements);
-  if (r.accuracy.estimated && !(r.accuracy.max_error_estimate <= r.accuracy.tol))
-    r.warnings.push_back("accuracy: the largest vertex error estimate " + fmt(r.accuracy.max_error_estimate) +
-                         " is not below tol " + fmt(r.accuracy.tol));
+    acc.max_vertex_error = std::isnan(e) || std::isnan(acc.max_vertex_error) ? NAN : std::max(acc.max_vertex_error, e);
+  if (r.vertex_error.empty()) acc.max_vertex_error = NAN;
+  const size_t n = r.vertices.size();
+  acc.max_chord_sag = n >= 3 ? 0.0 : NAN;
+  for (size_t i = 0; n >= 3 && i < n; ++i)
+    acc.max_chord_sag = std::max(acc.max_chord_sag, chord_sag_bound(r.vertices[(i + n - 1) % n], r.vertices[i],
+                                                                    r.vertices[(i + 1) % n], r.vertices[(i + 2) % n]));
+  acc.max_error_estimate = std::isnan(acc.max_vertex_error) ? NAN : std::max(acc.max_vertex_error, acc.max_chord_sag);
+  for (const BoundarySolve& s : r.solves) acc.refinements = std::max(acc.refinements, s.refinements);
+  if (acc.estimated && !(acc.max_vertex_error <= acc.tol))
+    r.warnings.push_back("accuracy: the largest vertex error estimate " + fmt(acc.max_vertex_error) +
+                         " is not below tol " + fmt(acc.tol));
+  if (acc.estimated && acc.max_chord_sag > acc.tol)
+    r.warnings.push_back("accuracy: the polygon's largest chord sag " + fmt(acc.max_chord_sag) + " is not below tol " +
+                         fmt(acc.tol) + " (the curve between vertices; more --points shrink it)");
   if (r.vertices.size() < 3) {
     r.status = BoundaryStatus::infeasible;
     r.warnings.push_back("fewer than 3 boundary points solved: no boundary polygon");

@@ -15,6 +15,16 @@ namespace seahop::boundary_detail {
 
 std::string fmt(double v);  // %.3g
 
+// How far the boundary curve bulges beyond the chord b-c, in apex units (xdot, y): the chord length times
+// the angles it makes with the tangents at b and c (estimated by the secants a-c and b-d), over 8. Exact to
+// leading order for a circular arc, and it vanishes as the chord shrinks, so bisection converges.
+double chord_sag(Point2 a, Point2 b, Point2 c, Point2 d);
+// What the polygon reports: the height of the triangle that the chord b-c and the two tangents (the same
+// secants) enclose, L / (cot t1 + cot t2), in which a convex arc with those end tangents lies; twice the
+// leading-order sag for small angles, which the secants' error on a coarse polygon needs (a 24-vertex
+// polygon's edges were cut by up to 1.4x the leading-order sag, tests/reach/test_boundary.cpp).
+double chord_sag_bound(Point2 a, Point2 b, Point2 c, Point2 d);
+
 struct Guess {
   std::string name;
   ocp::StanceTrajectory motion;

@@ -114,7 +114,12 @@ struct BoundaryAccuracy {
   double tol = 0;
   std::string method = "adaptive";
   bool estimated = true;           // false: uniform mesh without an estimate
-  double max_error_estimate = NAN; // over the vertices (NaN: some vertex has none)
+  // The polygon's estimate: the larger of max_vertex_error and max_chord_sag (NaN: some vertex has none).
+  double max_error_estimate = NAN;
+  double max_vertex_error = NAN;   // over the vertices (NaN: some vertex has none)
+  // How far the true curve may bulge beyond an edge, estimated from the turning of the neighbouring edges
+  // (exact to leading order on a smooth arc; it overstates at a corner of the set) [apex units].
+  double max_chord_sag = NAN;
   int intervals_min = 1 << 30, intervals_max = 0;  // of the vertices' meshes
   int refinements = 0;             // the most refinement rounds any solve took
 };
