@@ -24,31 +24,32 @@ std::string fmt(double v) {
   return buf;
 }
 
-double chord_sag(Point2 a, Point2 b, Point2 c, Point2 d) {
+namespace {
+// The chord b-c's length and the angles it makes with the secants a-c and b-d (the tangents at b and c).
+struct ChordTurn {
+  double len, t1, t2;
+};
+ChordTurn chord_turn(Point2 a, Point2 b, Point2 c, Point2 d) {
   auto angle = [](double ux, double uy, double vx, double vy) {
     return std::abs(std::atan2(ux * vy - uy * vx, ux * vx + uy * vy));
   };
   const double cx = c.first - b.first, cy = c.second - b.second;
-  const double len = std::hypot(cx, cy);
-  if (len == 0) return 0;
-  const double t1 = angle(cx, cy, c.first - a.first, c.second - a.second);
-  const double t2 = angle(cx, cy, d.first - b.first, d.second - b.second);
-  return len * (t1 + t2) / 8.0;
+  return {std::hypot(cx, cy), angle(cx, cy, c.first - a.first, c.second - a.second),
+          angle(cx, cy, d.first - b.first, d.second - b.second)};
+}
+}  // namespace
+
+double chord_sag(Point2 a, Point2 b, Point2 c, Point2 d) {
+  const ChordTurn t = chord_turn(a, b, c, d);
+  return t.len * (t.t1 + t.t2) / 8.0;
 }
 
 double chord_sag_bound(Point2 a, Point2 b, Point2 c, Point2 d) {
-  auto angle = [](double ux, double uy, double vx, double vy) {
-    return std::abs(std::atan2(ux * vy - uy * vx, ux * vx + uy * vy));
-  };
-  const double cx = c.first - b.first, cy = c.second - b.second;
-  const double len = std::hypot(cx, cy);
-  if (len == 0) return 0;
-  const double t1 = angle(cx, cy, c.first - a.first, c.second - a.second);
-  const double t2 = angle(cx, cy, d.first - b.first, d.second - b.second);
-  if (t1 == 0 || t2 == 0) return 0;
+  const ChordTurn t = chord_turn(a, b, c, d);
+  if (t.len == 0 || t.t1 == 0 || t.t2 == 0) return 0;
   // Tangents turning by a right angle or more leave the triangle open: half the chord, a semicircle's sag.
-  if (t1 >= M_PI / 2 || t2 >= M_PI / 2) return len / 2;
-  return std::min(len / 2, len / (1 / std::tan(t1) + 1 / std::tan(t2)));
+  if (t.t1 >= M_PI / 2 || t.t2 >= M_PI / 2) return t.len / 2;
+  return std::min(t.len / 2, t.len / (1 / std::tan(t.t1) + 1 / std::tan(t.t2)));
 }
 
 std::vector<Guess> family_guesses(const StanceOcp& ocp, const Params& p, ocp::ActuatorLimits lim) {
