@@ -36,6 +36,7 @@ struct OcpArgs {
   std::string trajectory_dir;
   double tol = 1e-5;
   std::string mesh = "adaptive";
+  std::string vertices = "collocation";
 };
 // The accuracy asked of every vertex: an estimated discretisation error is the difference of two solves, each
 // converged to Ipopt's constraint tolerance of 1e-10, so a target below 1e-8 is never met and the mesh would
@@ -94,6 +95,11 @@ void add_reach_ocp_options(CLI::App* cmd) {
                   "[ocp] adaptive (refine the intervals holding a switch of the motion until --tol) or uniform "
                   "(the fixed mesh of --intervals, its error estimated)")
       ->capture_default_str();
+  cmd->add_option("--vertices", g_ocp.vertices,
+                  "[ocp] collocation (each vertex refined on the mesh to --tol) or structure (accel and ramp "
+                  "limits: each vertex by its switching structure, exact to the integrator where Pontryagin's "
+                  "conditions certify it, else the mesh refinement)")
+      ->capture_default_str();
   cmd->add_option("--scheme", g_ocp.scheme, "[ocp] hermite-simpson|trapezoid")->capture_default_str();
   cmd->add_option("--hessian", g_ocp.hessian, "[ocp] exact|lbfgs")->capture_default_str();
   cmd->add_option("--probe", g_ocp.probe, "[ocp] star-shapedness probe per ray: on|off")->capture_default_str();
@@ -129,6 +135,12 @@ void run_reach_ocp(const ReachArgs& a) {
   o.accuracy.tol = check_range(g_ocp.tol, "--tol", kAccuracyTol);
   o.accuracy.mode = ocp::parse_mesh_mode(g_ocp.mesh, "--mesh");
   o.ocp.scheme = ocp::parse_scheme(g_ocp.scheme, "--scheme");
+  if (g_ocp.vertices != "collocation" && g_ocp.vertices != "structure")
+    throw InputError("--vertices '" + g_ocp.vertices + "': expected collocation or structure");
+  o.structure_vertices = g_ocp.vertices == "structure";
+  if (o.structure_vertices && o.ocp.limits == ocp::ActuatorLimits::unit)
+    throw InputError("--vertices structure: has no effect with --limits unit (unit-limit motions jump in L_a; "
+                     "the switching structure covers accel and ramp limits)");
   if (g_ocp.hessian != "exact" && g_ocp.hessian != "lbfgs")
     throw InputError("--hessian '" + g_ocp.hessian + "': expected exact or lbfgs");
   o.ocp.solver.hessian = g_ocp.hessian == "exact" ? ocp::HessianMode::exact : ocp::HessianMode::lbfgs;
@@ -176,7 +188,7 @@ void run_reach_ocp(const ReachArgs& a) {
   j["apex_in"] = {{"xdot", o.xdot}, {"y", o.y}};
   j["options"] = {{"trace", g_ocp.trace}, {"trace_used", r.trace_used}, {"points", o.points},
                   {"intervals", o.ocp.intervals},
-                  {"tol", o.accuracy.tol}, {"mesh", ocp::to_string(o.accuracy.mode)}, {"threads", o.workers}, {"scheme", ocp::to_string(o.ocp.scheme)},
+                  {"tol", o.accuracy.tol}, {"mesh", ocp::to_string(o.accuracy.mode)}, {"vertices", g_ocp.vertices}, {"threads", o.workers}, {"scheme", ocp::to_string(o.ocp.scheme)},
                   {"hessian", g_ocp.hessian}, {"probe", o.probe}, {"compare_grid", {grid.n_t0, grid.n_A}},
                   {"refine", refine}, {"refine_budget", o.refine_budget}, {"arc_tol", g_ocp.arc_tol}};
   const SvgPlot plot = true_boundary_figure(r, t, "True " + ocp::to_string(o.ocp.limits) +

@@ -72,6 +72,8 @@ TEST(CliReach, BadInputExitsWithCode2AndKeepsEarlierResults) {
       {"reach --method magic --out " + dir, "--method"},
       {"reach --set M=-1 --out " + dir, "'M'"},
       {"precompression --values 0,abc --out " + dir, "--values"},
+      {"reach --method ocp --vertices exact --out " + dir, "--vertices"},
+      {"reach --method ocp --vertices structure --limits unit --out " + dir, "--vertices structure: has no effect"},
   };
   for (const auto& [args, needle] : cases) {
     const CliResult r = run_seahop(args);

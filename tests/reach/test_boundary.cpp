@@ -103,6 +103,39 @@ TEST(BoundaryAccuracy, ChordSagCoversTheCurveBetweenVerticesAndShrinksWithMorePo
   EXPECT_TRUE(std::isnan(b.accuracy.max_error_estimate));
 }
 
+// Vertices by their switching structure against the collocation refined to tol on the same rays: where the
+// structure is certified, the two vertices differ by no more than their two error estimates (the
+// collocation's, checked against finer meshes in tests/ocp; the structure's, the event-located
+// re-simulation's distance, below 1e-7), and the rest fall back to the mesh refinement. The structure
+// vertex against the collocation refined to 1e-7 is tests/ocp/test_switching.cpp's.
+TEST(BoundaryStructure, CertifiedVerticesAgreeWithTheRefinedCollocation) {
+  SEAHOP_SKIP_IN_SANITIZER_PASS("two refined traces; the structure solve and its certificate run in Switching.*");
+  const Params p = preset("initial");
+  BoundaryOptions o;
+  o.points = 4;
+  o.probe = false;
+  const BoundaryResult ref = trace_boundary(p, o);
+  o.structure_vertices = true;
+  const BoundaryResult st = trace_boundary(p, o);
+  ASSERT_EQ(ref.status, BoundaryStatus::ok);
+  ASSERT_EQ(st.status, BoundaryStatus::ok);
+  ASSERT_EQ(st.solves.size(), ref.solves.size());
+  int structured = 0;
+  for (size_t i = 0; i < st.solves.size(); ++i) {
+    const BoundarySolve &a = st.solves[i], &b = ref.solves[i];
+    ASSERT_EQ(a.role, b.role);
+    ASSERT_EQ(a.ok, b.ok);
+    EXPECT_TRUE(b.structure.empty());
+    if (a.structure.empty() || !a.ok) continue;
+    ++structured;
+    EXPECT_LT(a.error_estimate, 1e-7) << a.structure;
+    EXPECT_LT(a.limit_violation, 1e-9) << a.structure;
+    const double d = std::hypot(a.apex[1] - b.apex[1], a.apex[2] - b.apex[2]);
+    EXPECT_LE(d, a.error_estimate + b.error_estimate) << a.role << " " << a.index << ": " << a.structure;
+  }
+  EXPECT_GE(structured, 4);  // the rays' vertices
+}
+
 // A boundary refined to tol: every vertex carries an estimate below tol, its mesh is finer than the start,
 // and the converged motions re-simulate to within 1e-6 of their apexes (the 32-interval start: 1e-4). The
 // estimate itself is checked against much finer uniform meshes in tests/ocp/test_mesh_refinement.cpp.

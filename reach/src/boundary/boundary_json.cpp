@@ -30,6 +30,7 @@ nlohmann::json to_json(const BoundarySolve& s) {
   j["intervals"] = s.intervals;
   j["mesh_refinements"] = s.refinements;
   j["refine_solves"] = s.refine_solves;
+  if (!s.structure.empty()) j["structure"] = s.structure;  // a vertex by its switching structure
   return j;
 }
 

@@ -32,6 +32,7 @@ struct AttemptedCodec {
     io.raw(r.refinements);
     io.raw(r.refine_solves);
     io.str(r.accuracy_note);
+    io.str(r.structure);
     auto& s = a.solution;
     io.raw(s.summary.status);
     io.str(s.summary.ipopt_status);

@@ -21,7 +21,7 @@ constexpr int kBatch = 4;
 }  // namespace
 
 RayTrace::RayTrace(const Params& p, const BoundaryOptions& o, BoundaryResult& r)
-    : p_(p), o_(o), r_(r), start_(p, o, r), vertex_accuracy_{&o.accuracy, ocp::ErrorMeasure::apex_distance},
+    : p_(p), o_(o), r_(r), start_(p, o, r), vertex_accuracy_{&o.accuracy, ocp::ErrorMeasure::apex_distance, o.structure_vertices},
       adaptive_(o.accuracy.mode == ocp::MeshMode::adaptive) {}
 
 // 1. The extremes give the extent, the centre and the scale of the plane the rays are shot in.

@@ -10,6 +10,7 @@
 
 #include "seahop/models/actuator.h"
 #include "seahop/models/simulator.h"
+#include "seahop/ocp/switching.h"
 
 namespace seahop::boundary_detail {
 
@@ -114,8 +115,45 @@ void set_outcome(Attempted& a) {
   }
 }
 
+namespace {
+// The vertex of an accepted starting-mesh optimum by its switching structure, if certified: its motion on
+// a mesh with knots at the switches (so that the replayed cubic Hermite is the arcs' polynomials, exactly),
+// its apex integrated to the integrator's accuracy, which the event-located re-simulation measures.
+bool structure_vertex(const StanceOcp& ocp, const ApexGoal& goal, Attempted& a) {
+  const ocp::StructureSolution st = ocp::solve_structure(ocp, goal, a.solution.trajectory);
+  a.record.time_s += st.time_s;
+  const ocp::SwitchingSolution& b = st.best;
+  if (!b.ok || !st.certificate.ok) return false;
+  const double T = b.sequence.duration();
+  std::vector<double> tau{0.0};
+  double t = 0;
+  for (const ocp::Arc& arc : b.sequence.arcs) {
+    const int pieces = std::max(1, static_cast<int>(std::ceil(arc.duration / T * ocp.intervals())));
+    for (int k = 1; k <= pieces; ++k) tau.push_back((t + arc.duration * k / pieces) / T);
+    t += arc.duration;
+  }
+  tau.back() = 1.0;
+  StanceTrajectory motion = ocp.on_mesh(tau).guess(ocp::arc_profile(b.sequence, ocp.params()));
+  if (motion.empty()) return false;
+  a.solution.trajectory = std::move(motion);
+  a.solution.apex = b.apex;
+  a.solution.takeoff_vy = b.takeoff_vy;
+  a.solution.verification = b.verification;
+  a.record.apex = b.apex;
+  a.record.apex_error = b.verification.apex_error;
+  a.record.limit_violation = b.violation.max();
+  a.record.error_estimate = std::max(b.verification.apex_error, 1e-12);
+  a.record.intervals = a.solution.trajectory.intervals();
+  a.record.refine_solves = st.candidates;
+  a.record.structure = b.sequence.describe();
+  return true;
+}
+}  // namespace
+
 void refine_attempt(const StanceOcp& ocp, const ApexGoal& goal, Attempted& a, Accuracy accuracy) {
   if (!accuracy.options || !awaits_refinement(a.record)) return;
+  const ocp::ActuatorLimits lim = ocp.options().limits;
+  if (accuracy.structure && lim != ocp::ActuatorLimits::unit && structure_vertex(ocp, goal, a)) return;
   ocp::RefinedSolution f = ocp::refine_to_tolerance(ocp, goal, a.solution, *accuracy.options, accuracy.measure);
   a.record.iterations += f.iterations;
   a.record.time_s += f.time_s;

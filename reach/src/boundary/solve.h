@@ -48,6 +48,7 @@ struct Attempted {
 struct Accuracy {
   const ocp::AccuracyOptions* options = nullptr;
   ocp::ErrorMeasure measure = ocp::ErrorMeasure::apex_distance;
+  bool structure = false;  // BoundaryOptions::structure_vertices
 };
 
 // Tries the guesses in order until one solve converges and survives re-simulation; every rejected attempt

@@ -37,6 +37,10 @@ struct BoundaryOptions {
   // accuracy.tol (adaptive), or estimated on the fixed mesh (uniform); probes and the centre check are
   // feasibility checks on the starting mesh.
   ocp::AccuracyOptions accuracy;
+  // Accelerated and ramp limits: each vertex by its switching structure (ocp/switching.h: the arcs read
+  // from the starting-mesh optimum, their durations optimised, Pontryagin's conditions checked), exact to
+  // the integrator; where the structure is not certified, the mesh refinement above.
+  bool structure_vertices = false;
   int points = 64;              // rays
   double xdot = 1.0, y = 0.7;   // apex in (docs/model.md §3)
   double alpha_td = NAN;        // [rad]; NaN: the neutral touchdown angle
@@ -107,6 +111,9 @@ struct BoundarySolve {
   int refinements = 0;
   int refine_solves = 0;
   std::string accuracy_note;  // why the refinement stopped short of tol (empty: it did not)
+  // A vertex by its certified switching structure (structure_vertices): its arcs, e.g. "bang+ 0.031,
+  // cruise+ 0.052, bang- 0.1"; its error_estimate is then the re-simulation's distance. Empty: collocation.
+  std::string structure;
 };
 
 // How accurate the polygon is (BoundaryOptions::accuracy).
