@@ -5,6 +5,7 @@
 #include "commands.h"
 #include "common.h"
 #include "option_checks.h"
+#include "option_effects.h"
 #include "seahop/base/errors.h"
 #include "seahop/base/io.h"
 #include "seahop/base/provenance.h"
@@ -51,6 +52,7 @@ void add_apex_command(CLI::App& app) {
   cmd->add_option("--rtol", args->rtol, "integrator relative tolerance")->check(in_range(kRtol))->capture_default_str();
   cmd->add_option("--trajectory", args->trajectory, "write the stance trajectory to FILE.csv");
   cmd->add_flag("--json", args->json, "print the result as JSON");
+  for (const char* name : {"--t0", "--amp"}) only_with(cmd, name, "--motion", {"unit", "ramp", "accel"});
   cmd->callback([args, cmd] {
     const Params p = args->params.resolve();
     const auto a = parse_apex(args->apex, "--apex");

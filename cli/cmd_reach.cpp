@@ -10,6 +10,7 @@
 #include "common.h"
 #include "reach_ocp.h"
 #include "option_checks.h"
+#include "option_effects.h"
 #include "seahop/base/input_file.h"
 #include "seahop/base/errors.h"
 #include "seahop/base/io.h"
@@ -163,6 +164,7 @@ void add_reach_command(CLI::App& app) {
   cmd->add_flag("--summary", args->summary, "areas, statuses and counts only: no point lists, vertices or per-solve "
                                             "records (for big grids)");
   add_progress_option(cmd, &args->progress);
+  only_with(cmd, "--summary", "--format", {"json"});  // --format csv writes the summary JSON already
   // Which options each method added: one given to another method is an error, not silently ignored.
   auto owned = std::make_shared<std::vector<std::pair<std::string, std::vector<const CLI::Option*>>>>();
   for (const auto& m : reach_methods()) {

@@ -13,6 +13,7 @@
 
 #include "common.h"
 #include "option_checks.h"
+#include "option_effects.h"
 #include "seahop/base/errors.h"
 #include "seahop/base/io.h"
 #include "seahop/reach/true_boundary.h"
@@ -113,6 +114,7 @@ void add_reach_ocp_options(CLI::App* cmd) {
   cmd->add_option("--refine-budget", g_ocp.refine_budget, "[ocp] extra refinement rays at most")
       ->transform(count_in(0, 100000))
       ->capture_default_str();
+  only_with(cmd, "--refine-budget", "--refine", {"on"});
 }
 
 void run_reach_ocp(const ReachArgs& a) {

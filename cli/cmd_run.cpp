@@ -5,6 +5,7 @@
 #include "commands.h"
 #include "common.h"
 #include "option_checks.h"
+#include "option_effects.h"
 #include "seahop/base/errors.h"
 #include "seahop/base/io.h"
 #include "seahop/deadbeat/terrain.h"
@@ -94,6 +95,10 @@ void add_run_command(CLI::App& app) {
   cmd->add_option("--out", args->out, "output folder")->required();
   cmd->add_flag("--json", args->json, "also print run.json");
   add_progress_option(cmd, &args->progress);
+  only_when(
+      cmd, "--seed", "--random-terrain or --policy",
+      [](const CLI::App& c) { return c.count("--random-terrain") > 0 || c.count("--policy") > 0; },
+      [](const CLI::App& c) { return std::string(c.count("--terrain") > 0 ? "with --terrain" : "without --random-terrain"); });
   cmd->callback([args, cmd] {
     if (!args->policy.empty()) return run_policy_command(*args, cmd);
     for (const char* name : {"--apex", "--uniform-terrain"})

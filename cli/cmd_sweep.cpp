@@ -8,6 +8,7 @@
 #include "common.h"
 #include "farm_command.h"
 #include "option_checks.h"
+#include "option_effects.h"
 #include "seahop/base/errors.h"
 #include "seahop/base/io.h"
 #include "seahop/sweep/sweep.h"
@@ -93,6 +94,7 @@ void add_sweep_command(CLI::App& app) {
                   "[mpi] seconds without a heartbeat after which a worker's designs are handed out again")
       ->check(in_range(kWorkerTimeout))
       ->capture_default_str();
+  only_with(cmd, "--worker-timeout", "--engine", {"auto", "mpi"});
   cmd->callback([o, no_time, dry_run] {
     o->time_column = !*no_time;
     check_farm_options(o->farm);

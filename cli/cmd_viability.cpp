@@ -14,6 +14,7 @@
 #include "commands.h"
 #include "common.h"
 #include "farm_command.h"
+#include "option_effects.h"
 #include "output_session.h"
 #include "seahop/base/errors.h"
 #include "seahop/base/io.h"
@@ -113,6 +114,7 @@ void add_viability_command(CLI::App& app) {
       "and the stance motion chosen after touchdown; conservative and optimistic kernels, the fraction of "
       "viable angles, a policy, capture basins of a target and the largest D (docs/viability.md)");
   add_viability_options(cmd, *args);
+  only_with(cmd, "--worker-timeout", "--engine", {"auto", "mpi"});
   cmd->callback([args, cmd] {
     check_farm_options(args->farm);
     const Params p = args->params.resolve();

@@ -132,6 +132,6 @@ TEST(CliInputNumbers, MessagesShowTheValueThatWasGiven) {
   const std::string a = write_file(d + "/a.json", R"({"vertices": [[0, 0], [-1000001, 0], [0, 1]]})");
   const std::string b = write_file(d + "/b.json", R"({"vertices": [[0, 0], [1, 0], [0, 1]]})");
   expect_rejected("region compare " + a + " " + b, {a, "coordinate -1000001: expected values in [-1e+06, 1e+06]"});
-  expect_rejected("apex --amp 0.3", {"--amp 0.3: outside the actuator travel"});
+  expect_rejected("apex --motion accel --amp 0.3", {"--amp 0.3: outside the actuator travel"});
   expect_rejected("design spring --sprung-mass 6 --deflection 0.25 --rate 1", {"--rate 1 cannot even hold"});
 }
