@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 
 #include "commands.h"
+#include "typos.h"
 #include "seahop/base/errors.h"
 #include "seahop/base/validate.h"
 
@@ -41,29 +42,23 @@ std::unique_ptr<CLI::App> make_app() {
   return app;
 }
 
-namespace {
-
-// CLI11 alone would say "A subcommand is required" (or name the word as an extra argument); every caller of
-// run_command (the command line, the Python module) gets the same message instead.
-void check_command_name(const CLI::App& app, const std::vector<std::string>& args) {
-  if (args.empty() || args[0].empty() || args[0][0] == '-') return;
-  std::string known;
-  for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; })) {
-    if (sub->get_name() == args[0]) return;
-    known += (known.empty() ? "" : ", ") + sub->get_name();
-  }
-  throw InputError("unknown command '" + printable(args[0]) + "' (expected one of: " + known +
-                   "; see seahop --help)");
-}
-
-}  // namespace
-
 void run_command(CLI::App& app, const std::vector<std::string>& args, OutputSession& session) {
-  check_command_name(app, args);
+  // CLI11 alone would say "A subcommand is required" (or name the word as an extra argument); every caller of
+  // run_command (the command line, the Python module) gets the same message, with the nearest name.
+  check_command_path(app, args);
   ScopedOutputSession scope(session);
   std::vector<std::string> reversed(args.rbegin(), args.rend());  // CLI11 takes them last first
   try {
     app.parse(reversed);
+  } catch (const CLI::ParseError& e) {  // thrown before the command runs
+    session.end_progress();
+    if (e.get_exit_code() == 0) throw;  // --help, --version
+    // A misspelt option first: an error of another option (one that has no effect without the option meant,
+    // say) is its consequence.
+    std::string why = unknown_option(app, args);
+    if (why.empty() && dynamic_cast<const CLI::ExtrasError*>(&e)) why = split_values(app, args);
+    if (why.empty()) throw;
+    throw InputError(why);
   } catch (...) {
     session.end_progress();  // the error message starts on a line of its own
     throw;

@@ -6,6 +6,7 @@
 
 #include "cli_run.h"
 #include "cli_checks.h"
+#include "typos.h"
 
 namespace {
 
@@ -37,6 +38,42 @@ TEST(CliMistakes, OptionWithoutEffectIsAnErrorNamingWhatGivesItEffect) {
                  {"--worker-timeout: has no effect with --engine threads", "--engine auto|mpi"}, d + "/sweep");
   expect_refused("viability --engine threads --worker-timeout 3 --out " + d + "/via",
                  {"--worker-timeout: has no effect with --engine threads"}, d + "/via");
+}
+
+TEST(CliMistakes, MisspeltOptionOrCommandNamesTheNearestOne) {
+  const std::string d = fresh_dir("mistakes_typos");
+  expect_refused("apex --motoin accel", {"unknown option --motoin for seahop apex; did you mean --motion?"});
+  // Before the error the misspelling causes: --t0 has no effect without the --motion meant.
+  expect_refused("apex --t0 0.05 --amp 0.08 --motoin accel", {"unknown option --motoin", "did you mean --motion?"});
+  expect_refused("apex --apx=1,0.7", {"unknown option --apx", "did you mean --apex?"});
+  expect_refused("hopper-b step --pich 5 --out " + d + "/hb", {"unknown option --pich for seahop hopper-b step",
+                                                               "did you mean --pitch?"}, d + "/hb");
+  expect_refused("apex --zzzzzz", {"unknown option --zzzzzz for seahop apex (see seahop apex --help)"});
+  expect_refused("aepx", {"unknown command 'aepx'; did you mean 'apex'?", "expected one of: apex, neutral"});
+  expect_refused("hopper-b stpe", {"unknown command 'stpe'; did you mean 'step'?", "step, bode, limits"});
+  expect_refused("sysid", {"seahop sysid: expected a subcommand: one of simulate, fit"});
+}
+
+TEST(CliMistakes, PairGivenWithASpaceIsToldToUseAComma) {
+  const std::string d = fresh_dir("mistakes_pairs");
+  expect_refused("apex --apex 1.0 0.7", {"--apex takes its values as one word, joined by commas without spaces: --apex 1.0,0.7"});
+  expect_refused("reach --t0-range 0 0.1 --out " + d + "/r", {"--t0-range 0,0.1"}, d + "/r");
+  expect_refused("deadbeat --dh-range -0.1 0.1", {"--dh-range -0.1,0.1"});
+  expect_refused("precompression --values 0 0.02 0.04 --out " + d + "/p", {"--values 0,0.02,0.04"}, d + "/p");
+  expect_refused("run --target=1.0 0.7 --random-terrain 0.01 --out " + d + "/run", {"--target 1.0,0.7"}, d + "/run");
+  // An option of one number is not told about commas.
+  expect_refused("apex --motion accel --t0 0.05 0.06", {"--t0 takes one value; '0.06' was not expected"});
+}
+
+TEST(CliMistakes, EditDistanceCountsTranspositionsAsOneEdit) {
+  using seahop::cli::edit_distance;
+  using seahop::cli::nearest_name;
+  EXPECT_EQ(edit_distance("motoin", "motion"), 1u);  // adjacent letters swapped
+  EXPECT_EQ(edit_distance("", "abc"), 3u);
+  EXPECT_EQ(edit_distance("kitten", "sitting"), 3u);  // the textbook Levenshtein pair
+  EXPECT_EQ(edit_distance("abc", "abc"), 0u);
+  EXPECT_EQ(nearest_name("--motoin", {"--motion", "--amp", "--t0"}), "--motion");
+  EXPECT_EQ(nearest_name("--xyz", {"--motion", "--amp"}), "");  // nothing near: no suggestion
 }
 
 }  // namespace
