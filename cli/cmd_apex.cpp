@@ -11,6 +11,7 @@
 #include "seahop/base/provenance.h"
 #include "seahop/models/simulator.h"
 #include "seahop/reach/apex_batch.h"
+#include "seahop/reach/families.h"
 
 namespace seahop::cli {
 namespace {
@@ -65,6 +66,8 @@ void add_apex_command(CLI::App& app) {
     const MotionClass mc = parse_motion_class(args->motion);
     if (!args->trajectory.empty()) check_output_file(args->trajectory, "--trajectory");
     const double alpha = resolve_touchdown_angle(p, a[0], a[1], args->alpha);
+    if (mc != MotionClass::none)
+      check_motion_start(args->t0, "--t0", passive_stance_time(p, {a[0], a[1] - args->dh, alpha}), p.t_max);
     StepOptions opt;
     opt.rtol = args->rtol;
     opt.record_trajectory = !args->trajectory.empty();

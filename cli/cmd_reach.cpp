@@ -46,6 +46,7 @@ FamilyGrid parse_grid(const Params& p, const SampleArgs& s) {
   if (!s.t0_range.empty()) {
     const auto t = parse_list_in(s.t0_range, "--t0-range", 2, ranges::time_span);
     if (t[0] < 0 || t[0] > t[1]) throw InputError("--t0-range '" + s.t0_range + "': expected 0 <= A <= B [s]");
+    check_motion_start(t[1], "--t0-range B", NAN, p.t_max);
     g.t0_min = t[0];
     g.t0_max = t[1];
   }
@@ -113,6 +114,7 @@ void run_sample(const ReachArgs& a) {
   FamilyGrid grid = parse_grid(p, g_sample);
   grid.progress = output().progress(a.progress);
   const ApexStart start = resolve_start(p, a);
+  if (!g_sample.t0_range.empty()) check_motion_start(grid.t0_min, "--t0-range A", passive_stance_time(p, start), p.t_max);
   check_output_dir(a.out);
 
   nlohmann::json j;

@@ -44,7 +44,7 @@ void add_symmetry_command(CLI::App& app) {
   cmd->add_option("--xdot-range", args->xdot_range, "apex speeds LO,HI [m/s]")->capture_default_str();
   cmd->add_option("--y-range", args->y_range, "apex heights LO,HI [m]")->capture_default_str();
   cmd->add_option("--alpha-td", args->alpha_td_deg, "touchdown angle [deg, CCW from +x]")
-      ->check(in_range({0.0, 180.0, "deg", true, true}))
+      ->check(touchdown_angle_deg())
       ->capture_default_str();
   cmd->add_option("--vmax", args->vmax, "actuator speed limit for feasibility [m/s] (default: the preset's v_max)")
       ->check(in_range({0.0, 100.0, "m/s", true}));
@@ -71,9 +71,7 @@ void add_symmetry_command(CLI::App& app) {
     grid.xdot_hi = xr[1];
     grid.y_lo = yr[0];
     grid.y_hi = yr[1];
-    if (!(args->alpha_td_deg > 0 && args->alpha_td_deg < 180))
-      throw InputError("--alpha-td: expected degrees in (0, 180)");
-    grid.alpha_td = args->alpha_td_deg * M_PI / 180;
+    grid.alpha_td = check_touchdown_deg(args->alpha_td_deg, "--alpha-td") * M_PI / 180;
     SymmetryOptions& opt = grid.point;
     opt.v_max = std::isnan(args->vmax) ? p.v_max : args->vmax;
     if (!(opt.v_max > 0) || !std::isfinite(opt.v_max)) throw InputError("--vmax: expected a positive speed [m/s]");

@@ -61,8 +61,7 @@ double resolve_touchdown_angle(const Params& p, double xdot, double y, const std
   bool is_number = false;
   const double deg = parse_angle_deg(text, "--alpha-td", &is_number);
   if (is_number) {
-    if (!(deg > 0 && deg < 180)) throw InputError("--alpha-td " + text + ": expected degrees in (0, 180)");
-    return deg * M_PI / 180;
+    return check_touchdown_deg(deg, "--alpha-td") * M_PI / 180;
   }
   const NeutralResult n = neutral_touchdown_angle(p, xdot, y);
   if (!n.ok) throw InputError("--alpha-td neutral: " + n.message);

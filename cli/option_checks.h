@@ -1,6 +1,8 @@
 #pragma once
 // CLI11 checks built on the one validation layer (seahop/base/validate.h): the range shows in --help and
 // a value outside it is a parse error (exit 2) naming the option, the value and the range.
+#include <cmath>
+#include <cstdio>
 #include <cstdint>
 #include <filesystem>
 #include <string>
@@ -26,6 +28,19 @@ inline CLI::Validator in_range(const Range& r) {
         return "";
       },
       r.text());
+}
+
+// A touchdown angle in degrees (validate.h: ranges::touchdown_angle, with the conversion of radians).
+inline CLI::Validator touchdown_angle_deg() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        double v = 0;
+        std::string why;
+        if (!read_number(text, &v, &why)) return "'" + printable(text) + "': expected a finite number" + why;
+        const std::string problem = touchdown_angle_problem(v);
+        return problem.empty() ? "" : "'" + printable(text) + "': " + problem;
+      },
+      ranges::touchdown_angle.text());
 }
 
 // A finite number, for options whose range the command checks itself (it depends on other options, or is
@@ -83,6 +98,25 @@ inline void check_grid_size(long nodes, const std::string& what) {
     throw InputError(what + ": " + std::to_string(nodes) + " nodes (about " +
                      std::to_string(long(nodes * kBytesPerNode / 1e6)) + " MB and as many simulations) exceeds the cap of " +
                      std::to_string(limits::kMaxGridNodes) + " nodes");
+}
+
+// A start time [s] of the actuator motion after touchdown: inside the longest stance `t_max`, and before
+// `stance_end`, the end of the passive stance (the stance is passive up to the start, so a later start never
+// happens; NaN: not known, not checked). A value that fits a thousandth of it reads as milliseconds and
+// the message says so.
+inline double check_motion_start(double t0, const std::string& name, double stance_end, double t_max) {
+  const bool past_stance = std::isfinite(stance_end) && t0 >= stance_end;
+  if (t0 <= t_max && !past_stance) return t0;
+  const double ms = t0 / 1000;  // a whole number of milliseconds, typically
+  const bool ms_fits = t0 >= 1 && ms <= t_max && !(std::isfinite(stance_end) && ms >= stance_end);
+  char end[32];
+  std::snprintf(end, sizeof end, "%.3g", stance_end);  // a bound to read, not to copy to the last digit
+  const std::string hint = ms_fits ? " (" + format_value(t0) + " looks like milliseconds: " + format_value(ms) + " s)" : "";
+  if (t0 > t_max)
+    throw InputError(name + " = " + format_value(t0) + ": after the longest stance t_max = " + format_value(t_max) +
+                     " s: expected seconds in [0, " + format_value(t_max) + "]" + hint);
+  throw InputError(name + " = " + format_value(t0) + ": the stance ends first (the passive stance lasts " + end +
+                   " s), so the motion never starts: expected seconds in [0, " + end + ")" + hint);
 }
 
 // parse_list (common.h) with every number checked against `r`: "--dh-range = 1e+308: expected ...".

@@ -145,7 +145,9 @@ viability::ViabilityOptions viability_options(const ViabilityArgs& args, const C
     if (c2 == std::string::npos) throw InputError("--alpha '" + printable(a) + "': expected LO:HI:N [deg]");
     const double lo = parse_number(a.substr(0, c1), "--alpha LO"), hi = parse_number(a.substr(c1 + 1, c2 - c1 - 1), "--alpha HI");
     const long n = parse_count(a.substr(c2 + 1), "--alpha N", 1, 10000);
-    if (!(lo > 0 && hi < 180 && lo <= hi)) throw InputError("--alpha '" + printable(a) + "': expected 0 < LO <= HI < 180 [deg]");
+    if (!(lo <= hi)) throw InputError("--alpha '" + printable(a) + "': expected LO <= HI [deg]");
+    check_touchdown_deg(lo, "--alpha LO");
+    check_touchdown_deg(hi, "--alpha HI");
     for (double v : viability::linspace(lo, hi, static_cast<int>(n))) o.alpha_td.push_back(v * M_PI / 180);
   }
   if (args.motion == "ocp")
@@ -164,6 +166,7 @@ viability::ViabilityOptions viability_options(const ViabilityArgs& args, const C
   if (!args.t0_range.empty()) {
     const auto t = parse_list(args.t0_range, "--t0-range", 2);
     if (!(t[0] >= 0 && t[0] <= t[1] && t[1] <= 100)) throw InputError("--t0-range: expected 0 <= A <= B <= 100 [s]");
+    check_motion_start(t[1], "--t0-range B", NAN, p.t_max);
     o.t0_min = t[0];
     o.t0_max = t[1];
   }

@@ -54,6 +54,22 @@ double check_range(double v, const std::string& name, const Range& r) {
   return v;
 }
 
+std::string touchdown_angle_problem(double deg) {
+  const Range& r = ranges::touchdown_angle;
+  if (r.contains(deg)) return "";
+  std::string hint;
+  const double as_deg = deg * 180 / 3.14159265358979323846;
+  if (std::isfinite(deg) && r.contains(as_deg))
+    hint = " (" + format_value(deg) + " looks like radians: " + format_value(std::round(as_deg * 10) / 10) + " deg)";
+  return "expected degrees in [" + format_value(r.lo) + ", " + format_value(r.hi) + "]" + hint;
+}
+
+double check_touchdown_deg(double deg, const std::string& name) {
+  const std::string problem = touchdown_angle_problem(deg);
+  if (!problem.empty()) throw InputError(name + " = " + format_value(deg) + ": " + problem);
+  return deg;
+}
+
 double parse_in_range(const std::string& text, const std::string& name, const Range& r) {
   return check_range(parse_number(text, name), name, r);
 }

@@ -143,6 +143,16 @@ void validate(const Params& p, const std::string& where) {
   if (p.La_min > p.La_max) fail("La_min", "La_min <= La_max");
   if (p.Lk_min < 0) fail("Lk_min", "a non-negative spring length");
   if (p.Lk_min >= p.Lk_max()) fail("Lk_min", "Lk_min < L0 - L_f (the spring's stop)");
+  // A spring compressed on its stop by more than it can travel from there: a length in the wrong unit
+  // (centimetres), not a design.
+  const double travel = p.Lk_max() - p.Lk_min;
+  if (p.precompression() > travel) {
+    const double cm = p.precompression() / 100;  // a whole number of centimetres, typically
+    fail("precompression", "metres, at most the spring's travel L0 - L_f - Lk_min = " + format_value(travel) + " m" +
+                               (p.precompression() >= 1 && cm <= travel ? " (" + format_value(p.precompression()) + " looks like centimetres: " +
+                                                   format_value(cm) + " m)"
+                                             : ""));
+  }
   if (p.t_max <= 0) fail("t_max", "a positive stance-time limit");
 }
 

@@ -2,6 +2,7 @@
 // feasibility), each with its command's library call and defaults.
 #include "metric_base.h"
 
+#include "seahop/base/validate.h"
 #include "seahop/deadbeat/deadbeat.h"
 #include "seahop/deadbeat/deadbeat_ocp.h"
 #include "seahop/symmetry/symmetry.h"
@@ -77,7 +78,7 @@ class SymmetryMetric : public MetricBase {
     grid_.y_lo = yr[0];
     grid_.y_hi = yr[1];
     const double alpha_deg = o.number("alpha_td", 100.0);
-    if (!(alpha_deg > 0 && alpha_deg < 180)) throw InputError(o.where("alpha_td") + ": expected degrees in (0, 180)");
+    check_touchdown_deg(alpha_deg, o.where("alpha_td"));
     grid_.alpha_td = alpha_deg * M_PI / 180;
     if (o.has("vmax")) {
       vmax_ = o.number("vmax", 0);

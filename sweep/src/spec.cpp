@@ -158,7 +158,7 @@ std::vector<SweepDesign> sweep_designs(const SweepSpec& s) {
       if (s.axes[k].key == "apex_y") d.y = d.values[k];
       if (s.axes[k].key == "alpha_td") {
         d.alpha_neutral = false;
-        d.alpha_td_deg = d.values[k];
+        d.alpha_td_deg = check_touchdown_deg(d.values[k], design_label(s, d) + ": alpha_td");
       }
     }
     out.push_back(std::move(d));
@@ -232,7 +232,7 @@ SweepSpec load_sweep_spec(const std::string& path) {
     s.alpha_neutral = v == "neutral";
     if (!s.alpha_neutral) {
       s.alpha_td_deg = parse_number(v, r.at(a, "alpha_td") + " (degrees or 'neutral')");
-      if (!(s.alpha_td_deg > 0 && s.alpha_td_deg < 180)) throw InputError(r.at(a, "alpha_td") + ": expected degrees in (0, 180)");
+      check_touchdown_deg(s.alpha_td_deg, r.at(a, "alpha_td"));
     }
   }
 

@@ -89,3 +89,16 @@ TEST(MessageValues, ReadBackExactlyAndStayShort) {
   const Range r{-1e6, 1e6, ""};
   EXPECT_EQ(message_of([&] { check_range(-1000001, "x", r); }), "x = -1000001: expected a value in [-1e+06, 1e+06]");
 }
+
+// A touchdown angle in radians by mistake is named so, with its conversion; degrees outside the leg's
+// 45 deg either side of vertical are refused without one.
+TEST(Numbers, TouchdownAngleInRadiansIsNamedWithItsConversion) {
+  EXPECT_EQ(check_touchdown_deg(100, "--alpha-td"), 100);
+  EXPECT_EQ(check_touchdown_deg(45, "--alpha-td"), 45);  // both ends belong to the range
+  EXPECT_EQ(check_touchdown_deg(135, "--alpha-td"), 135);
+  EXPECT_EQ(message_of([] { check_touchdown_deg(1.75, "--alpha-td"); }),
+            "--alpha-td = 1.75: expected degrees in [45, 135] (1.75 looks like radians: 100.3 deg)");  // 1.75 * 180 / pi
+  EXPECT_EQ(message_of([] { check_touchdown_deg(30, "--alpha-td"); }), "--alpha-td = 30: expected degrees in [45, 135]");
+  EXPECT_EQ(message_of([] { check_touchdown_deg(0.5, "a"); }), "a = 0.5: expected degrees in [45, 135]");  // 28.6 deg: no hint
+  EXPECT_NE(message_of([] { check_touchdown_deg(NAN, "a"); }), "");
+}

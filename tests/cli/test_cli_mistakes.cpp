@@ -65,6 +65,34 @@ TEST(CliMistakes, PairGivenWithASpaceIsToldToUseAComma) {
   expect_refused("apex --motion accel --t0 0.05 0.06", {"--t0 takes one value; '0.06' was not expected"});
 }
 
+TEST(CliMistakes, UnitSlipsNameTheUnitAndTheConversion) {
+  const std::string d = fresh_dir("mistakes_units");
+  // Radians for degrees: 1.75 rad is 100.3 deg.
+  expect_refused("apex --alpha-td 1.75", {"--alpha-td = 1.75: expected degrees in [45, 135]", "looks like radians: 100.3 deg"});
+  expect_refused("reach --alpha-td 1.75 --grid 5x5 --out " + d + "/r", {"--alpha-td = 1.75", "radians"}, d + "/r");
+  expect_refused("symmetry --alpha-td 1.6 --out " + d + "/s", {"--alpha-td", "degrees in [45, 135]", "91.7 deg"}, d + "/s");
+  expect_refused("viability --alpha 1.5:2:3 --out " + d + "/v", {"--alpha LO = 1.5", "looks like radians"}, d + "/v");
+  expect_refused("apex --alpha-td 30", {"--alpha-td = 30: expected degrees in [45, 135]"});
+  // Milliseconds for seconds: past the longest stance t_max = 2 s of the initial set.
+  expect_refused("apex --motion accel --t0 50 --amp 0.05",
+                 {"--t0 = 50: after the longest stance t_max = 2 s", "seconds", "looks like milliseconds: 0.05 s"});
+  // In seconds, but after the passive stance (0.217 s at the default apex) has ended: the motion never starts.
+  expect_refused("apex --motion accel --t0 0.3 --amp 0.05", {"--t0 = 0.3: the stance ends first", "0.217 s",
+                                                              "expected seconds in [0, 0.217)"});
+  expect_refused("reach --t0-range 0,50 --grid 5x5 --out " + d + "/r", {"--t0-range B = 50", "milliseconds"}, d + "/r");
+  expect_refused("reach --t0-range 0.25,0.3 --grid 5x5 --out " + d + "/r", {"--t0-range A = 0.25", "the stance ends first"},
+                 d + "/r");
+  // Centimetres for metres: the initial set's spring travels 0.13 m from its stop.
+  expect_refused("precompression --values 0,2,4,6,8 --grid 5x5 --out " + d + "/p",
+                 {"--values 2", "'precompression' = 2", "metres", "0.13 m", "looks like centimetres: 0.02 m"}, d + "/p");
+  expect_refused("apex --set precompression=6", {"'precompression' = 6", "0.13 m", "0.06 m"});
+  // The same ranges hold in a sweep spec.
+  const std::string spec = write_file(d + "/spec.yaml", "alpha_td: 1.75\nvary:\n  k: [2000]\nmetrics: [neutral_alpha_td]\n");
+  expect_refused("sweep " + spec + " --out " + d + "/sw", {"alpha_td", "1.75", "radians"}, d + "/sw");
+  // Within the ranges the same commands run.
+  EXPECT_EQ(run_seahop("apex --alpha-td 100 --motion accel --t0 0.05 --amp 0.05").code, 0);
+}
+
 TEST(CliMistakes, EditDistanceCountsTranspositionsAsOneEdit) {
   using seahop::cli::edit_distance;
   using seahop::cli::nearest_name;

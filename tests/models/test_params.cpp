@@ -41,6 +41,25 @@ TEST(Params, PrecompressionSetsRestLength) {
   EXPECT_NEAR(p.L_k0, 0.19, 1e-15);  // "6 cm on the initial set": 0.13 + 0.06
 }
 
+// The spring's travel from its stop, L0 - L_f - Lk_min, bounds the precompression: the initial set's spring
+// travels 0.5 - 0.37 - 0 = 0.13 m; a value beyond it reads as centimetres where a hundredth of it fits.
+TEST(Params, PrecompressionBeyondTheSpringTravelNamesTheUnit) {
+  Params p = preset("initial");
+  set_param(p, "precompression", 0.13);
+  EXPECT_EQ(message_of([&] { validate(p, "--values 0.13"); }), "");
+  set_param(p, "precompression", 2);
+  EXPECT_EQ(message_of([&] { validate(p, "--values 2"); }),
+            "--values 2: parameter 'precompression' = 2: expected metres, at most the spring's travel "
+            "L0 - L_f - Lk_min = 0.13 m (2 looks like centimetres: 0.02 m)");
+  set_param(p, "precompression", 0.2);  // beyond the travel, but no whole number of centimetres: no hint
+  EXPECT_EQ(message_of([&] { validate(p); }), "parameters: parameter 'precompression' = 0.2: expected metres, at most "
+                                              "the spring's travel L0 - L_f - Lk_min = 0.13 m");
+  Params q = preset("initial");
+  set_param(q, "Lk_min", 0.05);  // a spring-travel limit shortens the travel
+  set_param(q, "precompression", 0.1);
+  EXPECT_NE(message_of([&] { validate(q); }).find("L0 - L_f - Lk_min = 0.08 m"), std::string::npos);
+}
+
 TEST(Params, EachInvalidValueNamesItsKey) {
   const std::pair<const char*, double> bad[] = {{"M", -1},    {"M", 0},        {"m_f", -0.1}, {"k", 0},
                                                 {"L0", -0.5}, {"L_f", 0.5},    {"g", 0},      {"v_max", 0},

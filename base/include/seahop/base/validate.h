@@ -52,7 +52,17 @@ inline const Range apex_speed{-20.0, 20.0, "m/s"};     // apex COM speed xdot
 inline const Range apex_height{0.0, 20.0, "m", true};  // apex COM height y above the foothold
 inline const Range time_span{0.0, 100.0, "s"};         // a time inside one stance or hop
 inline const Range terrain_height{-100.0, 100.0, "m"}; // a foothold height
+// A touchdown angle [deg, counter-clockwise from +x]: a leg within 45 deg of vertical. Outside it the foot
+// lands (or misses the ground) as no running gait does, so a value there is a slip (radians, the angle
+// from vertical), not a design.
+inline const Range touchdown_angle{45.0, 135.0, "deg"};
 }  // namespace ranges
+
+// "" for a touchdown angle in ranges::touchdown_angle, else "expected degrees in [45, 135]", with the
+// conversion of a value that reads as radians ("(1.75 looks like radians: 100.3 deg)").
+std::string touchdown_angle_problem(double deg);
+// Throws InputError("<name> = <deg>: " + touchdown_angle_problem(deg)) for a problem; returns `deg`.
+double check_touchdown_deg(double deg, const std::string& name);
 
 // Work-size caps, checked before any work starts.
 namespace limits {
