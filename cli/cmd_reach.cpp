@@ -129,6 +129,12 @@ void run_sample(const ReachArgs& a) {
   for (const FamilyRegions& f : fams) {
     j["families"][to_string(f.motion)] = to_json(f, p, no_limit, limit);
     draw_family(plot, f, family_color(f.motion), to_string(f.motion), no_limit, limit, true);
+    // An empty region is said on stderr with its reason: region.json alone may never be read by a person.
+    for (int lim = 0; lim < 2; ++lim)
+      if ((lim == 0 ? no_limit : limit) && f.concave[lim].status() == RegionStatus::empty_spring_travel_exceeded)
+        cli_stderr() << "note: " << to_string(f.motion) << " family, spring limit " << (lim ? "on" : "off")
+                     << ": empty: all points exceed the spring travel (every completed step bottoms out below Lk_min = "
+                     << p.Lk_min << " m)\n";
   }
   if (a.summary) summarise(j["families"]);
   write_text_file(a.out, "region.svg", plot.render(820, 620));
@@ -223,6 +229,15 @@ void add_precompression_command(CLI::App& app) {
     }
     o.progress = output().progress(args->progress);
     const PrecompressionResult r = precompression_regions(base, o);
+    for (const PrecompressionValue& v : r.values) {  // the regions the spring limit empties, as reach says them
+      std::string empty;
+      for (const FamilyRegions& f : v.families)
+        if (f.concave[1].status() == RegionStatus::empty_spring_travel_exceeded)
+          empty += (empty.empty() ? "" : ", ") + to_string(f.motion);
+      if (!empty.empty())
+        cli_stderr() << "note: precompression " << v.precompression << " m, spring limit on: empty for " << empty
+                     << ": all points exceed the spring travel\n";
+    }
     nlohmann::json j = to_json(r, drawn);
     j["preset"] = args->params.preset;
     j["apex_in"] = {{"xdot", a[0]}, {"y", a[1]}};

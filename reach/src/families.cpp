@@ -91,8 +91,13 @@ namespace {
 // Convex and concave hull of one limit setting of a sampled family.
 void build_hulls(FamilyRegions& f, int lim) {
   const auto apexes = admitted_apexes(f.points, lim == 1);
-  if (apexes.empty() && !f.points.empty()) {  // sampled, but no step admitted: say so
-    f.convex[lim] = f.concave[lim] = Region::empty(RegionStatus::all_failed);
+  if (apexes.empty() && !f.points.empty()) {  // sampled, but no step admitted: say why
+    // Steps that completed, all excluded by the spring-travel limit, are what the design does, not a
+    // numerical failure (the paper's Fig. 5: no precompression, every jump bottoms out).
+    const bool completed = std::any_of(f.points.begin(), f.points.end(),
+                                       [](const FamilyPoint& q) { return q.status == StepStatus::ok; });
+    f.convex[lim] = f.concave[lim] =
+        Region::empty(completed ? RegionStatus::empty_spring_travel_exceeded : RegionStatus::all_failed);
     return;
   }
   f.convex[lim] = Region::convex_hull(apexes);

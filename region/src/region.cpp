@@ -12,7 +12,8 @@ namespace {
 
 constexpr RegionStatus kAllStatuses[] = {RegionStatus::ok,        RegionStatus::empty_input,
                                          RegionStatus::too_few_points, RegionStatus::collinear,
-                                         RegionStatus::all_failed, RegionStatus::not_simple};
+                                         RegionStatus::all_failed, RegionStatus::empty_spring_travel_exceeded,
+                                         RegionStatus::not_simple};
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 struct Segment {
@@ -66,6 +67,7 @@ const char* to_string(RegionStatus s) {
     case RegionStatus::too_few_points: return "too_few_points";
     case RegionStatus::collinear: return "collinear";
     case RegionStatus::all_failed: return "all_failed";
+    case RegionStatus::empty_spring_travel_exceeded: return "empty_spring_travel_exceeded";
     case RegionStatus::not_simple: return "not_simple";
   }
   return "unknown";

@@ -92,7 +92,8 @@ Region region_from_json(const json& j, const std::string& source, const std::str
     const json& s = j["status"];
     if (!s.is_string() || !region_status_from_string(s.get<std::string>().c_str(), &status))
       fail(source, join_key(prefix, "status"),
-           "expected one of ok, empty_input, too_few_points, collinear, all_failed, not_simple");
+           "expected one of ok, empty_input, too_few_points, collinear, all_failed, empty_spring_travel_exceeded, "
+           "not_simple");
   }
   std::optional<double> alpha;
   if (j.is_object() && j.contains("alpha") && !j["alpha"].is_null()) {

@@ -78,7 +78,7 @@ TEST(CliChain, ComparingEmptyRegionsReportsAStatus) {
   ASSERT_EQ(r.code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["status"], "both_empty");
-  EXPECT_NE(j["region_a_status"], "ok");  // why: every sample bottomed out (all_failed)
+  EXPECT_EQ(j["region_a_status"], "empty_spring_travel_exceeded");  // why: every completed step bottomed out
   EXPECT_NE(r.err.find("empty"), std::string::npos);
   const auto ok = nlohmann::json::parse(
       run_seahop("region compare " + d + "/region.json " + d + "/region.json --family unit").out);

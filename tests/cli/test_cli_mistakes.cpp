@@ -4,6 +4,8 @@
 
 #include <filesystem>
 
+#include <nlohmann/json.hpp>
+
 #include "cli_run.h"
 #include "cli_checks.h"
 #include "typos.h"
@@ -91,6 +93,31 @@ TEST(CliMistakes, UnitSlipsNameTheUnitAndTheConversion) {
   expect_refused("sweep " + spec + " --out " + d + "/sw", {"alpha_td", "1.75", "radians"}, d + "/sw");
   // Within the ranges the same commands run.
   EXPECT_EQ(run_seahop("apex --alpha-td 100 --motion accel --t0 0.05 --amp 0.05").code, 0);
+}
+
+// Every step of the initial set without precompression bottoms out the spring (paper Fig. 5): the regions
+// under the spring limit are empty for that reason, which region.json names and stderr says.
+TEST(CliMistakes, RegionEmptiedByTheSpringLimitSaysWhy) {
+  const std::string d = fresh_dir("mistakes_empty");
+  const CliResult r = run_seahop("reach --preset initial --grid 5x5 --motion accel --out " + d + "/r");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("note: accel family, spring limit on: empty: all points exceed the spring travel"), std::string::npos)
+      << r.err;
+  EXPECT_EQ(r.err.find("spring limit off: empty"), std::string::npos) << r.err;  // that region is not empty
+  const auto j = nlohmann::json::parse(slurp(d + "/r/region.json"));
+  const auto& lim = j["families"]["accel"]["limit"];
+  EXPECT_EQ(lim["concave_hull"]["status"], "empty_spring_travel_exceeded");
+  EXPECT_EQ(lim["convex_hull"]["status"], "empty_spring_travel_exceeded");
+  EXPECT_FALSE(j["families"]["accel"]["no_limit"]["concave_hull"].contains("status"));  // ok: no status written
+  EXPECT_GT(j["families"]["accel"]["no_limit"]["concave_hull"]["area"].get<double>(), 0);
+  for (const auto& q : lim["points"]) EXPECT_NE(q["status"], "ok");  // each point says bottomed_out or its failure
+
+  // precompression: without it every jump bottoms out; 6 cm of it leave room (paper Fig. 5).
+  const CliResult pc = run_seahop("precompression --preset initial --values 0,0.06 --grid 5x5 --out " + d + "/p");
+  ASSERT_EQ(pc.code, 0) << pc.err;
+  EXPECT_NE(pc.err.find("note: precompression 0 m, spring limit on: empty for unit, ramp, accel: all points exceed the "
+                        "spring travel"), std::string::npos) << pc.err;
+  EXPECT_EQ(pc.err.find("precompression 0.06 m"), std::string::npos) << pc.err;
 }
 
 TEST(CliMistakes, EditDistanceCountsTranspositionsAsOneEdit) {

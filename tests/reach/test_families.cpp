@@ -181,3 +181,35 @@ TEST(Families, MinimumPassivePrecompressionIsTheBottomingThreshold) {
     EXPECT_EQ(r.bottomed_out, d < 0) << d;
   }
 }
+
+// The initial set without precompression bottoms out its spring on every jump (paper Fig. 5): the regions
+// under the spring limit are empty for that reason, named so, while the same steps without the limit make a
+// region. With every step failing instead (an apex too low to land from) the region says all_failed.
+TEST(Families, EmptyForTheSpringLimitIsNamedApartFromFailedSteps) {
+  const Params p = preset("initial");
+  FamilyGrid g;
+  g.n_t0 = 5;
+  g.n_A = 5;
+  const FamilyRegions f = family_regions(p, neutral_start(p), MotionClass::accel, g);
+  int completed = 0;
+  for (const auto& q : f.points)
+    if (q.status == StepStatus::ok) {
+      ++completed;
+      EXPECT_LT(q.min_spring_length, p.Lk_min);  // the simulated spring, independently of the filter
+    }
+  ASSERT_GT(completed, 0);
+  EXPECT_EQ(f.concave[1].status(), RegionStatus::empty_spring_travel_exceeded);
+  EXPECT_EQ(f.convex[1].status(), RegionStatus::empty_spring_travel_exceeded);
+  EXPECT_EQ(f.concave[0].status(), RegionStatus::ok);
+  EXPECT_GT(f.concave[0].area(), 0);
+  RegionStatus back = RegionStatus::ok;
+  ASSERT_TRUE(region_status_from_string("empty_spring_travel_exceeded", &back));  // region.json reads back
+  EXPECT_EQ(back, RegionStatus::empty_spring_travel_exceeded);
+
+  g.t0_min = 0;  // the passive step fails too: no default start-time range
+  g.t0_max = 0.1;
+  const FamilyRegions low = family_regions(p, {1.0, 0.3, 100 * M_PI / 180}, MotionClass::accel, g);  // foot below ground
+  for (const auto& q : low.points) EXPECT_NE(q.status, StepStatus::ok);
+  EXPECT_EQ(low.concave[0].status(), RegionStatus::all_failed);
+  EXPECT_EQ(low.concave[1].status(), RegionStatus::all_failed);
+}

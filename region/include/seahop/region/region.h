@@ -19,6 +19,8 @@ enum class RegionStatus {
   too_few_points,  // fewer than 3 distinct finite points
   collinear,       // 3 or more distinct points, all on one line: no area
   all_failed,      // points were given, but none has finite coordinates (every sample failed)
+  empty_spring_travel_exceeded,  // samples were taken, but every completed step bottomed out the spring (its
+                                 // travel limit excluded them all): a physical outcome, not a failure
   not_simple,      // the polygon (or the alpha-shape boundary) is not one simple closed curve
 };
 const char* to_string(RegionStatus s);
