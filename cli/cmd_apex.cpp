@@ -1,5 +1,6 @@
 // `seahop apex` (one apex-to-apex step) and `seahop neutral` (the neutral touchdown angle).
 #include <cmath>
+#include <cstdio>
 #include <iostream>
 
 #include "commands.h"
@@ -30,6 +31,21 @@ struct ApexArgs {
 
 // Below a few ulps the integrator's step control cannot meet the tolerance at all.
 const Range kRtol{1e-14, 1e-2, "", false, true};
+
+// What the step's numbers do not say by themselves: apex applies no spring-travel limit, so a step that
+// bottoms out the spring (below Lk_min, or below zero length: the leg collapsing) is still "ok".
+std::vector<std::string> step_warnings(const Params& p, const StepResult& r) {
+  if (r.status == StepStatus::no_touchdown || !std::isfinite(r.min_spring_length)) return {};
+  char shortest[64];
+  std::snprintf(shortest, sizeof shortest, "min_spring_length %.3g m", r.min_spring_length);  // to read, not to copy
+  if (r.min_spring_length < 0)
+    return {std::string(shortest) + " < 0: the spring is compressed past zero length (the leg collapses); apex applies no "
+                       "spring-travel limit, so the step is the model's, not a hopper's"};
+  if (r.bottomed_out)
+    return {std::string(shortest) + " below Lk_min = " + format_value(p.Lk_min) + " m: the spring bottoms out; apex applies no "
+                       "spring-travel limit"};
+  return {};
+}
 
 void add_apex_command(CLI::App& app) {
   auto args = std::make_shared<ApexArgs>();
@@ -74,9 +90,12 @@ void add_apex_command(CLI::App& app) {
     const StepResult r = apex_step(p, a[0], a[1] - args->dh, alpha,
                                    ActuatorProfile::step(mc, args->t0, args->amp, p.v_max, p.a_max), opt);
     const bool has_dh = cmd->count("--dh") > 0;
+    const std::vector<std::string> warnings = step_warnings(p, r);
+    for (const std::string& w : warnings) cli_stderr() << "warning: " << w << "\n";
     if (!args->trajectory.empty()) write_output_file(args->trajectory, trajectory_csv(r));
     if (args->json) {
       nlohmann::json j = to_json(r);
+      j["warnings"] = warnings;
       if (has_dh) {
         j["dh_m"] = args->dh;
         j["apex_in"]["y"] = a[1];  // above the ground the step left; the step ran from y - dh

@@ -120,6 +120,37 @@ TEST(CliMistakes, RegionEmptiedByTheSpringLimitSaysWhy) {
   EXPECT_EQ(pc.err.find("precompression 0.06 m"), std::string::npos) << pc.err;
 }
 
+// apex applies no spring-travel limit: a step that compresses the spring past zero length (the README's first
+// example) is "ok" by the model, and says on stderr and in `warnings` that the leg collapses.
+TEST(CliMistakes, SpringPastZeroLengthIsAWarning) {
+  const CliResult r = run_seahop("apex --preset initial --apex 1.0,0.7 --alpha-td neutral --motion accel --t0 0.05 "
+                                 "--amp 0.08 --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["status"], "ok");
+  ASSERT_LT(j["min_spring_length"].get<double>(), 0);  // the simulated spring itself
+  ASSERT_EQ(j["warnings"].size(), 1u);
+  EXPECT_NE(j["warnings"][0].get<std::string>().find("< 0: the spring is compressed past zero length (the leg collapses)"),
+            std::string::npos);
+  EXPECT_NE(r.err.find("warning: min_spring_length -0.0719 m < 0"), std::string::npos) << r.err;
+  // The text form warns the same.
+  EXPECT_NE(run_seahop("apex --preset initial --motion accel --t0 0.05 --amp 0.08").err.find("the leg collapses"),
+            std::string::npos);
+  // Below a spring-travel limit Lk_min but above zero: bottomed out, said so.
+  const CliResult lim = run_seahop("apex --preset new --apex 1.2,0.65 --alpha-td 100 --set Lk_min=0.08 --json");
+  const auto jl = nlohmann::json::parse(lim.out);
+  ASSERT_GT(jl["min_spring_length"].get<double>(), 0);
+  ASSERT_LT(jl["min_spring_length"].get<double>(), 0.08);
+  EXPECT_TRUE(jl["bottomed_out"].get<bool>());
+  EXPECT_NE(lim.err.find("below Lk_min = 0.08 m: the spring bottoms out"), std::string::npos) << lim.err;
+  // A step that keeps its spring in travel has no warning.
+  const CliResult ok = run_seahop("apex --preset new --apex 1.2,0.65 --alpha-td 100 --json");
+  const auto jo = nlohmann::json::parse(ok.out);
+  EXPECT_FALSE(jo["bottomed_out"].get<bool>());
+  EXPECT_TRUE(jo["warnings"].empty());
+  EXPECT_EQ(ok.err, "");
+}
+
 TEST(CliMistakes, EditDistanceCountsTranspositionsAsOneEdit) {
   using seahop::cli::edit_distance;
   using seahop::cli::nearest_name;
