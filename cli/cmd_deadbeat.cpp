@@ -164,7 +164,7 @@ void add_deadbeat_command(CLI::App& app) {
       const OcpToleranceOptions to{topt, oo};
       const OcpTolerance t = terrain_tolerance_ocp(p, target[0], target[1], to);
       nlohmann::json j = to_json(t, to);
-      j["preset"] = args->params.preset;
+      j["preset"] = args->params.preset_used();
       j["parameters"] = to_json(p);
       if (!args->out.empty()) {
         write_text_file(args->out, "deadbeat.svg", ocp_tolerance_svg(t));
@@ -184,7 +184,7 @@ void add_deadbeat_command(CLI::App& app) {
     const TerrainToleranceOptions to{topt, opt};
     const TerrainTolerance t = terrain_tolerance(p, target[0], target[1], to);
     nlohmann::json j = to_json(t, to);
-    j["preset"] = args->params.preset;
+    j["preset"] = args->params.preset_used();
     j["parameters"] = to_json(p);
     if (!args->out.empty()) {
       write_text_file(args->out, "deadbeat.svg", tolerance_svg(t));

@@ -118,13 +118,13 @@ void run_sample(const ReachArgs& a) {
   check_output_dir(a.out);
 
   nlohmann::json j;
-  j["preset"] = a.params.preset;
+  j["preset"] = a.params.preset_used();
   j["parameters"] = to_json(p);
   j["alpha_td_deg"] = start.alpha_td * 180 / M_PI;
   j["apex_in"] = {{"xdot", start.xdot}, {"y", start.y}};
   j["grid"] = {{"n_t0", grid.n_t0}, {"n_A", grid.n_A}, {"A_range", {grid.A_min, grid.A_max}},
                {"t0_range", {grid.t0_min, grid.t0_max < 0 ? passive_stance_time(p, start) : grid.t0_max}}};
-  SvgPlot plot = apex_plot("Reachable next apex states (" + a.params.preset + " set, apex " + a.apex + ")");
+  SvgPlot plot = apex_plot("Reachable next apex states (" + a.params.set_label() + ", apex " + a.apex + ")");
   const std::vector<FamilyRegions> fams = family_regions(p, start, motions, grid);
   for (const FamilyRegions& f : fams) {
     j["families"][to_string(f.motion)] = to_json(f, p, no_limit, limit);
@@ -239,10 +239,10 @@ void add_precompression_command(CLI::App& app) {
                      << ": all points exceed the spring travel\n";
     }
     nlohmann::json j = to_json(r, drawn);
-    j["preset"] = args->params.preset;
+    j["preset"] = args->params.preset_used();
     j["apex_in"] = {{"xdot", a[0]}, {"y", a[1]}};
     const SvgPlot plot =
-        precompression_figure(r, drawn, "Precompression sweep, " + *motion + " step (" + args->params.preset + " set)");
+        precompression_figure(r, drawn, "Precompression sweep, " + *motion + " step (" + args->params.set_label() + ")");
     write_text_file(args->out, "precompression.svg", plot.render(820, 620));
     write_json_result(j, args->out, "precompression.json", args->json);
     if (!args->json) cli_stderr() << "wrote " << args->out << "/precompression.json and .svg\n";

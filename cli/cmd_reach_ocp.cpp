@@ -169,7 +169,7 @@ void run_reach_ocp(const ReachArgs& a) {
     }
   }
   if (a.format == "csv") write_text_file(a.out, "boundary.csv", boundary_csv(b));
-  j["preset"] = a.params.preset;
+  j["preset"] = a.params.preset_used();
   j["parameters"] = to_json(p);
   j["method"] = "ocp";
   j["limits"] = ocp::to_string(o.ocp.limits);
@@ -182,8 +182,8 @@ void run_reach_ocp(const ReachArgs& a) {
                   {"hessian", g_ocp.hessian}, {"probe", o.probe}, {"compare_grid", {grid.n_t0, grid.n_A}},
                   {"refine", refine}, {"refine_budget", o.refine_budget}, {"arc_tol", g_ocp.arc_tol}};
   const SvgPlot plot = true_boundary_figure(r, t, "True " + ocp::to_string(o.ocp.limits) +
-                                                     "-limits boundary (OCP) vs sampled families (" + a.params.preset +
-                                                     " set, spring limit " + (o.ocp.spring_limit ? "on" : "off") + ")");
+                                                     "-limits boundary (OCP) vs sampled families (" + a.params.set_label() +
+                                                     ", spring limit " + (o.ocp.spring_limit ? "on" : "off") + ")");
   if (a.summary || a.format == "csv") {  // areas and statuses: no per-solve records or motions
     j.erase("solves");
     j["boundary"].erase("vertex_motions");

@@ -143,7 +143,7 @@ void add_run_command(CLI::App& app) {
     j["spring_limit"] = opt.spring_limit;
     j["terrain"] = source;
     j["heights_m"] = heights;
-    j["preset"] = args->params.preset;
+    j["preset"] = args->params.preset_used();
     j["parameters"] = to_json(p);
     write_text_file(args->out, "run.csv", run_csv(run));
     write_text_file(args->out, "run.svg", run_svg(run));

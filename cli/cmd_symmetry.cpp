@@ -81,7 +81,7 @@ void add_symmetry_command(CLI::App& app) {
     grid.progress = output().progress(args->progress);
     const SymmetrySummary s = symmetry_grid(p, grid);
     nlohmann::json j = to_json(s, grid);
-    j["preset"] = args->params.preset;
+    j["preset"] = args->params.preset_used();
     j["parameters"] = to_json(p);
     // Pictures first, the JSON last: a folder with symmetry.json is complete.
     write_text_file(args->out, "symmetry_fig7.svg", symmetry_fig7_svg(s, opt));

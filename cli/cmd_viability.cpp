@@ -86,11 +86,11 @@ int coordinate(const ViabilityArgs& args, const viability::ViabilityProblem& pro
                         {"kernels", m.kernels},
                         {"class", to_string(o.motion)}};
   }
-  j["preset"] = args.params.preset;
+  j["preset"] = args.params.preset_used();
   j["parameters"] = to_json(p);
   output().end_progress();
   const std::string title = "Viability kernel, " + to_string(o.motion) + " stance, unsensed |dh| <= " +
-                            std::to_string(o.terrain).substr(0, 5) + " m (" + args.params.preset + " set)";
+                            std::to_string(o.terrain).substr(0, 5) + " m (" + args.params.set_label() + ")";
   write_text_file(args.out, "viability.svg", viability::viability_svg(r, title));
   write_text_file(args.out, "viability.csv", viability::viability_csv(r));
   write_json_result(j, args.out, "viability.json", args.json);

@@ -22,12 +22,28 @@ void add_progress_option(CLI::App* cmd, std::string* mode) {
 void ParamOptions::add_to(CLI::App* cmd) {
   std::string presets;
   for (const auto& n : preset_names()) presets += (presets.empty() ? "" : "|") + n;
-  cmd->add_option("--preset", preset, "parameter preset (" + presets + ")")->capture_default_str();
+  preset_option_ = cmd->add_option("--preset", preset, "parameter preset (" + presets + ")")->capture_default_str();
   cmd->add_option("--config", config, "YAML file of parameter keys applied over the preset");
   cmd->add_option("--set", overrides, "override KEY=VALUE (repeatable); keys and ranges: " + param_key_help())->allow_extra_args(false);
 }
 
-Params ParamOptions::resolve() const { return resolve_params(preset, config, overrides); }
+Params ParamOptions::resolve() const {
+  // A config that names its preset replaces --preset's parameters: a --preset given with it has no effect.
+  if (preset_option_ && preset_option_->count() > 0 && preset_used() != preset)
+    throw InputError("--preset " + preset + ": has no effect with --config " + printable(config, 200) +
+                     ", which names preset " + preset_used() + " (leave --preset out, or the config's preset line)");
+  return resolve_params(preset, config, overrides);
+}
+
+std::string ParamOptions::preset_used() const {
+  const std::string named = config.empty() ? "" : config_preset(config);
+  return named.empty() ? preset : named;
+}
+
+std::string ParamOptions::set_label() const {
+  if (config.empty()) return preset + " set";
+  return preset_used() + " set, config " + std::filesystem::path(config).filename().string();
+}
 
 std::vector<double> parse_list(const std::string& text, const std::string& option, size_t expected) {
   std::vector<double> out;

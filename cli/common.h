@@ -18,6 +18,14 @@ struct ParamOptions {
   std::vector<std::string> overrides;
   void add_to(CLI::App* cmd);
   Params resolve() const;  // throws InputError naming the key
+  // The preset the parameters start from: a config's `preset: NAME` (a fitted.yaml names hopper-b) over
+  // --preset. Results name it as "preset", so that they say which parameter set was used.
+  std::string preset_used() const;
+  // "hopper-b set, config fitted.yaml" (or "initial set"): the parameter set, for titles.
+  std::string set_label() const;
+
+ private:
+  CLI::Option* preset_option_ = nullptr;  // to tell a given --preset from the default
 };
 
 // --progress on|off|auto (default auto: on when stderr is a terminal) into *mode; the command passes it to

@@ -31,6 +31,14 @@ Params parse_config(const std::string& text, const std::string& source, const Pa
   return p;
 }
 
+std::string config_preset(const std::string& path) {
+  std::string name;
+  for (const auto& e : parse_yaml_mapping(read_input_file(path, "YAML file", limits::kMaxYamlBytes), path,
+                                          "parameter keys to numbers"))
+    if (e.key == "preset") name = e.value;
+  return name;
+}
+
 void apply_overrides(Params& p, const std::vector<std::string>& overrides) {
   apply_key_value_overrides(overrides, [&](const std::string& key, double value) { set_param(p, key, value); });
 }

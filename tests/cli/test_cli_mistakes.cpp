@@ -151,6 +151,30 @@ TEST(CliMistakes, SpringPastZeroLengthIsAWarning) {
   EXPECT_EQ(ok.err, "");
 }
 
+// A config that names its preset (as sysid fit's fitted.yaml names hopper-b) is the parameter set used: the
+// result names that preset and the figure the set and the file, and a --preset given beside it is an error.
+TEST(CliMistakes, ResultsNameTheParameterSetOfTheConfig) {
+  const std::string d = fresh_dir("mistakes_config");
+  const std::string cfg = write_file(d + "/fitted.yaml", "preset: hopper-b\nk: 3000\n");
+  ASSERT_EQ(run_seahop("reach --config " + cfg + " --grid 5x5 --motion accel --out " + d + "/c").code, 0);
+  ASSERT_EQ(run_seahop("reach --preset hopper-b --set k=3000 --grid 5x5 --motion accel --out " + d + "/p").code, 0);
+  const auto c = nlohmann::json::parse(slurp(d + "/c/region.json"));
+  const auto p = nlohmann::json::parse(slurp(d + "/p/region.json"));
+  EXPECT_EQ(c["preset"], "hopper-b");
+  EXPECT_EQ(c["parameters"], p["parameters"]);  // the same set reached by the other route
+  EXPECT_NE(slurp(d + "/c/region.svg").find("(hopper-b set, config fitted.yaml, apex 1.0,0.7)"), std::string::npos);
+  EXPECT_NE(slurp(d + "/p/region.svg").find("(hopper-b set, apex 1.0,0.7)"), std::string::npos);
+  // A config without a preset line goes over --preset, which the result names.
+  const std::string plain = write_file(d + "/plain.yaml", "k: 2500\n");
+  ASSERT_EQ(run_seahop("reach --preset new --config " + plain + " --grid 5x5 --motion accel --out " + d + "/n").code, 0);
+  EXPECT_EQ(nlohmann::json::parse(slurp(d + "/n/region.json"))["preset"], "new");
+  EXPECT_NE(slurp(d + "/n/region.svg").find("(new set, config plain.yaml"), std::string::npos);
+  // --preset beside a config that names another preset would change nothing.
+  expect_refused("reach --preset new --config " + cfg + " --grid 5x5 --out " + d + "/x",
+                 {"--preset new: has no effect with --config", "which names preset hopper-b"}, d + "/x");
+  EXPECT_EQ(run_seahop("neutral --preset hopper-b --config " + cfg).code, 0);  // the same preset: no conflict
+}
+
 TEST(CliMistakes, EditDistanceCountsTranspositionsAsOneEdit) {
   using seahop::cli::edit_distance;
   using seahop::cli::nearest_name;

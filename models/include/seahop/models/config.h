@@ -14,6 +14,9 @@ Params load_config(const std::string& path, const Params& base);
 // The same from text already read (`source` names it in messages; for tests and the fuzz target).
 Params parse_config(const std::string& text, const std::string& source, const Params& base);
 
+// The preset a config file names (`preset: NAME`), or "" when it names none. Throws InputError as load_config.
+std::string config_preset(const std::string& path);
+
 // Applies "KEY=VALUE" overrides in order. Throws InputError naming the override.
 void apply_overrides(Params& p, const std::vector<std::string>& overrides);
 
