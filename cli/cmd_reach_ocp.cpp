@@ -70,7 +70,10 @@ FamilyGrid parse_compare_grid(const std::string& text) {
 void add_reach_ocp_options(CLI::App* cmd) {
   g_ocp = OcpArgs{};
   g_reach_cmd = cmd;
-  cmd->add_option("--limits", g_ocp.limits, "[ocp] limit set on L_a(t): accel|ramp|unit")->capture_default_str();
+  cmd->add_option("--limits", g_ocp.limits, "[ocp] limit set on L_a(t): accel|ramp|unit (unit takes minutes: "
+                                            "--trace auto runs both tracers, about 4-7 min on 2 cores; --trace "
+                                            "rays alone about a third of that)")
+      ->capture_default_str();
   cmd->add_option("--trace", g_ocp.trace,
                   "[ocp] rays (ray shooting from an interior point), sweep (min and max apex height per apex "
                   "speed, --points/2 speeds), both (the sweep first, then the rays refined through its "
@@ -197,7 +200,7 @@ void run_reach_ocp(const ReachArgs& a) {
   write_text_file(a.out, "boundary.svg", plot.render(820, 620));
   write_json_result(j, a.out, "boundary.json", a.json);
   if (!a.json)
-    cli_stderr() << "wrote " << a.out << "/boundary.json and " << a.out << "/boundary.svg (status " << to_string(b.status)
+    cli_stderr() << "wrote " << a.out << "/boundary.json and " << a.out << "/boundary.svg (status " << to_string(r.status)  // the result's, as boundary.json
               << ", area " << b.area << ", " << b.vertices.size() << " vertices)\n";
 }
 

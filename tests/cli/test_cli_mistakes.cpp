@@ -175,6 +175,22 @@ TEST(CliMistakes, ResultsNameTheParameterSetOfTheConfig) {
   EXPECT_EQ(run_seahop("neutral --preset hopper-b --config " + cfg).code, 0);  // the same preset: no conflict
 }
 
+// One status everywhere: the "wrote ..." line of the true boundary names the status boundary.json has (with
+// both tracers of unit limits: ok_with_uncertain_arcs where they disagree), as the status line before it.
+TEST(CliMistakes, OcpSummaryLineHasTheResultStatus) {
+  const std::string d = fresh_dir("mistakes_ocp");
+  const CliResult r = run_seahop("reach --preset new --method ocp --limits unit --points 6 --compare-grid 5x5 --mesh uniform "
+                                 "--intervals 16 --refine off --step-length off --threads 2 --out " + d + "/o");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(slurp(d + "/o/boundary.json"));
+  const std::string status = j["status"];
+  EXPECT_EQ(status, j["uncertain_arcs"].empty() ? "ok" : "ok_with_uncertain_arcs");
+  EXPECT_NE(r.err.find("(status " + status + ", area"), std::string::npos) << r.err;
+  if (status != "ok") EXPECT_NE(r.err.find("status: " + status + "\n"), std::string::npos) << r.err;
+  // --help says that unit limits take minutes.
+  EXPECT_NE(run_seahop("reach --help").out.find("unit takes minutes"), std::string::npos);
+}
+
 TEST(CliMistakes, EditDistanceCountsTranspositionsAsOneEdit) {
   using seahop::cli::edit_distance;
   using seahop::cli::nearest_name;
