@@ -10,6 +10,7 @@
 #include "commands.h"
 #include "common.h"
 #include "option_checks.h"
+#include "option_effects.h"
 #include "seahop/base/input_file.h"
 #include "seahop/base/errors.h"
 #include "seahop/models/hopper_b/bode.h"
@@ -22,14 +23,19 @@
 namespace seahop::cli {
 namespace {
 
+// The two ball screws of Table IV, by their lead in m/rev: the unit of the `pitch` key (--set, --config),
+// so that the option and the key read the same number.
+constexpr double kScrewLeads[] = {0.002, 0.005};
+
 struct HopperBOptions {
-  double pitch_mm = 2.0;
+  double pitch = 0.002;  // [m/rev]
   double added_mass = 0.0;
   std::string config;
   std::vector<std::string> overrides;
   void add_to(CLI::App* cmd, double default_pitch) {
-    pitch_mm = default_pitch;
-    cmd->add_option("--pitch", pitch_mm, "ball-screw pitch [mm/rev]: 2 or 5 (Table IV)")
+    pitch = default_pitch;
+    cmd->add_option("--pitch", pitch, "ball-screw lead [m/rev], as the pitch key: 0.002 or 0.005 (Table IV's "
+                                      "2 and 5 mm screws)")
         ->check(finite_number())
         ->capture_default_str();
     cmd->add_option("--added-mass", added_mass, "load on the frame over the base configuration [kg]")
@@ -38,8 +44,24 @@ struct HopperBOptions {
     cmd->add_option("--config", config, "YAML file of hopper-b parameter keys (SI units) over the preset");
     cmd->add_option("--set", overrides, "override KEY=VALUE (repeatable, SI units); keys and ranges: " +
                                             hopper_b_key_help());
+    only_when(  // --set pitch= replaces the preset's screw
+        cmd, "--pitch", "without --set pitch=",
+        [](const CLI::App& c) {
+          for (const std::string& o : c.get_option("--set")->results())
+            if (o.rfind("pitch=", 0) == 0) return false;
+          return true;
+        },
+        [](const CLI::App&) { return std::string("with --set pitch="); });
   }
-  HopperBParams resolve() const { return resolve_hopper_b_params(pitch_mm, config, overrides, added_mass); }
+  HopperBParams resolve() const {
+    if (pitch != kScrewLeads[0] && pitch != kScrewLeads[1]) {
+      const bool mm = pitch == kScrewLeads[0] * 1e3 || pitch == kScrewLeads[1] * 1e3;
+      throw InputError("--pitch " + format_value(pitch) + ": expected the ball-screw lead in m/rev, 0.002 or 0.005 " +
+                       "(Table IV)" + (mm ? "; " + format_value(pitch) + " looks like mm/rev: " +
+                                                format_value(pitch * 1e-3) : std::string()));
+    }
+    return resolve_hopper_b_params(pitch * 1e3, config, overrides, added_mass);  // the preset takes mm
+  }
 };
 
 std::string num(double v) {
@@ -165,7 +187,7 @@ void add_hopper_b_commands(CLI::App& app) {
 
   auto sa = std::make_shared<StepArgs>();
   auto* step = hb->add_subcommand("step", "Current-step response from standing (Fig. 14): CSV, SVG and JSON");
-  sa->hb.add_to(step, 5.0);
+  sa->hb.add_to(step, 0.005);
   step->add_option("--current", sa->opt.current, "step current [A]")
       ->check(in_range({-1e3, 1e3, "A"}))
       ->capture_default_str();
@@ -180,7 +202,7 @@ void add_hopper_b_commands(CLI::App& app) {
 
   auto ba = std::make_shared<BodeArgs>();
   auto* bode = hb->add_subcommand("bode", "Frequency response (magnitude and phase) of the linearised standing model (Fig. 13)");
-  ba->hb.add_to(bode, 2.0);
+  ba->hb.add_to(bode, 0.002);
   const Range frequency{1e-4, 1e6, "Hz"};
   bode->add_option("--f-min", ba->f_min, "lowest frequency [Hz]")->check(in_range(frequency))->capture_default_str();
   bode->add_option("--f-max", ba->f_max, "highest frequency [Hz]")->check(in_range(frequency))->capture_default_str();
@@ -193,7 +215,7 @@ void add_hopper_b_commands(CLI::App& app) {
   auto la = std::make_shared<LimitsArgs>();
   auto* lim = hb->add_subcommand("limits", "SLIP actuator limits v_max [m/s] and worst-case a_max [m/s^2] from "
                                            "motor, screw and supply (JSON on stdout)");
-  la->hb.add_to(lim, 2.0);
+  la->hb.add_to(lim, 0.002);
   lim->add_option("--out", la->out, "also write DIR/limits.json");
   lim->callback([la] { run_limits(*la); });
 }

@@ -96,7 +96,7 @@ void add_run_command(CLI::App& app) {
   cmd->add_flag("--json", args->json, "also print run.json");
   add_progress_option(cmd, &args->progress);
   only_when(
-      cmd, "--seed", "--random-terrain or --policy",
+      cmd, "--seed", "with --random-terrain or --policy",
       [](const CLI::App& c) { return c.count("--random-terrain") > 0 || c.count("--policy") > 0; },
       [](const CLI::App& c) { return std::string(c.count("--terrain") > 0 ? "with --terrain" : "without --random-terrain"); });
   cmd->callback([args, cmd] {

@@ -21,7 +21,7 @@ void only_when(CLI::App* cmd, const std::string& option, const std::string& need
   cmd->get_option(option)->check(CLI::Validator(
       [cmd, needs, in_effect, given](std::string&) -> std::string {
         if (in_effect(*cmd)) return "";
-        return "has no effect " + given(*cmd) + " (it takes effect with " + needs + ")";
+        return "has no effect " + given(*cmd) + " (it takes effect " + needs + ")";
       },
       ""));
 }
@@ -30,7 +30,7 @@ void only_with(CLI::App* cmd, const std::string& option, const std::string& othe
   std::string needs;
   for (const auto& v : values) needs += (needs.empty() ? "" : "|") + v;
   only_when(
-      cmd, option, other + " " + needs,
+      cmd, option, "with " + other + " " + needs,
       [other, values](const CLI::App& c) {
         return std::find(values.begin(), values.end(), option_value(c, other)) != values.end();
       },
@@ -42,7 +42,7 @@ void only_with(CLI::App* cmd, const std::string& option, const std::string& othe
 
 void only_with(CLI::App* cmd, const std::string& option, const std::string& other) {
   only_when(
-      cmd, option, other, [other](const CLI::App& c) { return c.count(other) > 0; },
+      cmd, option, "with " + other, [other](const CLI::App& c) { return c.count(other) > 0; },
       [other](const CLI::App&) { return "without " + other; });
 }
 

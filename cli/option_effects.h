@@ -20,8 +20,9 @@ void only_with(CLI::App* cmd, const std::string& option, const std::string& othe
 // `option` takes effect only when the flag or option `other` is given.
 void only_with(CLI::App* cmd, const std::string& option, const std::string& other);
 
-// The general form: `option` takes effect only when `in_effect(cmd)`; `needs` says what gives it effect and
-// `given` what it was given with ("--terrain FILE"), both for the message.
+// The general form: `option` takes effect only when `in_effect(cmd)`; `needs` says what gives it effect
+// ("with --random-terrain or --policy") and `given` what it was given with ("with --terrain"), both for
+// the message.
 void only_when(CLI::App* cmd, const std::string& option, const std::string& needs,
                std::function<bool(const CLI::App&)> in_effect, std::function<std::string(const CLI::App&)> given);
 

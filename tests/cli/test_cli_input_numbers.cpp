@@ -125,10 +125,10 @@ TEST(CliInputNumbers, MessagesShowTheValueThatWasGiven) {
   expect_rejected("viability --energy '' --out " + d + "/o", {"--energy", "'': expected a finite number"});
   CliResult r = run_bounded("hopper-b limits --pitch 1e308");
   EXPECT_EQ(r.code, 2);
-  EXPECT_NE(r.err.find("ball-screw pitch 1e+308 mm: expected 2 or 5"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("--pitch 1e+308: expected the ball-screw lead in m/rev, 0.002 or 0.005"), std::string::npos) << r.err;
   EXPECT_LT(r.err.size(), 120u) << r.err;
   r = run_bounded("hopper-b limits --pitch 3");
-  EXPECT_NE(r.err.find("ball-screw pitch 3 mm"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("--pitch 3: expected the ball-screw lead in m/rev"), std::string::npos) << r.err;
   const std::string a = write_file(d + "/a.json", R"({"vertices": [[0, 0], [-1000001, 0], [0, 1]]})");
   const std::string b = write_file(d + "/b.json", R"({"vertices": [[0, 0], [1, 0], [0, 1]]})");
   expect_rejected("region compare " + a + " " + b, {a, "coordinate -1000001: expected values in [-1e+06, 1e+06]"});

@@ -29,7 +29,7 @@ TEST(CliMistakes, OptionWithoutEffectIsAnErrorNamingWhatGivesItEffect) {
   const std::string d = fresh_dir("mistakes_effect");
   // A terrain file fixes the footholds: no random draws for the seed to seed.
   expect_refused("run --terrain " + kData + "/terrain/steps.csv --seed 3 --steps 2 --out " + d + "/run",
-                 {"--seed: has no effect with --terrain", "--random-terrain or --policy"}, d + "/run");
+                 {"--seed: has no effect with --terrain", "it takes effect with --random-terrain or --policy"}, d + "/run");
   // --format csv writes the summary JSON already.
   expect_refused("reach --grid 5x5 --format csv --summary --out " + d + "/reach",
                  {"--summary: has no effect with --format csv", "--format json"}, d + "/reach");
@@ -189,6 +189,29 @@ TEST(CliMistakes, OcpSummaryLineHasTheResultStatus) {
   if (status != "ok") EXPECT_NE(r.err.find("status: " + status + "\n"), std::string::npos) << r.err;
   // --help says that unit limits take minutes.
   EXPECT_NE(run_seahop("reach --help").out.find("unit takes minutes"), std::string::npos);
+}
+
+// hopper-b --pitch is the ball-screw lead in m/rev, the unit of the pitch key: the same number selects the
+// same screw both ways, and a value in mm/rev is an error naming the unit.
+TEST(CliMistakes, HopperBPitchIsInMetresPerRevLikeItsKey) {
+  const std::string d = fresh_dir("mistakes_pitch");
+  const CliResult opt = run_seahop("hopper-b limits --pitch 0.005");
+  const CliResult key = run_seahop("hopper-b limits --set pitch=0.005");
+  ASSERT_EQ(opt.code, 0) << opt.err;
+  ASSERT_EQ(key.code, 0) << key.err;
+  const auto a = nlohmann::json::parse(opt.out), b = nlohmann::json::parse(key.out);
+  EXPECT_EQ(a["parameters"]["pitch"], 0.005);
+  EXPECT_EQ(a["parameters"], b["parameters"]);
+  EXPECT_EQ(a["v_max"], b["v_max"]);
+  // The 2 mm screw is the default of limits: --pitch 0.002 changes nothing.
+  EXPECT_EQ(nlohmann::json::parse(run_seahop("hopper-b limits --pitch 0.002").out)["v_max"],
+            nlohmann::json::parse(run_seahop("hopper-b limits").out)["v_max"]);
+  expect_refused("hopper-b step --pitch 5 --out " + d + "/s",
+                 {"--pitch 5: expected the ball-screw lead in m/rev, 0.002 or 0.005", "5 looks like mm/rev: 0.005"}, d + "/s");
+  expect_refused("hopper-b limits --set pitch=5", {"pitch", "m/rev"});
+  // --set pitch= replaces the screw --pitch selects.
+  expect_refused("hopper-b limits --pitch 0.002 --set pitch=0.003",
+                 {"--pitch: has no effect with --set pitch= (it takes effect without --set pitch=)"});
 }
 
 TEST(CliMistakes, EditDistanceCountsTranspositionsAsOneEdit) {
