@@ -80,6 +80,13 @@ void add_apex_command(CLI::App& app) {
       throw InputError("--amp " + format_value(args->amp) + ": outside the actuator travel [La_min, La_max] = [" +
                        format_value(p.La_min) + ", " + format_value(p.La_max) + "] m");
     const MotionClass mc = parse_motion_class(args->motion);
+    // The stance starts at y - dh above the new ground: at or below zero the hopper would be under it.
+    if (args->dh >= a[1])
+      throw InputError("--dh = " + format_value(args->dh) + ": the new ground would be at or above the apex (height " +
+                       format_value(a[1]) + " m): expected metres below " + format_value(a[1]) +
+                       (args->dh >= 1 && args->dh / 100 < a[1] ? " (" + format_value(args->dh) + " looks like centimetres: " +
+                                                                     format_value(args->dh / 100) + " m)"
+                                                               : ""));
     if (!args->trajectory.empty()) check_output_file(args->trajectory, "--trajectory");
     const double alpha = resolve_touchdown_angle(p, a[0], a[1], args->alpha);
     if (mc != MotionClass::none)

@@ -77,6 +77,14 @@ struct StepArgs {
 };
 
 void run_step(const StepArgs& a) {
+  if (a.opt.duration > a.opt.total_time) {  // the current beyond the simulated time changes nothing
+    const double ms = a.opt.duration / 1000;
+    throw InputError("--duration = " + format_value(a.opt.duration) + ": beyond --total-time " +
+                     format_value(a.opt.total_time) + " s: expected seconds, at most " + format_value(a.opt.total_time) +
+                     (a.opt.duration >= 1 && ms <= a.opt.total_time
+                          ? " (" + format_value(a.opt.duration) + " looks like milliseconds: " + format_value(ms) + " s)"
+                          : ""));
+  }
   const HopperBParams p = a.hb.resolve();  // the options' ranges are checked by CLI11 (option_checks.h)
   const HopperBStepResult r = hopper_b_step(p, a.opt);
   std::string csv = "t_s,La_m,q_m,La_dot_m_per_s,q_dot_m_per_s,body_m,foot_m,current_A,energy_J\n";

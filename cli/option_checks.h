@@ -119,6 +119,16 @@ inline double check_motion_start(double t0, const std::string& name, double stan
                    " s), so the motion never starts: expected seconds in [0, " + end + ")" + hint);
 }
 
+// A length [m] at most `bound` (`what` says what the bound is: "the leg length L0"); beyond it, a value that
+// fits as centimetres is named so (a whole number of them, typically).
+inline double check_length_within(double v, const std::string& name, double bound, const std::string& what) {
+  if (v <= bound) return v;
+  const bool cm = v >= 1 && v / 100 <= bound;
+  throw InputError(name + " = " + format_value(v) + ": beyond " + what + " = " + format_value(bound) +
+                   " m: expected metres, at most " + format_value(bound) +
+                   (cm ? " (" + format_value(v) + " looks like centimetres: " + format_value(v / 100) + " m)" : ""));
+}
+
 // parse_list (common.h) with every number checked against `r`: "--dh-range = 1e+308: expected ...".
 inline std::vector<double> parse_list_in(const std::string& text, const std::string& option, std::size_t expected,
                                          const Range& r) {

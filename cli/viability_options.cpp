@@ -170,7 +170,7 @@ viability::ViabilityOptions viability_options(const ViabilityArgs& args, const C
     o.t0_min = t[0];
     o.t0_max = t[1];
   }
-  o.terrain = args.terrain;
+  o.terrain = check_length_within(args.terrain, "--terrain", p.L0, "the leg length L0");  // a step the leg cannot span
   o.terrain_grid = args.terrain_grid;
   o.sensed = args.sensed;
   o.allow_reversal = args.allow_reversal;

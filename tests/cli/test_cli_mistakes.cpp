@@ -91,6 +91,15 @@ TEST(CliMistakes, UnitSlipsNameTheUnitAndTheConversion) {
   // The same ranges hold in a sweep spec.
   const std::string spec = write_file(d + "/spec.yaml", "alpha_td: 1.75\nvary:\n  k: [2000]\nmetrics: [neutral_alpha_td]\n");
   expect_refused("sweep " + spec + " --out " + d + "/sw", {"alpha_td", "1.75", "radians"}, d + "/sw");
+  // Centimetres for metres in a height change: the new ground above the apex, a terrain step the leg cannot span.
+  expect_refused("apex --dh 5 --json", {"--dh = 5: the new ground would be at or above the apex (height 0.7 m)",
+                                        "looks like centimetres: 0.05 m"});
+  EXPECT_EQ(run_seahop("apex --dh 0.05 --json").code, 0);
+  expect_refused("viability --terrain 5 --out " + d + "/v", {"--terrain = 5: beyond the leg length L0 = 0.5 m",
+                                                              "0.05 m"}, d + "/v");
+  // Milliseconds for seconds in how long the current is applied: beyond the simulated time.
+  expect_refused("hopper-b step --duration 20 --out " + d + "/hb", {"--duration = 20: beyond --total-time 0.5 s",
+                                                                    "looks like milliseconds: 0.02 s"}, d + "/hb");
   // Within the ranges the same commands run.
   EXPECT_EQ(run_seahop("apex --alpha-td 100 --motion accel --t0 0.05 --amp 0.05").code, 0);
 }
