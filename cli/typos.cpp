@@ -103,7 +103,7 @@ void check_command_path(const CLI::App& app, const std::vector<std::string>& arg
     }
     const std::string where = path_of(*cur);
     if (i >= args.size() || args[i].empty() || args[i][0] == '-')
-      throw InputError(where + ": expected a subcommand: one of " + known + " (see " + where + " --help)");
+      throw InputError(cur->get_name() + ": expected a subcommand: one of " + known + " (see " + where + " --help)");
     const std::string near = nearest_name(args[i], names);
     throw InputError("unknown command '" + printable(args[i]) + "'" + (near.empty() ? "" : "; did you mean '" + near + "'?") +
                      " (expected one of: " + known + "; see " + where + " --help)");

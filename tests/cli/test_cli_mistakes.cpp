@@ -53,7 +53,7 @@ TEST(CliMistakes, MisspeltOptionOrCommandNamesTheNearestOne) {
   expect_refused("apex --zzzzzz", {"unknown option --zzzzzz for seahop apex (see seahop apex --help)"});
   expect_refused("aepx", {"unknown command 'aepx'; did you mean 'apex'?", "expected one of: apex, neutral"});
   expect_refused("hopper-b stpe", {"unknown command 'stpe'; did you mean 'step'?", "step, bode, limits"});
-  expect_refused("sysid", {"seahop sysid: expected a subcommand: one of simulate, fit"});
+  expect_refused("sysid", {"seahop: sysid: expected a subcommand: one of simulate, fit (see seahop sysid --help)"});
 }
 
 TEST(CliMistakes, PairGivenWithASpaceIsToldToUseAComma) {
