@@ -2,12 +2,15 @@
 // is exit 2 with one line naming the option and what was expected, and nothing is written.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 
+#include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
 #include "cli_run.h"
 #include "cli_checks.h"
+#include "option_effects.h"
 #include "typos.h"
 
 namespace {
@@ -221,6 +224,39 @@ TEST(CliMistakes, HopperBPitchIsInMetresPerRevLikeItsKey) {
   // --set pitch= replaces the screw --pitch selects.
   expect_refused("hopper-b limits --pitch 0.002 --set pitch=0.003",
                  {"--pitch: has no effect with --set pitch= (it takes effect without --set pitch=)"});
+}
+
+// The rule itself, on an app of its own: wherever the options stand on the line, an option is refused only
+// where the other option's value (given, or its default) leaves it without effect.
+TEST(CliMistakes, OnlyWithReadsTheOtherOptionWhereverItStands) {
+  auto parse = [](std::vector<std::string> args) -> std::string {
+    CLI::App app("test");
+    std::string motion = "none";
+    double t0 = 0;
+    bool max = false;
+    double hi = 0;
+    app.add_option("--motion", motion)->capture_default_str();
+    app.add_option("--t0", t0);
+    app.add_flag("--max", max);
+    app.add_option("--hi", hi);
+    seahop::cli::only_with(&app, "--t0", "--motion", {"unit", "accel"});
+    seahop::cli::only_with(&app, "--hi", "--max");
+    std::reverse(args.begin(), args.end());
+    try {
+      app.parse(args);
+    } catch (const CLI::ParseError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  EXPECT_EQ(parse({"--t0", "0.1", "--motion", "accel"}), "");  // the other option after it
+  EXPECT_EQ(parse({"--motion", "unit", "--t0", "0.1"}), "");
+  EXPECT_EQ(parse({"--t0", "0.1"}), "--t0: has no effect with --motion none (it takes effect with --motion unit|accel)");
+  EXPECT_EQ(parse({"--t0", "0.1", "--motion", "ramp"}),
+            "--t0: has no effect with --motion ramp (it takes effect with --motion unit|accel)");
+  EXPECT_EQ(parse({"--motion", "ramp"}), "");  // not given: nothing to refuse
+  EXPECT_EQ(parse({"--hi", "2"}), "--hi: has no effect without --max (it takes effect with --max)");
+  EXPECT_EQ(parse({"--hi", "2", "--max"}), "");
 }
 
 TEST(CliMistakes, EditDistanceCountsTranspositionsAsOneEdit) {
