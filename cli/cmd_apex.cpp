@@ -1,15 +1,18 @@
 // `seahop apex` (one apex-to-apex step) and `seahop neutral` (the neutral touchdown angle).
 #include <cmath>
+#include <cstdio>
 #include <iostream>
 
 #include "commands.h"
 #include "common.h"
 #include "option_checks.h"
+#include "option_effects.h"
 #include "seahop/base/errors.h"
 #include "seahop/base/io.h"
 #include "seahop/base/provenance.h"
 #include "seahop/models/simulator.h"
 #include "seahop/reach/apex_batch.h"
+#include "seahop/reach/families.h"
 
 namespace seahop::cli {
 namespace {
@@ -28,6 +31,21 @@ struct ApexArgs {
 
 // Below a few ulps the integrator's step control cannot meet the tolerance at all.
 const Range kRtol{1e-14, 1e-2, "", false, true};
+
+// What the step's numbers do not say by themselves: apex applies no spring-travel limit, so a step that
+// bottoms out the spring (below Lk_min, or below zero length: the leg collapsing) is still "ok".
+std::vector<std::string> step_warnings(const Params& p, const StepResult& r) {
+  if (r.status == StepStatus::no_touchdown || !std::isfinite(r.min_spring_length)) return {};
+  char shortest[64];
+  std::snprintf(shortest, sizeof shortest, "min_spring_length %.3g m", r.min_spring_length);  // to read, not to copy
+  if (r.min_spring_length < 0)
+    return {std::string(shortest) + " < 0: the spring is compressed past zero length (the leg collapses); apex applies no "
+                       "spring-travel limit, so the step is the model's, not a hopper's"};
+  if (r.bottomed_out)
+    return {std::string(shortest) + " below Lk_min = " + format_value(p.Lk_min) + " m: the spring bottoms out; apex applies no "
+                       "spring-travel limit"};
+  return {};
+}
 
 void add_apex_command(CLI::App& app) {
   auto args = std::make_shared<ApexArgs>();
@@ -51,6 +69,7 @@ void add_apex_command(CLI::App& app) {
   cmd->add_option("--rtol", args->rtol, "integrator relative tolerance")->check(in_range(kRtol))->capture_default_str();
   cmd->add_option("--trajectory", args->trajectory, "write the stance trajectory to FILE.csv");
   cmd->add_flag("--json", args->json, "print the result as JSON");
+  for (const char* name : {"--t0", "--amp"}) only_with(cmd, name, "--motion", {"unit", "ramp", "accel"});
   cmd->callback([args, cmd] {
     const Params p = args->params.resolve();
     const auto a = parse_apex(args->apex, "--apex");
@@ -61,17 +80,29 @@ void add_apex_command(CLI::App& app) {
       throw InputError("--amp " + format_value(args->amp) + ": outside the actuator travel [La_min, La_max] = [" +
                        format_value(p.La_min) + ", " + format_value(p.La_max) + "] m");
     const MotionClass mc = parse_motion_class(args->motion);
+    // The stance starts at y - dh above the new ground: at or below zero the hopper would be under it.
+    if (args->dh >= a[1])
+      throw InputError("--dh = " + format_value(args->dh) + ": the new ground would be at or above the apex (height " +
+                       format_value(a[1]) + " m): expected metres below " + format_value(a[1]) +
+                       (args->dh >= 1 && args->dh / 100 < a[1] ? " (" + format_value(args->dh) + " looks like centimetres: " +
+                                                                     format_value(args->dh / 100) + " m)"
+                                                               : ""));
     if (!args->trajectory.empty()) check_output_file(args->trajectory, "--trajectory");
     const double alpha = resolve_touchdown_angle(p, a[0], a[1], args->alpha);
+    if (mc != MotionClass::none)
+      check_motion_start(args->t0, "--t0", passive_stance_time(p, {a[0], a[1] - args->dh, alpha}), p.t_max);
     StepOptions opt;
     opt.rtol = args->rtol;
     opt.record_trajectory = !args->trajectory.empty();
     const StepResult r = apex_step(p, a[0], a[1] - args->dh, alpha,
                                    ActuatorProfile::step(mc, args->t0, args->amp, p.v_max, p.a_max), opt);
     const bool has_dh = cmd->count("--dh") > 0;
+    const std::vector<std::string> warnings = step_warnings(p, r);
+    for (const std::string& w : warnings) cli_stderr() << "warning: " << w << "\n";
     if (!args->trajectory.empty()) write_output_file(args->trajectory, trajectory_csv(r));
     if (args->json) {
       nlohmann::json j = to_json(r);
+      j["warnings"] = warnings;
       if (has_dh) {
         j["dh_m"] = args->dh;
         j["apex_in"]["y"] = a[1];  // above the ground the step left; the step ran from y - dh

@@ -13,6 +13,7 @@
 
 #include "common.h"
 #include "option_checks.h"
+#include "option_effects.h"
 #include "seahop/base/errors.h"
 #include "seahop/base/io.h"
 #include "seahop/reach/true_boundary.h"
@@ -70,7 +71,10 @@ FamilyGrid parse_compare_grid(const std::string& text) {
 void add_reach_ocp_options(CLI::App* cmd) {
   g_ocp = OcpArgs{};
   g_reach_cmd = cmd;
-  cmd->add_option("--limits", g_ocp.limits, "[ocp] limit set on L_a(t): accel|ramp|unit")->capture_default_str();
+  cmd->add_option("--limits", g_ocp.limits, "[ocp] limit set on L_a(t): accel|ramp|unit (unit takes minutes: "
+                                            "--trace auto runs both tracers, about 4-7 min on 2 cores; --trace "
+                                            "rays alone about a third of that)")
+      ->capture_default_str();
   cmd->add_option("--trace", g_ocp.trace,
                   "[ocp] rays (ray shooting from an interior point), sweep (min and max apex height per apex "
                   "speed, --points/2 speeds), both (the sweep first, then the rays refined through its "
@@ -119,6 +123,7 @@ void add_reach_ocp_options(CLI::App* cmd) {
   cmd->add_option("--refine-budget", g_ocp.refine_budget, "[ocp] extra refinement rays at most")
       ->transform(count_in(0, 100000))
       ->capture_default_str();
+  only_with(cmd, "--refine-budget", "--refine", {"on"});
 }
 
 void run_reach_ocp(const ReachArgs& a) {
@@ -179,7 +184,7 @@ void run_reach_ocp(const ReachArgs& a) {
     }
   }
   if (a.format == "csv") write_text_file(a.out, "boundary.csv", boundary_csv(b));
-  j["preset"] = a.params.preset;
+  j["preset"] = a.params.preset_used();
   j["parameters"] = to_json(p);
   j["method"] = "ocp";
   j["limits"] = ocp::to_string(o.ocp.limits);
@@ -192,8 +197,8 @@ void run_reach_ocp(const ReachArgs& a) {
                   {"hessian", g_ocp.hessian}, {"probe", o.probe}, {"compare_grid", {grid.n_t0, grid.n_A}},
                   {"refine", refine}, {"refine_budget", o.refine_budget}, {"arc_tol", g_ocp.arc_tol}};
   const SvgPlot plot = true_boundary_figure(r, t, "True " + ocp::to_string(o.ocp.limits) +
-                                                     "-limits boundary (OCP) vs sampled families (" + a.params.preset +
-                                                     " set, spring limit " + (o.ocp.spring_limit ? "on" : "off") + ")");
+                                                     "-limits boundary (OCP) vs sampled families (" + a.params.set_label() +
+                                                     ", spring limit " + (o.ocp.spring_limit ? "on" : "off") + ")");
   if (a.summary || a.format == "csv") {  // areas and statuses: no per-solve records or motions
     j.erase("solves");
     j["boundary"].erase("vertex_motions");
@@ -207,7 +212,7 @@ void run_reach_ocp(const ReachArgs& a) {
   write_text_file(a.out, "boundary.svg", plot.render(820, 620));
   write_json_result(j, a.out, "boundary.json", a.json);
   if (!a.json)
-    cli_stderr() << "wrote " << a.out << "/boundary.json and " << a.out << "/boundary.svg (status " << to_string(b.status)
+    cli_stderr() << "wrote " << a.out << "/boundary.json and " << a.out << "/boundary.svg (status " << to_string(r.status)  // the result's, as boundary.json
               << ", area " << b.area << ", " << b.vertices.size() << " vertices)\n";
 }
 

@@ -15,6 +15,7 @@
 #include "commands.h"
 #include "common.h"
 #include "farm_command.h"
+#include "option_effects.h"
 #include "output_session.h"
 #include "seahop/base/errors.h"
 #include "seahop/base/io.h"
@@ -93,11 +94,11 @@ int coordinate(const ViabilityArgs& args, const viability::ViabilityProblem& pro
                         {"kernels", m.kernels},
                         {"class", to_string(o.motion)}};
   }
-  j["preset"] = args.params.preset;
+  j["preset"] = args.params.preset_used();
   j["parameters"] = to_json(p);
   output().end_progress();
   const std::string title = "Viability kernel, " + to_string(o.motion) + " stance, unsensed |dh| <= " +
-                            std::to_string(o.terrain).substr(0, 5) + " m (" + args.params.preset + " set)";
+                            std::to_string(o.terrain).substr(0, 5) + " m (" + args.params.set_label() + ")";
   write_text_file(args.out, "viability.svg", viability::viability_svg(r, title));
   write_text_file(args.out, "viability.csv", viability::viability_csv(r));
   write_json_result(j, args.out, "viability.json", args.json);
@@ -121,6 +122,7 @@ void add_viability_command(CLI::App& app) {
       "and the stance motion chosen after touchdown; conservative and optimistic kernels, the fraction of "
       "viable angles, a policy, capture basins of a target and the largest D (docs/viability.md)");
   add_viability_options(cmd, *args);
+  only_with(cmd, "--worker-timeout", "--engine", {"auto", "mpi"});
   cmd->callback([args, cmd] {
     check_farm_options(args->farm);
     const Params p = args->params.resolve();
