@@ -6,7 +6,7 @@ if(SEAHOP_SANITIZE)
   # Open MPI runs under the sanitizers). The tests that run a workload through the command (sweeps, OCP
   # boundaries, progress lines, figures, chains) spend their time in library code that the module tests run
   # under the sanitizers, and start the instrumented binary hundreds of times; the Release pass runs them.
-  set(sanitizer_pass_files apex hardening input_files input_numbers output output_commit reach
+  set(sanitizer_pass_files apex hardening input_files input_numbers mistakes output output_commit reach
                            sysid_plausible tools viability viability_farm)
   list(TRANSFORM sanitizer_pass_files PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/test_cli_)
   list(TRANSFORM sanitizer_pass_files APPEND .cpp)
