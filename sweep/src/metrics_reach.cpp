@@ -115,6 +115,11 @@ class OcpAreaMetric : public MetricBase {
       throw InputError(o.where("tol") + ": expected a number in (0, 1) [m, m/s]");
     const std::string mesh = o.choice("mesh", "adaptive", {"adaptive", "uniform"});
     o_.boundary.accuracy.mode = ocp::parse_mesh_mode(mesh, o.where("mesh"));
+    const std::string vertices = o.choice("vertices", "collocation", {"collocation", "structure"});
+    o_.boundary.structure_vertices = vertices == "structure";
+    if (o_.boundary.structure_vertices && o_.boundary.ocp.limits == ocp::ActuatorLimits::unit)
+      throw InputError(o.where("vertices") + ": structure has no effect with limits unit (the switching "
+                       "structure covers accel and ramp limits)");
     const std::string scheme = o.choice("scheme", "hermite-simpson", {"hermite-simpson", "trapezoid"});
     o_.boundary.ocp.scheme = ocp::parse_scheme(scheme, o.where("scheme"));
     const std::string hessian = o.choice("hessian", "exact", {"exact", "lbfgs"});
@@ -126,11 +131,11 @@ class OcpAreaMetric : public MetricBase {
     o_.step_length = false;
     o_.boundary.refine_budget = o.integer("refine_budget", 64, 0, 100000);
     o.check_all_known(name_);
-    // The boundary's own accuracy: the largest estimated discretisation error of its vertices [m, m/s].
+    // The boundary's own accuracy: the larger of its vertices' estimated error and its chord sag [m, m/s].
     columns_ = {name_ + ".area", name_ + ".max_error_estimate"};
     if (resolve_trace(trace, o_.boundary.ocp.limits) == "both") columns_.push_back(name_ + ".area_sweep");
     options_ = {{"limits", limits}, {"spring_limit", o_.boundary.ocp.spring_limit ? "on" : "off"}, {"trace", trace},
-                {"points", o_.boundary.points}, {"intervals", o_.boundary.ocp.intervals}, {"tol", o_.boundary.accuracy.tol}, {"mesh", mesh},
+                {"points", o_.boundary.points}, {"intervals", o_.boundary.ocp.intervals}, {"tol", o_.boundary.accuracy.tol}, {"mesh", mesh}, {"vertices", vertices},
                 {"scheme", scheme}, {"hessian", hessian},
                 {"probe", o_.boundary.probe ? "on" : "off"}, {"compare_grid", {o_.compare_grid.n_t0, o_.compare_grid.n_A}},
                 {"refine", o_.refine ? "on" : "off"}, {"refine_budget", o_.boundary.refine_budget}};
