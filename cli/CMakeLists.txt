@@ -3,7 +3,7 @@
 # (app.cpp) adds them in a fixed order (commands.h). It is an object library, so that the executable and the
 # Python module link the same objects.
 file(GLOB SEAHOP_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
-add_library(seahop_cli OBJECT app.cpp common.cpp farm_command.cpp folder_swap.cpp output_session.cpp progress_line.cpp
+add_library(seahop_cli OBJECT app.cpp common.cpp farm_command.cpp figure_options.cpp folder_swap.cpp output_session.cpp progress_line.cpp
                               viability_options.cpp
                               ${SEAHOP_CLI_SOURCES})
 seahop_driver_code(seahop_cli)

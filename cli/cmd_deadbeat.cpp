@@ -31,6 +31,7 @@ struct DeadbeatArgs {
   std::string out;
   bool json = false;
   std::string progress = "auto";
+  FigureArgs figure;
 };
 
 // Tolerances with a lower end: a residual or bracket below what the integrator resolves is never reached,
@@ -54,7 +55,7 @@ void mark_failures_and_edges(SvgPlot& panel, const std::vector<double>& fail, co
   panel.vline(t.dh_max, hs, t.dh_max_at_search_limit ? "dh_max (search limit)" : "dh_max (largest rise)");
 }
 
-std::string tolerance_svg(const TerrainTolerance& t) {
+std::string tolerance_svg(const TerrainTolerance& t, const FigureOptions& fig) {
   // A node without a command is a gap in both curves and a cross on the dh axis; both panels share dh.
   std::vector<Point2> A, t0;
   std::vector<double> fail;
@@ -72,11 +73,11 @@ std::string tolerance_svg(const TerrainTolerance& t) {
   b.line(t0, series_style(0), "t0(dh)");
   mark_failures_and_edges(a, fail, t);
   mark_failures_and_edges(b, fail, t);
-  return svg_document({a, b});
+  return svg_document({a, b}, fig);
 }
 
 // --motion ocp: the stance duration of each verified command against dh (no (t0, A) there).
-std::string ocp_tolerance_svg(const OcpTolerance& t) {
+std::string ocp_tolerance_svg(const OcpTolerance& t, const FigureOptions& fig) {
   std::vector<Point2> T;
   std::vector<double> fail;
   for (const auto& e : t.grid) {
@@ -88,7 +89,7 @@ std::string ocp_tolerance_svg(const OcpTolerance& t) {
             "unsensed height change dh [m] (positive = higher ground)", "stance duration [s]");
   a.line(T, series_style(0), "stance duration(dh)");
   mark_failures_and_edges(a, fail, t);
-  return svg_document({a});
+  return svg_document({a}, fig);
 }
 
 }  // namespace
@@ -129,6 +130,7 @@ void add_deadbeat_command(CLI::App& app) {
   cmd->add_option("--out", args->out, "also write DIR/deadbeat.json and DIR/deadbeat.svg");
   cmd->add_flag("--json", args->json, "print the result as JSON");
   add_progress_option(cmd, &args->progress);
+  add_figure_options(cmd, &args->figure);
   cmd->callback([args, cmd] {
     const Params p = args->params.resolve();
     const auto target = parse_apex(args->target, "--target");
@@ -167,7 +169,8 @@ void add_deadbeat_command(CLI::App& app) {
       j["preset"] = args->params.preset;
       j["parameters"] = to_json(p);
       if (!args->out.empty()) {
-        write_text_file(args->out, "deadbeat.svg", ocp_tolerance_svg(t));
+        const FigureOptions fig = args->figure.resolve();
+        write_figure(args->out, "deadbeat.svg", ocp_tolerance_svg(t, fig), fig);
         write_json_result(j, args->out, "deadbeat.json", false);
       }
       if (t.dh_min_at_search_limit || t.dh_max_at_search_limit)
@@ -187,7 +190,8 @@ void add_deadbeat_command(CLI::App& app) {
     j["preset"] = args->params.preset;
     j["parameters"] = to_json(p);
     if (!args->out.empty()) {
-      write_text_file(args->out, "deadbeat.svg", tolerance_svg(t));
+      const FigureOptions fig = args->figure.resolve();
+      write_figure(args->out, "deadbeat.svg", tolerance_svg(t, fig), fig);
       write_json_result(j, args->out, "deadbeat.json", false);
     }
     if (args->json) {

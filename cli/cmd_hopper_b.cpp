@@ -52,6 +52,7 @@ struct StepArgs {
   HopperBOptions hb;
   HopperBStepOptions opt;
   std::string out = "hopper_b_step";
+  FigureArgs figure;
 };
 
 void run_step(const StepArgs& a) {
@@ -69,12 +70,17 @@ void run_step(const StepArgs& a) {
   char title[160];
   std::snprintf(title, sizeof title, "Hopper B: %.3g A for %.3g s, pitch %.0f mm, added mass %.3g kg", a.opt.current,
                 a.opt.duration, p.pitch * 1e3, p.added_mass);
-  SvgPlot pb(std::string(title) + " - body position", "t [s]", "body y_M [mm] (0: spring on its stop, L_a = 0)");
-  pb.line(body, series_style(0), "body (frame)").line(foot, series_style(1, 1.2), "foot clearance (airborne > 0)");
-  SvgPlot pv("Actuator velocity", "t [s]", "L_a' [m/s]");
-  pv.line(vel, series_style(2), "actuator velocity");
+  // Body height and foot clearance on axes of their own (their ranges differ by an order of magnitude);
+  // the panels' titles say what is drawn, the axis labels name the quantity and its unit only.
+  SvgPlot pb(title, "time [s]", "body height [mm]");
+  pb.line(body, series_style(0, 1.0));
+  SvgPlot pf("Foot clearance (> 0: airborne)", "time [s]", "foot clearance [mm]");
+  pf.line(foot, series_style(1, 1.0));
+  SvgPlot pv("Actuator velocity", "time [s]", "actuator velocity [m/s]");
+  pv.line(vel, series_style(2, 1.0));
   write_text_file(a.out, "step.csv", csv);
-  write_text_file(a.out, "step.svg", svg_document({pb, pv}));
+  const FigureOptions fig = a.figure.resolve();
+  write_figure(a.out, "step.svg", svg_document({pb, pf, pv}, fig, 0.45), fig);
   nlohmann::json j = {{"status", to_string(r.status)},
                       {"airborne_time_s", finite_or_null(r.airborne_time)},
                       {"max_foot_clearance_m", finite_or_null(r.max_foot)},
@@ -85,7 +91,7 @@ void run_step(const StepArgs& a) {
                       {"parameters", to_json(p)}};
   write_json_result(j, a.out, "step.json", false);
   cli_stderr() << "step: " << to_string(r.status) << ", airborne " << r.airborne_time << " s; wrote " << a.out
-            << "/step.csv, step.svg, step.json\n";
+            << "/step.csv, " << figure_names("step.svg", fig) << ", step.json\n";
 }
 
 struct BodeArgs {
@@ -93,6 +99,7 @@ struct BodeArgs {
   double f_min = 0.1, f_max = 100.0;
   int points = 200;
   std::string out = "hopper_b_bode";
+  FigureArgs figure;
 };
 
 void run_bode(const BodeArgs& a) {
@@ -114,19 +121,21 @@ void run_bode(const BodeArgs& a) {
   }
   SvgPlot plot("Hopper B linearised standing model: magnitude", "frequency [Hz]", "|X / i| [dB re 1 m/A]");
   SvgPlot phase("Phase", "frequency [Hz]", "arg(X / i) [deg]");
+  // One legend (in the magnitude panel) for both panels: the same styles mean the same curves and markers.
+  // The two reference frequencies differ in colour and dash, not in dash alone.
   for (SvgPlot* panel : {&plot, &phase}) {
     const bool mag = panel == &plot;
-    panel->log_x().line(mag ? act : act_ph, series_style(0), "actuator position L_a / current");
-    panel->line(mag ? body : body_ph, series_style(1), "body position / current");
-    Style lm = series_style(2, 1.0);
-    lm.color = kLimitColor;
-    lm.dash = "8,3";
-    panel->vline(hopper_b_actuator_zero(p) / (2 * M_PI), lm, "actuator zero sqrt(k/M1)");
-    lm.dash = "2,2";
-    panel->vline(hopper_b_resonance(p) / (2 * M_PI), lm, "resonance");
+    panel->log_x().line(mag ? act : act_ph, series_style(0, 1.0), mag ? "actuator position L_a / current" : "");
+    panel->line(mag ? body : body_ph, series_style(1, 1.0), mag ? "body position / current" : "");
+    Style zero = series_style(2, 0.8), res = series_style(3, 0.8);
+    zero.dash = "4,2";
+    res.dash = "1,1.5";
+    panel->vline(hopper_b_actuator_zero(p) / (2 * M_PI), zero, mag ? "actuator zero sqrt(k/M1)" : "");
+    panel->vline(hopper_b_resonance(p) / (2 * M_PI), res, mag ? "resonance" : "");
   }
   write_text_file(a.out, "bode.csv", csv);
-  write_text_file(a.out, "bode.svg", svg_document({plot, phase}));
+  const FigureOptions fig = a.figure.resolve();
+  write_figure(a.out, "bode.svg", svg_document({plot, phase}, fig, 0.6), fig);
   nlohmann::json j = {{"status", status},
                       {"actuator_zero_rad_per_s", finite_or_null(hopper_b_actuator_zero(p))},
                       {"resonance_rad_per_s", finite_or_null(hopper_b_resonance(p))},
@@ -176,6 +185,7 @@ void add_hopper_b_commands(CLI::App& app) {
       ->check(in_range({0.0, 60.0, "s", true}))
       ->capture_default_str();
   step->add_option("--out", sa->out, "output folder")->capture_default_str();
+  add_figure_options(step, &sa->figure);
   step->callback([sa] { run_step(*sa); });
 
   auto ba = std::make_shared<BodeArgs>();
@@ -188,6 +198,7 @@ void add_hopper_b_commands(CLI::App& app) {
       ->transform(count_in(2, limits::kMaxBodePoints))
       ->capture_default_str();
   bode->add_option("--out", ba->out, "output folder")->capture_default_str();
+  add_figure_options(bode, &ba->figure);
   bode->callback([ba] { run_bode(*ba); });
 
   auto la = std::make_shared<LimitsArgs>();

@@ -128,14 +128,15 @@ void run_sample(const ReachArgs& a) {
     draw_family(plot, f, family_color(f.motion), to_string(f.motion), no_limit, limit, true);
   }
   if (a.summary) summarise(j["families"]);
-  write_text_file(a.out, "region.svg", plot.render(820, 620));
+  const FigureOptions fig = a.figure.resolve();
+  write_figure(a.out, "region.svg", plot.render(fig, 0.75), fig);
   if (a.format == "csv") write_text_file(a.out, "region.csv", family_regions_csv(fams, no_limit, limit));
   // region.json always (summary form with --format csv): region compare and scripts read it.
   if (a.format == "csv" && !a.summary) summarise(j["families"]);
   write_json_result(j, a.out, "region.json", a.json);
   if (!a.json)
     cli_stderr() << "wrote " << a.out << "/region.json" << (a.format == "csv" ? ", region.csv" : "") << " and "
-              << a.out << "/region.svg\n";
+              << a.out << "/" << figure_names("region.svg", fig) << "\n";
 }
 
 // The methods of `reach`, in the order --help lists them.
@@ -163,6 +164,7 @@ void add_reach_command(CLI::App& app) {
   cmd->add_flag("--summary", args->summary, "areas, statuses and counts only: no point lists, vertices or per-solve "
                                             "records (for big grids)");
   add_progress_option(cmd, &args->progress);
+  add_figure_options(cmd, &args->figure);
   // Which options each method added: one given to another method is an error, not silently ignored.
   auto owned = std::make_shared<std::vector<std::pair<std::string, std::vector<const CLI::Option*>>>>();
   for (const auto& m : reach_methods()) {
@@ -203,6 +205,7 @@ void add_precompression_command(CLI::App& app) {
   cmd->add_option("--out", args->out, "output folder")->capture_default_str();
   cmd->add_flag("--json", args->json, "also print the JSON result on stdout");
   add_progress_option(cmd, &args->progress);
+  add_figure_options(cmd, &args->figure);
   cmd->callback([args, values, motion, grid] {
     const Params base = args->params.resolve();
     PrecompressionOptions o;
@@ -224,9 +227,14 @@ void add_precompression_command(CLI::App& app) {
     j["apex_in"] = {{"xdot", a[0]}, {"y", a[1]}};
     const SvgPlot plot =
         precompression_figure(r, drawn, "Precompression sweep, " + *motion + " step (" + args->params.preset + " set)");
-    write_text_file(args->out, "precompression.svg", plot.render(820, 620));
+    const FigureOptions fig = args->figure.resolve();
+    write_figure(args->out, "precompression.svg", plot.render(fig, 0.75), fig);
     write_json_result(j, args->out, "precompression.json", args->json);
-    if (!args->json) cli_stderr() << "wrote " << args->out << "/precompression.json and .svg\n";
+    if (!args->json) {
+      std::string exts;
+      for (FigureFormat f : fig.formats) exts += std::string(exts.empty() ? "." : ", .") + to_string(f);
+      cli_stderr() << "wrote " << args->out << "/precompression.json and " << exts << "\n";
+    }
   });
 }
 

@@ -192,10 +192,11 @@ void run_reach_ocp(const ReachArgs& a) {
   for (const std::string& w : b.warnings) std::cerr << "warning: " << w << "\n";
   if (r.trace_used == "both")
     for (const std::string& w : r.traced.slices.warnings) std::cerr << "warning (sweep): " << w << "\n";
-  write_text_file(a.out, "boundary.svg", plot.render(820, 620));
+  const FigureOptions fig = a.figure.resolve();
+  write_figure(a.out, "boundary.svg", plot.render(fig, 0.75), fig);
   write_json_result(j, a.out, "boundary.json", a.json);
   if (!a.json)
-    cli_stderr() << "wrote " << a.out << "/boundary.json and " << a.out << "/boundary.svg (status " << to_string(b.status)
+    cli_stderr() << "wrote " << a.out << "/boundary.json and " << a.out << "/" << figure_names("boundary.svg", fig) << " (status " << to_string(b.status)
               << ", area " << b.area << ", " << b.vertices.size() << " vertices)\n";
 }
 

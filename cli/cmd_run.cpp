@@ -25,6 +25,7 @@ struct RunArgs {
   std::string out;
   bool json = false;
   std::string progress = "auto";
+  FigureArgs figure;
   std::string policy;       // viability.json: run the kernel's policy instead of the deadbeat controller
   std::string apex = "1.0,0.7";
   double uniform = -1;      // --uniform-terrain D
@@ -94,8 +95,13 @@ void add_run_command(CLI::App& app) {
   cmd->add_option("--out", args->out, "output folder")->required();
   cmd->add_flag("--json", args->json, "also print run.json");
   add_progress_option(cmd, &args->progress);
+  add_figure_options(cmd, &args->figure);
   cmd->callback([args, cmd] {
-    if (!args->policy.empty()) return run_policy_command(*args, cmd);
+    if (!args->policy.empty()) {
+      for (const char* name : {"--figure-width", "--figure-format", "--figure-dpi"})
+        if (cmd->count(name) > 0) throw InputError(std::string(name) + " has no effect with --policy (it writes no figure)");
+      return run_policy_command(*args, cmd);
+    }
     for (const char* name : {"--apex", "--uniform-terrain"})
       if (cmd->count(name) > 0) throw InputError(std::string(name) + " belongs to --policy; the deadbeat run starts at --target");
     const Params p = args->params.resolve();
@@ -141,13 +147,14 @@ void add_run_command(CLI::App& app) {
     j["preset"] = args->params.preset;
     j["parameters"] = to_json(p);
     write_text_file(args->out, "run.csv", run_csv(run));
-    write_text_file(args->out, "run.svg", run_svg(run));
+    const FigureOptions fig = args->figure.resolve();
+    write_figure(args->out, "run.svg", run_svg(run, fig), fig);
     write_json_result(j, args->out, "run.json", args->json);
     if (!args->json)
       cli_stdout() << "status: " << to_string(run.status) << (run.message.empty() ? "" : " (" + run.message + ")") << "\n"
                 << "hops completed: " << run.hops_completed << " of " << heights.size()
                 << ", max apex error " << run.max_apex_error << "\nwrote " << args->out
-                << "/run.csv, run.svg, run.json\n";
+                << "/run.csv, " << figure_names("run.svg", fig) << ", run.json\n";
   });
 }
 

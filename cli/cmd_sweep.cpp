@@ -21,6 +21,7 @@ struct SweepCommandOptions {
   bool resume = false;
   bool time_column = true;
   std::string progress = "auto";  // --progress on|off|auto
+  FigureArgs figure;
 };
 
 // Heartbeat silence before a worker counts as lost: bounded, so that the deadline it sets never overflows.
@@ -54,7 +55,8 @@ int coordinate(const SweepCommandOptions& o, const SweepSpec& spec, const std::v
     std::_Exit(128 + farm_signal());  // designs in flight are abandoned, not waited for
   }
   // Pictures and sweep.json first, sweep.csv last: a folder with sweep.csv is complete.
-  for (const auto& [name, svg] : sweep_pictures(spec, designs, results)) write_text_file(o.out, name, svg);
+  const FigureOptions fig = o.figure.resolve();
+  for (const auto& [name, svg] : sweep_pictures(spec, designs, results, fig)) write_figure(o.out, name, svg, fig);
   write_json_result(sweep_json(spec, designs, results), o.out, "sweep.json", false);
   write_text_file(o.out, "sweep.csv", sweep_csv(spec, designs, results, o.time_column));
   int failed = 0;
@@ -86,6 +88,7 @@ void add_sweep_command(CLI::App& app) {
                 "leave the time_s column out of sweep.csv (then the file is byte-for-byte reproducible across runs and engines)");
   auto dry_run = std::make_shared<bool>(false);
   add_progress_option(cmd, &o->progress);
+  add_figure_options(cmd, &o->figure);
   cmd->add_flag("--dry-run", *dry_run, "check the spec and every design, print the designs and columns, compute nothing");
   cmd->add_option("--engine", o->farm.engine, "auto (MPI when started by mpirun/srun, else threads), threads or mpi")
       ->capture_default_str();

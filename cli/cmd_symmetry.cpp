@@ -23,6 +23,7 @@ struct SymmetryArgs {
   std::string out;
   bool json = false;
   std::string progress = "auto";
+  FigureArgs figure;
 };
 
 // "NxM" -> {N, M}: N apex speeds by M apex heights, each in [1, 2000].
@@ -54,6 +55,7 @@ void add_symmetry_command(CLI::App& app) {
   cmd->add_option("--out", args->out, "output folder: symmetry.json, symmetry_fig7.svg, symmetry_fig8.svg")->required();
   cmd->add_flag("--json", args->json, "also print symmetry.json to stdout");
   add_progress_option(cmd, &args->progress);
+  add_figure_options(cmd, &args->figure);
   cmd->callback([args] {
     const Params p = args->params.resolve();
     SymmetryGrid grid;
@@ -86,8 +88,9 @@ void add_symmetry_command(CLI::App& app) {
     j["preset"] = args->params.preset;
     j["parameters"] = to_json(p);
     // Pictures first, the JSON last: a folder with symmetry.json is complete.
-    write_text_file(args->out, "symmetry_fig7.svg", symmetry_fig7_svg(s, opt));
-    write_text_file(args->out, "symmetry_fig8.svg", symmetry_fig8_svg(s, p));
+    const FigureOptions fig = args->figure.resolve();
+    write_figure(args->out, "symmetry_fig7.svg", symmetry_fig7_svg(s, opt, fig), fig);
+    write_figure(args->out, "symmetry_fig8.svg", symmetry_fig8_svg(s, p, fig), fig);
     write_json_result(j, args->out, "symmetry.json", args->json);
     if (!args->json) {
       cli_stdout() << "feasible starts: " << s.feasible_count << " of " << s.total << " (|La'| <= " << opt.v_max

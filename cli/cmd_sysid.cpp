@@ -24,6 +24,7 @@ struct SimulateArgs {
   std::string truth, added = "0,1.5", out = "drops";
   sysid::SimulateOptions opt;
   double duration = 3.0;  // mean log length [s]
+  FigureArgs figure;
 };
 
 // Each log is --duration +- 0.5 s long and holds up to 0.5 s before the release, so the shortest log must be
@@ -38,6 +39,7 @@ struct FitArgs {
   std::string covariance = "per-log";
   std::string progress = "auto";
   sysid::FitOptions opt;
+  FigureArgs figure;
 };
 
 void run_simulate(const SimulateArgs& a) {
@@ -75,7 +77,8 @@ void run_simulate(const SimulateArgs& a) {
                                {"zeta", truth.damping / (2 * std::sqrt(truth.k * truth.mass))},
                                {"seed", opt.seed}, {"logs", nuisance}};
   write_json_result(truth_json, a.out, "truth.json", false);
-  write_text_file(a.out, "drops.svg", svg_document({plot}));
+  const FigureOptions fig = a.figure.resolve();
+  write_figure(a.out, "drops.svg", svg_document({plot}, fig), fig);
   // The manifest last: a folder with a manifest is complete.
   write_text_file(a.out, "manifest.yaml", sysid::manifest_yaml(logs));
   cli_stderr() << "wrote " << drops.size() << " logs and manifest.yaml to " << a.out << "\n";
@@ -95,7 +98,8 @@ void run_fit(const FitArgs& a) {
       r.covariance_model == sysid::FitOptions::Covariance::white)
     cli_stderr() << "note: --covariance per-log needs at least 10 logs, " << logs.size()
               << " given: the sigmas use the white-noise model (solver.covariance_model = white)\n";
-  write_text_file(a.out, "fit.svg", sysid::fit_plot_svg(logs, r, a.opt.g));
+  const FigureOptions fig = a.figure.resolve();
+  write_figure(a.out, "fit.svg", sysid::fit_plot_svg(logs, r, a.opt.g, fig), fig);
   // fitted.yaml only for a converged fit: a file that --config reads must not carry a failed estimate.
   if (r.status == sysid::FitStatus::converged)
     write_text_file(a.out, "fitted.yaml", sysid::fitted_yaml(r, a.opt.g));
@@ -108,7 +112,7 @@ void run_fit(const FitArgs& a) {
   if (!a.json)
     cli_stderr() << "fit " << to_string(r.status) << ", covariance " << to_string(r.covariance_status) << ": k = "
               << r.k.value << " N/m, M = " << r.mass.value << " kg; wrote " << a.out << "/fit.json, "
-                 << (r.status == sysid::FitStatus::converged ? "fitted.yaml and " : "") << "fit.svg\n";
+                 << (r.status == sysid::FitStatus::converged ? "fitted.yaml and " : "") << figure_names("fit.svg", fig) << "\n";
 }
 
 }  // namespace
@@ -141,6 +145,7 @@ void add_sysid_commands(CLI::App& app) {
       ->capture_default_str();
   sim->add_option("--seed", sa->opt.seed, "random seed (same seed, same logs)")->transform(seed_value())->capture_default_str();
   sim->add_option("--out", sa->out, "output folder (logs, manifest.yaml, truth.json, drops.svg)")->capture_default_str();
+  add_figure_options(sim, &sa->figure);
   sim->callback([sa] { run_simulate(*sa); });
 
   auto fa = std::make_shared<FitArgs>();
@@ -173,6 +178,7 @@ void add_sysid_commands(CLI::App& app) {
       ->capture_default_str();
   fit->add_option("--out", fa->out, "output folder for fit.json, fitted.yaml (a --config file) and fit.svg")->capture_default_str();
   add_progress_option(fit, &fa->progress);
+  add_figure_options(fit, &fa->figure);
   fit->callback([fa] { run_fit(*fa); });
 }
 

@@ -90,11 +90,12 @@ int coordinate(const ViabilityArgs& args, const viability::ViabilityProblem& pro
   output().end_progress();
   const std::string title = "Viability kernel, " + to_string(o.motion) + " stance, unsensed |dh| <= " +
                             std::to_string(o.terrain).substr(0, 5) + " m (" + args.params.preset + " set)";
-  write_text_file(args.out, "viability.svg", viability::viability_svg(r, title));
+  const FigureOptions fig = args.figure.resolve();
+  write_figure(args.out, "viability.svg", viability::viability_svg(r, title, fig), fig);
   write_text_file(args.out, "viability.csv", viability::viability_csv(r));
   write_json_result(j, args.out, "viability.json", args.json);
   if (!args.json)
-    cli_stderr() << "wrote " << args.out << "/viability.json, viability.csv and viability.svg (kernel "
+    cli_stderr() << "wrote " << args.out << "/viability.json, viability.csv and " << figure_names("viability.svg", fig) << " (kernel "
                  << r.conservative.size() << " of " << r.grid.nodes() << " states, optimistic " << r.optimistic.size()
                  << "; " << r.transitions << " apex maps, " << farmed << " of them in the first round on the farm, in "
                  << r.time_s << " s)\n";

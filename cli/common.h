@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "output_session.h"
+#include "figure_options.h"
 #include "seahop/models/params.h"
 
 namespace seahop::cli {
@@ -50,6 +51,7 @@ struct ReachArgs {
   std::string format = "json";  // json | csv: also the points/vertices as CSV
   bool summary = false;         // areas and statuses only, no point lists
   std::string progress = "auto";
+  FigureArgs figure;
 };
 using ReachOptionsAdder = void (*)(CLI::App* reach_cmd);
 using ReachRunner = void (*)(const ReachArgs& args);

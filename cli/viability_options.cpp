@@ -104,6 +104,7 @@ void add_viability_options(CLI::App* cmd, ViabilityArgs& args) {
   cmd->add_option("--out", args.out, "output folder: viability.json, viability.csv, viability.svg and the first round's journal.jsonl")->capture_default_str();
   cmd->add_flag("--json", args.json, "also print viability.json on stdout");
   add_progress_option(cmd, &args.progress);
+  add_figure_options(cmd, &args.figure);
 }
 
 viability::ViabilityOptions viability_options(const ViabilityArgs& args, const CLI::App& cmd, const Params& p) {

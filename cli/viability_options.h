@@ -36,6 +36,7 @@ struct ViabilityArgs {
   std::string out = "out/viability";
   bool json = false;
   std::string progress = "auto";
+  FigureArgs figure;
 };
 
 void add_viability_options(CLI::App* cmd, ViabilityArgs& args);

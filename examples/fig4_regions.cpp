@@ -29,7 +29,7 @@ int main(int argc, char** argv) {
     std::cout << to_string(m) << ": concave hull area " << f.concave[0].area() << " m^2/s\n";
   }
   ensure_directory(out);
-  write_file_atomic(out + "/fig4.svg", plot.render(820, 620));
+  write_file_atomic(out + "/fig4.svg", plot.render(FigureOptions{}, 0.75));
   write_file_atomic(out + "/fig4_areas.json", dump_json(areas));
   return 0;
 }

@@ -35,7 +35,7 @@ int main(int argc, char** argv) {
   const double pc_min = fig5_regions.min_precompression_passive;
   result["min_precompression_passive"] = finite_or_null(pc_min);
   std::cout << "smallest precompression for a passive jump without bottoming out: " << pc_min << " m\n";
-  write_file_atomic(out + "/fig5.svg", fig5.render(820, 620));
+  write_file_atomic(out + "/fig5.svg", fig5.render(FigureOptions{}, 0.75));
 
   // Fig. 6: the new set (faster actuator, 3.7 cm precompression).
   const Params p = preset("new");
@@ -45,7 +45,7 @@ int main(int argc, char** argv) {
   SvgPlot fig6 = apex_plot("Fig. 6: accelerated step, new set (p = 3.7 cm)");
   draw_family(fig6, f, family_color(MotionClass::accel), "accel");
   result["fig6"] = {{"area_no_limit", f.concave[0].area()}, {"area_limit", f.concave[1].area()}};
-  write_file_atomic(out + "/fig6.svg", fig6.render(820, 620));
+  write_file_atomic(out + "/fig6.svg", fig6.render(FigureOptions{}, 0.75));
   write_file_atomic(out + "/fig5_6.json", dump_json(result));
   return 0;
 }

@@ -51,7 +51,7 @@ int main(int argc, char** argv) {
   std::vector<Point2> sring = sweep.vertices;
   if (!sring.empty()) sring.push_back(sring.front());
   plot.line(sring, "#ff7f0e", 1.5, "OCP boundary (sweep)", true);
-  write_file_atomic(out + "/true_boundary.svg", plot.render(820, 620));
+  write_file_atomic(out + "/true_boundary.svg", plot.render(FigureOptions{}, 0.75));
   std::cout << "true boundary: " << b.vertices.size() << " vertices, area " << b.area << " (family hull "
             << c.family_area << ", ratio " << c.area_ratio << "), " << 100 * c.inclusion
             << "% of the family inside, max apex error " << b.max_apex_error << ", " << b.time_s << " s; sweep area "

@@ -7,6 +7,7 @@ pkgs=(build-essential cmake ninja-build pkg-config
       libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
       libopenmpi-dev openmpi-bin   # Open MPI: the cluster engine of `seahop sweep`
       librsvg2-bin                 # rsvg-convert: the figures as PNG (docs/figures.md)
+      librsvg2-dev libcairo2-dev   # librsvg + cairo: --figure-format pdf|png (plot/src/export.cpp)
       python3-dev pybind11-dev python3-numpy python3-pytest python3-matplotlib   # the Python module
       clang libfuzzer-14-dev)      # clang + libFuzzer: the opt-in fuzz targets (scripts/fuzz.sh)
 missing=()

@@ -5,4 +5,4 @@ add_library(seahop_viability ${SEAHOP_VIABILITY_SOURCES})
 add_library(seahop::viability ALIAS seahop_viability)
 seahop_install_module(viability)
 find_package(Threads REQUIRED)
-target_link_libraries(seahop_viability PUBLIC seahop::models PUBLIC seahop::parallel PRIVATE seahop::plot Threads::Threads)
+target_link_libraries(seahop_viability PUBLIC seahop::models seahop::parallel seahop::plot PRIVATE Threads::Threads)  # plot: FigureOptions in its header

@@ -108,7 +108,7 @@ std::string run_csv(const RunResult& r) {
   return o.str();
 }
 
-std::string run_svg(const RunResult& r) {
+std::string run_svg(const RunResult& r, const FigureOptions& fig) {
   std::vector<Point2> ground, feet;
   double prev_foot = 0, level = 0;
   ground.emplace_back(-0.3, 0.0);
@@ -126,12 +126,12 @@ std::string run_svg(const RunResult& r) {
   title << "Deadbeat run: target apex xdot = " << r.xdot_target << " m/s, y = " << r.y_target << " m; "
         << r.hops_completed << " hops, " << to_string(r.status);
   SvgPlot plot(title.str(), "x [m]", "height [m]");
-  plot.line(ground, "#8c564b", 2.0, "ground (foothold heights)");
-  plot.points(feet, "#8c564b", 3.0, "footholds");
-  plot.line(r.com_path, "#1f4fd8", 1.2, "COM path");
+  plot.line(ground, "#8c564b", 1.2, "ground (foothold heights)");
+  plot.points(feet, "#8c564b", 2.0, "footholds");
+  plot.line(r.com_path, "#1f4fd8", 0.9, "COM path");
   if (!r.hops.empty() && r.hops.back().cmd.status != DeadbeatStatus::ok)
-    plot.points({feet.back()}, "#d62728", 5.0, "hop beyond the reachable set");
-  return svg_document({plot}, 960, 420);
+    plot.points({feet.back()}, "#d62728", 3.0, "hop beyond the reachable set");
+  return svg_document({plot}, fig, 0.5);
 }
 
 }  // namespace seahop

@@ -10,13 +10,15 @@
 namespace seahop::svg {
 namespace {
 
-// "Nice" tick step (1, 2 or 5 times a power of ten) for about `n` ticks over [lo, hi].
+// "Nice" tick step (1, 2 or 5 times a power of ten) for about `n` ticks over [lo, hi]: the one nearest to
+// span / n on a log scale (rounding up only would halve the ticks of a small panel).
 double tick_step(double lo, double hi, int n) {
   const double raw = (hi - lo) / std::max(1, n);
   const double mag = std::pow(10.0, std::floor(std::log10(raw)));
-  for (double m : {1.0, 2.0, 5.0})
-    if (raw <= m * mag * (1 + 1e-9)) return m * mag;
-  return 10 * mag;
+  double best = mag;
+  for (double m : {1.0, 2.0, 5.0, 10.0})
+    if (std::fabs(std::log(m * mag / raw)) < std::fabs(std::log(best / raw))) best = m * mag;
+  return best;
 }
 
 // A tick label with exactly the decimals the step needs (0.1 steps: "0.3", not "0.300000000004").
@@ -69,46 +71,51 @@ std::vector<Tick> log_ticks(double lo, double hi) {
   return t;
 }
 
-Axes make_axes(double x0, double x1, double y0, double y1, bool pad_x, bool log_x, bool log_y, double headroom,
-               double width, double height) {
+Axes make_axes(double x0, double x1, double y0, double y1, bool pad_x, bool log_x, bool log_y, double width,
+               double height, double top, const std::string& y_label, double min_left) {
   if (!std::isfinite(x0) || !std::isfinite(x1)) x0 = 0, x1 = 1;
   if (!std::isfinite(y0)) y0 = 0, y1 = 1;
   if (x1 - x0 < 1e-12) x0 -= 0.5, x1 += 0.5;
   if (y1 - y0 < 1e-12) y0 -= 0.5, y1 += 0.5;
+  // Margins of a few per cent of the data's span, so no point sits on the frame; the axes never stretch
+  // further (a legend that finds no free place goes below the panel instead).
   if (pad_x) {
     const double pad = 0.03 * (x1 - x0);
     x0 -= pad, x1 += pad;
   }
   {
-    const double pad = 0.06 * (y1 - y0);
-    y1 += headroom * (y1 - y0);
+    const double pad = 0.05 * (y1 - y0);
     y0 -= pad, y1 += pad;
   }
   Axes a;
   a.x0 = x0, a.x1 = x1, a.y0 = y0, a.y1 = y1;
-  a.yt = log_y ? log_ticks(y0, y1) : linear_ticks(y0, y1, std::max(3, int(height / 70)));
-  // The left margin fits the widest y tick label.
+  a.mt = top;
+  const double mr = 10, mb = kTickFont + kLabelFont + 13;
+  a.H = height - a.mt - mb;
+  a.yt = log_y ? log_ticks(y0, y1) : linear_ticks(y0, y1, std::max(3, int(a.H / 25)));
+  // The left margin fits the widest y tick label and the rotated axis label, in lines along the frame.
   double ytw = 0;
-  for (const auto& t : a.yt) ytw = std::max(ytw, text_width(t.label, kFont));
-  a.ml = std::max(56.0, ytw + 34), a.mt = 34;
-  const double mr = 18, mb = 48;
-  a.W = width - a.ml - mr, a.H = height - a.mt - mb;
-  a.xt = log_x ? log_ticks(x0, x1) : linear_ticks(x0, x1, std::max(3, int(a.W / 85)));
+  for (const auto& t : a.yt) ytw = std::max(ytw, text_width(t.label, kTickFont));
+  a.y_label = wrap_text(y_label, kLabelFont, a.H);
+  a.ml = std::max({min_left, 24.0, ytw + a.y_label.size() * (kLabelFont + 1.5) + 8});
+  a.W = width - a.ml - mr;
+  a.xt = log_x ? log_ticks(x0, x1) : linear_ticks(x0, x1, std::max(3, int(a.W / 40)));
   return a;
 }
 
-void write_axes(std::ostream& o, const Axes& a, double height, const std::string& x_label,
-                const std::string& y_label) {
+void write_axes(std::ostream& o, const Axes& a, const std::string& x_label) {
   const double ml = a.ml, mt = a.mt, W = a.W, H = a.H;
+  const std::string tick_font = " font-size=\"" + px(kTickFont) + "\"";
   // A tick label that would run over its neighbour is left out.
   double last_label_end = -kInf;
   for (const auto& t : a.xt) {
     const double X = a.sx(t.pos);
     o << "<line x1=\"" << px(X) << "\" y1=\"" << px(mt) << "\" x2=\"" << px(X) << "\" y2=\"" << px(mt + H)
-      << "\" stroke=\"#e4e4e4\"/>";
-    const double w = text_width(t.label, kFont);
-    if (X - w / 2 > last_label_end + 4) {
-      o << "<text x=\"" << px(X) << "\" y=\"" << px(mt + H + 16) << "\" text-anchor=\"middle\">" << t.label << "</text>";
+      << "\" stroke=\"#e4e4e4\" stroke-width=\"0.5\"/>";
+    const double w = text_width(t.label, kTickFont);
+    if (X - w / 2 > last_label_end + 3) {
+      o << "<text x=\"" << px(X) << "\" y=\"" << px(mt + H + kTickFont + 3) << "\" text-anchor=\"middle\""
+        << tick_font << ">" << t.label << "</text>";
       last_label_end = X + w / 2;
     }
     o << "\n";
@@ -116,13 +123,15 @@ void write_axes(std::ostream& o, const Axes& a, double height, const std::string
   for (const auto& t : a.yt) {
     const double Y = a.sy(t.pos);
     o << "<line x1=\"" << px(ml) << "\" y1=\"" << px(Y) << "\" x2=\"" << px(ml + W) << "\" y2=\"" << px(Y)
-      << "\" stroke=\"#e4e4e4\"/><text x=\"" << px(ml - 6) << "\" y=\"" << px(Y + 4) << "\" text-anchor=\"end\">"
-      << t.label << "</text>\n";
+      << "\" stroke=\"#e4e4e4\" stroke-width=\"0.5\"/><text x=\"" << px(ml - 3) << "\" y=\"" << px(Y + 0.35 * kTickFont)
+      << "\" text-anchor=\"end\"" << tick_font << ">" << t.label << "</text>\n";
   }
-  o << "<text x=\"" << px(ml + W / 2) << "\" y=\"" << px(height - 10) << "\" text-anchor=\"middle\">" << esc(x_label)
-    << "</text>\n";
-  o << "<text transform=\"translate(15," << px(mt + H / 2) << ") rotate(-90)\" text-anchor=\"middle\">"
-    << esc(y_label) << "</text>\n";
+  const std::string label_font = " font-size=\"" + px(kLabelFont) + "\"";
+  o << "<text x=\"" << px(ml + W / 2) << "\" y=\"" << px(mt + H + kTickFont + kLabelFont + 8)
+    << "\" text-anchor=\"middle\"" << label_font << ">" << esc(x_label) << "</text>\n";
+  for (size_t i = 0; i < a.y_label.size(); ++i)
+    o << "<text transform=\"translate(" << px(kLabelFont + 1 + i * (kLabelFont + 1.5)) << "," << px(mt + H / 2)
+      << ") rotate(-90)\" text-anchor=\"middle\"" << label_font << ">" << esc(a.y_label[i]) << "</text>\n";
 }
 
 }  // namespace seahop::svg

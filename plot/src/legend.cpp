@@ -1,93 +1,154 @@
-// Legend placement: the legend and the caption are boxes inside the frame, each in the corner that hides
-// the fewest data points, sized from their text (never clipped), the legend flowing into columns.
+// Legend placement: the legend and the caption are boxes sized from their text (never clipped), each
+// inside the frame where it hides nothing that is drawn, else below the panel; the legend flows into
+// columns.
 #include <algorithm>
 #include <ostream>
 
 #include "svg_shared.h"
 
 namespace seahop::svg {
+namespace {
 
-Box BoxPlacer::place(double w, double h) {
-  const double ml = a_.ml, mt = a_.mt, W = a_.W, H = a_.H;
-  const double m = 8;
-  w = std::min(w, W - 2 * m);
-  h = std::min(h, H - 2 * m);
-  const Box corners[] = {{ml + W - w - m, mt + m, w, h},
-                         {ml + m, mt + m, w, h},
-                         {ml + W - w - m, mt + H - h - m, w, h},
-                         {ml + m, mt + H - h - m, w, h},
-                         {ml + (W - w) / 2, mt + m, w, h},
-                         {ml + (W - w) / 2, mt + H - h - m, w, h}};
-  Box best = corners[0];
-  double best_cost = kInf;
-  for (const Box& b : corners) {
-    double cost = 0;
-    for (const auto& q : drawn_)
-      if (b.contains(q.first, q.second)) cost += 1;
-    for (const Box& t : taken_)
-      if (b.overlaps(t)) cost += 1e9;
-    if (cost < best_cost) best_cost = cost, best = b;
+constexpr double kMargin = 3;  // between a box and the frame [pt]
+
+// Even-odd point-in-polygon test.
+bool inside_polygon(const std::vector<Point2>& poly, double x, double y) {
+  bool in = false;
+  for (size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) {
+    const auto& a = poly[i];
+    const auto& b = poly[j];
+    if ((a.second > y) != (b.second > y) && x < (b.first - a.first) * (y - a.second) / (b.second - a.second) + a.first)
+      in = !in;
   }
-  *covered_ += best_cost;
-  taken_.push_back(best);
-  return best;
+  return in;
 }
+
+}  // namespace
+
+bool BoxPlacer::hides_something(const Box& b) const {
+  for (const Box& t : taken_)
+    if (b.overlaps(t)) return true;
+  const Box grown{b.x - 1.5, b.y - 1.5, b.w + 3, b.h + 3};
+  for (const auto& q : drawn_)
+    if (grown.contains(q.first, q.second)) return true;
+  // A region's inside shows no points of its own: sample the box over it.
+  for (const auto& f : fills_)
+    for (int i = 0; i <= 4; ++i)
+      for (int j = 0; j <= 4; ++j)
+        if (inside_polygon(f, b.x + b.w * i / 4, b.y + b.h * j / 4)) return true;
+  return false;
+}
+
+bool BoxPlacer::place_inside(double w, double h, Box* out) {
+  const double ml = a_.ml, mt = a_.mt, W = a_.W, H = a_.H, m = kMargin;
+  if (w > W - 2 * m || h > H - 2 * m) return false;
+  const Box places[] = {{ml + W - w - m, mt + m, w, h},           {ml + m, mt + m, w, h},
+                        {ml + W - w - m, mt + H - h - m, w, h},   {ml + m, mt + H - h - m, w, h},
+                        {ml + (W - w) / 2, mt + m, w, h},         {ml + (W - w) / 2, mt + H - h - m, w, h},
+                        {ml + W - w - m, mt + (H - h) / 2, w, h}, {ml + m, mt + (H - h) / 2, w, h}};
+  for (const Box& b : places)
+    if (!hides_something(b)) {
+      taken_.push_back(b);
+      *out = b;
+      return true;
+    }
+  return false;
+}
+
+Box BoxPlacer::place_below(double w, double h) {
+  const Box b{std::max(kMargin, (width_ - w) / 2), bottom_ + 1, w, h};
+  bottom_ = b.y + h + 4;
+  taken_.push_back(b);
+  return b;
+}
+
+namespace {
+
+// The box of a legend or caption and how its rows and columns fill it.
+struct Layout {
+  Box box;
+  int rows = 1, cols = 1;
+};
+constexpr double kRow = kLegendFont + 2.5, kSwatch = 13, kPad = 4;
+
+// Inside the frame in one column (or two where one is too tall), else below the panel in as many columns as
+// its width holds.
+Layout layout(BoxPlacer& placer, size_t n, double col_w) {
+  Layout l;
+  const int max_cols = std::max(1, int((placer.frame().W - 2 * kMargin - kPad) / col_w));
+  for (int cols = 1; cols <= std::min(2, max_cols); ++cols) {
+    l.cols = cols, l.rows = int(n + cols - 1) / cols;
+    if (placer.place_inside(cols * col_w + kPad, l.rows * kRow + 2 * kPad - 2, &l.box)) return l;
+  }
+  l.cols = std::max(1, std::min<int>(int(n), int((placer.panel_width() - 2 * kMargin - kPad) / col_w)));
+  l.rows = int(n + l.cols - 1) / l.cols;
+  l.box = placer.place_below(l.cols * col_w + kPad, l.rows * kRow + 2 * kPad - 2);
+  return l;
+}
+
+void write_box(std::ostream& o, const char* cls, const Box& b) {
+  o << "<rect class=\"" << cls << "\" x=\"" << px(b.x) << "\" y=\"" << px(b.y) << "\" width=\"" << px(b.w)
+    << "\" height=\"" << px(b.h) << "\" fill=\"white\" fill-opacity=\"0.9\" stroke=\"#777\" stroke-width=\"0.5\"/>\n";
+}
+
+}  // namespace
 
 void write_legend(std::ostream& o, const std::vector<LegendEntry>& entries, BoxPlacer& placer) {
   if (entries.empty()) return;
-  const double W = placer.frame().W, H = placer.frame().H;
-  const double row = kLegendFont + 5, swatch = 26, pad = 6;
   double label_w = 0;
   for (const LegendEntry& e : entries) label_w = std::max(label_w, text_width(*e.label, kLegendFont));
-  const double col_w = swatch + 6 + label_w + pad;
-  const int per_col = std::max(1, int((H - 16 - 2 * pad) / row));
-  const int cols = std::min<int>(int(entries.size() + per_col - 1) / per_col, std::max(1, int((W - 16) / col_w)));
-  const int rows = int(entries.size() + cols - 1) / cols;
-  const Box b = placer.place(cols * col_w + pad, rows * row + 2 * pad - 3);
-  o << "<g class=\"legend\" font-size=\"" << kLegendFont << "\">\n<rect class=\"legend-box\" x=\"" << px(b.x)
-    << "\" y=\"" << px(b.y) << "\" width=\"" << px(b.w) << "\" height=\"" << px(b.h)
-    << "\" fill=\"white\" fill-opacity=\"0.9\" stroke=\"#777\" stroke-width=\"0.8\"/>\n";
+  const double col_w = kSwatch + 2 + label_w + kPad;
+  const Layout l = layout(placer, entries.size(), col_w);
+  const Box& b = l.box;
+  o << "<g class=\"legend\">\n";
+  write_box(o, "legend-box", b);
   for (size_t i = 0; i < entries.size(); ++i) {
     const LegendEntry& e = entries[i];
     const Style& st = *e.style;
-    const double cx = b.x + pad + double(i / rows) * col_w, cy = b.y + pad + double(i % rows) * row + row / 2 - 1;
+    const double cx = b.x + kPad + double(i / l.rows) * col_w, cy = b.y + kPad + double(i % l.rows) * kRow + kRow / 2 - 1;
     o << "<g class=\"legend-entry\" data-label=\"" << esc(*e.label) << "\">";
     switch (e.swatch) {
       case Swatch::fill:
-        o << "<rect x=\"" << px(cx) << "\" y=\"" << px(cy - 5) << "\" width=\"" << px(swatch - 4)
-          << "\" height=\"10\" fill=\"" << (st.opacity > 0 ? tint(st.color, st.opacity) : "none")
-          << "\" stroke=\"" << st.color << "\" stroke-width=\"" << px(std::max(1.2, st.width)) << "\""
-          << dash_attr(st) << "/>";
+        o << "<rect x=\"" << px(cx) << "\" y=\"" << px(cy - 3) << "\" width=\"" << px(kSwatch - 2)
+          << "\" height=\"6\" fill=\"" << (st.opacity > 0 ? tint(st.color, st.opacity) : "none") << "\" stroke=\""
+          << st.color << "\" stroke-width=\"" << px(std::max(0.8, st.width)) << "\"" << dash_attr(st) << "/>";
         break;
       case Swatch::line:
-        o << "<line x1=\"" << px(cx) << "\" y1=\"" << px(cy) << "\" x2=\"" << px(cx + swatch - 4) << "\" y2=\""
-          << px(cy) << "\" stroke=\"" << st.color << "\" stroke-width=\"" << px(std::max(1.5, st.width)) << "\""
+        o << "<line x1=\"" << px(cx) << "\" y1=\"" << px(cy) << "\" x2=\"" << px(cx + kSwatch - 2) << "\" y2=\""
+          << px(cy) << "\" stroke=\"" << st.color << "\" stroke-width=\"" << px(std::max(0.8, st.width)) << "\""
           << dash_attr(st) << "/>";
         break;
       case Swatch::marker:
-        o << marker_svg(st.marker, cx + swatch / 2 - 2, cy, std::max(3.0, std::min(5.0, st.width)), st.color, 1.0);
+        // Drawn like the series' markers (their size and opacity); small ones as a little cloud of three.
+        if (st.width < 2)
+          for (double dx : {0.2, 0.5, 0.8})
+            o << marker_svg(st.marker, cx + dx * (kSwatch - 2), cy + (dx == 0.5 ? -1.2 : 1.0), st.width, st.color,
+                            st.opacity);
+        else
+          o << marker_svg(st.marker, cx + kSwatch / 2 - 1, cy, st.width, st.color, st.opacity);
         break;
       case Swatch::none:
         break;
     }
-    o << "<text x=\"" << px(cx + (e.swatch == Swatch::none ? 0 : swatch + 2)) << "\" y=\"" << px(cy + 4) << "\">"
-      << esc(*e.label) << "</text></g>\n";
+    o << "<text x=\"" << px(cx + (e.swatch == Swatch::none ? 0 : kSwatch + 1)) << "\" y=\""
+      << px(cy + 0.35 * kLegendFont) << "\" font-size=\"" << px(kLegendFont) << "\">" << esc(*e.label)
+      << "</text></g>\n";
   }
   o << "</g>\n";
 }
 
 void write_caption(std::ostream& o, const std::vector<std::string>& lines, BoxPlacer& placer) {
   if (lines.empty()) return;
-  const double row = kLegendFont + 5, pad = 6;
   double w = 0;
   for (const auto& l : lines) w = std::max(w, text_width(l, kLegendFont));
-  const Box b = placer.place(w + 2 * pad, lines.size() * row + 2 * pad - 3);
-  o << "<g class=\"caption\" font-size=\"" << kLegendFont << "\">\n<rect class=\"caption-box\" x=\"" << px(b.x)
-    << "\" y=\"" << px(b.y) << "\" width=\"" << px(b.w) << "\" height=\"" << px(b.h)
-    << "\" fill=\"white\" fill-opacity=\"0.9\" stroke=\"#777\" stroke-width=\"0.8\"/>\n";
+  Box b;
+  const double bw = w + 2 * kPad, bh = lines.size() * kRow + 2 * kPad - 2;
+  if (!placer.place_inside(bw, bh, &b)) b = placer.place_below(bw, bh);
+  o << "<g class=\"caption\">\n";
+  write_box(o, "caption-box", b);
   for (size_t i = 0; i < lines.size(); ++i)
-    o << "<text x=\"" << px(b.x + pad) << "\" y=\"" << px(b.y + pad + i * row + row / 2 + 3) << "\">" << esc(lines[i])
-      << "</text>\n";
+    o << "<text x=\"" << px(b.x + kPad) << "\" y=\"" << px(b.y + kPad + i * kRow + kRow / 2 + 0.35 * kLegendFont - 1)
+      << "\" font-size=\"" << px(kLegendFont) << "\">" << esc(lines[i]) << "</text>\n";
   o << "</g>\n";
 }
 

@@ -1,5 +1,5 @@
-// The stacked document: panels one above the other in one SVG, sharing x ranges, with clip-path ids
-// numbered through the document.
+// The stacked document: panels one above the other in one SVG, sharing x ranges and the left edge of their
+// frames, with clip-path ids numbered through the document.
 #include "seahop/plot/svg_document.h"
 
 #include <algorithm>
@@ -12,12 +12,10 @@ namespace svg {
 namespace {
 
 thread_local int t_clip_counter = 0;
-thread_local bool t_in_document = false;
 
 }  // namespace
 
-int clip_id_base() { return t_in_document ? t_clip_counter : 0; }
-void rewind_clip_ids(int base) { t_clip_counter = base; }
+void reset_clip_ids() { t_clip_counter = 0; }
 std::string next_clip_id() { return "frame" + std::to_string(++t_clip_counter); }
 
 }  // namespace svg
@@ -37,18 +35,23 @@ std::string svg_document(std::vector<SvgPlot> panels, double width, double panel
       panels[i].x_range(lo - pad, hi + pad);
     }
   }
-  std::ostringstream o;
-  o << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << width << "\" height=\""
-    << panel_height * panels.size() << "\">\n";
-  svg::t_in_document = true;
-  svg::t_clip_counter = 0;
-  for (size_t i = 0; i < panels.size(); ++i) {
-    std::string inner = panels[i].render(width, panel_height);
-    o << "<g transform=\"translate(0," << panel_height * i << ")\">\n" << inner << "</g>\n";
+  // One left edge for every frame, so that shared x axes line up.
+  double left = 0;
+  for (const auto& q : panels) left = std::max(left, q.left_margin(width, panel_height));
+  std::ostringstream body;
+  svg::reset_clip_ids();
+  double y = 0;
+  for (const auto& q : panels) {
+    double used = panel_height;
+    const std::string inner = q.render_panel(width, panel_height, left, &used);
+    body << "<g class=\"panel\" transform=\"translate(0," << svg::px(y) << ")\">\n" << inner << "</g>\n";
+    y += used;
   }
-  svg::t_in_document = false;
-  o << "</svg>\n";
-  return o.str();
+  return svg::svg_root(width, y) + body.str() + "</svg>\n";
+}
+
+std::string svg_document(std::vector<SvgPlot> panels, const FigureOptions& f, double panel_aspect) {
+  return svg_document(std::move(panels), f.width_pt(), panel_aspect * f.width_pt());
 }
 
 }  // namespace seahop

@@ -1,5 +1,5 @@
 // SvgPlot: the series a panel holds, their axis ranges and the drawing of one panel (region fills, then
-// lines, points and markers, then the frame, the legend and the caption).
+// lines, points and markers, then the frame, the legend and the caption). Coordinates are points.
 #include "seahop/plot/svg_plot.h"
 
 #include <algorithm>
@@ -106,24 +106,21 @@ std::pair<double, double> SvgPlot::data_x_range() const {
 }
 
 std::string SvgPlot::render(double width, double height) const {
-  const int base = svg::clip_id_base();
-  // Where the legend or caption would hide data, make room above the data for them (at most twice).
-  double covered = 0;
-  svg::rewind_clip_ids(base);
-  std::string best = render_with(width, height, 0.0, &covered);
-  for (double headroom : {0.25, 0.6}) {
-    if (covered == 0) break;
-    double c = 0;
-    svg::rewind_clip_ids(base);
-    std::string more = render_with(width, height, headroom, &c);
-    if (c < covered) best = std::move(more), covered = c;
-  }
-  svg::rewind_clip_ids(base + 1);
-  return best;
+  svg::reset_clip_ids();
+  double used = height;
+  const std::string panel = render_panel(width, height, 0, &used);
+  return svg::svg_root(width, used) + panel + "</svg>\n";
 }
 
-std::string SvgPlot::render_with(double width, double height, double headroom, double* covered) const {
-  *covered = 0;
+std::string SvgPlot::render(const FigureOptions& f, double aspect) const {
+  return render(f.width_pt(), aspect * f.width_pt());
+}
+
+std::vector<std::string> SvgPlot::title_lines(double width) const {
+  return title_.empty() ? std::vector<std::string>{} : svg::wrap_text(title_, svg::kTitleFont, width - 8);
+}
+
+svg::Axes SvgPlot::axes(double width, double height, double min_left) const {
   auto tx = [&](double v) { return log_x_ ? (v > 0 ? std::log10(v) : std::nan("")) : v; };
   auto ty = [&](double v) { return log_y_ ? (v > 0 ? std::log10(v) : std::nan("")) : v; };
   // Axis ranges in transformed units over everything that is drawn at a data position.
@@ -137,25 +134,46 @@ std::string SvgPlot::render_with(double width, double height, double headroom, d
       if (use_y) y0 = std::min(y0, Y), y1 = std::max(y1, Y);
     }
   if (fixed_x_) x0 = tx(x_lo_), x1 = tx(x_hi_);
-  const svg::Axes a = svg::make_axes(x0, x1, y0, y1, !fixed_x_ && !log_x_, log_x_, log_y_, headroom, width, height);
+  const double top = 4 + title_lines(width).size() * (svg::kTitleFont + 2) + 3;
+  return svg::make_axes(x0, x1, y0, y1, !fixed_x_ && !log_x_, log_x_, log_y_, width, height, top, y_label_, min_left);
+}
+
+double SvgPlot::left_margin(double width, double height) const { return axes(width, height, 0).ml; }
+
+namespace {
+
+// Points every `step` [pt] along a segment, for the legend's placement (a sparse curve still keeps the
+// legend off itself).
+void along(std::vector<Point2>* out, const Point2& a, const Point2& b, double step = 2) {
+  const int n = std::max(1, int(std::hypot(b.first - a.first, b.second - a.second) / step));
+  for (int k = 0; k < n; ++k)
+    out->emplace_back(a.first + (b.first - a.first) * k / n, a.second + (b.second - a.second) * k / n);
+  out->push_back(b);
+}
+
+}  // namespace
+
+std::string SvgPlot::render_panel(double width, double height, double min_left, double* used_height) const {
+  auto tx = [&](double v) { return log_x_ ? (v > 0 ? std::log10(v) : std::nan("")) : v; };
+  auto ty = [&](double v) { return log_y_ ? (v > 0 ? std::log10(v) : std::nan("")) : v; };
+  const svg::Axes a = axes(width, height, min_left);
   const double ml = a.ml, mt = a.mt, W = a.W, H = a.H;
   auto SX = [&](double X) { return a.sx(X); };
   auto SY = [&](double Y) { return a.sy(Y); };
 
   std::ostringstream o;
-  o << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << width << "\" height=\"" << height
-    << "\" font-family=\"DejaVu Sans, Arial, sans-serif\" font-size=\"" << svg::kFont << "\">\n";
-  o << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
-  const double title_font = std::min(15.0, 0.95 * width / std::max(1.0, svg::text_width(title_, 1.0)));
-  o << "<text x=\"" << px(width / 2) << "\" y=\"21\" text-anchor=\"middle\" font-size=\"" << px(title_font) << "\">"
-    << esc(title_) << "</text>\n";
-  svg::write_axes(o, a, height, x_label_, y_label_);
+  const auto title = title_lines(width);
+  for (size_t i = 0; i < title.size(); ++i)
+    o << "<text class=\"title\" x=\"" << px(width / 2) << "\" y=\"" << px(4 + (i + 1) * (svg::kTitleFont + 2) - 2)
+      << "\" text-anchor=\"middle\" font-size=\"" << px(svg::kTitleFont) << "\">" << esc(title[i]) << "</text>\n";
+  svg::write_axes(o, a, x_label_);
 
-  // Data, clipped to the frame. Pixel positions of everything drawn are kept for the legend placement.
+  // Data, clipped to the frame. Positions of everything drawn are kept for the legend placement.
   const std::string clip = svg::next_clip_id();
   o << "<clipPath id=\"" << clip << "\"><rect x=\"" << px(ml) << "\" y=\"" << px(mt) << "\" width=\"" << px(W)
-    << "\" height=\"" << px(H) << "\"/></clipPath>\n<g clip-path=\"url(#" << clip << ")\">\n";
+    << "\" height=\"" << px(H) << "\"/></clipPath>\n<g class=\"data\" clip-path=\"url(#" << clip << ")\">\n";
   std::vector<Point2> drawn;
+  std::vector<std::vector<Point2>> fill_shapes;
   // Region fills first, as opaque tints (the colour mixed with white by the fill opacity), largest area
   // first: where regions overlap the smaller one's tint shows, never a mix of two colours (translucent fills
   // over each other turn muddy). Every outline is drawn afterwards, on top of all fills.
@@ -180,7 +198,10 @@ std::string SvgPlot::render_with(double width, double height, double headroom, d
       const auto& a2 = px_pts[(i + 1) % px_pts.size()];
       area += a1.first * a2.second - a2.first * a1.second;
     }
-    if (px_pts.size() >= 3) fills.push_back({std::fabs(area) / 2, path.str(), tint(s.style.color, s.style.opacity)});
+    if (px_pts.size() >= 3) {
+      fills.push_back({std::fabs(area) / 2, path.str(), tint(s.style.color, s.style.opacity)});
+      fill_shapes.push_back(px_pts);
+    }
   }
   std::stable_sort(fills.begin(), fills.end(), [](const Fill& a, const Fill& b) { return a.area > b.area; });
   if (!fills.empty()) {
@@ -204,19 +225,21 @@ std::string SvgPlot::render_with(double width, double height, double headroom, d
       const bool h = s.kind == Series::HLine;
       const double v = h ? SY(ty(s.pts[0].second)) : SX(tx(s.pts[0].first));
       if (!std::isfinite(v)) continue;
-      o << "<line x1=\"" << px(h ? ml : v) << "\" y1=\"" << px(h ? v : mt) << "\" x2=\"" << px(h ? ml + W : v)
-        << "\" y2=\"" << px(h ? v : mt + H) << "\" stroke=\"" << st.color << "\" stroke-width=\"" << px(st.width)
-        << "\"" << dash_attr(st) << "/>\n";
-      for (int k = 0; k <= 8; ++k) drawn.emplace_back(h ? ml + k * W / 8 : v, h ? v : mt + k * H / 8);
+      o << "<line class=\"" << (h ? "ref-h" : "ref-v") << "\" x1=\"" << px(h ? ml : v) << "\" y1=\"" << px(h ? v : mt)
+        << "\" x2=\"" << px(h ? ml + W : v) << "\" y2=\"" << px(h ? v : mt + H) << "\" stroke=\"" << st.color
+        << "\" stroke-width=\"" << px(st.width) << "\"" << dash_attr(st) << "/>\n";
+      along(&drawn, {h ? ml : v, h ? v : mt}, {h ? ml + W : v, h ? v : mt + H});
       continue;
     }
     if (s.kind == Series::XMarkers) {
+      o << "<g class=\"x-markers\">";
       for (const auto& p : s.pts) {
         const double X = SX(tx(p.first));
         if (!std::isfinite(X)) continue;
         o << marker_svg(st.marker, X, mt + H - st.width - 2, st.width, st.color, st.opacity) << "\n";
         drawn.emplace_back(X, mt + H - st.width - 2);
       }
+      o << "</g>\n";
       continue;
     }
     // Runs of finite points (a gap at every NaN).
@@ -225,7 +248,6 @@ std::string SvgPlot::render_with(double width, double height, double headroom, d
       const double X = SX(tx(p.first)), Y = SY(ty(p.second));
       if (std::isfinite(X) && std::isfinite(Y)) {
         runs.back().emplace_back(X, Y);
-        drawn.emplace_back(X, Y);
       } else if (!runs.back().empty()) {
         runs.emplace_back();
       }
@@ -233,9 +255,16 @@ std::string SvgPlot::render_with(double width, double height, double headroom, d
     for (const auto& run : runs) {
       if (run.empty()) continue;
       if (s.kind == Series::Points) {
-        for (const auto& q : run) o << marker_svg(st.marker, q.first, q.second, st.width, st.color, st.opacity) << "\n";
+        for (const auto& q : run) {
+          o << marker_svg(st.marker, q.first, q.second, st.width, st.color, st.opacity) << "\n";
+          for (double dx : {-1.0, 0.0, 1.0})
+            for (double dy : {-1.0, 0.0, 1.0}) drawn.emplace_back(q.first + dx * st.width, q.second + dy * st.width);
+        }
         continue;
       }
+      for (size_t i = 0; i + 1 < run.size(); ++i) along(&drawn, run[i], run[i + 1]);
+      if (s.kind == Series::Polygon && run.size() > 2) along(&drawn, run.back(), run.front());
+      drawn.push_back(run.front());
       std::ostringstream path;
       for (const auto& q : run) path << px(q.first) << "," << px(q.second) << " ";
       if (s.kind == Series::Polygon)  // the outline (its fill is in the fills layer)
@@ -248,10 +277,10 @@ std::string SvgPlot::render_with(double width, double height, double headroom, d
     }
   }
   o << "</g>\n<rect class=\"frame\" x=\"" << px(ml) << "\" y=\"" << px(mt) << "\" width=\"" << px(W) << "\" height=\""
-    << px(H) << "\" fill=\"none\" stroke=\"black\"/>\n";
+    << px(H) << "\" fill=\"none\" stroke=\"black\" stroke-width=\"0.6\" data-x-label=\"" << esc(x_label_) << "\"/>\n";
 
-  // The legend, then the caption, each where it covers the fewest drawn points.
-  svg::BoxPlacer placer(a, drawn, covered);
+  // The legend, then the caption, each where it hides nothing (else below the panel).
+  svg::BoxPlacer placer(a, width, height, drawn, fill_shapes);
   std::vector<svg::LegendEntry> entries;
   auto swatch = [](Series::Kind k) {
     switch (k) {
@@ -269,7 +298,7 @@ std::string SvgPlot::render_with(double width, double height, double headroom, d
     if (!s.label.empty()) entries.push_back({swatch(s.kind), &s.style, &s.label});
   svg::write_legend(o, entries, placer);
   svg::write_caption(o, caption_, placer);
-  o << "</svg>\n";
+  *used_height = placer.bottom();
   return o.str();
 }
 

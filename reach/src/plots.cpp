@@ -27,7 +27,7 @@ void draw_region(SvgPlot& plot, const Region& r, const std::string& color, doubl
   Style s;
   s.color = color;
   s.opacity = fill_opacity;
-  s.width = dashed ? 1.4 : 1.8;
+  s.width = dashed ? 0.9 : 1.1;  // [pt]
   if (dashed) s.dash = "6,4";
   bool first = true;
   for (const auto& piece : r.pieces()) {
@@ -47,8 +47,9 @@ void draw_family(SvgPlot& plot, const FamilyRegions& f, const std::string& color
     for (size_t i = 0; i < all.size(); i += every) shown.push_back(all[i]);
     Style s;
     s.color = color;
-    s.width = 1.0;
-    s.opacity = 0.3;
+    // Small and half opaque, so that a dense cloud shows where it is dense; the legend draws them alike.
+    s.width = 0.6;
+    s.opacity = 0.55;
     plot.points(shown, s, label + " samples");
   }
   // Without the limit: dashed outline, no fill; with it: a light fill under a solid outline (light enough
@@ -62,7 +63,7 @@ void draw_family(SvgPlot& plot, const FamilyRegions& f, const std::string& color
       Style s;
       s.color = color;
       s.opacity = 0.0;
-      s.width = 1.5;
+      s.width = 0.9;
       s.dash = f.motion == MotionClass::unit ? "7,3" : f.motion == MotionClass::ramp ? "3,2" : "10,3,2,3";
       bool first = true;
       for (const auto& piece : r.pieces()) {

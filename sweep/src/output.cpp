@@ -225,7 +225,8 @@ nlohmann::json sweep_json(const SweepSpec& spec, const std::vector<SweepDesign>&
 
 std::vector<std::pair<std::string, std::string>> sweep_pictures(const SweepSpec& spec,
                                                                 const std::vector<SweepDesign>& designs,
-                                                                const std::vector<SweepResult>& results) {
+                                                                const std::vector<SweepResult>& results,
+                                                                const FigureOptions& fig) {
   std::vector<std::pair<std::string, std::string>> out;
   const size_t n = spec.axes.size();
   for (const auto& m : spec.metrics) {
@@ -233,7 +234,7 @@ std::vector<std::pair<std::string, std::string>> sweep_pictures(const SweepSpec&
     if (spec.zip || n == 1) {
       std::vector<SvgPlot> panels;
       for (const auto& c : cols) panels.push_back(line_plot(spec, designs, results, m->name(), c));
-      out.push_back({"sweep_" + m->name() + ".svg", svg_document(panels, 820, 420)});
+      out.push_back({"sweep_" + m->name() + ".svg", svg_document(panels, fig, 0.55)});
       continue;
     }
     for (size_t a = 0; a < n; ++a)
@@ -247,7 +248,7 @@ std::vector<std::pair<std::string, std::string>> sweep_pictures(const SweepSpec&
         for (const auto& c : cols) panels.push_back(heat_map(spec, designs, results, m->name(), c, a, b, fixed));
         const std::string name = n == 2 ? "sweep_" + m->name() + ".svg"
                                         : "sweep_" + m->name() + "_" + spec.axes[a].key + "_" + spec.axes[b].key + ".svg";
-        out.push_back({name, svg_document(panels, 820, 420)});
+        out.push_back({name, svg_document(panels, fig, 0.7)});
       }
   }
   return out;

@@ -164,7 +164,7 @@ nlohmann::json to_json(const SymmetrySummary& s, const SymmetryGrid& grid) {
   return j;
 }
 
-std::string symmetry_fig7_svg(const SymmetrySummary& s, const SymmetryOptions& opt) {
+std::string symmetry_fig7_svg(const SymmetrySummary& s, const SymmetryOptions& opt, const FigureOptions& fig) {
   std::vector<Point2> feas, infeas, failed;
   std::vector<const SymmetryPoint*> feasible;
   for (const auto& pt : s.points) {
@@ -188,10 +188,10 @@ std::string symmetry_fig7_svg(const SymmetrySummary& s, const SymmetryOptions& o
   SvgPlot b("Fig. 7b: actuator speed during stance", "time since TD [s]", "La' [m/s]");
   draw_curves(b, feasible, &SymmetryPoint::dLa, "La'(t)");
   b.hline(opt.v_max, limit_style(), std::string("+-v_max = ") + vmax + " m/s").hline(-opt.v_max, limit_style());
-  return svg_document({a, b});
+  return svg_document({a, b}, fig);
 }
 
-std::string symmetry_fig8_svg(const SymmetrySummary& s, const Params& p) {
+std::string symmetry_fig8_svg(const SymmetrySummary& s, const Params& p, const FigureOptions& fig) {
   std::vector<const SymmetryPoint*> feasible;
   for (const auto& pt : s.points)
     if (pt.feasible) feasible.push_back(&pt);
@@ -203,7 +203,7 @@ std::string symmetry_fig8_svg(const SymmetrySummary& s, const Params& p) {
   std::snprintf(travel, sizeof travel, "actuator travel %.3g .. %.3g m", p.La_min, p.La_max);
   a.hline(p.La_max, limit_style(), travel).hline(p.La_min, limit_style());
   b.hline(p.Lk_min, limit_style(), "spring limit Lk_min").hline(p.Lk_max(), limit_style("2,2"), "spring stop L0 - L_f");
-  return svg_document({a, b});
+  return svg_document({a, b}, fig);
 }
 
 }  // namespace seahop

@@ -78,7 +78,7 @@ nlohmann::json to_json(const FitResult& r) {
   return j;
 }
 
-std::string fit_plot_svg(const std::vector<DropLog>& logs, const FitResult& r, double g) {
+std::string fit_plot_svg(const std::vector<DropLog>& logs, const FitResult& r, double g, const FigureOptions& fig) {
   SvgPlot fit("Drop tests: measured (points) vs fitted model (lines), leg compression", "t - t_release [s]",
               "leg compression [mm]");
   SvgPlot res("Residuals (model - measured)", "t - t_release [s]", "residual [um]");
@@ -126,7 +126,7 @@ std::string fit_plot_svg(const std::vector<DropLog>& logs, const FitResult& r, d
                value("M", r.mass, 1, "kg"), value("c_k", r.damping, 1, "N s/m"), value("F_k", r.friction, 1, "N"),
                value("omega_n", r.omega_n, 1, "rad/s"), value("zeta", r.zeta, 1, ""),
                std::string("fit ") + to_string(r.status) + ", sigmas: " + covariance_model_text(r) + " (1 sigma)"});
-  return svg_document({fit, res});
+  return svg_document({fit, res}, fig);
 }
 
 }  // namespace seahop::sysid

@@ -1,7 +1,8 @@
-// Every SVG the commands write, read back: each panel's legend lies inside its frame and lists every
-// labelled series exactly once, and the figures carry what they promise (one legend entry per
-// precompression, a phase panel in bode.svg, the fitted values in fit.svg, gaps and axis markers for
-// failed nodes in deadbeat.svg).
+// Every figure the commands write, read back: each is sized in inches with text of at least 7 pt at the
+// figure's width, each panel's legend lies inside its frame (or below it) and hides no data, each axis runs
+// at most 15 % of the data's span beyond the data (tests/plot/svg_check.h: paper_checks), every labelled
+// series has one legend entry; and each figure carries what it promises. The figure options: the formats
+// come out, a bad width or format exits 2 naming the option.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -16,21 +17,45 @@ namespace {
 
 using seahop::svgcheck::Panel;
 
-std::vector<Panel> checked_panels(const std::string& path) {
+// The commands run once for all tests of this file (small grids).
+class CliFigures : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = new std::string(::testing::TempDir() + "figures_" + std::to_string(::getpid()));
+    const std::string& d = *dir_;
+    for (const std::string args :
+         {"reach --preset new --grid 9x9 --out " + d + "/reach",
+          "precompression --values 0,0.02,0.04,0.06,0.08 --grid 7x7 --out " + d + "/pc",
+          "deadbeat --preset new --target 1.0,0.7 --motion accel --dh-count 21 --out " + d + "/db",
+          "hopper-b step --out " + d + "/step", "hopper-b bode --points 40 --out " + d + "/bode",
+          "symmetry --preset symmetry --grid 8x6 --out " + d + "/sym",
+          "run --preset new --random-terrain 0.03 --steps 5 --seed 1 --out " + d + "/run",
+          "sysid simulate --drops 2 --added-masses 0,1.5 --duration 1.5 --seed 3 --out " + d + "/drops",
+          "sysid fit " + d + "/drops/manifest.yaml --out " + d + "/fit",
+          "viability --preset new --grid 9x9 --alpha 95:110:4 --terrain-grid 3 --family-grid 3x3 --threads 2 --out " +
+              d + "/via"}) {
+      const CliResult r = run_seahop(args);
+      EXPECT_EQ(r.code, 0) << args << "\n" << r.err;
+    }
+  }
+  static void TearDownTestSuite() {
+    std::filesystem::remove_all(*dir_);
+    delete dir_;
+  }
+  static std::string* dir_;
+};
+std::string* CliFigures::dir_ = nullptr;
+
+// The figure's panels, after the paper checks and the legend-entry check.
+std::vector<Panel> checked(const std::string& path) {
   const std::string svg = slurp(path);
   EXPECT_FALSE(svg.empty()) << path;
+  for (const std::string& why : seahop::svgcheck::paper_checks(svg)) ADD_FAILURE() << path << ": " << why;
   const auto ps = seahop::svgcheck::panels(svg);
   EXPECT_FALSE(ps.empty()) << path;
   for (size_t i = 0; i < ps.size(); ++i) {
-    const Panel& p = ps[i];
-    EXPECT_EQ(p.entries, p.series) << path << " panel " << i << ": legend entries vs labelled series";
-    if (!p.entries.empty()) {
-      EXPECT_TRUE(p.has_legend) << path << " panel " << i;
-      EXPECT_TRUE(p.legend.inside(p.frame)) << path << " panel " << i << ": legend outside the frame";
-    }
-    if (p.has_caption) {
-      EXPECT_TRUE(p.caption.inside(p.frame)) << path << " panel " << i;
-    }
+    EXPECT_EQ(ps[i].entries, ps[i].series) << path << " panel " << i << ": legend entries vs labelled series";
+    if (!ps[i].entries.empty()) EXPECT_TRUE(ps[i].has_legend) << path << " panel " << i;
   }
   return ps;
 }
@@ -41,54 +66,103 @@ size_t count_with(const std::vector<std::string>& v, const std::string& part) {
 
 }  // namespace
 
-TEST(CliFigures, EverySvgHasItsLegendInsideTheFrameAndOneEntryPerSeries) {
-  const std::string d = ::testing::TempDir() + "figures_" + std::to_string(::getpid());
-  auto run = [&](const std::string& args) { EXPECT_EQ(run_seahop(args).code, 0) << args; };
-  run("reach --preset new --grid 9x9 --out " + d + "/reach");
-  run("precompression --values 0,0.04,0.08 --grid 7x7 --out " + d + "/pc");
-  run("deadbeat --preset new --target 1.0,0.7 --motion accel --dh-range -0.15,0.15 --dh-count 31 --out " + d + "/db");
-  run("hopper-b step --out " + d + "/step");
-  run("hopper-b bode --points 40 --out " + d + "/bode");
-  run("symmetry --preset symmetry --grid 8x6 --out " + d + "/sym");
-  run("run --preset new --random-terrain 0.03 --steps 5 --seed 1 --out " + d + "/run");
-  run("sysid simulate --drops 2 --added-masses 0,1.5 --duration 1.5 --seed 3 --out " + d + "/drops");
-  run("sysid fit " + d + "/drops/manifest.yaml --out " + d + "/fit");
-
-  int files = 0;
-  for (const auto& e : std::filesystem::recursive_directory_iterator(d))
-    if (e.path().extension() == ".svg") {
-      checked_panels(e.path().string());
-      ++files;
-    }
-  EXPECT_EQ(files, 10);
-
-  // Regions: the settings with and without the spring limit are distinct entries for every class.
-  const auto region = checked_panels(d + "/reach/region.svg");
+TEST_F(CliFigures, RegionSvg) {
+  const auto region = checked(*dir_ + "/reach/region.svg");
+  // The settings with and without the spring limit are distinct entries for every class.
   for (const char* c : {"unit", "ramp", "accel"}) {
     EXPECT_EQ(count_with(region[0].entries, std::string(c) + " (spring limit)"), 1u) << c;
     EXPECT_EQ(count_with(region[0].entries, std::string(c) + " (no spring limit)"), 1u) << c;
   }
-  // Precompression: each value named in the legend (a region or "empty" note per setting).
-  const auto pc = checked_panels(d + "/pc/precompression.svg");
-  for (const char* v : {"p = 0 cm", "p = 4 cm", "p = 8 cm"}) EXPECT_EQ(count_with(pc[0].entries, v), 2u) << v;
-  // Bode: magnitude and phase.
-  EXPECT_EQ(checked_panels(d + "/bode/bode.svg").size(), 2u);
-  // fit.svg: the fitted values with their sigmas in a caption box.
-  const std::string fit = slurp(d + "/fit/fit.svg");
-  EXPECT_TRUE(checked_panels(d + "/fit/fit.svg")[0].has_caption);
-  for (const char* k : {"k = ", "precompression = ", "M = ", "c_k = ", "F_k = "}) EXPECT_NE(fit.find(k), std::string::npos) << k;
-  // deadbeat.svg: the failed nodes of deadbeat.json are gaps and axis markers, in both panels.
-  const auto db = nlohmann::json::parse(slurp(d + "/db/deadbeat.json"));
+}
+
+TEST_F(CliFigures, PrecompressionSvg) {
+  const auto pc = checked(*dir_ + "/pc/precompression.svg");
+  for (const char* v : {"p = 0 cm", "p = 2 cm", "p = 4 cm", "p = 8 cm"}) EXPECT_EQ(count_with(pc[0].entries, v), 2u) << v;
+}
+
+TEST_F(CliFigures, DeadbeatSvg) {
+  // The failed nodes of deadbeat.json are gaps and axis markers, in both panels.
+  const auto db = nlohmann::json::parse(slurp(*dir_ + "/db/deadbeat.json"));
   int failed = 0;
   for (const auto& g : db["grid"]) failed += g["status"] != "ok";
-  const auto dbp = checked_panels(d + "/db/deadbeat.svg");
+  const auto dbp = checked(*dir_ + "/db/deadbeat.svg");
   ASSERT_EQ(dbp.size(), 2u);
   if (failed > 0)
     for (const auto& p : dbp) {
       EXPECT_EQ(count_with(p.entries, "no command"), 1u);
       EXPECT_GE(p.polylines, 2) << "a gap splits the curve";
     }
-  // Symmetry: the +-v_max and travel lines are in the legends.
-  EXPECT_EQ(count_with(checked_panels(d + "/sym/symmetry_fig7.svg")[1].entries, "v_max"), 1u);
-  EXPECT_EQ(count_with(checked_panels(d + "/sym/symmetry_fig8.svg")[0].entries, "actuator travel"), 1u);
+}
+
+TEST_F(CliFigures, HopperBStepSvg) {
+  const auto ps = checked(*dir_ + "/step/step.svg");
+  EXPECT_EQ(ps.size(), 3u) << "body height, foot clearance and actuator velocity on axes of their own";
+}
+
+TEST_F(CliFigures, HopperBBodeSvg) {
+  const auto ps = checked(*dir_ + "/bode/bode.svg");
+  ASSERT_EQ(ps.size(), 2u) << "magnitude and phase";
+  EXPECT_TRUE(ps[0].has_legend);
+  EXPECT_FALSE(ps[1].has_legend) << "one legend for both panels";
+}
+
+TEST_F(CliFigures, SymmetrySvgs) {
+  EXPECT_EQ(count_with(checked(*dir_ + "/sym/symmetry_fig7.svg")[1].entries, "v_max"), 1u);
+  EXPECT_EQ(count_with(checked(*dir_ + "/sym/symmetry_fig8.svg")[0].entries, "actuator travel"), 1u);
+}
+
+TEST_F(CliFigures, RunSvg) { checked(*dir_ + "/run/run.svg"); }
+
+TEST_F(CliFigures, DropsAndFitSvg) {
+  checked(*dir_ + "/drops/drops.svg");
+  const auto ps = checked(*dir_ + "/fit/fit.svg");
+  EXPECT_TRUE(ps[0].has_caption);
+  const std::string fit = slurp(*dir_ + "/fit/fit.svg");
+  for (const char* k : {"k = ", "precompression = ", "M = ", "c_k = ", "F_k = "}) EXPECT_NE(fit.find(k), std::string::npos) << k;
+}
+
+TEST_F(CliFigures, ViabilitySvg) { checked(*dir_ + "/via/viability.svg"); }
+
+TEST_F(CliFigures, EveryCommandsFigureIsChecked) {
+  int files = 0;
+  for (const auto& e : std::filesystem::recursive_directory_iterator(*dir_)) files += e.path().extension() == ".svg";
+  EXPECT_EQ(files, 11);  // the figures of the tests above, each read by one of them
+}
+
+TEST(CliFigureOptions, FormatsComeOutAtTheWidthGiven) {
+  const std::string d = fresh_dir("figure_formats");
+  const CliResult r = run_seahop("hopper-b bode --points 20 --figure-width 5 --figure-format svg,pdf,png --figure-dpi 100 --out " + d);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string svg = slurp(d + "/bode.svg"), pdf = slurp(d + "/bode.pdf"), png = slurp(d + "/bode.png");
+  EXPECT_NEAR(seahop::svgcheck::page(svg).width_in, 5.0, 1e-9);
+  EXPECT_EQ(pdf.rfind("%PDF-", 0), 0u);
+  ASSERT_GT(png.size(), 24u);
+  EXPECT_EQ(png.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
+  uint32_t w = 0;
+  for (int i = 16; i < 20; ++i) w = (w << 8) | static_cast<unsigned char>(png[i]);
+  EXPECT_EQ(w, 500u);  // 5 in at 100 dpi
+  // Only what was asked for.
+  const std::string d2 = fresh_dir("figure_pdf_only");
+  ASSERT_EQ(run_seahop("hopper-b bode --points 20 --figure-format pdf --out " + d2).code, 0);
+  EXPECT_TRUE(std::filesystem::exists(d2 + "/bode.pdf"));
+  EXPECT_FALSE(std::filesystem::exists(d2 + "/bode.svg"));
+}
+
+TEST(CliFigureOptions, BadValuesExitTwoNamingTheOption) {
+  const std::string d = fresh_dir("figure_bad");
+  write_file(d + "/bode.svg", "earlier");
+  for (const auto& [arg, option] : std::vector<std::pair<std::string, std::string>>{
+           {"--figure-width 0", "--figure-width"},
+           {"--figure-width -3", "--figure-width"},
+           {"--figure-width nan", "--figure-width"},
+           {"--figure-width 25", "--figure-width"},
+           {"--figure-format eps", "--figure-format"},
+           {"--figure-format svg,svg", "--figure-format"},
+           {"--figure-format svg,", "--figure-format"},
+           {"--figure-dpi 0", "--figure-dpi"}}) {
+    const CliResult r = run_seahop("hopper-b bode --points 20 " + arg + " --out " + d);
+    EXPECT_EQ(r.code, 2) << arg;
+    EXPECT_NE(r.err.find(option), std::string::npos) << arg << ": " << r.err;
+  }
+  EXPECT_EQ(slurp(d + "/bode.svg"), "earlier") << "nothing written over";
 }

@@ -20,7 +20,7 @@ std::vector<Point2> sine(double phase, int n = 200) {
 }
 
 std::vector<std::string> tick_labels(const std::string& svg, const char* anchor) {
-  return svgcheck::all(svg, std::regex(std::string("text-anchor=\"") + anchor + "\">([-0-9.e+]+)</text>"));
+  return svgcheck::all(svg, std::regex(std::string("text-anchor=\"") + anchor + "\" font-size=\"[0-9.]+\">([-0-9.e+]+)</text>"));
 }
 
 }  // namespace
@@ -31,11 +31,14 @@ TEST(Svg, LegendInsideFrameOneEntryPerLabelledSeries) {
     p.line(sine(i), series_style(i), "a rather long series label number " + std::to_string(i));
   p.line(sine(9), series_style(6));  // unlabelled: no entry
   p.note("something empty");
-  for (double w : {300.0, 720.0}) {
-    const auto ps = panels(p.render(w, 300));
+  for (double w : {180.0, 500.0}) {
+    const std::string svg = p.render(w, 200);
+    const auto ps = panels(svg);
     ASSERT_EQ(ps.size(), 1u);
     ASSERT_TRUE(ps[0].has_legend);
-    EXPECT_TRUE(ps[0].legend.inside(ps[0].frame)) << "width " << w;
+    // Curves fill the frame: the legend goes below it rather than over them.
+    EXPECT_GE(ps[0].legend.y, ps[0].frame.y + ps[0].frame.h) << "width " << w;
+    EXPECT_EQ(svgcheck::paper_checks(svg), std::vector<std::string>{}) << "width " << w;
     EXPECT_EQ(ps[0].entries.size(), 6u);
     EXPECT_EQ(ps[0].series.size(), 6u);
     EXPECT_EQ(ps[0].entries, ps[0].series);
@@ -100,7 +103,8 @@ TEST(Svg, StackedPanelsWithTheSameXLabelShareTheRange) {
   c.line({{5, 0}, {6, 1}}, series_style(2), "");
   const std::string svg = svg_document({a, b, c});
   const auto panels_x = [&](const std::string& part) { return tick_labels(part, "middle"); };
-  const auto pa = svg.find("<svg", 10), pb = svg.find("<svg", pa + 1), pc = svg.find("<svg", pb + 1);
+  const auto pa = svg.find("<g class=\"panel\""), pb = svg.find("<g class=\"panel\"", pa + 1),
+             pc = svg.find("<g class=\"panel\"", pb + 1);
   const auto ta = panels_x(svg.substr(pa, pb - pa)), tb = panels_x(svg.substr(pb, pc - pb)),
              tc = panels_x(svg.substr(pc));
   EXPECT_EQ(ta, tb);
@@ -114,10 +118,12 @@ TEST(Svg, XMarkersAndReferenceLinesAreDrawnAndListed) {
   p.x_markers({-0.1}, series_style(4), "no command");
   p.hline(0.015, series_style(2), "limit").vline(0.05, series_style(3), "edge");
   p.caption({"k = 1 +- 0.1 N/m"});
-  const auto ps = panels(p.render());
+  const std::string svg = p.render();
+  const auto ps = panels(svg);
   EXPECT_EQ(ps[0].entries.size(), 4u);
   ASSERT_TRUE(ps[0].has_caption);
-  EXPECT_TRUE(ps[0].caption.inside(ps[0].frame));
+  // Inside the frame or below it, hiding nothing either way.
+  EXPECT_EQ(svgcheck::paper_checks(svg), std::vector<std::string>{});
   const auto& c = ps[0].caption;
   const auto& l = ps[0].legend;
   const bool overlap = c.x < l.x + l.w && l.x < c.x + c.w && c.y < l.y + l.h && l.y < c.y + c.h;

@@ -125,7 +125,7 @@ std::string viability_csv(const ViabilityResult& r) {
   return s;
 }
 
-std::string viability_svg(const ViabilityResult& r, const std::string& title) {
+std::string viability_svg(const ViabilityResult& r, const std::string& title, const FigureOptions& fig) {
   const ViabilityOptions& o = r.options;
   const StateGrid& g = r.grid;
   const AxisName n0 = axis_name(o.coords, 0), n1 = axis_name(o.coords, 1);
@@ -176,7 +176,7 @@ std::string viability_svg(const ViabilityResult& r, const std::string& title) {
   };
   mark_target(plot);
   if (first_cons) plot.note("kernel: empty");
-  if (r.capture.empty()) return plot.render(820, 620);
+  if (r.capture.empty()) return plot.render(fig, 0.75);
   // Capture basins: each kernel node coloured by the fewest steps that bring it to the target's nodes
   // for every sequence of ground changes.
   SvgPlot basins("Capture basins of the target (fewest steps, every dh sequence)",
@@ -200,7 +200,7 @@ std::string viability_svg(const ViabilityResult& r, const std::string& title) {
     basins.polygon(rect(i), s, label);
   }
   mark_target(basins);
-  return svg_document({plot, basins}, 820, 560);
+  return svg_document({plot, basins}, fig, 0.68);
 }
 
 }  // namespace seahop::viability

@@ -64,6 +64,6 @@ RunResult run_terrain(const Params& p, const std::vector<double>& heights, doubl
 // apex_y_m,residual,min_spring_length_m,foot_x_m (empty fields where a failed hop has no value).
 std::string run_csv(const RunResult& r);
 // Picture: the COM path over the foothold heights.
-std::string run_svg(const RunResult& r);
+std::string run_svg(const RunResult& r, const FigureOptions& fig = {});
 
 }  // namespace seahop

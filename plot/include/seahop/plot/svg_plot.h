@@ -6,9 +6,13 @@
 #include <vector>
 
 #include "seahop/base/geometry.h"
+#include "seahop/plot/figure.h"
 #include "seahop/plot/style.h"
 
 namespace seahop {
+namespace svg {
+struct Axes;
+}
 
 class SvgPlot {
  public:
@@ -45,13 +49,21 @@ class SvgPlot {
   const std::string& x_label() const { return x_label_; }
   bool is_log_x() const { return log_x_; }
 
-  // The plot as an <svg> element of the given size in pixels.
-  std::string render(double width = 720, double height = 540) const;
+  // The plot as a whole figure: an <svg> of width x height points (its width and height attributes in
+  // inches, one user unit a point), taller where the legend or caption went below the frame.
+  std::string render(double width, double height) const;
+  // At the figure's width, the height `aspect` times that.
+  std::string render(const FigureOptions& f = {}, double aspect = 0.75) const;
+
+  // For stacked documents: the panel's elements (no <svg> root) in a width x height box [pt], the frame's
+  // left edge at least `min_left`; *used_height: the height with what went below the frame.
+  std::string render_panel(double width, double height, double min_left, double* used_height) const;
+  // The left margin this panel needs at that size (the document aligns its panels' frames).
+  double left_margin(double width, double height) const;
 
  private:
-  // One rendering with `headroom` (a fraction of the data's y range) added above the data; *covered: how
-  // many drawn points the legend and caption boxes hide.
-  std::string render_with(double width, double height, double headroom, double* covered) const;
+  svg::Axes axes(double width, double height, double min_left) const;
+  std::vector<std::string> title_lines(double width) const;
   struct Series {
     enum Kind { Polygon, Line, Points, XMarkers, HLine, VLine, Note } kind;
     std::vector<Point2> pts;

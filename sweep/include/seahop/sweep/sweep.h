@@ -27,6 +27,7 @@
 #include "seahop/models/params.h"
 #include "seahop/parallel/farm.h"
 #include "seahop/parallel/journal.h"
+#include "seahop/plot/figure.h"
 
 namespace seahop {
 
@@ -119,7 +120,8 @@ nlohmann::json sweep_json(const SweepSpec& spec, const std::vector<SweepDesign>&
 // line plots; more keys: one picture per pair of keys with the others at their first value (said in the title).
 std::vector<std::pair<std::string, std::string>> sweep_pictures(const SweepSpec& spec,
                                                                 const std::vector<SweepDesign>& designs,
-                                                                const std::vector<SweepResult>& results);
+                                                                const std::vector<SweepResult>& results,
+                                                                const FigureOptions& fig = {});
 
 // A design's result as a journal line (the codec of parallel::Journal and of the farm's results).
 struct SweepCodec {

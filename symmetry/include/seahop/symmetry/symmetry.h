@@ -18,6 +18,7 @@
 #include "seahop/models/dynamics.h"
 #include "seahop/models/params.h"
 #include "seahop/base/progress.h"
+#include "seahop/plot/figure.h"
 
 namespace seahop {
 
@@ -121,7 +122,7 @@ nlohmann::json to_json(const SymmetrySummary& s, const SymmetryGrid& grid);
 // Pictures in the style of the paper: Fig. 7 (a: feasible starts, b: L_a'(t)), Fig. 8 (a: L_a(t), b: L_k(t)).
 // Curves are drawn as the envelope of all feasible starts plus a few highlighted starts, with the +-v_max,
 // actuator-travel and spring limits as reference lines.
-std::string symmetry_fig7_svg(const SymmetrySummary& s, const SymmetryOptions& opt);
-std::string symmetry_fig8_svg(const SymmetrySummary& s, const Params& p);
+std::string symmetry_fig7_svg(const SymmetrySummary& s, const SymmetryOptions& opt, const FigureOptions& fig = {});
+std::string symmetry_fig8_svg(const SymmetrySummary& s, const Params& p, const FigureOptions& fig = {});
 
 }  // namespace seahop

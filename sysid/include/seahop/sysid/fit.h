@@ -15,6 +15,7 @@
 #include <nlohmann/json_fwd.hpp>
 
 #include "seahop/base/progress.h"
+#include "seahop/plot/figure.h"
 #include "seahop/sysid/drop_log.h"
 
 namespace seahop::sysid {
@@ -114,6 +115,7 @@ nlohmann::json to_json(const FitResult& r);
 // that --config accepts for the SLIP commands and for hopper-b (sysid/src/fitted_yaml.cpp).
 std::string fitted_yaml(const FitResult& r, double g = 9.81);
 // SVG: measured vs fitted compression for a few logs, and their residuals.
-std::string fit_plot_svg(const std::vector<DropLog>& logs, const FitResult& r, double g = 9.81);
+std::string fit_plot_svg(const std::vector<DropLog>& logs, const FitResult& r, double g = 9.81,
+                         const FigureOptions& fig = {});
 
 }  // namespace seahop::sysid

@@ -22,6 +22,7 @@
 #include "seahop/models/actuator.h"
 #include "seahop/models/params.h"
 #include "seahop/models/simulator.h"
+#include "seahop/plot/figure.h"
 #include "seahop/viability/kernel.h"
 
 namespace seahop::viability {
@@ -156,6 +157,6 @@ nlohmann::json to_json(const ViabilityResult& r);
 // One row per node: coordinates, kernel flags, measure, policy angle, capture steps.
 std::string viability_csv(const ViabilityResult& r);
 // The picture: the kernel over the grid, the measure as shading, capture basins as contours, the target.
-std::string viability_svg(const ViabilityResult& r, const std::string& title);
+std::string viability_svg(const ViabilityResult& r, const std::string& title, const FigureOptions& fig = {});
 
 }  // namespace seahop::viability
