@@ -121,12 +121,17 @@ void run_sample(const ReachArgs& a) {
   j["apex_in"] = {{"xdot", start.xdot}, {"y", start.y}};
   j["grid"] = {{"n_t0", grid.n_t0}, {"n_A", grid.n_A}, {"A_range", {grid.A_min, grid.A_max}},
                {"t0_range", {grid.t0_min, grid.t0_max < 0 ? passive_stance_time(p, start) : grid.t0_max}}};
-  SvgPlot plot = apex_plot("Reachable next apex states (" + a.params.preset + " set, apex " + a.apex + ")");
+  char start_text[96];
+  std::snprintf(start_text, sizeof start_text, "from apex xdot = %.3g m/s, y = %.3g m", start.xdot, start.y);
+  SvgPlot plot = apex_plot("Reachable next apex states (" + a.params.preset + " set) " + start_text);
   const std::vector<FamilyRegions> fams = family_regions(p, start, motions, grid);
   for (const FamilyRegions& f : fams) {
     j["families"][to_string(f.motion)] = to_json(f, p, no_limit, limit);
     draw_family(plot, f, family_color(f.motion), to_string(f.motion), no_limit, limit, true);
   }
+  Style apex_mark = series_style(6, 2.2);
+  apex_mark.marker = Marker::diamond;
+  plot.points({{start.xdot, start.y}}, apex_mark, "apex start");
   if (a.summary) summarise(j["families"]);
   const FigureOptions fig = a.figure.resolve();
   write_figure(a.out, "region.svg", plot.render(fig, 0.75), fig);

@@ -72,7 +72,7 @@ std::vector<Tick> log_ticks(double lo, double hi) {
 }
 
 Axes make_axes(double x0, double x1, double y0, double y1, bool pad_x, bool log_x, bool log_y, double width,
-               double height, double top, const std::string& y_label, double min_left) {
+               double height, double top, const std::string& x_label, const std::string& y_label, double min_left) {
   if (!std::isfinite(x0) || !std::isfinite(x1)) x0 = 0, x1 = 1;
   if (!std::isfinite(y0)) y0 = 0, y1 = 1;
   if (x1 - x0 < 1e-12) x0 -= 0.5, x1 += 0.5;
@@ -90,7 +90,9 @@ Axes make_axes(double x0, double x1, double y0, double y1, bool pad_x, bool log_
   Axes a;
   a.x0 = x0, a.x1 = x1, a.y0 = y0, a.y1 = y1;
   a.mt = top;
-  const double mr = 10, mb = kTickFont + kLabelFont + 13;
+  // The x label wraps at the frame's width (estimated before the left margin is known).
+  a.x_label = x_label.empty() ? std::vector<std::string>{} : wrap_text(x_label, kLabelFont, width - 50);
+  const double mr = 10, mb = kTickFont + a.x_label.size() * (kLabelFont + 2) + 9;
   a.H = height - a.mt - mb;
   a.yt = log_y ? log_ticks(y0, y1) : linear_ticks(y0, y1, std::max(3, int(a.H / 25)));
   // The left margin fits the widest y tick label and the rotated axis label, in lines along the frame.
@@ -103,7 +105,7 @@ Axes make_axes(double x0, double x1, double y0, double y1, bool pad_x, bool log_
   return a;
 }
 
-void write_axes(std::ostream& o, const Axes& a, const std::string& x_label) {
+void write_axes(std::ostream& o, const Axes& a) {
   const double ml = a.ml, mt = a.mt, W = a.W, H = a.H;
   const std::string tick_font = " font-size=\"" + px(kTickFont) + "\"";
   // A tick label that would run over its neighbour is left out.
@@ -127,8 +129,9 @@ void write_axes(std::ostream& o, const Axes& a, const std::string& x_label) {
       << "\" text-anchor=\"end\"" << tick_font << ">" << t.label << "</text>\n";
   }
   const std::string label_font = " font-size=\"" + px(kLabelFont) + "\"";
-  o << "<text x=\"" << px(ml + W / 2) << "\" y=\"" << px(mt + H + kTickFont + kLabelFont + 8)
-    << "\" text-anchor=\"middle\"" << label_font << ">" << esc(x_label) << "</text>\n";
+  for (size_t i = 0; i < a.x_label.size(); ++i)
+    o << "<text x=\"" << px(ml + W / 2) << "\" y=\"" << px(mt + H + kTickFont + kLabelFont + 7 + i * (kLabelFont + 2))
+      << "\" text-anchor=\"middle\"" << label_font << ">" << esc(a.x_label[i]) << "</text>\n";
   for (size_t i = 0; i < a.y_label.size(); ++i)
     o << "<text transform=\"translate(" << px(kLabelFont + 1 + i * (kLabelFont + 1.5)) << "," << px(mt + H / 2)
       << ") rotate(-90)\" text-anchor=\"middle\"" << label_font << ">" << esc(a.y_label[i]) << "</text>\n";

@@ -64,25 +64,43 @@ Box BoxPlacer::place_below(double w, double h) {
 
 namespace {
 
-// The box of a legend or caption and how its rows and columns fill it.
+// The box of a legend and where its entries go: entry i at column col[i], first line at row[i].
 struct Layout {
   Box box;
-  int rows = 1, cols = 1;
+  std::vector<int> col, row;
 };
 constexpr double kRow = kLegendFont + 2.5, kSwatch = 13, kPad = 4;
 
+// Entries of `lines[i]` lines each, column by column in their order, about the same lines in each column.
+int fill_columns(const std::vector<size_t>& lines, int cols, Layout* l) {
+  size_t total = 0;
+  for (size_t n : lines) total += n;
+  const size_t per_col = (total + cols - 1) / cols;
+  l->col.assign(lines.size(), 0), l->row.assign(lines.size(), 0);
+  int c = 0, r = 0, rows = 0;
+  for (size_t i = 0; i < lines.size(); ++i) {
+    if (r > 0 && size_t(r) + lines[i] > per_col && c + 1 < cols) ++c, r = 0;
+    l->col[i] = c, l->row[i] = r;
+    r += int(lines[i]);
+    rows = std::max(rows, r);
+  }
+  return rows;
+}
+
 // Inside the frame in one column (or two where one is too tall), else below the panel in as many columns as
 // its width holds.
-Layout layout(BoxPlacer& placer, size_t n, double col_w) {
+Layout layout(BoxPlacer& placer, const std::vector<size_t>& lines, double col_w) {
   Layout l;
   const int max_cols = std::max(1, int((placer.frame().W - 2 * kMargin - kPad) / col_w));
   for (int cols = 1; cols <= std::min(2, max_cols); ++cols) {
-    l.cols = cols, l.rows = int(n + cols - 1) / cols;
-    if (placer.place_inside(cols * col_w + kPad, l.rows * kRow + 2 * kPad - 2, &l.box)) return l;
+    const int rows = fill_columns(lines, cols, &l);
+    if (placer.place_inside(cols * col_w + kPad, rows * kRow + 2 * kPad - 2, &l.box)) return l;
   }
-  l.cols = std::max(1, std::min<int>(int(n), int((placer.panel_width() - 2 * kMargin - kPad) / col_w)));
-  l.rows = int(n + l.cols - 1) / l.cols;
-  l.box = placer.place_below(l.cols * col_w + kPad, l.rows * kRow + 2 * kPad - 2);
+  const int cols = std::max(1, std::min<int>(int(lines.size()), int((placer.panel_width() - 2 * kMargin - kPad) / col_w)));
+  const int rows = fill_columns(lines, cols, &l);
+  int used = 0;
+  for (int c : l.col) used = std::max(used, c + 1);
+  l.box = placer.place_below(used * col_w + kPad, rows * kRow + 2 * kPad - 2);
   return l;
 }
 
@@ -95,17 +113,25 @@ void write_box(std::ostream& o, const char* cls, const Box& b) {
 
 void write_legend(std::ostream& o, const std::vector<LegendEntry>& entries, BoxPlacer& placer) {
   if (entries.empty()) return;
+  // A label wider than the figure leaves room for wraps onto more lines.
+  const double max_label = placer.panel_width() - 2 * kMargin - 2 * kPad - kSwatch - 2;
+  std::vector<std::vector<std::string>> text;
+  std::vector<size_t> lines;
   double label_w = 0;
-  for (const LegendEntry& e : entries) label_w = std::max(label_w, text_width(*e.label, kLegendFont));
+  for (const LegendEntry& e : entries) {
+    text.push_back(wrap_text(*e.label, kLegendFont, max_label));
+    lines.push_back(text.back().size());
+    for (const auto& t : text.back()) label_w = std::max(label_w, text_width(t, kLegendFont));
+  }
   const double col_w = kSwatch + 2 + label_w + kPad;
-  const Layout l = layout(placer, entries.size(), col_w);
+  const Layout l = layout(placer, lines, col_w);
   const Box& b = l.box;
   o << "<g class=\"legend\">\n";
   write_box(o, "legend-box", b);
   for (size_t i = 0; i < entries.size(); ++i) {
     const LegendEntry& e = entries[i];
     const Style& st = *e.style;
-    const double cx = b.x + kPad + double(i / l.rows) * col_w, cy = b.y + kPad + double(i % l.rows) * kRow + kRow / 2 - 1;
+    const double cx = b.x + kPad + l.col[i] * col_w, cy = b.y + kPad + l.row[i] * kRow + kRow / 2 - 1;
     o << "<g class=\"legend-entry\" data-label=\"" << esc(*e.label) << "\">";
     switch (e.swatch) {
       case Swatch::fill:
@@ -130,9 +156,11 @@ void write_legend(std::ostream& o, const std::vector<LegendEntry>& entries, BoxP
       case Swatch::none:
         break;
     }
-    o << "<text x=\"" << px(cx + (e.swatch == Swatch::none ? 0 : kSwatch + 1)) << "\" y=\""
-      << px(cy + 0.35 * kLegendFont) << "\" font-size=\"" << px(kLegendFont) << "\">" << esc(*e.label)
-      << "</text></g>\n";
+    for (size_t k = 0; k < text[i].size(); ++k)
+      o << "<text x=\"" << px(cx + (e.swatch == Swatch::none ? 0 : kSwatch + 1)) << "\" y=\""
+        << px(cy + k * kRow + 0.35 * kLegendFont) << "\" font-size=\"" << px(kLegendFont) << "\">" << esc(text[i][k])
+        << "</text>";
+    o << "</g>\n";
   }
   o << "</g>\n";
 }

@@ -35,6 +35,9 @@ std::string svg_document(std::vector<SvgPlot> panels, double width, double panel
       panels[i].x_range(lo - pad, hi + pad);
     }
   }
+  // A shared x axis is named once, under the lowest of consecutive panels that share it.
+  for (size_t i = 0; i + 1 < panels.size(); ++i)
+    if (panels[i + 1].x_label() == panels[i].x_label()) panels[i].show_x_label(false);
   // One left edge for every frame, so that shared x axes line up.
   double left = 0;
   for (const auto& q : panels) left = std::max(left, q.left_margin(width, panel_height));

@@ -79,6 +79,14 @@ SvgPlot& SvgPlot::caption(std::vector<std::string> lines) {
   caption_ = std::move(lines);
   return *this;
 }
+SvgPlot& SvgPlot::fills_in_order(bool on) {
+  fills_in_order_ = on;
+  return *this;
+}
+SvgPlot& SvgPlot::show_x_label(bool on) {
+  show_x_label_ = on;
+  return *this;
+}
 SvgPlot& SvgPlot::log_x(bool on) {
   log_x_ = on;
   return *this;
@@ -94,13 +102,43 @@ SvgPlot& SvgPlot::x_range(double lo, double hi) {
   return *this;
 }
 
+std::vector<bool> SvgPlot::off_axis() const {
+  auto tx = [&](double v) { return log_x_ ? (v > 0 ? std::log10(v) : std::nan("")) : v; };
+  auto ty = [&](double v) { return log_y_ ? (v > 0 ? std::log10(v) : std::nan("")) : v; };
+  double x0 = kInf, x1 = -kInf, y0 = kInf, y1 = -kInf;
+  for (const auto& s : series_) {
+    if (s.kind == Series::HLine || s.kind == Series::VLine || s.kind == Series::Note) continue;
+    for (const auto& p : s.pts) {
+      const double X = tx(p.first), Y = ty(p.second);
+      if (std::isfinite(X) && (std::isfinite(Y) || s.kind == Series::XMarkers)) x0 = std::min(x0, X), x1 = std::max(x1, X);
+      if (std::isfinite(X) && std::isfinite(Y)) y0 = std::min(y0, Y), y1 = std::max(y1, Y);
+    }
+  }
+  if (fixed_x_) x0 = tx(x_lo_), x1 = tx(x_hi_);
+  // A line more than a quarter of the data's span beyond the data would squeeze the data into a corner.
+  auto far = [](double v, double lo, double hi) {
+    return lo <= hi && (v < lo - 0.25 * (hi - lo) || v > hi + 0.25 * (hi - lo));
+  };
+  std::vector<bool> off(series_.size(), false);
+  for (size_t i = 0; i < series_.size(); ++i) {
+    const Series& s = series_[i];
+    if (s.kind == Series::HLine) off[i] = far(ty(s.pts[0].second), y0, y1);
+    if (s.kind == Series::VLine) off[i] = far(tx(s.pts[0].first), x0, x1);
+  }
+  return off;
+}
+
 std::pair<double, double> SvgPlot::data_x_range() const {
   double lo = kInf, hi = -kInf;
-  for (const auto& s : series_)
+  const std::vector<bool> off = off_axis();
+  for (size_t i = 0; i < series_.size(); ++i) {
+    const Series& s = series_[i];
+    if (off[i]) continue;
     for (const auto& p : s.pts)
       if (std::isfinite(p.first) && (std::isfinite(p.second) || s.kind == Series::XMarkers || s.kind == Series::VLine) &&
           (!log_x_ || p.first > 0))
         lo = std::min(lo, p.first), hi = std::max(hi, p.first);
+  }
   if (fixed_x_) lo = x_lo_, hi = x_hi_;
   return {lo, hi};
 }
@@ -125,7 +163,10 @@ svg::Axes SvgPlot::axes(double width, double height, double min_left) const {
   auto ty = [&](double v) { return log_y_ ? (v > 0 ? std::log10(v) : std::nan("")) : v; };
   // Axis ranges in transformed units over everything that is drawn at a data position.
   double x0 = kInf, x1 = -kInf, y0 = kInf, y1 = -kInf;
-  for (const auto& s : series_)
+  const std::vector<bool> off = off_axis();
+  for (size_t i = 0; i < series_.size(); ++i) {
+    const Series& s = series_[i];
+    if (off[i]) continue;
     for (const auto& p : s.pts) {
       const double X = tx(p.first), Y = ty(p.second);
       const bool use_x = std::isfinite(X) && (std::isfinite(Y) || s.kind == Series::XMarkers || s.kind == Series::VLine);
@@ -133,9 +174,11 @@ svg::Axes SvgPlot::axes(double width, double height, double min_left) const {
       if (use_x) x0 = std::min(x0, X), x1 = std::max(x1, X);
       if (use_y) y0 = std::min(y0, Y), y1 = std::max(y1, Y);
     }
+  }
   if (fixed_x_) x0 = tx(x_lo_), x1 = tx(x_hi_);
   const double top = 4 + title_lines(width).size() * (svg::kTitleFont + 2) + 3;
-  return svg::make_axes(x0, x1, y0, y1, !fixed_x_ && !log_x_, log_x_, log_y_, width, height, top, y_label_, min_left);
+  return svg::make_axes(x0, x1, y0, y1, !fixed_x_ && !log_x_, log_x_, log_y_, width, height, top,
+                        show_x_label_ ? x_label_ : "", y_label_, min_left);
 }
 
 double SvgPlot::left_margin(double width, double height) const { return axes(width, height, 0).ml; }
@@ -144,7 +187,7 @@ namespace {
 
 // Points every `step` [pt] along a segment, for the legend's placement (a sparse curve still keeps the
 // legend off itself).
-void along(std::vector<Point2>* out, const Point2& a, const Point2& b, double step = 2) {
+void along(std::vector<Point2>* out, const Point2& a, const Point2& b, double step = 1) {
   const int n = std::max(1, int(std::hypot(b.first - a.first, b.second - a.second) / step));
   for (int k = 0; k < n; ++k)
     out->emplace_back(a.first + (b.first - a.first) * k / n, a.second + (b.second - a.second) * k / n);
@@ -166,7 +209,7 @@ std::string SvgPlot::render_panel(double width, double height, double min_left, 
   for (size_t i = 0; i < title.size(); ++i)
     o << "<text class=\"title\" x=\"" << px(width / 2) << "\" y=\"" << px(4 + (i + 1) * (svg::kTitleFont + 2) - 2)
       << "\" text-anchor=\"middle\" font-size=\"" << px(svg::kTitleFont) << "\">" << esc(title[i]) << "</text>\n";
-  svg::write_axes(o, a, x_label_);
+  svg::write_axes(o, a);
 
   // Data, clipped to the frame. Positions of everything drawn are kept for the legend placement.
   const std::string clip = svg::next_clip_id();
@@ -203,16 +246,26 @@ std::string SvgPlot::render_panel(double width, double height, double min_left, 
       fill_shapes.push_back(px_pts);
     }
   }
-  std::stable_sort(fills.begin(), fills.end(), [](const Fill& a, const Fill& b) { return a.area > b.area; });
+  if (!fills_in_order_)
+    std::stable_sort(fills.begin(), fills.end(), [](const Fill& a, const Fill& b) { return a.area > b.area; });
   if (!fills.empty()) {
     o << "<g class=\"fills\">\n";
     for (const Fill& f : fills) o << "<polygon points=\"" << f.points << "\" fill=\"" << f.tint << "\" stroke=\"none\"/>\n";
     o << "</g>\n";
   }
-  for (const auto& s : series_) {
+  // A reference line beyond the axis is not drawn; its label says so.
+  const std::vector<bool> off = off_axis();
+  std::vector<std::string> labels;
+  for (size_t i = 0; i < series_.size(); ++i) {
+    const Series& s = series_[i];
+    labels.push_back(s.label.empty() || !off[i] ? s.label
+                     : s.label + (s.kind == Series::HLine ? " (beyond the y axis)" : " (beyond the x axis)"));
+  }
+  for (size_t si = 0; si < series_.size(); ++si) {
+    const Series& s = series_[si];
     const Style& st = s.style;
     // Each labelled series in its own group, so a test can match legend entries to series.
-    if (!s.label.empty()) o << "<g class=\"series\" data-label=\"" << esc(s.label) << "\">\n";
+    if (!s.label.empty()) o << "<g class=\"series\" data-label=\"" << esc(labels[si]) << "\">\n";
     struct CloseGroup {
       std::ostringstream& o;
       bool on;
@@ -220,7 +273,7 @@ std::string SvgPlot::render_panel(double width, double height, double min_left, 
         if (on) o << "</g>\n";
       }
     } close_group{o, !s.label.empty()};
-    if (s.kind == Series::Note) continue;
+    if (s.kind == Series::Note || off[si]) continue;
     if (s.kind == Series::HLine || s.kind == Series::VLine) {
       const bool h = s.kind == Series::HLine;
       const double v = h ? SY(ty(s.pts[0].second)) : SX(tx(s.pts[0].first));
@@ -294,8 +347,9 @@ std::string SvgPlot::render_panel(double width, double height, double min_left, 
     }
     return svg::Swatch::line;
   };
-  for (const auto& s : series_)
-    if (!s.label.empty()) entries.push_back({swatch(s.kind), &s.style, &s.label});
+  for (size_t i = 0; i < series_.size(); ++i)
+    if (!series_[i].label.empty())
+      entries.push_back({off[i] ? svg::Swatch::none : swatch(series_[i].kind), &series_[i].style, &labels[i]});
   svg::write_legend(o, entries, placer);
   svg::write_caption(o, caption_, placer);
   *used_height = placer.bottom();

@@ -40,7 +40,7 @@ struct Axes {
   double x0, x1, y0, y1;
   double ml, mt, W, H;  // frame: left and top margin, width and height [pt]
   std::vector<Tick> xt, yt;
-  std::vector<std::string> y_label;  // the y-axis label in lines (a long one wraps along the frame)
+  std::vector<std::string> x_label, y_label;  // the axis labels in lines (a long one wraps along the frame)
   double sx(double X) const { return ml + (X - x0) / (x1 - x0) * W; }  // transformed value -> pixel
   double sy(double Y) const { return mt + (y1 - Y) / (y1 - y0) * H; }
 };
@@ -49,9 +49,10 @@ struct Axes {
 // height panel whose title takes `top` [pt]; the left margin is at least `min_left` (stacked panels align
 // their frames).
 Axes make_axes(double x0, double x1, double y0, double y1, bool pad_x, bool log_x, bool log_y, double width,
-               double height, double top, const std::string& y_label, double min_left = 0);
+               double height, double top, const std::string& x_label, const std::string& y_label,
+               double min_left = 0);
 // Grid lines, tick labels and the two axis labels.
-void write_axes(std::ostream& o, const Axes& a, const std::string& x_label);
+void write_axes(std::ostream& o, const Axes& a);
 
 // --- markers and colours (style.cpp)
 // "#rrggbb" at fill opacity `a` over a white page, as an opaque colour; other colour texts as they are.

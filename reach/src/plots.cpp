@@ -75,10 +75,15 @@ void draw_family(SvgPlot& plot, const FamilyRegions& f, const std::string& color
   if (limit) draw_region(plot, f.concave[1], color, 0.16, label + " (spring limit)", false);
 }
 
+std::string precompression_label(double precompression) {
+  char name[48];
+  std::snprintf(name, sizeof name, "p = %.3g cm", 100 * precompression);  // 0.02 m: "p = 2 cm"
+  return name;
+}
+
 void draw_precompression(SvgPlot& plot, size_t index, double precompression, const Region& no_limit,
                          const Region& limit) {
-  char name[48];
-  std::snprintf(name, sizeof name, "p = %.3g cm", 100 * precompression);
+  const std::string name = precompression_label(precompression);
   const std::string color = series_style(index).color;
   draw_region(plot, no_limit, color, 0.0, std::string(name) + ", no spring limit", true);
   draw_region(plot, limit, color, 0.12, std::string(name) + ", spring limit", false);

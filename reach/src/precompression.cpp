@@ -63,10 +63,14 @@ nlohmann::json to_json(const PrecompressionResult& r, MotionClass drawn) {
 
 SvgPlot precompression_figure(const PrecompressionResult& r, MotionClass drawn, const std::string& title) {
   SvgPlot plot = apex_plot(title);
+  // Each value's region over the ones before it: the regions shrink and move as p grows, and a region's
+  // lobes may lie inside an earlier region that is smaller in all, so that largest-first fills would tint
+  // them with the other value's colour.
+  plot.fills_in_order();
   for (size_t index = 0; index < r.values.size(); ++index) {
     const PrecompressionValue& v = r.values[index];
     if (v.status != PrecompressionStatus::ok) {
-      plot.note("p = " + std::to_string(100 * v.precompression).substr(0, 4) + " cm: no neutral touchdown angle");
+      plot.note(precompression_label(v.precompression) + ": no neutral touchdown angle");
       continue;
     }
     for (const FamilyRegions& f : v.families)

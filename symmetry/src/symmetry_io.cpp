@@ -56,32 +56,51 @@ std::vector<Point2> curve(const std::vector<double>& x, const std::vector<double
 
 using Member = std::vector<double> SymmetryPoint::*;
 
-// The band every feasible curve lies in: min and max over the curves in each of `bins` time bins, as a
-// closed polygon (upper edge forward, lower edge back). Hundreds of overplotted curves say less than it.
-std::vector<Point2> envelope(const std::vector<const SymmetryPoint*>& pts, Member values, int bins = 80) {
-  double t_end = 0;
-  for (const auto* pt : pts)
-    if (!pt->t.empty()) t_end = std::max(t_end, pt->t.back());
-  if (!(t_end > 0)) return {};
-  std::vector<double> lo(bins, INFINITY), hi(bins, -INFINITY);
+// The stance phase of a curve's samples: t / stance time, 0 at TD and 1 at take-off. The curves are drawn
+// over it, so that every start's curve spans the same axis: over time since TD, starts with shorter
+// stances end early and the band's edge falls in a saw-tooth wherever one ends.
+std::vector<double> phase(const SymmetryPoint& pt) {
+  std::vector<double> s;
+  const double T = pt.t.empty() ? 0 : pt.t.back();
+  for (double t : pt.t) s.push_back(T > 0 ? t / T : 0);
+  return s;
+}
+
+// The band every curve lies in: min and max over the curves at `n` + 1 phases (each curve interpolated
+// linearly between its samples), as a closed polygon (upper edge forward, lower edge back). Hundreds of
+// overplotted curves say less than it.
+std::vector<Point2> envelope(const std::vector<const SymmetryPoint*>& pts, Member values, int n = 100) {
+  std::vector<double> lo(n + 1, INFINITY), hi(n + 1, -INFINITY);
   for (const auto* pt : pts) {
+    const std::vector<double> s = phase(*pt);
     const auto& v = pt->*values;
-    for (size_t i = 0; i + 1 < pt->t.size() && i + 1 < v.size(); ++i)
-      for (int k = 0; k <= 4; ++k) {  // the segment sampled finely enough for every bin it crosses
-        const double w = k / 4.0, t = (1 - w) * pt->t[i] + w * pt->t[i + 1], y = (1 - w) * v[i] + w * v[i + 1];
-        const int bin = std::min(bins - 1, int(t / t_end * bins));
-        lo[bin] = std::min(lo[bin], y), hi[bin] = std::max(hi[bin], y);
-      }
+    const size_t m = std::min(s.size(), v.size());
+    if (m < 2) continue;
+    for (int k = 0, i = 0; k <= n; ++k) {
+      const double u = double(k) / n;
+      while (i + 2 < int(m) && s[i + 1] < u) ++i;
+      const double w = s[i + 1] > s[i] ? std::clamp((u - s[i]) / (s[i + 1] - s[i]), 0.0, 1.0) : 0.0;
+      const double y = (1 - w) * v[i] + w * v[i + 1];
+      if (std::isfinite(y)) lo[k] = std::min(lo[k], y), hi[k] = std::max(hi[k], y);
+    }
   }
   std::vector<Point2> up, down;
-  for (int b = 0; b < bins; ++b)
-    if (std::isfinite(lo[b])) {
-      const double t = (b + 0.5) / bins * t_end;
-      up.emplace_back(t, hi[b]);
-      down.emplace_back(t, lo[b]);
+  for (int k = 0; k <= n; ++k)
+    if (std::isfinite(lo[k])) {
+      up.emplace_back(double(k) / n, hi[k]);
+      down.emplace_back(double(k) / n, lo[k]);
     }
   up.insert(up.end(), down.rbegin(), down.rend());
   return up;
+}
+
+// Which ALSLIP limit a start within v_max still breaks ("" for none): the figures do not call it feasible.
+std::string broken_limit(const SymmetryPoint& pt) {
+  std::string b;
+  if (!pt.travel_ok) b += "actuator travel";
+  if (!pt.spring_ok) b += std::string(b.empty() ? "" : ", ") + "spring limit";
+  if (!pt.contact_ok) b += std::string(b.empty() ? "" : ", ") + "spring stop";
+  return b;
 }
 
 // A few feasible starts drawn as curves: the slowest and fastest, lowest and highest apex (distinct ones).
@@ -104,28 +123,35 @@ std::vector<const SymmetryPoint*> highlighted(const std::vector<const SymmetryPo
 std::string start_label(const SymmetryPoint& pt) {
   char b[64];
   std::snprintf(b, sizeof b, "start %.2f m/s, %.3f m", pt.xdot, pt.y);
-  return b;
+  const std::string broken = broken_limit(pt);
+  return broken.empty() ? b : std::string(b) + ", breaks " + broken;
 }
 
-// Envelope of all feasible curves plus the highlighted starts, in one panel.
+// Envelope of the curves of every start within v_max plus the highlighted starts, in one panel.
 void draw_curves(SvgPlot& plot, const std::vector<const SymmetryPoint*>& feas, Member values,
                  const std::string& what) {
   Style band;
   band.color = "#7f7f7f";
   band.opacity = 0.25;
-  band.width = 0.6;
-  plot.polygon(envelope(feas, values), band, what + " range, " + std::to_string(feas.size()) + " feasible starts");
+  band.width = 0.5;
+  int within = 0;
+  for (const auto* pt : feas) within += broken_limit(*pt).empty();
+  plot.polygon(envelope(feas, values), band,
+               what + " range, " + std::to_string(feas.size()) + " starts within v_max (" + std::to_string(within) +
+                   " within every limit)");
   const auto hl = highlighted(feas);
-  for (size_t i = 0; i < hl.size(); ++i) plot.line(curve(hl[i]->t, hl[i]->*values), series_style(i, 1.6), start_label(*hl[i]));
+  for (size_t i = 0; i < hl.size(); ++i) plot.line(curve(phase(*hl[i]), hl[i]->*values), series_style(i, 1.0), start_label(*hl[i]));
 }
 
 Style limit_style(const char* dash = "5,3") {
   Style s;
   s.color = kLimitColor;
   s.dash = dash;
-  s.width = 1.2;
+  s.width = 0.8;
   return s;
 }
+
+const char* kPhase = "stance phase t / T_stance (0: TD, 1: take-off)";
 
 }  // namespace
 
@@ -165,27 +191,37 @@ nlohmann::json to_json(const SymmetrySummary& s, const SymmetryGrid& grid) {
 }
 
 std::string symmetry_fig7_svg(const SymmetrySummary& s, const SymmetryOptions& opt, const FigureOptions& fig) {
-  std::vector<Point2> feas, infeas, failed;
+  // "Feasible" (the paper's criterion, |La'| <= v_max) splits into the starts within every ALSLIP limit and
+  // those that still break the actuator travel, the spring limit or the spring stop.
+  std::vector<Point2> within, breaks, infeas, failed;
   std::vector<const SymmetryPoint*> feasible;
   for (const auto& pt : s.points) {
-    (pt.status != SymmetryStatus::ok ? failed : pt.feasible ? feas : infeas).emplace_back(pt.xdot, pt.y);
+    (pt.status != SymmetryStatus::ok ? failed
+     : !pt.feasible                  ? infeas
+     : broken_limit(pt).empty()      ? within
+                                     : breaks)
+        .emplace_back(pt.xdot, pt.y);
     if (pt.feasible) feasible.push_back(&pt);
   }
   char vmax[32];
   std::snprintf(vmax, sizeof vmax, "%.3g", opt.v_max);
-  SvgPlot a(std::string("Fig. 7a: apex starts, feasible for |La'| <= ") + vmax + " m/s", "apex speed xdot [m/s]",
+  SvgPlot a(std::string("Fig. 7a: apex starts, |La'| <= ") + vmax + " m/s", "apex speed xdot [m/s]",
             "apex height y [m]");
-  Style f = series_style(0, 3.0), slow = series_style(6, 2.2), bad = series_style(4, 2.6);
+  Style f = series_style(0, 2.0), lim = series_style(1, 1.6), slow = series_style(6, 1.4), bad = series_style(4, 1.8);
+  lim.marker = Marker::triangle;
   slow.color = "#9a9a9a";
   bad.color = kFailColor;
-  a.points(feas, f, "feasible").points(infeas, slow, "too fast (max |La'| > v_max)").points(failed, bad, "no symmetric stance");
-  Style hl = series_style(4, 5.0);
+  a.points(within, f, "within v_max and every limit")
+      .points(breaks, lim, "within v_max, breaks travel or spring limit")
+      .points(infeas, slow, "too fast (max |La'| > v_max)")
+      .points(failed, bad, "no symmetric stance");
+  Style hl = series_style(4, 2.8);
   hl.color = "#000000";
   hl.marker = Marker::diamond;
   std::vector<Point2> starts;
   for (const auto* pt : highlighted(feasible)) starts.emplace_back(pt->xdot, pt->y);
   a.points(starts, hl, "starts drawn in Fig. 7b / 8");
-  SvgPlot b("Fig. 7b: actuator speed during stance", "time since TD [s]", "La' [m/s]");
+  SvgPlot b("Fig. 7b: actuator speed during stance", kPhase, "La' [m/s]");
   draw_curves(b, feasible, &SymmetryPoint::dLa, "La'(t)");
   b.hline(opt.v_max, limit_style(), std::string("+-v_max = ") + vmax + " m/s").hline(-opt.v_max, limit_style());
   return svg_document({a, b}, fig);
@@ -195,8 +231,8 @@ std::string symmetry_fig8_svg(const SymmetrySummary& s, const Params& p, const F
   std::vector<const SymmetryPoint*> feasible;
   for (const auto& pt : s.points)
     if (pt.feasible) feasible.push_back(&pt);
-  SvgPlot a("Fig. 8a: actuator displacement (first value: the TD jump)", "time since TD [s]", "La [m]");
-  SvgPlot b("Fig. 8b: spring length", "time since TD [s]", "Lk [m]");
+  SvgPlot a("Fig. 8a: actuator displacement (first value: the TD jump)", kPhase, "La [m]");
+  SvgPlot b("Fig. 8b: spring length", kPhase, "Lk [m]");
   draw_curves(a, feasible, &SymmetryPoint::La, "La(t)");
   draw_curves(b, feasible, &SymmetryPoint::Lk, "Lk(t)");
   char travel[64];

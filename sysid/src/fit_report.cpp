@@ -78,10 +78,28 @@ nlohmann::json to_json(const FitResult& r) {
   return j;
 }
 
+namespace {
+
+// "name = value ± sigma unit" with sigma to two significant digits and the value rounded to the same
+// decimal place (a value is not rounded more coarsely than its uncertainty).
+std::string estimate_text(const char* name, const Estimate& e, double scale, const char* unit) {
+  char b[160];
+  const double v = e.value * scale, sd = e.sigma * scale;
+  const std::string u = *unit ? std::string(" ") + unit : "";
+  if (!std::isfinite(v)) {
+    std::snprintf(b, sizeof b, "%s: no value", name);
+  } else if (std::isfinite(sd) && sd > 0) {
+    const int decimals = std::clamp(1 - int(std::floor(std::log10(sd))), 0, 12);
+    std::snprintf(b, sizeof b, "%s = %.*f \u00b1 %.*f%s", name, decimals, v, decimals, sd, u.c_str());
+  } else {
+    std::snprintf(b, sizeof b, "%s = %.4g%s (no sigma)", name, v, u.c_str());
+  }
+  return b;
+}
+
+}  // namespace
+
 std::string fit_plot_svg(const std::vector<DropLog>& logs, const FitResult& r, double g, const FigureOptions& fig) {
-  SvgPlot fit("Drop tests: measured (points) vs fitted model (lines), leg compression", "t - t_release [s]",
-              "leg compression [mm]");
-  SvgPlot res("Residuals (model - measured)", "t - t_release [s]", "residual [um]");
   // A few logs: the first two at the lightest and the first two at the heaviest added mass.
   std::vector<size_t> pick;
   if (!logs.empty() && logs.size() == r.logs.size()) {
@@ -91,14 +109,21 @@ std::string fit_plot_svg(const std::vector<DropLog>& logs, const FitResult& r, d
       for (size_t i = 0, n = 0; i < logs.size() && n < 2; ++i)
         if (logs[i].added_mass == m && std::find(pick.begin(), pick.end(), i) == pick.end()) pick.push_back(i), ++n;
   }
+  char title[160];
+  std::snprintf(title, sizeof title, "Drop tests: measured (markers) vs fitted model (lines), %zu of %zu logs shown",
+                pick.size(), logs.size());
+  SvgPlot fit(title, "t - t_release [s]", "leg compression [mm]");
+  SvgPlot res("Residuals (model - measured)", "t - t_release [s]", "residual [\u00b5m]");
   for (size_t c = 0; c < pick.size(); ++c) {
     const DropLog& log = logs[pick[c]];
     const LogFit& lf = r.logs[pick[c]];
     const std::vector<double> x = fitted_compression(log, lf, r, g);
-    // Points are thinned (every sample of a 3 s log at 1 kHz would hide the line); the line is not.
-    const size_t every = std::max<size_t>(1, log.size() / 150), every_line = std::max<size_t>(1, log.size() / 800);
+    // Markers are thinned (every sample of a 3 s log at 1 kHz would hide the line), each log's at its own
+    // phase of the thinning, so that two logs of one mass, which lie on each other, interleave their
+    // markers instead of hiding one another; the line is not thinned.
+    const size_t every = std::max<size_t>(1, log.size() / 60), every_line = std::max<size_t>(1, log.size() / 800);
     std::vector<Point2> meas, model, resid;
-    for (size_t j = 0; j < log.size(); j += every) {
+    for (size_t j = (c % 2) * every / 2; j < log.size(); j += every) {
       const double tt = log.t[j] - lf.t_release;
       meas.push_back({tt, 1e3 * log.leg_compression[j]});
       resid.push_back({tt, 1e6 * (x[j] - log.leg_compression[j])});
@@ -106,26 +131,20 @@ std::string fit_plot_svg(const std::vector<DropLog>& logs, const FitResult& r, d
     for (size_t j = 0; j < log.size(); j += every_line) model.push_back({log.t[j] - lf.t_release, 1e3 * x[j]});
     char label[96];
     std::snprintf(label, sizeof label, "%s (+%.2f kg)", lf.file.c_str(), lf.added_mass);
-    Style pts = series_style(c, 2.0);
-    pts.opacity = 0.75;
-    Style ln = series_style(c, 1.3);
-    ln.color = "#000000";
-    fit.points(meas, pts, std::string(label) + " measured");
-    fit.line(model, ln, std::string(label) + " fit");
-    res.points(resid, pts, label);
+    // Logs of one mass: the same colour family, told apart by marker shape and fill (the second hollow).
+    Style pts = series_style(c, 1.6);
+    pts.opacity = c % 2 ? 0.35 : 0.85;
+    Style ln = series_style(6, 0.7);
+    ln.dash = c % 2 ? "3,2" : "";
+    fit.points(meas, pts, label);
+    fit.line(model, ln, c == 0 ? "fitted model" : "");
+    res.points(resid, pts);
   }
-  auto value = [](const char* name, const Estimate& e, double scale, const char* unit) {
-    char b[120];
-    if (std::isfinite(e.sigma))
-      std::snprintf(b, sizeof b, "%s = %.4g +- %.2g %s", name, e.value * scale, e.sigma * scale, unit);
-    else
-      std::snprintf(b, sizeof b, "%s = %.4g %s (no sigma)", name, e.value * scale, unit);
-    return std::string(b);
-  };
-  fit.caption({value("k", r.k, 1, "N/m"), value("precompression", r.precompression, 1e3, "mm"),
-               value("M", r.mass, 1, "kg"), value("c_k", r.damping, 1, "N s/m"), value("F_k", r.friction, 1, "N"),
-               value("omega_n", r.omega_n, 1, "rad/s"), value("zeta", r.zeta, 1, ""),
-               std::string("fit ") + to_string(r.status) + ", sigmas: " + covariance_model_text(r) + " (1 sigma)"});
+  fit.caption({estimate_text("k", r.k, 1, "N/m"), estimate_text("precompression", r.precompression, 1e3, "mm"),
+               estimate_text("M", r.mass, 1, "kg"), estimate_text("c_k", r.damping, 1, "N s/m"),
+               estimate_text("F_k", r.friction, 1, "N"), estimate_text("omega_n", r.omega_n, 1, "rad/s"),
+               estimate_text("zeta", r.zeta, 1, ""),
+               std::string("fit ") + to_string(r.status) + ", 1 sigma (" + covariance_model_text(r) + ")"});
   return svg_document({fit, res}, fig);
 }
 

@@ -64,6 +64,10 @@ size_t count_with(const std::vector<std::string>& v, const std::string& part) {
   return size_t(std::count_if(v.begin(), v.end(), [&](const std::string& s) { return s.find(part) != std::string::npos; }));
 }
 
+size_t count_starting(const std::vector<std::string>& v, const std::string& prefix) {
+  return size_t(std::count_if(v.begin(), v.end(), [&](const std::string& s) { return s.rfind(prefix, 0) == 0; }));
+}
+
 }  // namespace
 
 TEST_F(CliFigures, RegionSvg) {
@@ -107,8 +111,24 @@ TEST_F(CliFigures, HopperBBodeSvg) {
 }
 
 TEST_F(CliFigures, SymmetrySvgs) {
-  EXPECT_EQ(count_with(checked(*dir_ + "/sym/symmetry_fig7.svg")[1].entries, "v_max"), 1u);
-  EXPECT_EQ(count_with(checked(*dir_ + "/sym/symmetry_fig8.svg")[0].entries, "actuator travel"), 1u);
+  const auto f7 = checked(*dir_ + "/sym/symmetry_fig7.svg"), f8 = checked(*dir_ + "/sym/symmetry_fig8.svg");
+  EXPECT_EQ(count_starting(f7[1].entries, "+-v_max"), 1u);
+  EXPECT_EQ(count_starting(f8[0].entries, "actuator travel"), 1u);
+  // A start within v_max that breaks a limit is not called feasible: Fig. 7a has a class of its own for it,
+  // and a highlighted start's label names the limit it breaks, as symmetry.json's flags say.
+  EXPECT_EQ(count_with(f7[0].entries, "feasible"), 0u);
+  const auto j = nlohmann::json::parse(slurp(*dir_ + "/sym/symmetry.json"));
+  for (const auto& pt : j["points"]) {
+    if (!pt["feasible"].get<bool>()) continue;
+    char label[64];
+    std::snprintf(label, sizeof label, "start %.2f m/s, %.3f m", pt["xdot"].get<double>(), pt["y"].get<double>());
+    for (const auto& e : f8[0].entries)
+      if (e.rfind(label, 0) == 0) {
+        EXPECT_EQ(e.find("actuator travel") != std::string::npos, !pt["travel_ok"].get<bool>()) << e;
+        EXPECT_EQ(e.find("spring limit") != std::string::npos, !pt["spring_ok"].get<bool>()) << e;
+        EXPECT_EQ(e.find("spring stop") != std::string::npos, !pt["contact_ok"].get<bool>()) << e;
+      }
+  }
 }
 
 TEST_F(CliFigures, RunSvg) { checked(*dir_ + "/run/run.svg"); }
@@ -119,6 +139,19 @@ TEST_F(CliFigures, DropsAndFitSvg) {
   EXPECT_TRUE(ps[0].has_caption);
   const std::string fit = slurp(*dir_ + "/fit/fit.svg");
   for (const char* k : {"k = ", "precompression = ", "M = ", "c_k = ", "F_k = "}) EXPECT_NE(fit.find(k), std::string::npos) << k;
+  // Each value is rounded to its sigma's decimals, the sigma to two significant digits: against fit.json.
+  const auto j = nlohmann::json::parse(slurp(*dir_ + "/fit/fit.json"));
+  const std::string k_line = fit.substr(fit.find("k = "), fit.find(" N/m") - fit.find("k = "));
+  const size_t pm = k_line.find(" \u00b1 ");
+  ASSERT_NE(pm, std::string::npos) << k_line;
+  const std::string value = k_line.substr(4, pm - 4), sigma = k_line.substr(pm + 4);
+  auto decimals = [](const std::string& t) { return t.find('.') == std::string::npos ? 0 : t.size() - t.find('.') - 1; };
+  EXPECT_EQ(decimals(value), decimals(sigma)) << k_line;
+  const double s = j["k"]["sigma"].get<double>();
+  EXPECT_NEAR(std::stod(sigma), s, 0.05 * s) << k_line;
+  EXPECT_NEAR(std::stod(value), j["k"]["value"].get<double>(), s) << k_line;
+  // How many logs the figure shows of how many were fitted.
+  EXPECT_NE(fit.find("4 of " + std::to_string(j["logs"].size()) + " logs shown"), std::string::npos);
 }
 
 TEST_F(CliFigures, ViabilitySvg) { checked(*dir_ + "/via/viability.svg"); }

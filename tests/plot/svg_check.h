@@ -144,7 +144,7 @@ inline void read_data(const std::string& data, Panel* p) {
   for (const char* open : {"<polyline ", "<polygon "})
     for (const auto& tag : tags(d, open)) {
       auto v = vertex_list(attr(tag, "points"));
-      if (open[4] == 'y' && v.size() > 2) v.push_back(v.front());  // a polygon closes
+      if (std::string(open) == "<polygon " && v.size() > 2) v.push_back(v.front());  // a polygon closes
       for (const Vertex& q : v) p->points.push_back(q);
       p->curves.push_back(std::move(v));
     }

@@ -59,19 +59,26 @@ TEST(Figure, SizeIsInInchesAndTextInPointsAtAnyWidth) {
 }
 
 TEST(Figure, AxesRunToTheDataAndTheirDrawnLimits) {
-  // A limit far above the data is part of what the axis shows (it is drawn); without it the axis ends near
-  // the data. Either way within 15 % of the span, which paper_checks measures from the drawn vertices.
-  SvgPlot near("t", "x", "y"), far("t", "x", "y");
-  near.line(parabola(0, 1), series_style(0), "data");
-  far.line(parabola(0, 1), series_style(0), "data").hline(10, series_style(1), "limit");
-  for (const SvgPlot* p : {&near, &far}) {
-    const std::string svg = p->render();
-    EXPECT_EQ(svgcheck::paper_checks(svg), std::vector<std::string>{});
-    const auto ps = svgcheck::panels(svg);
-    const auto [lo, hi] = svgcheck::data_extent(ps[0], 1);
-    EXPECT_LT(hi - lo, ps[0].frame.h) << "data spans less than the frame";
-    EXPECT_GT(hi - lo, 0.8 * ps[0].frame.h) << "and most of it";
-  }
+  // Data y in [3, 4]. A limit just above it (4.2) is drawn and the axis runs to it; one far above (10) would
+  // leave the data a strip of the frame: it is left out and its legend entry says where it is. Either way
+  // the axis ends within 15 % of the span of what is drawn (paper_checks measures the drawn vertices).
+  SvgPlot plain("t", "x", "y"), near("t", "x", "y"), far("t", "x", "y");
+  plain.line(parabola(-1, 1), series_style(0), "data");
+  near.line(parabola(-1, 1), series_style(0), "data").hline(4.2, series_style(1), "limit");
+  far.line(parabola(-1, 1), series_style(0), "data").hline(10, series_style(1), "limit");
+  for (const SvgPlot* p : {&plain, &near, &far}) EXPECT_EQ(svgcheck::paper_checks(p->render()), std::vector<std::string>{});
+  const auto pn = svgcheck::panels(near.render()), pf = svgcheck::panels(far.render()), pp = svgcheck::panels(plain.render());
+  ASSERT_EQ(pn[0].ref_y.size(), 1u);
+  EXPECT_TRUE(pf[0].ref_y.empty());
+  EXPECT_EQ(pf[0].entries, (std::vector<std::string>{"data", "limit (beyond the y axis)"}));
+  // The curve's drawn height: the same with the far limit as without one, less with the near one.
+  auto curve_height = [](const svgcheck::Panel& p) {
+    double lo = 1e300, hi = -1e300;
+    for (const auto& v : p.curves.at(0)) lo = std::min(lo, v.y), hi = std::max(hi, v.y);
+    return hi - lo;
+  };
+  EXPECT_NEAR(curve_height(pf[0]), curve_height(pp[0]), 0.2);
+  EXPECT_LT(curve_height(pn[0]), 0.9 * curve_height(pp[0]));
   // The checks see an axis stretched beyond the data: a fixed x range three times the data's.
   SvgPlot wide("t", "x", "y");
   wide.line(parabola(0, 1), series_style(0), "data").x_range(-1, 2);

@@ -32,7 +32,9 @@ class SvgPlot {
   SvgPlot& points(const std::vector<Point2>& pts, const Style& s, const std::string& label = "");
   // Markers on the bottom edge of the frame at the given x values (nodes where nothing was computed).
   SvgPlot& x_markers(const std::vector<double>& xs, const Style& s, const std::string& label = "");
-  // Reference lines across the whole frame; their value is kept inside the axis range.
+  // Reference lines across the whole frame; their value is kept inside the axis range, unless it lies more
+  // than a quarter of the data's span beyond the data: then the line is left out and its legend entry says
+  // that it lies beyond the axis (a far limit would squeeze the data into a corner).
   SvgPlot& hline(double y, const Style& s, const std::string& label = "");
   SvgPlot& vline(double x, const Style& s, const std::string& label = "");
   // A legend entry with no series (e.g. "accel with limit: empty").
@@ -42,6 +44,12 @@ class SvgPlot {
   // Logarithmic axes (for Bode plots); non-positive values make gaps.
   SvgPlot& log_x(bool on = true);
   SvgPlot& log_y(bool on = true);
+  // Region fills in the order they were added (the last on top) instead of largest first: for families the
+  // caller orders, where one region's lobes lie inside another region that is smaller in all (largest
+  // first would cover the lobes with the other's tint).
+  SvgPlot& fills_in_order(bool on = true);
+  // Leaves the x-axis label out (its ticks stay): stacked panels name a shared x axis once, at the bottom.
+  SvgPlot& show_x_label(bool on);
   // Fixes the x range (in data units) instead of fitting it to the data.
   SvgPlot& x_range(double lo, double hi);
   // The x range of the data (finite points, reference lines), lo > hi when empty.
@@ -63,6 +71,7 @@ class SvgPlot {
 
  private:
   svg::Axes axes(double width, double height, double min_left) const;
+  std::vector<bool> off_axis() const;  // per series: a reference line too far beyond the data to draw
   std::vector<std::string> title_lines(double width) const;
   struct Series {
     enum Kind { Polygon, Line, Points, XMarkers, HLine, VLine, Note } kind;
@@ -75,6 +84,8 @@ class SvgPlot {
   std::vector<std::string> caption_;
   bool log_x_ = false, log_y_ = false;
   bool fixed_x_ = false;
+  bool show_x_label_ = true;
+  bool fills_in_order_ = false;
   double x_lo_ = 0, x_hi_ = 1;
 };
 

@@ -19,6 +19,8 @@ void draw_family(SvgPlot& plot, const FamilyRegions& f, const std::string& color
 // "LABEL: empty", so a figure says what it could not draw.
 void draw_region(SvgPlot& plot, const Region& r, const std::string& color, double fill_opacity,
                  const std::string& label, bool dashed);
+// "p = 2 cm": a precompression [m] as the figures name it.
+std::string precompression_label(double precompression);
 // One precompression of Figs. 5-6 in its own colour (series_style(index)): the region without the spring
 // limit as a dashed outline, with it filled; both labelled with the value in cm.
 void draw_precompression(SvgPlot& plot, size_t index, double precompression, const Region& no_limit,
