@@ -40,19 +40,21 @@ const Range kRootTol{1e-12, 1e-2, "m/s, m", false, true};
 const Range kBisectTol{1e-9, 0.1, "m", false, true};
 const Range kSearchLimit{0.0, 5.0, "m", true};
 
-// Shared by both pictures: failed nodes as crosses on the dh axis, the tolerance edges as vertical lines.
-void mark_failures_and_edges(SvgPlot& panel, const std::vector<double>& fail, const ToleranceEdges& t) {
+// Shared by both pictures: failed nodes as crosses on the dh axis, the tolerance edges as vertical lines;
+// named in the legend where `label` (one legend for what stacked panels share).
+void mark_failures_and_edges(SvgPlot& panel, const std::vector<double>& fail, const ToleranceEdges& t,
+                             bool label = true) {
   Style fs = series_style(4);
   fs.color = kFailColor;
   fs.width = 2.5;
   if (!fail.empty())
-    panel.x_markers(fail, fs, "no command (" + std::to_string(fail.size()) + (fail.size() == 1 ? " node)" : " nodes)"));
+    panel.x_markers(fail, fs, label ? "no command (" + std::to_string(fail.size()) + (fail.size() == 1 ? " node)" : " nodes)") : "");
   if (t.status != DeadbeatStatus::ok) return;
   Style ls = series_style(2, 0.8), hs = series_style(3, 0.8);
   ls.dash = "6,4";
   hs.dash = "2,2";
-  panel.vline(t.dh_min, ls, t.dh_min_at_search_limit ? "dh_min (search limit)" : "dh_min (largest drop)");
-  panel.vline(t.dh_max, hs, t.dh_max_at_search_limit ? "dh_max (search limit)" : "dh_max (largest rise)");
+  panel.vline(t.dh_min, ls, !label ? "" : t.dh_min_at_search_limit ? "dh_min (search limit)" : "dh_min (largest drop)");
+  panel.vline(t.dh_max, hs, !label ? "" : t.dh_max_at_search_limit ? "dh_max (search limit)" : "dh_max (largest rise)");
 }
 
 // The grid's commands, and for the figure only (deadbeat.json keeps the grid) commands beyond the grid out
@@ -101,12 +103,12 @@ std::string tolerance_svg(const Params& p, const TerrainTolerance& t, const Dead
     if (!ok) fail.push_back(e.dh);
     if (ok && e.dh < t.dh_min - 1e-9) held_again = std::max(held_again, e.dh);
   }
-  const std::string dh_label = "unsensed height change dh [m] (> 0: higher ground)";
-  SvgPlot a("Deadbeat command amplitude per unsensed height change", dh_label, "A [m]");
-  SvgPlot b("Deadbeat command start time", dh_label, "t0 [s]");
+  const std::string dh_label = "unsensed height change dh [m] (> 0: a rise)";
+  SvgPlot a("Deadbeat command: amplitude", dh_label, "A [m]");
+  SvgPlot b("Deadbeat command: start time", dh_label, "t0 [s]");
   // dh_min is the largest drop held with every smaller one; past the band without a command beyond it,
   // larger drops have commands again (drawn left of the band), though the drops in the band are lost.
-  auto mark_band = [&](SvgPlot& panel, const std::vector<Point2>& v) {
+  auto mark_band = [&](SvgPlot& panel, const std::vector<Point2>& v, bool label) {
     if (!std::isfinite(held_again) || t.status != DeadbeatStatus::ok) return;
     double lo = INFINITY, hi = -INFINITY;
     for (const auto& q : v)
@@ -116,14 +118,15 @@ std::string tolerance_svg(const Params& p, const TerrainTolerance& t, const Dead
     band.opacity = 0.12;
     band.width = 0;
     panel.polygon({{held_again, lo}, {t.dh_min, lo}, {t.dh_min, hi}, {held_again, hi}}, band,
-                  "unreachable band (larger drops: reachable again)");
+                  label ? "unreachable band (larger drops: reachable again)" : "");
   };
-  mark_band(a, A);
-  mark_band(b, t0);
-  a.line(A, series_style(1, 1.0), "A(dh)");
-  b.line(t0, series_style(0, 1.0), "t0(dh)");
+  // One legend, in the upper panel: the lower one shares its styles (its curve is named by its axis).
+  mark_band(a, A, true);
+  mark_band(b, t0, false);
+  a.line(A, series_style(1, 1.0), "command A(dh), t0(dh)");
+  b.line(t0, series_style(1, 1.0));
   mark_failures_and_edges(a, fail, t);
-  mark_failures_and_edges(b, fail, t);
+  mark_failures_and_edges(b, fail, t, false);
   return svg_document({a, b}, fig);
 }
 
@@ -137,7 +140,7 @@ std::string ocp_tolerance_svg(const OcpTolerance& t, const FigureOptions& fig) {
     if (!ok) fail.push_back(e.dh);
   }
   SvgPlot a("Deadbeat stance (true limits, OCP) per unsensed height change",
-            "unsensed height change dh [m] (positive = higher ground)", "stance duration [s]");
+            "unsensed height change dh [m] (> 0: a rise)", "stance duration [s]");
   a.line(T, series_style(0, 1.0), "stance duration(dh)");
   mark_failures_and_edges(a, fail, t);
   return svg_document({a}, fig);

@@ -135,6 +135,12 @@ void write_legend(std::ostream& o, const std::vector<LegendEntry>& entries, BoxP
     o << "<g class=\"legend-entry\" data-label=\"" << esc(*e.label) << "\">";
     switch (e.swatch) {
       case Swatch::fill:
+        if (!(st.opacity > 0)) {  // an outline only: its dash pattern reads on a line, not round a small box
+          o << "<line x1=\"" << px(cx) << "\" y1=\"" << px(cy) << "\" x2=\"" << px(cx + kSwatch - 2) << "\" y2=\""
+            << px(cy) << "\" stroke=\"" << st.color << "\" stroke-width=\"" << px(std::max(0.8, st.width)) << "\""
+            << dash_attr(st) << "/>";
+          break;
+        }
         o << "<rect x=\"" << px(cx) << "\" y=\"" << px(cy - 3) << "\" width=\"" << px(kSwatch - 2)
           << "\" height=\"6\" fill=\"" << (st.opacity > 0 ? tint(st.color, st.opacity) : "none") << "\" stroke=\""
           << st.color << "\" stroke-width=\"" << px(std::max(0.8, st.width)) << "\"" << dash_attr(st) << "/>";
@@ -146,7 +152,7 @@ void write_legend(std::ostream& o, const std::vector<LegendEntry>& entries, BoxP
         break;
       case Swatch::marker:
         // Drawn like the series' markers (their size and opacity); small ones as a little cloud of three.
-        if (st.width < 2)
+        if (st.width < 2 && st.marker == Marker::circle)
           for (double dx : {0.2, 0.5, 0.8})
             o << marker_svg(st.marker, cx + dx * (kSwatch - 2), cy + (dx == 0.5 ? -1.2 : 1.0), st.width, st.color,
                             st.opacity);
@@ -157,7 +163,7 @@ void write_legend(std::ostream& o, const std::vector<LegendEntry>& entries, BoxP
         break;
     }
     for (size_t k = 0; k < text[i].size(); ++k)
-      o << "<text x=\"" << px(cx + (e.swatch == Swatch::none ? 0 : kSwatch + 1)) << "\" y=\""
+      o << "<text x=\"" << px(cx + kSwatch + 1) << "\" y=\""
         << px(cy + k * kRow + 0.35 * kLegendFont) << "\" font-size=\"" << px(kLegendFont) << "\">" << esc(text[i][k])
         << "</text>";
     o << "</g>\n";

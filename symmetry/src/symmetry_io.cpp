@@ -128,8 +128,9 @@ std::string start_label(const SymmetryPoint& pt) {
 }
 
 // Envelope of the curves of every start within v_max plus the highlighted starts, in one panel.
+// label_starts false: the starts are named in another panel's legend (one legend for them per figure).
 void draw_curves(SvgPlot& plot, const std::vector<const SymmetryPoint*>& feas, Member values,
-                 const std::string& what) {
+                 const std::string& what, bool label_starts = true) {
   Style band;
   band.color = "#7f7f7f";
   band.opacity = 0.25;
@@ -140,7 +141,8 @@ void draw_curves(SvgPlot& plot, const std::vector<const SymmetryPoint*>& feas, M
                what + " range, " + std::to_string(feas.size()) + " starts within v_max (" + std::to_string(within) +
                    " within every limit)");
   const auto hl = highlighted(feas);
-  for (size_t i = 0; i < hl.size(); ++i) plot.line(curve(phase(*hl[i]), hl[i]->*values), series_style(i, 1.0), start_label(*hl[i]));
+  for (size_t i = 0; i < hl.size(); ++i)
+    plot.line(curve(phase(*hl[i]), hl[i]->*values), series_style(i, 1.0), label_starts ? start_label(*hl[i]) : "");
 }
 
 Style limit_style(const char* dash = "5,3") {
@@ -151,7 +153,7 @@ Style limit_style(const char* dash = "5,3") {
   return s;
 }
 
-const char* kPhase = "stance phase t / T_stance (0: TD, 1: take-off)";
+const char* kPhase = "stance phase t / T_stance (TD to take-off)";
 
 }  // namespace
 
@@ -212,7 +214,7 @@ std::string symmetry_fig7_svg(const SymmetrySummary& s, const SymmetryOptions& o
   slow.color = "#9a9a9a";
   bad.color = kFailColor;
   a.points(within, f, "within v_max and every limit")
-      .points(breaks, lim, "within v_max, breaks travel or spring limit")
+      .points(breaks, lim, "within v_max, breaks a limit (travel, spring)")
       .points(infeas, slow, "too fast (max |La'| > v_max)")
       .points(failed, bad, "no symmetric stance");
   Style hl = series_style(4, 2.8);
@@ -234,7 +236,7 @@ std::string symmetry_fig8_svg(const SymmetrySummary& s, const Params& p, const F
   SvgPlot a("Fig. 8a: actuator displacement (first value: the TD jump)", kPhase, "La [m]");
   SvgPlot b("Fig. 8b: spring length", kPhase, "Lk [m]");
   draw_curves(a, feasible, &SymmetryPoint::La, "La(t)");
-  draw_curves(b, feasible, &SymmetryPoint::Lk, "Lk(t)");
+  draw_curves(b, feasible, &SymmetryPoint::Lk, "Lk(t)", false);
   char travel[64];
   std::snprintf(travel, sizeof travel, "actuator travel %.3g .. %.3g m", p.La_min, p.La_max);
   a.hline(p.La_max, limit_style(), travel).hline(p.La_min, limit_style());

@@ -131,13 +131,14 @@ std::string fit_plot_svg(const std::vector<DropLog>& logs, const FitResult& r, d
     for (size_t j = 0; j < log.size(); j += every_line) model.push_back({log.t[j] - lf.t_release, 1e3 * x[j]});
     char label[96];
     std::snprintf(label, sizeof label, "%s (+%.2f kg)", lf.file.c_str(), lf.added_mass);
-    // Logs of one mass: the same colour family, told apart by marker shape and fill (the second hollow).
+    // Logs of one mass lie on each other: each log its own colour and marker, the second of a mass paler,
+    // and its fitted line dashed.
     Style pts = series_style(c, 1.6);
     pts.opacity = c % 2 ? 0.35 : 0.85;
     Style ln = series_style(6, 0.7);
     ln.dash = c % 2 ? "3,2" : "";
     fit.points(meas, pts, label);
-    fit.line(model, ln, c == 0 ? "fitted model" : "");
+    fit.line(model, ln, c + 1 == pick.size() ? "fitted model (dashed: 2nd log of a mass)" : "");
     res.points(resid, pts);
   }
   fit.caption({estimate_text("k", r.k, 1, "N/m"), estimate_text("precompression", r.precompression, 1e3, "mm"),

@@ -17,34 +17,14 @@ namespace {
 
 using seahop::svgcheck::Panel;
 
-// The commands run once for all tests of this file (small grids).
-class CliFigures : public ::testing::Test {
- protected:
-  static void SetUpTestSuite() {
-    dir_ = new std::string(::testing::TempDir() + "figures_" + std::to_string(::getpid()));
-    const std::string& d = *dir_;
-    for (const std::string args :
-         {"reach --preset new --grid 9x9 --out " + d + "/reach",
-          "precompression --values 0,0.02,0.04,0.06,0.08 --grid 7x7 --out " + d + "/pc",
-          "deadbeat --preset new --target 1.0,0.7 --motion accel --dh-count 21 --out " + d + "/db",
-          "hopper-b step --out " + d + "/step", "hopper-b bode --points 40 --out " + d + "/bode",
-          "symmetry --preset symmetry --grid 8x6 --out " + d + "/sym",
-          "run --preset new --random-terrain 0.03 --steps 5 --seed 1 --out " + d + "/run",
-          "sysid simulate --drops 2 --added-masses 0,1.5 --duration 1.5 --seed 3 --out " + d + "/drops",
-          "sysid fit " + d + "/drops/manifest.yaml --out " + d + "/fit",
-          "viability --preset new --grid 9x9 --alpha 95:110:4 --terrain-grid 3 --family-grid 3x3 --threads 2 --out " +
-              d + "/via"}) {
-      const CliResult r = run_seahop(args);
-      EXPECT_EQ(r.code, 0) << args << "\n" << r.err;
-    }
-  }
-  static void TearDownTestSuite() {
-    std::filesystem::remove_all(*dir_);
-    delete dir_;
-  }
-  static std::string* dir_;
-};
-std::string* CliFigures::dir_ = nullptr;
+// Runs one command (small grids) into a fresh folder named for the test; returns the folder. Each test runs
+// its own command: ctest runs every test in a process of its own.
+std::string run_into(const std::string& name, const std::string& args) {
+  const std::string d = fresh_dir("figures_" + name);
+  const CliResult r = run_seahop(args + " --out " + d);
+  EXPECT_EQ(r.code, 0) << args << "\n" << r.err;
+  return d;
+}
 
 // The figure's panels, after the paper checks and the legend-entry check.
 std::vector<Panel> checked(const std::string& path) {
@@ -70,8 +50,8 @@ size_t count_starting(const std::vector<std::string>& v, const std::string& pref
 
 }  // namespace
 
-TEST_F(CliFigures, RegionSvg) {
-  const auto region = checked(*dir_ + "/reach/region.svg");
+TEST(CliFigures, RegionSvg) {
+  const auto region = checked(run_into("reach", "reach --preset new --grid 9x9") + "/region.svg");
   // The settings with and without the spring limit are distinct entries for every class.
   for (const char* c : {"unit", "ramp", "accel"}) {
     EXPECT_EQ(count_with(region[0].entries, std::string(c) + " (spring limit)"), 1u) << c;
@@ -79,45 +59,59 @@ TEST_F(CliFigures, RegionSvg) {
   }
 }
 
-TEST_F(CliFigures, PrecompressionSvg) {
-  const auto pc = checked(*dir_ + "/pc/precompression.svg");
+TEST(CliFigures, PrecompressionSvg) {
+  const auto pc = checked(run_into("pc", "precompression --values 0,0.02,0.04,0.06,0.08 --grid 7x7") + "/precompression.svg");
   for (const char* v : {"p = 0 cm", "p = 2 cm", "p = 4 cm", "p = 8 cm"}) EXPECT_EQ(count_with(pc[0].entries, v), 2u) << v;
 }
 
-TEST_F(CliFigures, DeadbeatSvg) {
+TEST(CliFigures, DeadbeatSvg) {
   // The failed nodes of deadbeat.json are gaps and axis markers, in both panels.
-  const auto db = nlohmann::json::parse(slurp(*dir_ + "/db/deadbeat.json"));
+  const std::string d = run_into("db", "deadbeat --preset new --target 1.0,0.7 --motion accel --dh-count 21");
+  const auto db = nlohmann::json::parse(slurp(d + "/deadbeat.json"));
   int failed = 0;
   for (const auto& g : db["grid"]) failed += g["status"] != "ok";
-  const auto dbp = checked(*dir_ + "/db/deadbeat.svg");
+  const auto dbp = checked(d + "/deadbeat.svg");
   ASSERT_EQ(dbp.size(), 2u);
-  if (failed > 0)
+  // One legend, in the upper panel, for what both share.
+  EXPECT_FALSE(dbp[1].has_legend);
+  if (failed > 0) {
+    EXPECT_EQ(count_with(dbp[0].entries, "no command"), 1u);
     for (const auto& p : dbp) {
-      EXPECT_EQ(count_with(p.entries, "no command"), 1u);
+      EXPECT_GE(p.axis_marks.size(), size_t(failed)) << "a marker per failed node";
       EXPECT_GE(p.polylines, 2) << "a gap splits the curve";
     }
+  }
+  // The curves run out to the edges found: dh_max is no further right than the last vertex of the A curve
+  // (dh_max inside the figure's data, drawn as its line).
+  ASSERT_EQ(dbp[0].ref_x.size(), 2u);
+  double right = -1e300;
+  for (const auto& c : dbp[0].curves)
+    if (c.size() > 2)
+      for (const auto& v : c) right = std::max(right, v.x);
+  EXPECT_NEAR(right, std::max(dbp[0].ref_x[0], dbp[0].ref_x[1]), 0.2);
 }
 
-TEST_F(CliFigures, HopperBStepSvg) {
-  const auto ps = checked(*dir_ + "/step/step.svg");
+TEST(CliFigures, HopperBStepSvg) {
+  const auto ps = checked(run_into("step", "hopper-b step") + "/step.svg");
   EXPECT_EQ(ps.size(), 3u) << "body height, foot clearance and actuator velocity on axes of their own";
 }
 
-TEST_F(CliFigures, HopperBBodeSvg) {
-  const auto ps = checked(*dir_ + "/bode/bode.svg");
+TEST(CliFigures, HopperBBodeSvg) {
+  const auto ps = checked(run_into("bode", "hopper-b bode --points 40") + "/bode.svg");
   ASSERT_EQ(ps.size(), 2u) << "magnitude and phase";
   EXPECT_TRUE(ps[0].has_legend);
   EXPECT_FALSE(ps[1].has_legend) << "one legend for both panels";
 }
 
-TEST_F(CliFigures, SymmetrySvgs) {
-  const auto f7 = checked(*dir_ + "/sym/symmetry_fig7.svg"), f8 = checked(*dir_ + "/sym/symmetry_fig8.svg");
+TEST(CliFigures, SymmetrySvgs) {
+  const std::string d = run_into("sym", "symmetry --preset symmetry --grid 8x6");
+  const auto f7 = checked(d + "/symmetry_fig7.svg"), f8 = checked(d + "/symmetry_fig8.svg");
   EXPECT_EQ(count_starting(f7[1].entries, "+-v_max"), 1u);
   EXPECT_EQ(count_starting(f8[0].entries, "actuator travel"), 1u);
   // A start within v_max that breaks a limit is not called feasible: Fig. 7a has a class of its own for it,
   // and a highlighted start's label names the limit it breaks, as symmetry.json's flags say.
   EXPECT_EQ(count_with(f7[0].entries, "feasible"), 0u);
-  const auto j = nlohmann::json::parse(slurp(*dir_ + "/sym/symmetry.json"));
+  const auto j = nlohmann::json::parse(slurp(d + "/symmetry.json"));
   for (const auto& pt : j["points"]) {
     if (!pt["feasible"].get<bool>()) continue;
     char label[64];
@@ -131,16 +125,18 @@ TEST_F(CliFigures, SymmetrySvgs) {
   }
 }
 
-TEST_F(CliFigures, RunSvg) { checked(*dir_ + "/run/run.svg"); }
+TEST(CliFigures, RunSvg) { checked(run_into("run", "run --preset new --random-terrain 0.03 --steps 5 --seed 1") + "/run.svg"); }
 
-TEST_F(CliFigures, DropsAndFitSvg) {
-  checked(*dir_ + "/drops/drops.svg");
-  const auto ps = checked(*dir_ + "/fit/fit.svg");
+TEST(CliFigures, DropsAndFitSvg) {
+  const std::string drops = run_into("drops", "sysid simulate --drops 2 --added-masses 0,1.5 --duration 1.5 --seed 3");
+  checked(drops + "/drops.svg");
+  const std::string d = run_into("fit", "sysid fit " + drops + "/manifest.yaml");
+  const auto ps = checked(d + "/fit.svg");
   EXPECT_TRUE(ps[0].has_caption);
-  const std::string fit = slurp(*dir_ + "/fit/fit.svg");
+  const std::string fit = slurp(d + "/fit.svg");
   for (const char* k : {"k = ", "precompression = ", "M = ", "c_k = ", "F_k = "}) EXPECT_NE(fit.find(k), std::string::npos) << k;
   // Each value is rounded to its sigma's decimals, the sigma to two significant digits: against fit.json.
-  const auto j = nlohmann::json::parse(slurp(*dir_ + "/fit/fit.json"));
+  const auto j = nlohmann::json::parse(slurp(d + "/fit.json"));
   const std::string k_line = fit.substr(fit.find("k = "), fit.find(" N/m") - fit.find("k = "));
   const size_t pm = k_line.find(" \u00b1 ");
   ASSERT_NE(pm, std::string::npos) << k_line;
@@ -154,12 +150,9 @@ TEST_F(CliFigures, DropsAndFitSvg) {
   EXPECT_NE(fit.find("4 of " + std::to_string(j["logs"].size()) + " logs shown"), std::string::npos);
 }
 
-TEST_F(CliFigures, ViabilitySvg) { checked(*dir_ + "/via/viability.svg"); }
-
-TEST_F(CliFigures, EveryCommandsFigureIsChecked) {
-  int files = 0;
-  for (const auto& e : std::filesystem::recursive_directory_iterator(*dir_)) files += e.path().extension() == ".svg";
-  EXPECT_EQ(files, 11);  // the figures of the tests above, each read by one of them
+TEST(CliFigures, ViabilitySvg) {
+  checked(run_into("via", "viability --preset new --grid 9x9 --alpha 95:110:4 --terrain-grid 3 --family-grid 3x3 --threads 2") +
+          "/viability.svg");
 }
 
 TEST(CliFigureOptions, FormatsComeOutAtTheWidthGiven) {
@@ -198,4 +191,18 @@ TEST(CliFigureOptions, BadValuesExitTwoNamingTheOption) {
     EXPECT_NE(r.err.find(option), std::string::npos) << arg << ": " << r.err;
   }
   EXPECT_EQ(slurp(d + "/bode.svg"), "earlier") << "nothing written over";
+}
+
+TEST(CliFigures, BoundarySvg) {
+  checked(run_into("boundary", "reach --preset new --method ocp --limits unit --points 6 --compare-grid 5x5 --mesh uniform "
+                               "--intervals 16 --refine off --step-length off --threads 2") +
+          "/boundary.svg");
+}
+
+TEST(CliFigures, SweepSvgs) {
+  const std::string spec = write_file(fresh_dir("figures_sweep_spec") + "/spec.yaml",
+                                      "preset: initial\nvary:\n  k: [1800, 2000, 2200]\n"
+                                      "metrics: [neutral_alpha_td, min_precompression_passive]\n");
+  const std::string d = run_into("sweep", "sweep " + spec + " --threads 2 --no-time");
+  for (const char* f : {"/sweep_neutral_alpha_td.svg", "/sweep_min_precompression_passive.svg"}) checked(d + f);
 }

@@ -88,6 +88,21 @@ def test_files_only_with_out(tmp, monkeypatch):
     assert list(tmp.iterdir()) == [tmp / "step"]  # no staging folder left
 
 
+def test_figure_keywords_write_the_formats_at_the_width(tmp):
+    # figure_width, figure_format (a list or "svg,pdf") and figure_dpi, as --figure-width, --figure-format
+    # and --figure-dpi.
+    seahop.hopper_b_bode(points=20, figure_width=2.5, figure_format=("svg", "pdf", "png"), figure_dpi=100,
+                         out=tmp / "b")
+    names = sorted(p.name for p in (tmp / "b").iterdir())
+    assert names == ["bode.csv", "bode.json", "bode.pdf", "bode.png", "bode.svg"]
+    assert (tmp / "b" / "bode.svg").read_text().find('width="2.5in"') > 0
+    png = (tmp / "b" / "bode.png").read_bytes()
+    assert png[:8] == b"\x89PNG\r\n\x1a\n" and int.from_bytes(png[16:20], "big") == 250
+    assert (tmp / "b" / "bode.pdf").read_bytes()[:5] == b"%PDF-"
+    with pytest.raises(ValueError, match="--figure-width"):
+        seahop.hopper_b_bode(points=20, figure_width=0, out=tmp / "c")
+
+
 def test_output_that_cannot_be_written_raises_oserror_and_keeps_the_earlier_files(tmp):
     out = tmp / "r"
     seahop.hopper_b_step(current=2.0, duration=0.05, total_time=0.3, out=out)

@@ -168,10 +168,10 @@ std::string viability_svg(const ViabilityResult& r, const std::string& title, co
     const auto& t = *o.target;
     const double x0 = t[0], x1 = t[1], y0 = t[2], y1 = t[3];
     if (x0 == x1 && y0 == y1) {
-      Style s{"#d55e00", "", 5.0, 1.0, Marker::diamond};
+      Style s{"#d55e00", "", 3.0, 1.0, Marker::diamond};
       pl.points({{x0, y0}}, s, "target");
     } else {
-      pl.line({{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}, {x0, y0}}, "#d55e00", 2.0, "target");
+      pl.line({{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}, {x0, y0}}, "#d55e00", 1.2, "target");
     }
   };
   mark_target(plot);
