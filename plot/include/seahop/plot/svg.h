@@ -1,12 +1,13 @@
 #pragma once
-// The one plotting layer of seahop: a small, dependency-free SVG plotter used by every figure the library,
-// the command and the examples write, so no plotting program has to be installed to look at a result.
+// The one plotting layer of seahop: a small SVG plotter used by every figure the library, the command and
+// the examples write, so no plotting program has to be installed to look at a result (PDF and PNG come
+// from the SVG through librsvg and cairo: figure.h).
 //
 // What every figure gets from it:
+// - a size on paper (figure.h): width and height in inches, a viewBox in points, text sizes in points;
 // - a legend entry for each labelled series, in a boxed legend on a white background, placed inside the
-//   frame in the corner that hides the fewest data points (the box is sized from its text, so it never
-//   clips; many entries flow into columns); where every corner hides data, the y axis gets headroom above
-//   the data for the boxes;
+//   frame where it hides nothing drawn, else below the panel (the box is sized from its text, so it never
+//   clips; long labels wrap, many entries flow into columns); the axes never stretch for it;
 // - series that differ in colour AND line style (series_style(i): a colour-blind-safe palette with one dash
 //   pattern per colour), marker shapes for point series;
 // - gaps: a non-finite point (NaN) ends a polyline and the next finite point starts a new one, so a curve
@@ -15,7 +16,8 @@
 //   frame (hline/vline), a caption box of text lines (caption);
 // - readable ticks: linear ticks at 1-2-5 steps with as many decimals as the step needs; logarithmic axes
 //   with ticks at 1, 2 and 5 times a power of ten (only powers of ten over wide ranges);
-// - stacked panels (svg_document) whose x-axis labels are the same share one x range.
+// - stacked panels (svg_document) whose x-axis labels are the same share one x range, one left frame edge
+//   and one x-axis label (under the lowest).
 //
 // The SVG carries classes a test can read: the frame is <rect class="frame">, the legend
 // <g class="legend"> with a <rect class="legend-box"> and one <g class="legend-entry"> per labelled series.
