@@ -1,6 +1,7 @@
 // `seahop deadbeat`: terrain tolerance of the deadbeat controller (largest unsensed drop and rise).
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <iostream>
 #include <thread>
 
@@ -53,8 +54,13 @@ void mark_failures_and_edges(SvgPlot& panel, const std::vector<double>& fail, co
   Style ls = series_style(2, 0.8), hs = series_style(3, 0.8);
   ls.dash = "6,4";
   hs.dash = "2,2";
-  panel.vline(t.dh_min, ls, !label ? "" : t.dh_min_at_search_limit ? "dh_min (search limit)" : "dh_min (largest drop)");
-  panel.vline(t.dh_max, hs, !label ? "" : t.dh_max_at_search_limit ? "dh_max (search limit)" : "dh_max (largest rise)");
+  auto name = [&](const char* what, double v, bool at_limit) {
+    char b[80];
+    std::snprintf(b, sizeof b, "%s = %.3g m (%s)", what, v, at_limit ? "search limit" : v < 0 ? "largest drop" : "largest rise");
+    return label ? std::string(b) : std::string();
+  };
+  panel.vline(t.dh_min, ls, name("dh_min", t.dh_min, t.dh_min_at_search_limit));
+  panel.vline(t.dh_max, hs, name("dh_max", t.dh_max, t.dh_max_at_search_limit));
 }
 
 // The grid's commands, and for the figure only (deadbeat.json keeps the grid) commands beyond the grid out

@@ -72,15 +72,21 @@ void run_step(const StepArgs& a) {
                 a.opt.duration, p.pitch * 1e3, p.added_mass);
   // Body height and foot clearance on axes of their own (their ranges differ by an order of magnitude);
   // the panels' titles say what is drawn, the axis labels name the quantity and its unit only.
+  // One curve a panel: solid lines in the palette's colours.
+  auto solid = [](size_t i) {
+    Style s = series_style(i, 1.0);
+    s.dash.clear();
+    return s;
+  };
   SvgPlot pb(title, "time [s]", "body height [mm]");
-  pb.line(body, series_style(0, 1.0));
-  SvgPlot pf("Foot clearance (> 0: airborne)", "time [s]", "foot clearance [mm]");
-  pf.line(foot, series_style(1, 1.0));
-  SvgPlot pv("Actuator velocity", "time [s]", "actuator velocity [m/s]");
-  pv.line(vel, series_style(2, 1.0));
+  pb.line(body, solid(0));
+  SvgPlot pf("Foot clearance (> 0: airborne)", "time [s]", "clearance [mm]");
+  pf.line(foot, solid(1));
+  SvgPlot pv("Actuator velocity", "time [s]", "velocity [m/s]");
+  pv.line(vel, solid(2));
   write_text_file(a.out, "step.csv", csv);
   const FigureOptions fig = a.figure.resolve();
-  write_figure(a.out, "step.svg", svg_document({pb, pf, pv}, fig, 0.45), fig);
+  write_figure(a.out, "step.svg", svg_document({pb, pf, pv}, fig, 0.5), fig);
   nlohmann::json j = {{"status", to_string(r.status)},
                       {"airborne_time_s", finite_or_null(r.airborne_time)},
                       {"max_foot_clearance_m", finite_or_null(r.max_foot)},

@@ -94,7 +94,7 @@ Axes make_axes(double x0, double x1, double y0, double y1, bool pad_x, bool log_
   a.x_label = x_label.empty() ? std::vector<std::string>{} : wrap_text(x_label, kLabelFont, width - 50);
   const double mr = 10, mb = kTickFont + a.x_label.size() * (kLabelFont + 2) + 9;
   a.H = height - a.mt - mb;
-  a.yt = log_y ? log_ticks(y0, y1) : linear_ticks(y0, y1, std::max(3, int(a.H / 25)));
+  a.yt = log_y ? log_ticks(y0, y1) : linear_ticks(y0, y1, std::max(4, int(a.H / 22)));
   // The left margin fits the widest y tick label and the rotated axis label, in lines along the frame.
   double ytw = 0;
   for (const auto& t : a.yt) ytw = std::max(ytw, text_width(t.label, kTickFont));

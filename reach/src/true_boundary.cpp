@@ -115,14 +115,14 @@ SvgPlot true_boundary_figure(const TrueBoundaryResult& r, const TrueBoundaryOpti
   if (!b.vertices.empty()) {
     std::vector<Point2> ring = b.vertices;
     ring.push_back(ring.front());
-    plot.line(ring, "#000000", 2.0, "OCP boundary (" + ocp::to_string(o.boundary.ocp.limits) + " limits)");
-    plot.points(b.vertices, "#000000", 2.0);
+    plot.line(ring, "#000000", 1.2, "OCP boundary (" + ocp::to_string(o.boundary.ocp.limits) + " limits)");
+    plot.points(b.vertices, "#000000", 1.4);
   }
   const BoundaryResult& slices = r.traced.slices;
   if (!slices.vertices.empty()) {
     std::vector<Point2> ring = slices.vertices;
     ring.push_back(ring.front());
-    plot.line(ring, "#ff7f0e", 1.5, "sweep (cross-check)", true);
+    plot.line(ring, "#ff7f0e", 1.0, "sweep (cross-check)", true);
   }
   return plot;
 }
