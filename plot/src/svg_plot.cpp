@@ -205,10 +205,13 @@ std::string SvgPlot::render_panel(double width, double height, double min_left, 
   auto SY = [&](double Y) { return a.sy(Y); };
 
   std::ostringstream o;
+  // The title in lines, the whole of it in the group's data-title (a program finds it unbroken).
   const auto title = title_lines(width);
+  if (!title.empty()) o << "<g class=\"title\" data-title=\"" << esc(title_) << "\">\n";
   for (size_t i = 0; i < title.size(); ++i)
-    o << "<text class=\"title\" x=\"" << px(width / 2) << "\" y=\"" << px(4 + (i + 1) * (svg::kTitleFont + 2) - 2)
+    o << "<text x=\"" << px(width / 2) << "\" y=\"" << px(4 + (i + 1) * (svg::kTitleFont + 2) - 2)
       << "\" text-anchor=\"middle\" font-size=\"" << px(svg::kTitleFont) << "\">" << esc(title[i]) << "</text>\n";
+  if (!title.empty()) o << "</g>\n";
   svg::write_axes(o, a);
 
   // Data, clipped to the frame. Positions of everything drawn are kept for the legend placement.

@@ -124,8 +124,8 @@ SvgPlot heat_map(const SweepSpec& s, const std::vector<SweepDesign>& designs, co
     const std::string c = ok ? colour(hi > lo ? (v - lo) / (hi - lo) : 0.5) : "#bbbbbb";
     plot.polygon({{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}, c, 1.0);
   }
-  // Colour key: swatches (zero-size polygons at a cell corner) in the legend, and room for it on the right
-  // (an invisible point widens the x range).
+  // Colour key: swatches (zero-size polygons at a cell corner) in the legend, which goes below the map
+  // (the cells leave no free corner).
   const Point2 corner{ex.front(), ey.front()};
   if (std::isfinite(lo) && hi == lo)
     plot.polygon({corner, corner, corner}, colour(0.5), 1.0, key_value(lo));  // one value: one swatch
@@ -135,9 +135,6 @@ SvgPlot heat_map(const SweepSpec& s, const std::vector<SweepDesign>& designs, co
       plot.polygon({corner, corner, corner}, colour(q / 4.0), 1.0, key_value(v));
     }
   if (any_failed) plot.polygon({corner, corner, corner}, "#bbbbbb", 1.0, "failed (see status)");
-  const double room = any_failed ? 0.4 : 0.28;  // of the cells' width, for the key's box
-  const double xr = A.log_scale ? ex.back() * std::pow(ex.back() / ex.front(), room) : ex.back() + room * (ex.back() - ex.front());
-  plot.points({{xr, ey.front()}}, "#ffffff", 0.0);
   return plot;
 }
 
@@ -163,8 +160,9 @@ SvgPlot line_plot(const SweepSpec& s, const std::vector<SweepDesign>& designs, c
     if (!std::isfinite(v)) failed.push_back({d.values[0], std::isfinite(lo) ? lo : 0.0});
   }
   std::sort(ok.begin(), ok.end());
-  plot.line(ok, "#1f4fd8", 1.5).points(ok, "#1f4fd8", 3.0, column);
-  if (!failed.empty()) plot.points(failed, "#999999", 4.0, "failed (see status)");
+  // The designs' values are named by the title and the y axis; only failed designs need a legend entry.
+  plot.line(ok, "#1f4fd8", 1.0).points(ok, "#1f4fd8", 1.8);
+  if (!failed.empty()) plot.points(failed, "#999999", 2.2, "failed (see status)");
   return plot;
 }
 

@@ -191,6 +191,10 @@ TEST(CliFigureOptions, BadValuesExitTwoNamingTheOption) {
     EXPECT_NE(r.err.find(option), std::string::npos) << arg << ": " << r.err;
   }
   EXPECT_EQ(slurp(d + "/bode.svg"), "earlier") << "nothing written over";
+  // run --policy writes no figure: a figure option there has no effect and is an error.
+  const CliResult r = run_seahop("run --policy " + d + "/viability.json --figure-width 3 --out " + d);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("--figure-width"), std::string::npos) << r.err;
 }
 
 TEST(CliFigures, BoundarySvg) {
@@ -205,4 +209,12 @@ TEST(CliFigures, SweepSvgs) {
                                       "metrics: [neutral_alpha_td, min_precompression_passive]\n");
   const std::string d = run_into("sweep", "sweep " + spec + " --threads 2 --no-time");
   for (const char* f : {"/sweep_neutral_alpha_td.svg", "/sweep_min_precompression_passive.svg"}) checked(d + f);
+  // Two varied keys: a heat map, its colour key below the cells.
+  const std::string spec2 = write_file(fresh_dir("figures_sweep_spec2") + "/spec.yaml",
+                                       "preset: initial\nvary:\n  k: [1600, 2000, 2400]\n"
+                                       "  precompression: {from: 0.0, to: 0.06, steps: 3}\ncombine: product\n"
+                                       "metrics: [neutral_alpha_td]\n");
+  const auto map = checked(run_into("sweep2", "sweep " + spec2 + " --threads 2 --no-time") + "/sweep_neutral_alpha_td.svg");
+  ASSERT_FALSE(map.empty());
+  EXPECT_TRUE(map[0].has_legend);
 }
