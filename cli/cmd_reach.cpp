@@ -124,7 +124,9 @@ void run_sample(const ReachArgs& a) {
   j["apex_in"] = {{"xdot", start.xdot}, {"y", start.y}};
   j["grid"] = {{"n_t0", grid.n_t0}, {"n_A", grid.n_A}, {"A_range", {grid.A_min, grid.A_max}},
                {"t0_range", {grid.t0_min, grid.t0_max < 0 ? passive_stance_time(p, start) : grid.t0_max}}};
-  SvgPlot plot = apex_plot("Reachable next apex states (" + a.params.set_label() + ", apex " + a.apex + ")");
+  char start_text[96];
+  std::snprintf(start_text, sizeof start_text, "from apex xdot = %.3g m/s, y = %.3g m", start.xdot, start.y);
+  SvgPlot plot = apex_plot("Reachable next apex states (" + a.params.set_label() + ") " + start_text);
   const std::vector<FamilyRegions> fams = family_regions(p, start, motions, grid);
   for (const FamilyRegions& f : fams) {
     j["families"][to_string(f.motion)] = to_json(f, p, no_limit, limit);
@@ -136,15 +138,19 @@ void run_sample(const ReachArgs& a) {
                      << ": empty: all points exceed the spring travel (every completed step bottoms out below Lk_min = "
                      << p.Lk_min << " m)\n";
   }
+  Style apex_mark = series_style(6, 2.2);
+  apex_mark.marker = Marker::diamond;
+  plot.points({{start.xdot, start.y}}, apex_mark, "apex start");
   if (a.summary) summarise(j["families"]);
-  write_text_file(a.out, "region.svg", plot.render(820, 620));
+  const FigureOptions fig = a.figure.resolve();
+  write_figure(a.out, "region.svg", plot.render(fig, 0.75), fig);
   if (a.format == "csv") write_text_file(a.out, "region.csv", family_regions_csv(fams, no_limit, limit));
   // region.json always (summary form with --format csv): region compare and scripts read it.
   if (a.format == "csv" && !a.summary) summarise(j["families"]);
   write_json_result(j, a.out, "region.json", a.json);
   if (!a.json)
     cli_stderr() << "wrote " << a.out << "/region.json" << (a.format == "csv" ? ", region.csv" : "") << " and "
-              << a.out << "/region.svg\n";
+              << a.out << "/" << figure_names("region.svg", fig) << "\n";
 }
 
 // The methods of `reach`, in the order --help lists them.
@@ -173,6 +179,7 @@ void add_reach_command(CLI::App& app) {
                                             "records (for big grids)");
   add_progress_option(cmd, &args->progress);
   only_with(cmd, "--summary", "--format", {"json"});  // --format csv writes the summary JSON already
+  add_figure_options(cmd, &args->figure);
   // Which options each method added: one given to another method is an error, not silently ignored.
   auto owned = std::make_shared<std::vector<std::pair<std::string, std::vector<const CLI::Option*>>>>();
   for (const auto& m : reach_methods()) {
@@ -213,6 +220,7 @@ void add_precompression_command(CLI::App& app) {
   cmd->add_option("--out", args->out, "output folder")->capture_default_str();
   cmd->add_flag("--json", args->json, "also print the JSON result on stdout");
   add_progress_option(cmd, &args->progress);
+  add_figure_options(cmd, &args->figure);
   cmd->callback([args, values, motion, grid] {
     const Params base = args->params.resolve();
     PrecompressionOptions o;
@@ -243,9 +251,14 @@ void add_precompression_command(CLI::App& app) {
     j["apex_in"] = {{"xdot", a[0]}, {"y", a[1]}};
     const SvgPlot plot =
         precompression_figure(r, drawn, "Precompression sweep, " + *motion + " step (" + args->params.set_label() + ")");
-    write_text_file(args->out, "precompression.svg", plot.render(820, 620));
+    const FigureOptions fig = args->figure.resolve();
+    write_figure(args->out, "precompression.svg", plot.render(fig, 0.75), fig);
     write_json_result(j, args->out, "precompression.json", args->json);
-    if (!args->json) cli_stderr() << "wrote " << args->out << "/precompression.json and .svg\n";
+    if (!args->json) {
+      std::string exts;
+      for (FigureFormat f : fig.formats) exts += std::string(exts.empty() ? "." : ", .") + to_string(f);
+      cli_stderr() << "wrote " << args->out << "/precompression.json and " << exts << "\n";
+    }
   });
 }
 

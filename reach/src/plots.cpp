@@ -27,7 +27,7 @@ void draw_region(SvgPlot& plot, const Region& r, const std::string& color, doubl
   Style s;
   s.color = color;
   s.opacity = fill_opacity;
-  s.width = dashed ? 1.4 : 1.8;
+  s.width = dashed ? 0.9 : 1.1;  // [pt]
   if (dashed) s.dash = "6,4";
   bool first = true;
   for (const auto& piece : r.pieces()) {
@@ -47,8 +47,9 @@ void draw_family(SvgPlot& plot, const FamilyRegions& f, const std::string& color
     for (size_t i = 0; i < all.size(); i += every) shown.push_back(all[i]);
     Style s;
     s.color = color;
-    s.width = 1.0;
-    s.opacity = 0.3;
+    // Small and half opaque, so that a dense cloud shows where it is dense; the legend draws them alike.
+    s.width = 0.6;
+    s.opacity = 0.55;
     plot.points(shown, s, label + " samples");
   }
   // Without the limit: dashed outline, no fill; with it: a light fill under a solid outline (light enough
@@ -62,7 +63,7 @@ void draw_family(SvgPlot& plot, const FamilyRegions& f, const std::string& color
       Style s;
       s.color = color;
       s.opacity = 0.0;
-      s.width = 1.5;
+      s.width = 0.9;
       s.dash = f.motion == MotionClass::unit ? "7,3" : f.motion == MotionClass::ramp ? "3,2" : "10,3,2,3";
       bool first = true;
       for (const auto& piece : r.pieces()) {
@@ -74,10 +75,15 @@ void draw_family(SvgPlot& plot, const FamilyRegions& f, const std::string& color
   if (limit) draw_region(plot, f.concave[1], color, 0.16, label + " (spring limit)", false);
 }
 
+std::string precompression_label(double precompression) {
+  char name[48];
+  std::snprintf(name, sizeof name, "p = %.3g cm", 100 * precompression);  // 0.02 m: "p = 2 cm"
+  return name;
+}
+
 void draw_precompression(SvgPlot& plot, size_t index, double precompression, const Region& no_limit,
                          const Region& limit) {
-  char name[48];
-  std::snprintf(name, sizeof name, "p = %.3g cm", 100 * precompression);
+  const std::string name = precompression_label(precompression);
   const std::string color = series_style(index).color;
   draw_region(plot, no_limit, color, 0.0, std::string(name) + ", no spring limit", true);
   draw_region(plot, limit, color, 0.12, std::string(name) + ", spring limit", false);
