@@ -174,8 +174,9 @@ TEST(CliMistakes, ResultsNameTheParameterSetOfTheConfig) {
   const auto p = nlohmann::json::parse(slurp(d + "/p/region.json"));
   EXPECT_EQ(c["preset"], "hopper-b");
   EXPECT_EQ(c["parameters"], p["parameters"]);  // the same set reached by the other route
-  EXPECT_NE(slurp(d + "/c/region.svg").find("(hopper-b set, config fitted.yaml, apex 1.0,0.7)"), std::string::npos);
-  EXPECT_NE(slurp(d + "/p/region.svg").find("(hopper-b set, apex 1.0,0.7)"), std::string::npos);
+  // The whole title is the figure's data-title (the drawn one may wrap).
+  EXPECT_NE(slurp(d + "/c/region.svg").find("(hopper-b set, config fitted.yaml) from apex"), std::string::npos);
+  EXPECT_NE(slurp(d + "/p/region.svg").find("(hopper-b set) from apex"), std::string::npos);
   // A config without a preset line goes over --preset, which the result names.
   const std::string plain = write_file(d + "/plain.yaml", "k: 2500\n");
   ASSERT_EQ(run_seahop("reach --preset new --config " + plain + " --grid 5x5 --motion accel --out " + d + "/n").code, 0);
