@@ -11,6 +11,9 @@ endforeach()
 # The Python module and the installed package (cmake --install, find_package(seahop), import seahop).
 if(SEAHOP_PYTHON)
   add_subdirectory(python)
+  if(NOT SEAHOP_SANITIZE)  # the docs' blocks (Python ones too) against the Release build
+    add_subdirectory(docs)
+  endif()
 endif()
 if(NOT SEAHOP_SANITIZE)  # see SEAHOP_SANITIZE in the top-level CMakeLists.txt
   add_subdirectory(install)
