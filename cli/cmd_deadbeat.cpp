@@ -111,8 +111,8 @@ void add_deadbeat_command(CLI::App& app) {
       ->transform(count_in(4, 400))
       ->capture_default_str();
   cmd->add_option("--threads", args->threads,
-                  "with --motion ocp: worker processes (default: all cores; the result does not depend on it)")
-      ->transform(count_in(1, 256))
+                  "with --motion ocp: worker processes (default and 0: every core; the result does not depend on it)")
+      ->transform(count_in(0, 256))
       ->capture_default_str();
   cmd->add_option("--spring-limit", args->spring_limit, "on|off: commands must keep L_k >= Lk_min")->capture_default_str();
   cmd->add_option("--dh-range", args->dh_range, "grid of dh LO,HI [m]")->capture_default_str();
@@ -160,7 +160,7 @@ void add_deadbeat_command(CLI::App& app) {
       oo.ocp.limits = ocp::parse_limits(args->limits, "--limits");
       oo.ocp.spring_limit = opt.spring_limit;
       oo.ocp.intervals = args->intervals;
-      oo.workers = std::min(args->threads, 256);  // the default is the core count
+      oo.workers = std::min(threads_or_every_core(args->threads), 256);  // the default is the core count
       const OcpToleranceOptions to{topt, oo};
       const OcpTolerance t = terrain_tolerance_ocp(p, target[0], target[1], to);
       nlohmann::json j = to_json(t, to);

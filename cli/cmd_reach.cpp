@@ -48,8 +48,8 @@ FamilyGrid parse_grid(const Params& p, const SampleArgs& s) {
     g.t0_min = t[0];
     g.t0_max = t[1];
   }
-  if (s.threads < 1 || s.threads > 256) throw InputError("--threads: expected 1..256");
-  g.workers = s.threads;
+  if (s.threads < 0 || s.threads > 256) throw InputError("--threads: expected 0 (every core) .. 256");
+  g.workers = threads_or_every_core(s.threads);
   return g;
 }
 
@@ -98,8 +98,8 @@ void add_sample_options(CLI::App* cmd) {
   cmd->add_option("--grid", g_sample.grid, "[sample] grid N_T0xN_A over start time and amplitude")->capture_default_str();
   cmd->add_option("--amp-range", g_sample.amp_range, "[sample] amplitude range A_MIN,A_MAX [m]")->capture_default_str();
   cmd->add_option("--t0-range", g_sample.t0_range, "[sample] start-time range A,B [s] (default: TD .. passive take-off)");
-  cmd->add_option("--threads", g_sample.threads, "[sample, ocp] worker threads (ocp: processes)")
-      ->transform(count_in(1, 256))
+  cmd->add_option("--threads", g_sample.threads, "[sample, ocp] worker threads (ocp: processes; 0: every core)")
+      ->transform(count_in(0, 256))
       ->capture_default_str();
 }
 
@@ -199,7 +199,7 @@ void add_precompression_command(CLI::App& app) {
   cmd->add_option("--motion", *motion, "actuator class drawn: unit|ramp|accel (areas are given for all)")->capture_default_str();
   cmd->add_option("--apex", args->apex, "apex start XDOT_MPS,Y_M")->capture_default_str();
   cmd->add_option("--grid", grid->grid, "grid N_T0xN_A")->capture_default_str();
-  cmd->add_option("--threads", grid->threads, "worker threads")->transform(count_in(1, 256))->capture_default_str();
+  cmd->add_option("--threads", grid->threads, "worker threads (0: every core)")->transform(count_in(0, 256))->capture_default_str();
   cmd->add_option("--out", args->out, "output folder")->capture_default_str();
   cmd->add_flag("--json", args->json, "also print the JSON result on stdout");
   add_progress_option(cmd, &args->progress);

@@ -49,8 +49,8 @@ thread_local CLI::App* g_reach_cmd = nullptr;  // to read the shared --threads o
 // `reach --threads` (added by the sampled method; read here whichever registered first): worker processes.
 int ocp_threads() {
   const CLI::Option* opt = g_reach_cmd ? g_reach_cmd->get_option_no_throw("--threads") : nullptr;
-  const int n = opt && opt->count() > 0 ? opt->as<int>() : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  return std::min(n, 256);  // a given --threads is checked by its option (1..256); the default is the cores
+  const int n = threads_or_every_core(opt && opt->count() > 0 ? opt->as<int>() : 0);
+  return std::min(n, 256);  // a given --threads is checked by its option (0..256); the default is the cores
 }
 
 FamilyGrid parse_compare_grid(const std::string& text) {

@@ -1,9 +1,11 @@
 #pragma once
 // CLI11 checks built on the one validation layer (seahop/base/validate.h): the range shows in --help and
 // a value outside it is a parse error (exit 2) naming the option, the value and the range.
+#include <algorithm>
 #include <cstdint>
 #include <filesystem>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <CLI/CLI.hpp>
@@ -39,6 +41,11 @@ inline CLI::Validator finite_number() {
         return "";
       },
       "");
+}
+
+// One rule for every --threads (and the Python module's threads=): 0 is every core of this machine.
+inline int threads_or_every_core(int threads) {
+  return threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
 }
 
 // A whole number in [lo, hi] read by parse_whole (validate.h): every count and seed of the command line.

@@ -13,6 +13,7 @@
 #include <thread>
 
 #include "common.h"
+#include "option_checks.h"
 #include "seahop/base/errors.h"
 #include "seahop/models/simulator.h"
 #include "seahop/reach/apex_batch.h"
@@ -48,8 +49,9 @@ py::dict apex_batch(const std::string& preset, const std::string& config, const 
     alpha = seahop::cli::resolve_touchdown_angle(p, a[0], a[1], alpha_td);
     seahop::StepOptions opt;
     opt.rtol = rtol;
-    if (threads < 0 || threads > 256) throw InputError("threads: expected 0 (all cores) .. 256");
-    const int nt = threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    if (threads < 0 || threads > 256)
+      throw InputError("threads=" + std::to_string(threads) + ": expected 0 (every core) .. 256");
+    const int nt = seahop::cli::threads_or_every_core(threads);
     // progress(done, total, "apex_batch") about every 0.2 s and at the end, on the calling thread, with the
     // GIL held only for the call. An exception from the callback stops the batch.
     auto last = std::chrono::steady_clock::now();

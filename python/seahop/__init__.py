@@ -18,7 +18,8 @@ a YAML path or a dict of parameter keys. Files are written only when ``out=`` (o
 ``trajectory=``) is given, all together once the command has succeeded. Lists of numbers in the result
 (points, vertices, trajectories) are numpy arrays (JSON null -> NaN), a list of records (the sampled points) a
 dict of column arrays: see ``from_json``. Bad input raises ValueError with the message the command line
-prints; an output that cannot be written raises OSError; numerical failures are statuses in the result. The
+prints, the options named as keywords (``grid=``, not ``--grid``); ``threads=0`` is every core in every
+function that takes ``threads``; an output that cannot be written raises OSError; numerical failures are statuses in the result. The
 calls release the GIL, so Python threads run commands concurrently. Progress is off by default; ``progress=f``
 (for the commands with a ``--progress`` option) calls ``f(done, total, stage)`` as the command goes, on the
 calling thread; ``progress="on"`` draws the command line's progress line on stderr. An exception raised by
@@ -31,6 +32,7 @@ calling thread; ``progress="on"`` draws the command line's progress line on stde
 import json as _json
 import numbers as _numbers
 import os as _os
+import re as _re
 import tempfile as _tempfile
 
 import numpy as _np
@@ -74,6 +76,31 @@ def _config_file(d):
     with open(path, "w") as f:
         _json.dump(d, f)
     return temp, path
+
+
+def _keyword_message(message, options):
+    """The command line's message with each of these options named as the keyword that sets it: `--grid`
+    is `grid=`, `--t0[2]` is `t0[2]` (an element of an array), `--set k=1e308` is `set={"k": 1e308}`."""
+    def keyword(m):
+        key = m.group(1).replace("-", "_").lower()
+        if key not in options:
+            return m.group(0)
+        if m.group(2):  # an element: what follows it stays as it was
+            return key + m.group(0)[2 + len(m.group(1)):]
+        if key == "set" and m.group(3):
+            k, _, v = m.group(3).partition("=")
+            return 'set={"%s": %s}' % (k, v)
+        return key + "="
+    # "--amp 0.5" and "--threads: '-1'" read "amp=0.5" and "threads='-1'"
+    return _re.sub(r"--([A-Za-z][\w-]*)(\[\d+\])?(?: (\w+=[^:\s]+)| |: (?='))?", keyword, message)
+
+
+def _run(options, call, *args):
+    """call(*args), its ValueError or OSError worded for Python (_keyword_message)."""
+    try:
+        return call(*args)
+    except (ValueError, OSError) as e:
+        raise type(e)(_keyword_message(str(e), options)) from None
 
 
 def _is_number(x):
@@ -136,6 +163,12 @@ class _Command:
             if key == "json":
                 continue
             default = " (flag)" if o["flag"] else (" [default: %s]" % o["default"] if o["default"] else "")
+            if key in _OUTPUT_OPTIONS:  # the command line's default folder is not Python's
+                default = " [default: None: nothing is written]"
+            elif key == "progress":
+                default = " [default: off; a callable f(done, total, stage), or \"on\"]"
+            elif key == "threads":
+                default = " [default: 0, every core]"
             req = " (required)" if o["required"] else ""
             lines.append("  %s%s%s: %s" % (key, req, default, o["help"]))
         lines += ["", "Returns the dict the command writes as JSON (lists of numbers as numpy arrays)."]
@@ -201,7 +234,7 @@ class _Command:
     def __call__(self, *positional, **kwargs):
         args, write_files, temp, callback = self.args(positional, kwargs)
         try:
-            result = _seahop.run(args, write_files, callback)
+            result = _run(self.options, _seahop.run, args, write_files, callback)
         finally:
             if temp is not None:
                 temp.cleanup()
@@ -234,9 +267,11 @@ def commands():
 def apex_batch(t0, amp, threads=0, progress=None, **kwargs):
     """The apex step of ``seahop.apex`` over arrays: ``t0`` [s] and ``amp`` [m] broadcast against each other;
     the other keyword arguments are those of ``seahop.apex`` (preset, config, set, apex, alpha_td, motion,
-    rtol), with its defaults. ``threads=0`` uses every core. Returns a dict of arrays of the broadcast shape:
-    ``x``, ``xdot``, ``y`` (next apex; NaN unless the status is ok), ``min_spring_length`` and ``status``
-    (strings, as ``apex()["status"]``), and ``alpha_td_deg``. Equals a loop of ``seahop.apex`` exactly.
+    rtol), with its defaults. ``threads=0`` (the default) uses every core, as in every function. Returns a
+    dict of arrays of the broadcast shape: ``x``, ``xdot``, ``y`` (next apex; NaN where the status is not ok:
+    there is no next apex), ``min_spring_length`` and ``status`` (strings, as ``apex()["status"]``, element by
+    element with the values: ``status[i] == "ok"`` exactly where ``xdot[i]`` is a number), and
+    ``alpha_td_deg``. Equals a loop of ``seahop.apex`` exactly.
     Progress is off by default; ``progress=f`` calls ``f(done, total, "apex_batch")`` about every 0.2 s and at
     the end (an exception raised by ``f`` stops the batch and propagates)."""
     cmd = _COMMANDS["apex"]
@@ -259,9 +294,9 @@ def apex_batch(t0, amp, threads=0, progress=None, **kwargs):
     if isinstance(config, dict):
         temp, config = _config_file(config)
     try:
-        r = _seahop.apex_batch(option("preset"), _os.fspath(config), list(overrides), option("apex"),
-                               option("alpha_td"), option("motion"), float(option("rtol")),
-                               _np.ascontiguousarray(t0).ravel(), _np.ascontiguousarray(amp).ravel(), int(threads), progress)
+        r = _run(allowed | {"t0", "amp", "threads"}, _seahop.apex_batch, option("preset"), _os.fspath(config), list(overrides),
+                 option("apex"), option("alpha_td"), option("motion"), float(option("rtol")),
+                 _np.ascontiguousarray(t0).ravel(), _np.ascontiguousarray(amp).ravel(), int(threads), progress)
     finally:
         if temp is not None:
             temp.cleanup()

@@ -51,10 +51,10 @@ TEST(CliDeadbeatOcp, ThreadsBelongsToMotionOcpAndIsChecked) {
   const CliResult step = run_seahop("deadbeat --motion accel --threads 2 --dh-count 3");
   EXPECT_EQ(step.code, 2);
   EXPECT_NE(step.err.find("--threads belongs to --motion ocp"), std::string::npos) << step.err;
-  for (const char* bad : {"0", "257"}) {
+  for (const char* bad : {"-1", "257"}) {  // 0 is every core, as for every --threads
     const CliResult r = run_seahop(std::string("deadbeat --motion ocp --dh-count 0 --threads ") + bad);
     EXPECT_EQ(r.code, 2) << bad;
-    EXPECT_NE(r.err.find("--threads: '" + std::string(bad) + "': expected a whole number in [1, 256]"), std::string::npos)
+    EXPECT_NE(r.err.find("--threads: '" + std::string(bad) + "': expected a whole number in [0, 256]"), std::string::npos)
         << r.err;
   }
 }

@@ -51,9 +51,9 @@ TEST(CliInputNumbers, CountsAreDecimalDigitsInTheirRange) {
   expect_rejected("sysid simulate --drops 0x2 --out " + d + "/o", {"--drops", "[1, 2000]"});
   expect_rejected("sysid simulate --drops 2001 --out " + d + "/o", {"--drops", "[1, 2000]"});
   expect_rejected("sysid fit x.yaml --max-iterations 1e3 --out " + d + "/o", {"--max-iterations", "[1, 100000]"});
-  expect_rejected("reach --threads 0x2 --out " + d + "/o", {"--threads", "'0x2'", "[1, 256]"});
-  expect_rejected("precompression --threads -1 --out " + d + "/o", {"--threads", "[1, 256]"});
-  expect_rejected("deadbeat --motion ocp --threads 0", {"--threads", "[1, 256]"});
+  expect_rejected("reach --threads 0x2 --out " + d + "/o", {"--threads", "'0x2'", "[0, 256]"});
+  expect_rejected("precompression --threads -1 --out " + d + "/o", {"--threads", "[0, 256]"});
+  expect_rejected("deadbeat --motion ocp --threads -1", {"--threads", "[0, 256]"});
   expect_rejected("sweep x.yaml --threads 0x4 --out " + d + "/o", {"--threads", "[0, 1024]"});
   expect_rejected("hopper-b bode --points 0x10 --out " + d + "/o", {"--points", "[2, 100000]"});
   expect_rejected("reach --method ocp --points 0x10 --out " + d + "/o", {"--points", "[3, 4096]"});

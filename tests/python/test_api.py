@@ -40,37 +40,37 @@ def test_apex_batch_equals_a_loop_of_apex():
 
 
 def test_apex_batch_bad_element_names_it():
-    with pytest.raises(ValueError, match=r"--t0\[2\]: expected a time >= 0"):
+    with pytest.raises(ValueError, match=r"^t0\[2\]: expected a time >= 0"):
         seahop.apex_batch(t0=[0.0, 0.1, -1.0], amp=0.05, motion="accel")
-    with pytest.raises(ValueError, match="--alpha-td"):
+    with pytest.raises(ValueError, match="^alpha_td="):
         seahop.apex_batch(t0=[0.0], amp=0.05, alpha_td="200")
     # The command's own ranges: --t0 in [0, 100] s, --amp in [-10, 10] m (then the actuator travel).
-    with pytest.raises(ValueError, match=r"--t0\[1\]: '1e\+308': expected a finite number in \[0, 100\] s"):
+    with pytest.raises(ValueError, match=r"^t0\[1\]: '1e\+308': expected a finite number in \[0, 100\] s"):
         seahop.apex_batch(t0=[0.0, 1e308], amp=0.05, motion="accel")
-    with pytest.raises(ValueError, match=r"--amp\[0\]: '20': expected a finite number in \[-10, 10\] m"):
+    with pytest.raises(ValueError, match=r"^amp\[0\]: '20': expected a finite number in \[-10, 10\] m"):
         seahop.apex_batch(t0=[0.0], amp=20.0, motion="accel")
-    with pytest.raises(ValueError, match=r"--amp\[1\] .*outside the actuator travel"):
+    with pytest.raises(ValueError, match=r"^amp\[1\] .*outside the actuator travel"):
         seahop.apex_batch(t0=[0.0, 0.0], amp=[0.05, 5.0], motion="accel")
 
 
 @pytest.mark.parametrize("kwargs, args, key", [
-    (dict(set={"k": -5}), ["--set", "k=-5"], "k"),
-    (dict(set={"no_such_key": 1}), ["--set", "no_such_key=1"], "no_such_key"),
-    (dict(motion="accel", amp=0.5), ["--motion", "accel", "--amp", "0.5"], "--amp"),
-    (dict(apex=(1.0,)), ["--apex", "1.0"], "--apex"),
+    (dict(set={"k": -5}), ["--set", "k=-5"], 'set={"k": -5}: parameter \'k\''),
+    (dict(set={"no_such_key": 1}), ["--set", "no_such_key=1"], "unknown parameter 'no_such_key'"),
+    (dict(motion="accel", amp=0.5), ["--motion", "accel", "--amp", "0.5"], "amp=0.5"),
+    (dict(apex=(1.0,)), ["--apex", "1.0"], "apex="),
     (dict(preset="nope"), ["--preset", "nope"], "nope"),
 ])
 def test_bad_input_raises_value_error_with_the_cli_message(kwargs, args, key):
+    # the command line's message, its options named as keywords (test_python_rules.py: word for word)
     with pytest.raises(ValueError) as e:
         seahop.apex(**kwargs)
     code, _, err = run_cli("apex", *args, "--json")
     assert code == 2
-    assert err == "seahop: %s\n" % e.value
-    assert key in str(e.value)
+    assert key in str(e.value) and "--" not in str(e.value)
 
 
 def test_bad_grid_and_unknown_keyword():
-    with pytest.raises(ValueError, match="--grid"):
+    with pytest.raises(ValueError, match="^grid="):
         seahop.reach(grid="0x3")
     with pytest.raises(TypeError, match="no_such_option"):
         seahop.apex(no_such_option=1)
@@ -192,5 +192,5 @@ def test_command_progress_callback():
 
     with pytest.raises(Stop):  # raised once the command has returned
         seahop.symmetry(progress=stop)
-    with pytest.raises(ValueError, match="--progress"):
+    with pytest.raises(ValueError, match="^progress="):
         seahop.reach(grid="5x5", progress="sometimes")

@@ -59,5 +59,5 @@ def test_a_flag_takes_true_or_false_only(value):
 
 
 def test_an_empty_output_folder_is_a_value_error():
-    with pytest.raises(ValueError, match="--out: empty: expected a folder name"):
+    with pytest.raises(ValueError, match="^out=: empty: expected a folder name"):
         seahop.reach(grid="5x5", out="")
