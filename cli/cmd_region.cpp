@@ -8,6 +8,7 @@
 #include "seahop/base/errors.h"
 #include "seahop/base/io.h"
 #include "seahop/base/provenance.h"
+#include "seahop/base/validate.h"
 #include "seahop/region/region_io.h"
 
 namespace seahop::cli {
@@ -31,7 +32,8 @@ void add_region_commands(CLI::App& app) {
       "Print, as JSON, the areas of regions A and B, the area of their intersection, the areas of A not in B and "
       "B not in A, and the Hausdorff distance between their boundaries. A file is an OCP boundary.json "
       "('boundary'), a sampled-families region.json ('families'; the concave hull selected by --family and "
-      "--limit is used) or a plain {\"vertices\": [[x, y], ...]} object.");
+      "--limit is used) or a plain {\"vertices\": [[x, y], ...]} object; region_a and region_b say which "
+      "layout, family, limit and hull each file gave.");
   cmp->add_option("A", opts->file_a, "first region file")->required();
   cmp->add_option("B", opts->file_b, "second region file")->required();
   cmp->add_option("--family", opts->select.family, "family taken from a region.json")
@@ -48,8 +50,9 @@ void add_region_commands(CLI::App& app) {
     RegionSelector select_b = opts->select;
     if (!opts->family_b.empty()) select_b.family = opts->family_b;
     if (!opts->limit_b.empty()) select_b.limit = opts->limit_b;
-    const Region a = read_region_file(opts->file_a, opts->select);
-    const Region b = read_region_file(opts->file_b, select_b);
+    nlohmann::json source_a, source_b;  // which family, limit and hull each file gave
+    const Region a = read_region_file(opts->file_a, opts->select, &source_a);
+    const Region b = read_region_file(opts->file_b, select_b, &source_b);
     // An empty operand makes every number trivially 0 (or the distance infinite): say so, with why it is empty.
     nlohmann::json j = to_json(compare_regions(a, b));
     const char* status = a.empty() && b.empty() ? "both_empty" : a.empty() ? "a_empty" : b.empty() ? "b_empty" : "ok";
@@ -59,6 +62,10 @@ void add_region_commands(CLI::App& app) {
     };
     j["region_a_status"] = why(a);
     j["region_b_status"] = why(b);
+    source_a["file"] = printable(opts->file_a, 4096);  // a file name need not be UTF-8, JSON text must
+    source_b["file"] = printable(opts->file_b, 4096);
+    j["region_a"] = source_a;
+    j["region_b"] = source_b;
     if (a.empty() || b.empty())
       cli_stderr() << "note: region " << (a.empty() && b.empty() ? "A and B are" : a.empty() ? "A is" : "B is")
                 << " empty (status " << status << "): areas are 0 and the Hausdorff distance is "

@@ -148,11 +148,31 @@ Region region_from_document(const json& doc, const std::string& source, const Re
                            "'families', or a region object with 'vertices')");
 }
 
-Region read_region_file(const std::string& path, const RegionSelector& sel) {
-  return parse_region_text(read_input_file(path, "region file"), path, sel);
+json region_source(const json& doc, const RegionSelector& sel) {
+  json s = {{"layout", "vertices"}, {"key", "(top level)"}, {"family", nullptr}, {"limit", nullptr},
+            {"hull", nullptr}, {"limits", nullptr}};
+  if (doc.contains("boundary")) {  // the OCP boundary: any motion within its limit set
+    s["layout"] = s["key"] = "boundary";
+    if (doc.contains("limits")) s["limits"] = doc["limits"];
+    if (doc.contains("spring_limit") && doc["spring_limit"].is_string())
+      s["limit"] = doc["spring_limit"] == "on" ? "limit" : "no_limit";
+  } else if (doc.contains("families")) {
+    s["layout"] = "families";
+    s["key"] = "families." + sel.family + "." + sel.limit + ".concave_hull";
+    s["family"] = sel.family;
+    s["limit"] = sel.limit;
+    s["hull"] = "concave";
+    const json& hull = doc["families"][sel.family][sel.limit]["concave_hull"];
+    if (hull.contains("alpha")) s["alpha"] = hull["alpha"];
+  }
+  return s;
 }
 
-Region parse_region_text(const std::string& text, const std::string& source, const RegionSelector& sel) {
+Region read_region_file(const std::string& path, const RegionSelector& sel, json* source) {
+  return parse_region_text(read_input_file(path, "region file"), path, sel, source);
+}
+
+Region parse_region_text(const std::string& text, const std::string& source, const RegionSelector& sel, json* what) {
   const std::string path = printable(source, 200);
   json doc;
   try {
@@ -160,7 +180,9 @@ Region parse_region_text(const std::string& text, const std::string& source, con
   } catch (const json::exception& e) {  // syntax errors, and numbers out of range such as 1e400
     throw InputError(path + ": not valid JSON: " + printable(e.what(), 200));
   }
-  return region_from_document(doc, path, sel);
+  Region r = region_from_document(doc, path, sel);
+  if (what) *what = region_source(doc, sel);
+  return r;
 }
 
 }  // namespace seahop

@@ -85,6 +85,41 @@ TEST(CliChain, ComparingEmptyRegionsReportsAStatus) {
   EXPECT_EQ(ok["status"], "ok");
 }
 
+TEST(CliChain, RegionCompareSaysWhichFamilyLimitAndHullItCompared) {
+  const std::string d = out_dir("cmp_source");
+  ASSERT_EQ(run_seahop("reach --preset new --grid 5x5 --motion all --out " + d).code, 0);
+  const CliResult r = run_seahop("region compare " + d + "/region.json " + d +
+                                 "/region.json --family ramp --family-b accel --limit-b limit");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  const auto file = nlohmann::json::parse(slurp(d + "/region.json"));
+  const auto& a = j["region_a"];
+  EXPECT_EQ(a["layout"], "families");
+  EXPECT_EQ(a["family"], "ramp");
+  EXPECT_EQ(a["limit"], "no_limit");
+  EXPECT_EQ(a["hull"], "concave");
+  EXPECT_EQ(a["key"], "families.ramp.no_limit.concave_hull");
+  EXPECT_EQ(a["file"], d + "/region.json");
+  const auto& hull_a = file["families"]["ramp"]["no_limit"]["concave_hull"];
+  EXPECT_EQ(a["alpha"], hull_a["alpha"]);
+  EXPECT_NEAR(j["area_a"].get<double>(), hull_a["area"].get<double>(), 1e-12);  // the region it names
+  EXPECT_EQ(j["region_b"]["family"], "accel");
+  EXPECT_EQ(j["region_b"]["limit"], "limit");
+  EXPECT_EQ(j["region_b"]["key"], "families.accel.limit.concave_hull");
+  EXPECT_NEAR(j["area_b"].get<double>(), file["families"]["accel"]["limit"]["concave_hull"]["area"].get<double>(), 1e-12);
+  // An OCP boundary: its limit set and spring limit; a plain region: nothing of either.
+  write_file(d + "/boundary.json",
+             R"({"boundary": {"vertices": [[0,0],[1,0],[1,1],[0,1]]}, "limits": "ramp", "spring_limit": "on"})");
+  write_file(d + "/plain.json", R"({"vertices": [[0,0],[1,0],[1,1],[0,1]]})");
+  const auto k = nlohmann::json::parse(run_seahop("region compare " + d + "/boundary.json " + d + "/plain.json").out);
+  EXPECT_EQ(k["region_a"]["layout"], "boundary");
+  EXPECT_EQ(k["region_a"]["limits"], "ramp");
+  EXPECT_EQ(k["region_a"]["limit"], "limit");
+  EXPECT_TRUE(k["region_a"]["family"].is_null() && k["region_a"]["hull"].is_null());
+  EXPECT_EQ(k["region_b"]["layout"], "vertices");
+  EXPECT_TRUE(k["region_b"]["limit"].is_null() && k["region_b"]["limits"].is_null());
+}
+
 TEST(CliChain, RegionCsvAndSummary) {
   const std::string d = out_dir("export");
   ASSERT_EQ(run_seahop("reach --preset new --grid 6x5 --motion accel --format csv --out " + d).code, 0);

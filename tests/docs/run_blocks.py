@@ -159,7 +159,11 @@ def check_console_output(expected, stdout):
         return ["the output is not the JSON object the block shows"]
     errors = []
     for item in shown:
-        key, value = json.loads("{%s}" % item).popitem()
+        try:
+            key, value = json.loads("{%s}" % item).popitem()
+        except ValueError:
+            errors.append("the shown line %r is not one JSON key and value" % item)
+            continue
         if key not in got:
             errors.append("the block shows %r, which the command does not print" % key)
         elif got[key] != value:

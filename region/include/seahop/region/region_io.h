@@ -28,9 +28,16 @@ struct RegionSelector {
 // A region from any of the three file layouts: an OCP boundary.json ("boundary"), a sampled-families
 // region.json ("families" -> family -> limit -> "concave_hull"), or a plain region object ("vertices").
 Region region_from_document(const nlohmann::json& doc, const std::string& source, const RegionSelector& sel = {});
-// Reads and parses `path`, then region_from_document. Throws InputError naming the file (and key).
-Region read_region_file(const std::string& path, const RegionSelector& sel = {});
+// What region_from_document takes from `doc`, for a reader who compares regions: {"layout": "families" |
+// "boundary" | "vertices", "key" (where in the file), "family", "limit" (no_limit | limit: the spring
+// limit), "hull" (concave, with its "alpha"), "limits" (an OCP boundary's limit set)}, null where one does
+// not apply. Call it on a document region_from_document has read.
+nlohmann::json region_source(const nlohmann::json& doc, const RegionSelector& sel);
+// Reads and parses `path`, then region_from_document. Throws InputError naming the file (and key). With
+// `source`, also region_source of the file.
+Region read_region_file(const std::string& path, const RegionSelector& sel = {}, nlohmann::json* source = nullptr);
 // The same from text already read (`source` names it in messages; for tests and the fuzz target).
-Region parse_region_text(const std::string& text, const std::string& source, const RegionSelector& sel = {});
+Region parse_region_text(const std::string& text, const std::string& source, const RegionSelector& sel = {},
+                         nlohmann::json* what = nullptr);
 
 }  // namespace seahop
