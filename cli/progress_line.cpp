@@ -35,7 +35,8 @@ void ProgressLine::update(const std::string& stage, long done, long total) {
   done_ = done;
   total_ = total;
   // At most ten redraws a second, but always a stage's first and last.
-  if (drawn_ && !new_stage && done < total && now - last_draw_ < std::chrono::milliseconds(100)) return;
+  const bool last = total >= 0 && done >= total;
+  if (drawn_ && !new_stage && !last && now - last_draw_ < std::chrono::milliseconds(100)) return;
   last_draw_ = now;
   draw();
 }
@@ -44,11 +45,15 @@ void ProgressLine::draw() {
   const auto now = std::chrono::steady_clock::now();
   const double elapsed = std::chrono::duration<double>(now - start_).count();
   const double in_stage = std::chrono::duration<double>(now - stage_start_).count();
-  std::string eta = "?";
-  if (done_ > 0 && total_ >= done_) eta = clock(in_stage / done_ * (total_ - done_));
   char buf[160];
-  std::snprintf(buf, sizeof buf, "%s %ld/%ld  elapsed %s  ETA %s", stage_.c_str(), done_, total_,
-                clock(elapsed).c_str(), eta.c_str());
+  if (total_ < 0) {  // kUnknownTotal: the count so far, and no ETA (there is nothing to draw it from)
+    std::snprintf(buf, sizeof buf, "%s %ld  elapsed %s", stage_.c_str(), done_, clock(elapsed).c_str());
+  } else {
+    std::string eta = "?";
+    if (done_ > 0 && total_ >= done_) eta = clock(in_stage / done_ * (total_ - done_));
+    std::snprintf(buf, sizeof buf, "%s %ld/%ld  elapsed %s  ETA %s", stage_.c_str(), done_, total_,
+                  clock(elapsed).c_str(), eta.c_str());
+  }
   std::string line = buf;
   const size_t pad = line_.size() > line.size() ? line_.size() - line.size() : 0;
   os_ << "\r" << line << std::string(pad, ' ') << std::flush;

@@ -1,7 +1,7 @@
 #pragma once
 // The command line's progress sink: one line on a terminal stream, rewritten in place ("\r"), with the
-// stage, done/total, the elapsed time and an ETA from the stage's rate so far; the next stage goes on in
-// the same line. Warnings go through warn(), which clears the line first so that they are not garbled.
+// stage, done/total, the elapsed time and an ETA from the stage's rate so far (a stage whose total is
+// kUnknownTotal: its count and the elapsed time only); the next stage goes on in the same line. Warnings go through warn(), which clears the line first so that they are not garbled.
 #include <chrono>
 #include <ostream>
 #include <string>

@@ -66,7 +66,10 @@ PYBIND11_MODULE(_seahop, m) {
             py::gil_scoped_acquire gil;
             if (raised) return;
             try {
-              progress(done, total, stage);
+              if (total < 0)  // kUnknownTotal: None, as there is no total to draw an ETA from
+                progress(done, py::none(), stage);
+              else
+                progress(done, total, stage);
             } catch (py::error_already_set& e) {
               raised = std::make_unique<py::error_already_set>(std::move(e));
             }

@@ -31,8 +31,8 @@ inline ToleranceOptions with_search_step(ToleranceOptions topt, double method_de
 // bracket to bisect_tol. `solve(dh)` returns the status at dh (and may keep state for continuation).
 // Assumes the reachable dh form an interval around 0 on the scale of search_step: this finds the edge of
 // the interval that contains dh = 0 (docs/deadbeat.md shows a gap beyond it for some classes).
-// topt.progress hears the solves done of at most the ones still possible (outward steps to the limit, then
-// the bisections), a total that shrinks as the search goes.
+// topt.progress hears the solves done: of a total not known while walking outward (the walk may stop at
+// any step), then, once the edge is bracketed, of the solves done plus the bisections left (exact).
 template <class Solve>
 DhEdge find_dh_edge(Solve&& solve, const ToleranceOptions& topt, double dir) {
   DhEdge edge;
@@ -42,7 +42,7 @@ DhEdge find_dh_edge(Solve&& solve, const ToleranceOptions& topt, double dir) {
   auto bisections = [&](double width) {
     return width > topt.bisect_tol ? static_cast<long>(std::ceil(std::log2(width / topt.bisect_tol))) : 0L;
   };
-  auto tick = [&](long left) { ++done, report(topt.progress, stage, done, done + left); };
+  auto tick = [&](long left) { ++done, report(topt.progress, stage, done, left < 0 ? kUnknownTotal : done + left); };
   for (;;) {
     hi = lo + dir * topt.search_step;
     if (std::fabs(hi) >= topt.search_limit) hi = dir * topt.search_limit;
@@ -52,8 +52,7 @@ DhEdge find_dh_edge(Solve&& solve, const ToleranceOptions& topt, double dir) {
       tick(bisections(std::fabs(hi - lo)));
       break;
     }
-    tick(static_cast<long>(std::ceil((topt.search_limit - std::fabs(hi)) / topt.search_step)) +
-         bisections(topt.search_step));
+    tick(-1);  // still walking: how far is not known
     lo = hi;
     if (std::fabs(lo) >= topt.search_limit) {
       edge.at_limit = true;

@@ -22,7 +22,7 @@ prints, the options named as keywords (``grid=``, not ``--grid``); ``threads=0``
 function that takes ``threads``; an output that cannot be written raises OSError; numerical failures are statuses in the result. The
 calls release the GIL, so Python threads run commands concurrently. Progress is off by default; ``progress=f``
 (for the commands with a ``--progress`` option) calls ``f(done, total, stage)`` as the command goes, on the
-calling thread; ``progress="on"`` draws the command line's progress line on stderr. An exception raised by
+calling thread (``total`` is None while a stage's total is not known, e.g. a fit's iterations); ``progress="on"`` draws the command line's progress line on stderr. An exception raised by
 ``f`` is raised once the command has returned.
 
 ``seahop.apex_batch(t0=..., amp=..., threads=0, ...)`` is the vectorised apex step over arrays.

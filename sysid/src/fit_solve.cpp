@@ -11,21 +11,19 @@
 namespace seahop::sysid {
 namespace {
 
-// Ceres' iterations as progress: iterations done of at most max_num_iterations (Ceres calls it on the
-// thread that called Solve).
+// Ceres' iterations as progress (Ceres calls it on the thread that called Solve). How many it takes is
+// not known until it converges (a few, where --max-iterations is only the cap), so no total and no ETA.
 class ProgressCallback : public ceres::IterationCallback {
  public:
-  ProgressCallback(const Progress& p, std::string stage, int max_iterations)
-      : progress_(p), stage_(std::move(stage)), max_(max_iterations) {}
+  ProgressCallback(const Progress& p, std::string stage) : progress_(p), stage_(std::move(stage)) {}
   ceres::CallbackReturnType operator()(const ceres::IterationSummary& s) override {
-    report(progress_, stage_, std::min<long>(s.iteration, max_), max_);
+    report(progress_, stage_, s.iteration, kUnknownTotal);
     return ceres::SOLVER_CONTINUE;
   }
 
  private:
   const Progress& progress_;
   std::string stage_;
-  long max_;
 };
 
 ceres::Solver::Options solver_options(const FitOptions& opt) {
@@ -69,14 +67,14 @@ std::unique_ptr<ceres::Problem> solve_stages(const std::vector<DropLog>& logs, F
     problem = build_problem(logs, p, opt, whiten, stage == 1 ? r.quantization : 0.0, q_sigma, &r.residuals);
     ceres::Solver::Options so = solver_options(opt);
     const char* stage_name = stage == 0 ? "fit" : "fit, quantised";
-    ProgressCallback progress(opt.progress, stage_name, opt.max_iterations);
+    ProgressCallback progress(opt.progress, stage_name);
     if (opt.progress) so.callbacks.push_back(&progress);
     const auto t0 = std::chrono::steady_clock::now();
     ceres::Solve(so, problem.get(), &summary);
     r.time += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const int stage_iterations = std::max(0, int(summary.iterations.size()) - 1);
     r.iterations += stage_iterations;
-    report(opt.progress, stage_name, stage_iterations, stage_iterations);  // it may end before max_iterations
+    report(opt.progress, stage_name, stage_iterations, stage_iterations);  // now the total is known
     // A stage that failed (e.g. "Residual and Jacobian evaluation failed") must not be hidden by the next
     // stage converging from where it stopped.
     if (summary.termination_type != ceres::CONVERGENCE && summary.termination_type != ceres::NO_CONVERGENCE) break;

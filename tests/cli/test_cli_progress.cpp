@@ -5,6 +5,7 @@
 
 #include <fstream>
 #include <regex>
+#include <sstream>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -55,6 +56,23 @@ TEST(CliProgress, Deadbeat) {
   const CliResult r = run_seahop("deadbeat --dh-count 3 --progress on");
   ASSERT_EQ(r.code, 0) << r.err;
   for (const char* stage : {"dh_max search", "dh_min search"}) EXPECT_NE(r.err.find(stage), std::string::npos) << r.err;
+  // Walking outward the search cannot know how many solves it takes (no total, no ETA); once bracketed, the
+  // bisections left are exact, so every total it shows is the count it ends at.
+  std::smatch m;
+  long last_done = -1, last_total = -1;
+  std::string line;
+  for (std::istringstream lines(r.err); std::getline(lines, line, '\r');) {
+    if (!std::regex_search(line, m, std::regex("^dh_max search ([0-9]+)(/([0-9]+))?"))) continue;
+    if (!m[2].matched) {
+      EXPECT_EQ(line.find("ETA"), std::string::npos) << line;
+      EXPECT_EQ(last_total, -1) << "a total shown, then none: " << line;
+      continue;
+    }
+    const long done = std::stol(m[1]), total = std::stol(m[3]);
+    if (last_total >= 0) EXPECT_EQ(total, last_total) << line;
+    last_done = done, last_total = total;
+  }
+  EXPECT_EQ(last_done, last_total) << r.err;  // it ends at its total
 }
 
 TEST(CliProgress, Run) {
@@ -70,11 +88,16 @@ TEST(CliProgress, SysidFit) {
   ASSERT_EQ(run_seahop("sysid simulate --drops 2 --added-masses 0,1.5 --duration 1.5 --seed 4 --out " + d + "/drops").code, 0);
   const CliResult on = run_seahop("sysid fit " + d + "/drops/manifest.yaml --out " + d + "/fit --json --progress on");
   ASSERT_EQ(on.code, 0) << on.err;
-  EXPECT_NE(on.err.find("fit 0/100"), std::string::npos) << on.err;  // of at most --max-iterations
-  // Each stage ends with its iterations done: "fit N/N" once it has converged.
+  // How many iterations Ceres takes is not known until it converges: while it iterates, the count and no
+  // total (not --max-iterations' 100) and no ETA; each stage ends with its iterations done, "fit N/N".
+  EXPECT_EQ(on.err.find("/100"), std::string::npos) << on.err;
   std::smatch m;
   EXPECT_TRUE(std::regex_search(on.err, m, std::regex("fit(, quantised)? ([1-9][0-9]*)/\\2  "))) << on.err;
-  EXPECT_NE(on.err.find("ETA"), std::string::npos) << on.err;
+  std::string line;
+  for (std::istringstream lines(on.err); std::getline(lines, line, '\r');) {
+    if (line.rfind("fit", 0) != 0 || std::regex_search(line, std::regex("^fit(, quantised)? [0-9]+/"))) continue;
+    EXPECT_TRUE(std::regex_search(line, std::regex("^fit(, quantised)? [0-9]+  elapsed [0-9.]+s *\n?$"))) << line;
+  }
   EXPECT_EQ(nlohmann::json::parse(on.out), nlohmann::json::parse(slurp(d + "/fit/fit.json")));
   const CliResult off = run_seahop("sysid fit " + d + "/drops/manifest.yaml --out " + d + "/fit --progress off");
   EXPECT_EQ(off.err.find("ETA"), std::string::npos) << off.err;

@@ -97,3 +97,12 @@ def test_apex_batch_status_is_aligned_with_the_values():
     for i, j in [(0, 0), (2, 4), (4, 8)]:
         one = seahop.apex(motion="accel", t0=float(np.linspace(0, 0.4, 9)[j]), amp=float(np.linspace(-0.1, 0.1, 5)[i]))
         assert one["status"] == g["status"][i, j]
+
+
+def test_progress_total_is_none_until_a_fit_knows_how_many_iterations_it_takes(tmp_path):
+    seahop.sysid_simulate(drops=2, added_masses=(0, 1.5), duration=1.5, seed=4, out=str(tmp_path / "drops"))
+    calls = []
+    seahop.sysid_fit(str(tmp_path / "drops" / "manifest.yaml"), progress=lambda d, n, s: calls.append((d, n, s)))
+    fit = [(d, n) for d, n, s in calls if s == "fit"]
+    assert fit and all(n is None for d, n in fit[:-1]), fit  # not --max-iterations: Ceres stops when it converges
+    assert fit[-1][0] == fit[-1][1] > 0, fit
