@@ -149,8 +149,7 @@ Region region_from_document(const json& doc, const std::string& source, const Re
 }
 
 json region_source(const json& doc, const RegionSelector& sel) {
-  json s = {{"layout", "vertices"}, {"key", "(top level)"}, {"family", nullptr}, {"limit", nullptr},
-            {"hull", nullptr}, {"limits", nullptr}};
+  json s = {{"layout", "vertices"}, {"key", "(top level)"}};  // a key that does not apply is left out
   if (doc.contains("boundary")) {  // the OCP boundary: any motion within its limit set
     s["layout"] = s["key"] = "boundary";
     if (doc.contains("limits")) s["limits"] = doc["limits"];

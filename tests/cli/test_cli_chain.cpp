@@ -115,9 +115,9 @@ TEST(CliChain, RegionCompareSaysWhichFamilyLimitAndHullItCompared) {
   EXPECT_EQ(k["region_a"]["layout"], "boundary");
   EXPECT_EQ(k["region_a"]["limits"], "ramp");
   EXPECT_EQ(k["region_a"]["limit"], "limit");
-  EXPECT_TRUE(k["region_a"]["family"].is_null() && k["region_a"]["hull"].is_null());
+  EXPECT_FALSE(k["region_a"].contains("family") || k["region_a"].contains("hull"));  // what does not apply
   EXPECT_EQ(k["region_b"]["layout"], "vertices");
-  EXPECT_TRUE(k["region_b"]["limit"].is_null() && k["region_b"]["limits"].is_null());
+  EXPECT_EQ(k["region_b"].size(), 3u) << k["region_b"];  // file, layout, key
 }
 
 TEST(CliChain, RegionCsvAndSummary) {

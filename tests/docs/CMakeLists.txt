@@ -10,5 +10,6 @@ foreach(doc ${PROJECT_SOURCE_DIR}/README.md ${SEAHOP_DOCS})
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/run_blocks.py ${doc}
                    --seahop $<TARGET_FILE:seahop> --pythonpath ${PROJECT_BINARY_DIR}/python
                    --python ${Python3_EXECUTABLE})
-  set_tests_properties(docs_${name} PROPERTIES TIMEOUT 600 LABELS docs)
+  # COST: started among the first on a clean tree (no timings yet), as the README's takes tens of seconds
+  set_tests_properties(docs_${name} PROPERTIES TIMEOUT 600 LABELS docs COST 60)
 endforeach()

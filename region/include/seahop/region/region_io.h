@@ -30,8 +30,8 @@ struct RegionSelector {
 Region region_from_document(const nlohmann::json& doc, const std::string& source, const RegionSelector& sel = {});
 // What region_from_document takes from `doc`, for a reader who compares regions: {"layout": "families" |
 // "boundary" | "vertices", "key" (where in the file), "family", "limit" (no_limit | limit: the spring
-// limit), "hull" (concave, with its "alpha"), "limits" (an OCP boundary's limit set)}, null where one does
-// not apply. Call it on a document region_from_document has read.
+// limit), "hull" (concave, with its "alpha"), "limits" (an OCP boundary's limit set)}, each of the last
+// four only where it applies. Call it on a document region_from_document has read.
 nlohmann::json region_source(const nlohmann::json& doc, const RegionSelector& sel);
 // Reads and parses `path`, then region_from_document. Throws InputError naming the file (and key). With
 // `source`, also region_source of the file.
