@@ -10,6 +10,7 @@
 #include "common.h"
 #include "reach_ocp.h"
 #include "option_checks.h"
+#include "option_effects.h"
 #include "seahop/base/input_file.h"
 #include "seahop/base/errors.h"
 #include "seahop/base/io.h"
@@ -45,6 +46,7 @@ FamilyGrid parse_grid(const Params& p, const SampleArgs& s) {
   if (!s.t0_range.empty()) {
     const auto t = parse_list_in(s.t0_range, "--t0-range", 2, ranges::time_span);
     if (t[0] < 0 || t[0] > t[1]) throw InputError("--t0-range '" + s.t0_range + "': expected 0 <= A <= B [s]");
+    check_motion_start(t[1], "--t0-range B", NAN, p.t_max);
     g.t0_min = t[0];
     g.t0_max = t[1];
   }
@@ -112,20 +114,27 @@ void run_sample(const ReachArgs& a) {
   FamilyGrid grid = parse_grid(p, g_sample);
   grid.progress = output().progress(a.progress);
   const ApexStart start = resolve_start(p, a);
+  if (!g_sample.t0_range.empty()) check_motion_start(grid.t0_min, "--t0-range A", passive_stance_time(p, start), p.t_max);
   check_output_dir(a.out);
 
   nlohmann::json j;
-  j["preset"] = a.params.preset;
+  j["preset"] = a.params.preset_used();
   j["parameters"] = to_json(p);
   j["alpha_td_deg"] = start.alpha_td * 180 / M_PI;
   j["apex_in"] = {{"xdot", start.xdot}, {"y", start.y}};
   j["grid"] = {{"n_t0", grid.n_t0}, {"n_A", grid.n_A}, {"A_range", {grid.A_min, grid.A_max}},
                {"t0_range", {grid.t0_min, grid.t0_max < 0 ? passive_stance_time(p, start) : grid.t0_max}}};
-  SvgPlot plot = apex_plot("Reachable next apex states (" + a.params.preset + " set, apex " + a.apex + ")");
+  SvgPlot plot = apex_plot("Reachable next apex states (" + a.params.set_label() + ", apex " + a.apex + ")");
   const std::vector<FamilyRegions> fams = family_regions(p, start, motions, grid);
   for (const FamilyRegions& f : fams) {
     j["families"][to_string(f.motion)] = to_json(f, p, no_limit, limit);
     draw_family(plot, f, family_color(f.motion), to_string(f.motion), no_limit, limit, true);
+    // An empty region is said on stderr with its reason: region.json alone may never be read by a person.
+    for (int lim = 0; lim < 2; ++lim)
+      if ((lim == 0 ? no_limit : limit) && f.concave[lim].status() == RegionStatus::empty_spring_travel_exceeded)
+        cli_stderr() << "note: " << to_string(f.motion) << " family, spring limit " << (lim ? "on" : "off")
+                     << ": empty: all points exceed the spring travel (every completed step bottoms out below Lk_min = "
+                     << p.Lk_min << " m)\n";
   }
   if (a.summary) summarise(j["families"]);
   write_text_file(a.out, "region.svg", plot.render(820, 620));
@@ -163,6 +172,7 @@ void add_reach_command(CLI::App& app) {
   cmd->add_flag("--summary", args->summary, "areas, statuses and counts only: no point lists, vertices or per-solve "
                                             "records (for big grids)");
   add_progress_option(cmd, &args->progress);
+  only_with(cmd, "--summary", "--format", {"json"});  // --format csv writes the summary JSON already
   // Which options each method added: one given to another method is an error, not silently ignored.
   auto owned = std::make_shared<std::vector<std::pair<std::string, std::vector<const CLI::Option*>>>>();
   for (const auto& m : reach_methods()) {
@@ -219,11 +229,20 @@ void add_precompression_command(CLI::App& app) {
     }
     o.progress = output().progress(args->progress);
     const PrecompressionResult r = precompression_regions(base, o);
+    for (const PrecompressionValue& v : r.values) {  // the regions the spring limit empties, as reach says them
+      std::string empty;
+      for (const FamilyRegions& f : v.families)
+        if (f.concave[1].status() == RegionStatus::empty_spring_travel_exceeded)
+          empty += (empty.empty() ? "" : ", ") + to_string(f.motion);
+      if (!empty.empty())
+        cli_stderr() << "note: precompression " << v.precompression << " m, spring limit on: empty for " << empty
+                     << ": all points exceed the spring travel\n";
+    }
     nlohmann::json j = to_json(r, drawn);
-    j["preset"] = args->params.preset;
+    j["preset"] = args->params.preset_used();
     j["apex_in"] = {{"xdot", a[0]}, {"y", a[1]}};
     const SvgPlot plot =
-        precompression_figure(r, drawn, "Precompression sweep, " + *motion + " step (" + args->params.preset + " set)");
+        precompression_figure(r, drawn, "Precompression sweep, " + *motion + " step (" + args->params.set_label() + ")");
     write_text_file(args->out, "precompression.svg", plot.render(820, 620));
     write_json_result(j, args->out, "precompression.json", args->json);
     if (!args->json) cli_stderr() << "wrote " << args->out << "/precompression.json and .svg\n";

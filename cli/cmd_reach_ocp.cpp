@@ -13,6 +13,7 @@
 
 #include "common.h"
 #include "option_checks.h"
+#include "option_effects.h"
 #include "seahop/base/errors.h"
 #include "seahop/base/io.h"
 #include "seahop/reach/true_boundary.h"
@@ -36,6 +37,7 @@ struct OcpArgs {
   std::string trajectory_dir;
   double tol = 1e-5;
   std::string mesh = "adaptive";
+  std::string vertices = "collocation";
 };
 // The accuracy asked of every vertex: an estimated discretisation error is the difference of two solves, each
 // converged to Ipopt's constraint tolerance of 1e-10, so a target below 1e-8 is never met and the mesh would
@@ -69,7 +71,10 @@ FamilyGrid parse_compare_grid(const std::string& text) {
 void add_reach_ocp_options(CLI::App* cmd) {
   g_ocp = OcpArgs{};
   g_reach_cmd = cmd;
-  cmd->add_option("--limits", g_ocp.limits, "[ocp] limit set on L_a(t): accel|ramp|unit")->capture_default_str();
+  cmd->add_option("--limits", g_ocp.limits, "[ocp] limit set on L_a(t): accel|ramp|unit (unit takes minutes: "
+                                            "--trace auto runs both tracers, about 4-7 min on 2 cores; --trace "
+                                            "rays alone about a third of that)")
+      ->capture_default_str();
   cmd->add_option("--trace", g_ocp.trace,
                   "[ocp] rays (ray shooting from an interior point), sweep (min and max apex height per apex "
                   "speed, --points/2 speeds), both (the sweep first, then the rays refined through its "
@@ -94,6 +99,11 @@ void add_reach_ocp_options(CLI::App* cmd) {
                   "[ocp] adaptive (refine the intervals holding a switch of the motion until --tol) or uniform "
                   "(the fixed mesh of --intervals, its error estimated)")
       ->capture_default_str();
+  cmd->add_option("--vertices", g_ocp.vertices,
+                  "[ocp] collocation (each vertex refined on the mesh to --tol) or structure (accel and ramp "
+                  "limits: each vertex by its switching structure, exact to the integrator where Pontryagin's "
+                  "conditions certify it, else the mesh refinement)")
+      ->capture_default_str();
   cmd->add_option("--scheme", g_ocp.scheme, "[ocp] hermite-simpson|trapezoid")->capture_default_str();
   cmd->add_option("--hessian", g_ocp.hessian, "[ocp] exact|lbfgs")->capture_default_str();
   cmd->add_option("--probe", g_ocp.probe, "[ocp] star-shapedness probe per ray: on|off")->capture_default_str();
@@ -113,6 +123,7 @@ void add_reach_ocp_options(CLI::App* cmd) {
   cmd->add_option("--refine-budget", g_ocp.refine_budget, "[ocp] extra refinement rays at most")
       ->transform(count_in(0, 100000))
       ->capture_default_str();
+  only_with(cmd, "--refine-budget", "--refine", {"on"});
 }
 
 void run_reach_ocp(const ReachArgs& a) {
@@ -129,6 +140,12 @@ void run_reach_ocp(const ReachArgs& a) {
   o.accuracy.tol = check_range(g_ocp.tol, "--tol", kAccuracyTol);
   o.accuracy.mode = ocp::parse_mesh_mode(g_ocp.mesh, "--mesh");
   o.ocp.scheme = ocp::parse_scheme(g_ocp.scheme, "--scheme");
+  if (g_ocp.vertices != "collocation" && g_ocp.vertices != "structure")
+    throw InputError("--vertices '" + g_ocp.vertices + "': expected collocation or structure");
+  o.structure_vertices = g_ocp.vertices == "structure";
+  if (o.structure_vertices && o.ocp.limits == ocp::ActuatorLimits::unit)
+    throw InputError("--vertices structure: has no effect with --limits unit (unit-limit motions jump in L_a; "
+                     "the switching structure covers accel and ramp limits)");
   if (g_ocp.hessian != "exact" && g_ocp.hessian != "lbfgs")
     throw InputError("--hessian '" + g_ocp.hessian + "': expected exact or lbfgs");
   o.ocp.solver.hessian = g_ocp.hessian == "exact" ? ocp::HessianMode::exact : ocp::HessianMode::lbfgs;
@@ -167,7 +184,7 @@ void run_reach_ocp(const ReachArgs& a) {
     }
   }
   if (a.format == "csv") write_text_file(a.out, "boundary.csv", boundary_csv(b));
-  j["preset"] = a.params.preset;
+  j["preset"] = a.params.preset_used();
   j["parameters"] = to_json(p);
   j["method"] = "ocp";
   j["limits"] = ocp::to_string(o.ocp.limits);
@@ -176,12 +193,12 @@ void run_reach_ocp(const ReachArgs& a) {
   j["apex_in"] = {{"xdot", o.xdot}, {"y", o.y}};
   j["options"] = {{"trace", g_ocp.trace}, {"trace_used", r.trace_used}, {"points", o.points},
                   {"intervals", o.ocp.intervals},
-                  {"tol", o.accuracy.tol}, {"mesh", ocp::to_string(o.accuracy.mode)}, {"threads", o.workers}, {"scheme", ocp::to_string(o.ocp.scheme)},
+                  {"tol", o.accuracy.tol}, {"mesh", ocp::to_string(o.accuracy.mode)}, {"vertices", g_ocp.vertices}, {"threads", o.workers}, {"scheme", ocp::to_string(o.ocp.scheme)},
                   {"hessian", g_ocp.hessian}, {"probe", o.probe}, {"compare_grid", {grid.n_t0, grid.n_A}},
                   {"refine", refine}, {"refine_budget", o.refine_budget}, {"arc_tol", g_ocp.arc_tol}};
   const SvgPlot plot = true_boundary_figure(r, t, "True " + ocp::to_string(o.ocp.limits) +
-                                                     "-limits boundary (OCP) vs sampled families (" + a.params.preset +
-                                                     " set, spring limit " + (o.ocp.spring_limit ? "on" : "off") + ")");
+                                                     "-limits boundary (OCP) vs sampled families (" + a.params.set_label() +
+                                                     ", spring limit " + (o.ocp.spring_limit ? "on" : "off") + ")");
   if (a.summary || a.format == "csv") {  // areas and statuses: no per-solve records or motions
     j.erase("solves");
     j["boundary"].erase("vertex_motions");
@@ -195,7 +212,7 @@ void run_reach_ocp(const ReachArgs& a) {
   write_text_file(a.out, "boundary.svg", plot.render(820, 620));
   write_json_result(j, a.out, "boundary.json", a.json);
   if (!a.json)
-    cli_stderr() << "wrote " << a.out << "/boundary.json and " << a.out << "/boundary.svg (status " << to_string(b.status)
+    cli_stderr() << "wrote " << a.out << "/boundary.json and " << a.out << "/boundary.svg (status " << to_string(r.status)  // the result's, as boundary.json
               << ", area " << b.area << ", " << b.vertices.size() << " vertices)\n";
 }
 

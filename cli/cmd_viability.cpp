@@ -8,12 +8,14 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <thread>
 
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
 #include "common.h"
 #include "farm_command.h"
+#include "option_effects.h"
 #include "output_session.h"
 #include "seahop/base/errors.h"
 #include "seahop/base/io.h"
@@ -72,7 +74,14 @@ int coordinate(const ViabilityArgs& args, const viability::ViabilityProblem& pro
   viability::TransitionCache cache(problem.map());
   for (const std::string& line : lines) viability::preload(cache, viability::FirstRoundCodec::from_json(nlohmann::json::parse(line)));
   const long farmed = cache.transitions();
-  viability::ViabilityResult r = viability::viability(problem, cache, threads);
+  // Phase 2 is rank 0's alone. Under MPI with the threads left to seahop (--threads 0), each rank had its share
+  // of its node's cores during the farm; the node's other ranks are idle now, so rank 0 takes all of its cores,
+  // as a run on threads does (on 2 cores, `mpirun -n 2` would otherwise run the later rounds on one).
+  const int phase2_threads = remote && args.farm.threads == 0
+                                 ? static_cast<int>(std::max(1u, std::thread::hardware_concurrency()))
+                                 : threads;
+  o.workers = phase2_threads;  // --max-terrain's kernels too
+  viability::ViabilityResult r = viability::viability(problem, cache, phase2_threads);
   r.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
   nlohmann::json j = viability::to_json(r);
   if (args.max_terrain) {
@@ -85,11 +94,11 @@ int coordinate(const ViabilityArgs& args, const viability::ViabilityProblem& pro
                         {"kernels", m.kernels},
                         {"class", to_string(o.motion)}};
   }
-  j["preset"] = args.params.preset;
+  j["preset"] = args.params.preset_used();
   j["parameters"] = to_json(p);
   output().end_progress();
   const std::string title = "Viability kernel, " + to_string(o.motion) + " stance, unsensed |dh| <= " +
-                            std::to_string(o.terrain).substr(0, 5) + " m (" + args.params.preset + " set)";
+                            std::to_string(o.terrain).substr(0, 5) + " m (" + args.params.set_label() + ")";
   write_text_file(args.out, "viability.svg", viability::viability_svg(r, title));
   write_text_file(args.out, "viability.csv", viability::viability_csv(r));
   write_json_result(j, args.out, "viability.json", args.json);
@@ -113,6 +122,7 @@ void add_viability_command(CLI::App& app) {
       "and the stance motion chosen after touchdown; conservative and optimistic kernels, the fraction of "
       "viable angles, a policy, capture basins of a target and the largest D (docs/viability.md)");
   add_viability_options(cmd, *args);
+  only_with(cmd, "--worker-timeout", "--engine", {"auto", "mpi"});
   cmd->callback([args, cmd] {
     check_farm_options(args->farm);
     const Params p = args->params.resolve();

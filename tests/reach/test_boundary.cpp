@@ -2,6 +2,7 @@
 // accelerated family, whose motions all satisfy the accelerated limits and so must lie inside.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <utility>
 
 #include <gtest/gtest.h>
@@ -73,6 +74,68 @@ TEST(Boundary, AcceleratedFamilyLiesInsideTheAcceleratedLimitsBoundary) {
   EXPECT_GT(c.area_ratio, 1.0);
 }
 
+// The polygon's chord-sag estimate against a finer trace of the same discrete set (the same fixed mesh, so
+// the vertices of both lie on one boundary and differ by the polygon alone): every vertex of the 4x finer
+// polygon lies inside the coarse one or within the coarse polygon's max_chord_sag of it, and the finer
+// polygon's own estimate is smaller. The polygon's estimate is the larger of its vertex and sag estimates.
+TEST(BoundaryAccuracy, ChordSagCoversTheCurveBetweenVerticesAndShrinksWithMorePoints) {
+  SEAHOP_SKIP_IN_SANITIZER_PASS("a 96-ray reference trace; every boundary test here computes the chord sag");
+  const Params p = preset("initial");
+  BoundaryOptions o = coarse(ocp::ActuatorLimits::accel, false);
+  o.points = 24;
+  const BoundaryResult b = trace_boundary(p, o);
+  o.points = 96;
+  const BoundaryResult fine = trace_boundary(p, o);
+  ASSERT_EQ(b.status, BoundaryStatus::ok);
+  ASSERT_EQ(fine.status, BoundaryStatus::ok);
+  ASSERT_TRUE(std::isfinite(b.accuracy.max_chord_sag));
+  EXPECT_GT(b.accuracy.max_chord_sag, 0.0);
+  double beyond = 0;
+  for (const auto& [x, y] : fine.vertices)
+    if (!b.region.contains(x, y)) beyond = std::max(beyond, b.region.distance_to_boundary(x, y));
+  EXPECT_GT(beyond, 0.0);  // the coarse polygon does cut the curve
+  EXPECT_LE(beyond, b.accuracy.max_chord_sag) << "coarse sag " << b.accuracy.max_chord_sag;
+  EXPECT_LT(fine.accuracy.max_chord_sag, 0.5 * b.accuracy.max_chord_sag);
+  std::printf("chord sag: 24 points %.3g (finer vertices beyond it by %.3g), 96 points %.3g\n",
+              b.accuracy.max_chord_sag, beyond, fine.accuracy.max_chord_sag);
+  // Without a vertex estimate (estimate off) the polygon has none either; with one, it is the larger.
+  EXPECT_TRUE(std::isnan(b.accuracy.max_vertex_error));
+  EXPECT_TRUE(std::isnan(b.accuracy.max_error_estimate));
+}
+
+// Vertices by their switching structure against the collocation refined to tol on the same rays: where the
+// structure is certified, the two vertices differ by no more than their two error estimates (the
+// collocation's, checked against finer meshes in tests/ocp; the structure's, the event-located
+// re-simulation's distance, below 1e-7), and the rest fall back to the mesh refinement. The structure
+// vertex against the collocation refined to 1e-7 is tests/ocp/test_switching.cpp's.
+TEST(BoundaryStructure, CertifiedVerticesAgreeWithTheRefinedCollocation) {
+  SEAHOP_SKIP_IN_SANITIZER_PASS("two refined traces; the structure solve and its certificate run in Switching.*");
+  const Params p = preset("initial");
+  BoundaryOptions o;
+  o.points = 4;
+  o.probe = false;
+  const BoundaryResult ref = trace_boundary(p, o);
+  o.structure_vertices = true;
+  const BoundaryResult st = trace_boundary(p, o);
+  ASSERT_EQ(ref.status, BoundaryStatus::ok);
+  ASSERT_EQ(st.status, BoundaryStatus::ok);
+  ASSERT_EQ(st.solves.size(), ref.solves.size());
+  int structured = 0;
+  for (size_t i = 0; i < st.solves.size(); ++i) {
+    const BoundarySolve &a = st.solves[i], &b = ref.solves[i];
+    ASSERT_EQ(a.role, b.role);
+    ASSERT_EQ(a.ok, b.ok);
+    EXPECT_TRUE(b.structure.empty());
+    if (a.structure.empty() || !a.ok) continue;
+    ++structured;
+    EXPECT_LT(a.error_estimate, 1e-7) << a.structure;
+    EXPECT_LT(a.limit_violation, 1e-9) << a.structure;
+    const double d = std::hypot(a.apex[1] - b.apex[1], a.apex[2] - b.apex[2]);
+    EXPECT_LE(d, a.error_estimate + b.error_estimate) << a.role << " " << a.index << ": " << a.structure;
+  }
+  EXPECT_GE(structured, 4);  // the rays' vertices
+}
+
 // A boundary refined to tol: every vertex carries an estimate below tol, its mesh is finer than the start,
 // and the converged motions re-simulate to within 1e-6 of their apexes (the 32-interval start: 1e-4). The
 // estimate itself is checked against much finer uniform meshes in tests/ocp/test_mesh_refinement.cpp.
@@ -87,7 +150,8 @@ TEST(BoundaryAccuracy, EveryVertexIsRefinedBelowTolAndResimulatesTo1e6) {
   ASSERT_EQ(b.vertex_error.size(), b.vertices.size());
   EXPECT_GE(b.vertices.size(), 5u);
   for (double e : b.vertex_error) EXPECT_LE(e, o.accuracy.tol);  // false for NaN too
-  EXPECT_LE(b.accuracy.max_error_estimate, o.accuracy.tol);
+  EXPECT_LE(b.accuracy.max_vertex_error, o.accuracy.tol);
+  EXPECT_EQ(b.accuracy.max_error_estimate, std::max(b.accuracy.max_vertex_error, b.accuracy.max_chord_sag));
   EXPECT_GT(b.accuracy.intervals_min, o.ocp.intervals);
   EXPECT_EQ(b.accuracy.method, "adaptive");
   int vertices = 0;
@@ -127,6 +191,8 @@ void expect_identical(const BoundaryResult& a, const BoundaryResult& b) {
 // Worker processes: the ray chains, the sag-ray batch, the probes and the sweep's chains run in 2 processes,
 // their results come back through pipes; the vertices are the same bit for bit as on 1 (in this process).
 TEST(BoundaryThreads, OneAndTwoWorkersGiveIdenticalVertices) {
+  SEAHOP_SKIP_IN_SANITIZER_PASS("worker processes and their task order run in RunInProcesses.* (tests/parallel), "
+                                "the boundary's solves on one worker in Boundary.*");
   const Params p = preset("initial");
   BoundaryOptions o = coarse(ocp::ActuatorLimits::accel, false);
   o.points = 12;  // 8 rays in two chains, then a batch of 4 sag rays
@@ -151,7 +217,7 @@ TEST(BoundaryThreads, OneAndTwoWorkersGiveIdenticalVertices) {
 // per gap and round, their probes and first propagation steps) on 1 and 2 workers: the same vertices, error
 // estimates and solve records, bit for bit.
 TEST(BoundaryThreads, AdaptiveMeshAndRefinementRoundsGiveIdenticalVertices) {
-  SEAHOP_SKIP_IN_SANITIZER_PASS("the worker batches run in BoundaryThreads.OneAndTwoWorkersGiveIdenticalVertices, "
+  SEAHOP_SKIP_IN_SANITIZER_PASS("worker processes and their task order run in RunInProcesses.* (tests/parallel), "
                                 "the adaptive mesh in BoundaryAccuracy.*, refinement rounds in Boundary.Refinement*");
   const Params p = preset("initial");
   BoundaryOptions o;

@@ -30,6 +30,7 @@ nlohmann::json to_json(const BoundarySolve& s) {
   j["intervals"] = s.intervals;
   j["mesh_refinements"] = s.refinements;
   j["refine_solves"] = s.refine_solves;
+  if (!s.structure.empty()) j["structure"] = s.structure;  // a vertex by its switching structure
   return j;
 }
 
@@ -60,6 +61,8 @@ nlohmann::json to_json(const BoundaryResult& r) {
   const BoundaryAccuracy& acc = r.accuracy;
   j["accuracy"] = {{"tol", acc.tol},
                    {"max_error_estimate", finite_or_null(acc.max_error_estimate)},
+                   {"max_vertex_error", finite_or_null(acc.max_vertex_error)},
+                   {"max_chord_sag", finite_or_null(acc.max_chord_sag)},
                    {"method", acc.method},
                    {"estimated", acc.estimated},
                    {"intervals_min", r.vertices.empty() ? 0 : acc.intervals_min},

@@ -10,6 +10,7 @@
 
 #include "seahop/models/actuator.h"
 #include "seahop/models/simulator.h"
+#include "seahop/ocp/switching.h"
 
 namespace seahop::boundary_detail {
 
@@ -22,6 +23,34 @@ std::string fmt(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.3g", v);
   return buf;
+}
+
+namespace {
+// The chord b-c's length and the angles it makes with the secants a-c and b-d (the tangents at b and c).
+struct ChordTurn {
+  double len, t1, t2;
+};
+ChordTurn chord_turn(Point2 a, Point2 b, Point2 c, Point2 d) {
+  auto angle = [](double ux, double uy, double vx, double vy) {
+    return std::abs(std::atan2(ux * vy - uy * vx, ux * vx + uy * vy));
+  };
+  const double cx = c.first - b.first, cy = c.second - b.second;
+  return {std::hypot(cx, cy), angle(cx, cy, c.first - a.first, c.second - a.second),
+          angle(cx, cy, d.first - b.first, d.second - b.second)};
+}
+}  // namespace
+
+double chord_sag(Point2 a, Point2 b, Point2 c, Point2 d) {
+  const ChordTurn t = chord_turn(a, b, c, d);
+  return t.len * (t.t1 + t.t2) / 8.0;
+}
+
+double chord_sag_bound(Point2 a, Point2 b, Point2 c, Point2 d) {
+  const ChordTurn t = chord_turn(a, b, c, d);
+  if (t.len == 0 || t.t1 == 0 || t.t2 == 0) return 0;
+  // Tangents turning by a right angle or more leave the triangle open: half the chord, a semicircle's sag.
+  if (t.t1 >= M_PI / 2 || t.t2 >= M_PI / 2) return t.len / 2;
+  return std::min(t.len / 2, t.len / (1 / std::tan(t.t1) + 1 / std::tan(t.t2)));
 }
 
 std::vector<Guess> family_guesses(const StanceOcp& ocp, const Params& p, ocp::ActuatorLimits lim) {
@@ -86,8 +115,45 @@ void set_outcome(Attempted& a) {
   }
 }
 
+namespace {
+// The vertex of an accepted starting-mesh optimum by its switching structure, if certified: its motion on
+// a mesh with knots at the switches (so that the replayed cubic Hermite is the arcs' polynomials, exactly),
+// its apex integrated to the integrator's accuracy, which the event-located re-simulation measures.
+bool structure_vertex(const StanceOcp& ocp, const ApexGoal& goal, Attempted& a) {
+  const ocp::StructureSolution st = ocp::solve_structure(ocp, goal, a.solution.trajectory);
+  a.record.time_s += st.time_s;
+  const ocp::SwitchingSolution& b = st.best;
+  if (!b.ok || !st.certificate.ok) return false;
+  const double T = b.sequence.duration();
+  std::vector<double> tau{0.0};
+  double t = 0;
+  for (const ocp::Arc& arc : b.sequence.arcs) {
+    const int pieces = std::max(1, static_cast<int>(std::ceil(arc.duration / T * ocp.intervals())));
+    for (int k = 1; k <= pieces; ++k) tau.push_back((t + arc.duration * k / pieces) / T);
+    t += arc.duration;
+  }
+  tau.back() = 1.0;
+  StanceTrajectory motion = ocp.on_mesh(tau).guess(ocp::arc_profile(b.sequence, ocp.params()));
+  if (motion.empty()) return false;
+  a.solution.trajectory = std::move(motion);
+  a.solution.apex = b.apex;
+  a.solution.takeoff_vy = b.takeoff_vy;
+  a.solution.verification = b.verification;
+  a.record.apex = b.apex;
+  a.record.apex_error = b.verification.apex_error;
+  a.record.limit_violation = b.violation.max();
+  a.record.error_estimate = std::max(b.verification.apex_error, 1e-12);
+  a.record.intervals = a.solution.trajectory.intervals();
+  a.record.refine_solves = st.candidates;
+  a.record.structure = b.sequence.describe();
+  return true;
+}
+}  // namespace
+
 void refine_attempt(const StanceOcp& ocp, const ApexGoal& goal, Attempted& a, Accuracy accuracy) {
   if (!accuracy.options || !awaits_refinement(a.record)) return;
+  const ocp::ActuatorLimits lim = ocp.options().limits;
+  if (accuracy.structure && lim != ocp::ActuatorLimits::unit && structure_vertex(ocp, goal, a)) return;
   ocp::RefinedSolution f = ocp::refine_to_tolerance(ocp, goal, a.solution, *accuracy.options, accuracy.measure);
   a.record.iterations += f.iterations;
   a.record.time_s += f.time_s;
@@ -198,17 +264,27 @@ void set_polygon(BoundaryResult& r, const std::vector<std::array<double, 3>>& ap
     r.accuracy.intervals_max = std::max(r.accuracy.intervals_max, motions[i].intervals());
     r.ray_motions.push_back(std::move(motions[i]));
   }
-  // The accuracy of the polygon: the largest vertex estimate (NaN when one is missing).
-  r.accuracy.max_error_estimate = 0;
+  // The accuracy of the polygon: the largest vertex estimate (NaN when one is missing), and how far the curve
+  // between two vertices may bulge beyond their chord. A user takes away the polygon (its area, its curve),
+  // not only its vertices, so the polygon's estimate is the larger of the two.
+  BoundaryAccuracy& acc = r.accuracy;
+  acc.max_vertex_error = 0;
   for (double e : r.vertex_error)
-    r.accuracy.max_error_estimate = std::isnan(e) || std::isnan(r.accuracy.max_error_estimate)
-                                        ? NAN
-                                        : std::max(r.accuracy.max_error_estimate, e);
-  if (r.vertex_error.empty()) r.accuracy.max_error_estimate = NAN;
-  for (const BoundarySolve& s : r.solves) r.accuracy.refinements = std::max(r.accuracy.refinements, s.refinements);
-  if (r.accuracy.estimated && !(r.accuracy.max_error_estimate <= r.accuracy.tol))
-    r.warnings.push_back("accuracy: the largest vertex error estimate " + fmt(r.accuracy.max_error_estimate) +
-                         " is not below tol " + fmt(r.accuracy.tol));
+    acc.max_vertex_error = std::isnan(e) || std::isnan(acc.max_vertex_error) ? NAN : std::max(acc.max_vertex_error, e);
+  if (r.vertex_error.empty()) acc.max_vertex_error = NAN;
+  const size_t n = r.vertices.size();
+  acc.max_chord_sag = n >= 3 ? 0.0 : NAN;
+  for (size_t i = 0; n >= 3 && i < n; ++i)
+    acc.max_chord_sag = std::max(acc.max_chord_sag, chord_sag_bound(r.vertices[(i + n - 1) % n], r.vertices[i],
+                                                                    r.vertices[(i + 1) % n], r.vertices[(i + 2) % n]));
+  acc.max_error_estimate = std::isnan(acc.max_vertex_error) ? NAN : std::max(acc.max_vertex_error, acc.max_chord_sag);
+  for (const BoundarySolve& s : r.solves) acc.refinements = std::max(acc.refinements, s.refinements);
+  if (acc.estimated && !(acc.max_vertex_error <= acc.tol))
+    r.warnings.push_back("accuracy: the largest vertex error estimate " + fmt(acc.max_vertex_error) +
+                         " is not below tol " + fmt(acc.tol));
+  if (acc.estimated && acc.max_chord_sag > acc.tol)
+    r.warnings.push_back("accuracy: the polygon's largest chord sag " + fmt(acc.max_chord_sag) + " is not below tol " +
+                         fmt(acc.tol) + " (the curve between vertices; more --points shrink it)");
   if (r.vertices.size() < 3) {
     r.status = BoundaryStatus::infeasible;
     r.warnings.push_back("fewer than 3 boundary points solved: no boundary polygon");

@@ -37,6 +37,10 @@ struct BoundaryOptions {
   // accuracy.tol (adaptive), or estimated on the fixed mesh (uniform); probes and the centre check are
   // feasibility checks on the starting mesh.
   ocp::AccuracyOptions accuracy;
+  // Accelerated and ramp limits: each vertex by its switching structure (ocp/switching.h: the arcs read
+  // from the starting-mesh optimum, their durations optimised, Pontryagin's conditions checked), exact to
+  // the integrator; where the structure is not certified, the mesh refinement above.
+  bool structure_vertices = false;
   int points = 64;              // rays
   double xdot = 1.0, y = 0.7;   // apex in (docs/model.md §3)
   double alpha_td = NAN;        // [rad]; NaN: the neutral touchdown angle
@@ -107,6 +111,9 @@ struct BoundarySolve {
   int refinements = 0;
   int refine_solves = 0;
   std::string accuracy_note;  // why the refinement stopped short of tol (empty: it did not)
+  // A vertex by its certified switching structure (structure_vertices): its arcs, e.g. "bang+ 0.031,
+  // cruise+ 0.052, bang- 0.1"; its error_estimate is then the re-simulation's distance. Empty: collocation.
+  std::string structure;
 };
 
 // How accurate the polygon is (BoundaryOptions::accuracy).
@@ -114,7 +121,12 @@ struct BoundaryAccuracy {
   double tol = 0;
   std::string method = "adaptive";
   bool estimated = true;           // false: uniform mesh without an estimate
-  double max_error_estimate = NAN; // over the vertices (NaN: some vertex has none)
+  // The polygon's estimate: the larger of max_vertex_error and max_chord_sag (NaN: some vertex has none).
+  double max_error_estimate = NAN;
+  double max_vertex_error = NAN;   // over the vertices (NaN: some vertex has none)
+  // How far the true curve may bulge beyond an edge, estimated from the turning of the neighbouring edges
+  // (exact to leading order on a smooth arc; it overstates at a corner of the set) [apex units].
+  double max_chord_sag = NAN;
   int intervals_min = 1 << 30, intervals_max = 0;  // of the vertices' meshes
   int refinements = 0;             // the most refinement rounds any solve took
 };
