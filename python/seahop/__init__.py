@@ -91,8 +91,8 @@ def _keyword_message(message, options):
             k, _, v = m.group(3).partition("=")
             return 'set={"%s": %s}' % (k, v)
         return key + "="
-    # "--amp 0.5" and "--threads: '-1'" read "amp=0.5" and "threads='-1'"
-    return _re.sub(r"--([A-Za-z][\w-]*)(\[\d+\])?(?: (\w+=[^:\s]+)| |: (?='))?", keyword, message)
+    # "--amp 0.5", "--alpha-td = 200" and "--threads: '-1'" read "amp=0.5", "alpha_td=200", "threads='-1'"
+    return _re.sub(r"--([A-Za-z][\w-]*)(\[\d+\])?(?: (\w+=[^:\s]+)| = | |: (?='))?", keyword, message)
 
 
 def _run(options, call, *args):

@@ -89,14 +89,18 @@ def test_a_negative_thread_count_is_refused_naming_threads_in_every_function(nam
 
 
 def test_apex_batch_status_is_aligned_with_the_values():
-    # amplitudes up to the actuator travel and beyond the stance: some steps are not ok
-    g = seahop.apex_batch(t0=np.linspace(0, 0.4, 9), amp=np.linspace(-0.1, 0.1, 5)[:, None], motion="accel")
+    # a slow, low apex at a steep angle: some motions leave the foot on the ground (no_flight)
+    t0, amp = np.linspace(0, 0.15, 9), np.linspace(-0.1, 0.1, 5)
+    step = dict(motion="accel", apex=(0.3, 0.55), alpha_td="80")
+    g = seahop.apex_batch(t0=t0, amp=amp[:, None], **step)
     assert g["status"].shape == g["xdot"].shape == (5, 9)
     ok = g["status"] == "ok"
+    assert ok.any() and not ok.all()
     assert np.isfinite(g["xdot"][ok]).all() and np.isnan(g["xdot"][~ok]).all()
-    for i, j in [(0, 0), (2, 4), (4, 8)]:
-        one = seahop.apex(motion="accel", t0=float(np.linspace(0, 0.4, 9)[j]), amp=float(np.linspace(-0.1, 0.1, 5)[i]))
-        assert one["status"] == g["status"][i, j]
+    for i, j in zip(*np.nonzero(~ok)):  # each is what a single apex step says, in place
+        assert seahop.apex(t0=float(t0[j]), amp=float(amp[i]), **step)["status"] == g["status"][i, j]
+    i, j = map(int, np.argwhere(ok)[0])
+    assert seahop.apex(t0=float(t0[j]), amp=float(amp[i]), **step)["apex_out"]["xdot"] == g["xdot"][i, j]
 
 
 def test_progress_total_is_none_until_a_fit_knows_how_many_iterations_it_takes(tmp_path):
