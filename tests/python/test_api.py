@@ -99,7 +99,7 @@ def test_figure_keywords_write_the_formats_at_the_width(tmp):
     png = (tmp / "b" / "bode.png").read_bytes()
     assert png[:8] == b"\x89PNG\r\n\x1a\n" and int.from_bytes(png[16:20], "big") == 250
     assert (tmp / "b" / "bode.pdf").read_bytes()[:5] == b"%PDF-"
-    with pytest.raises(ValueError, match="--figure-width"):
+    with pytest.raises(ValueError, match="figure_width="):
         seahop.hopper_b_bode(points=20, figure_width=0, out=tmp / "c")
 
 
