@@ -53,10 +53,13 @@ endif()
 # Code that only drives the libraries (the command line, the Python bindings, tests, examples) is compiled
 # at -O1 in optimised builds: it spends no measurable time of its own, and its heavy header-only
 # dependencies (CLI11, GoogleTest, pybind11) cost a third less to compile. The libraries keep the build
-# type's flags (-O3 for Release).
+# type's flags (-O3 for Release). In the sanitizer tree it is compiled at -O0: instrumented and optimised,
+# the tests and the command took 175 s of CPU to compile against 115 s at -O0, for 4 s more of tests.
 function(seahop_driver_code target)
   if(CMAKE_BUILD_TYPE STREQUAL "Release")
     target_compile_options(${target} PRIVATE -O1)
+  elseif(SEAHOP_SANITIZE)
+    target_compile_options(${target} PRIVATE -O0)
   endif()
 endfunction()
 

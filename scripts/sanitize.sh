@@ -3,7 +3,8 @@
 # report fatal; the null and alignment checks off, see docs/input_ranges.md), in build-asan/. Run from the repository root after
 # scripts/install-deps.sh.
 #  -O1 -g1: the sanitizers' findings with line numbers in the reports, at a fraction of -O0's test time and of
-#           -g's compile time.
+#           -g's compile time; the tests and the command themselves at -O0 (seahop_driver_code in
+#           CMakeLists.txt: a third less to compile, their run time is the libraries').
 #  Left out of this tree: the benchmarks (timings, not behaviour), the Python module and its tests (the
 #  interpreter and numpy are not instrumented, so ASan would have to be preloaded into a foreign process),
 #  the install test (it builds a downstream project that would need the sanitizer runtime too), the
