@@ -1,6 +1,8 @@
 // `seahop viability`: robust viability kernels and capture basins over unsensed terrain (viability/), its
 // first round's transition maps on a farm (threads, or the ranks of an MPI job; viability/farm.h), journaled
 // in the output folder so that a killed run resumes.
+#include <sched.h>
+
 #include <chrono>
 #include <cmath>
 #include <csignal>
@@ -81,6 +83,15 @@ int coordinate(const ViabilityArgs& args, const viability::ViabilityProblem& pro
                                  ? static_cast<int>(std::max(1u, std::thread::hardware_concurrency()))
                                  : threads;
   o.workers = phase2_threads;  // --max-terrain's kernels too
+  if (remote && args.farm.threads == 0) {
+    cpu_set_t cpus;
+    CPU_ZERO(&cpus);
+    const int bound = sched_getaffinity(0, sizeof cpus, &cpus) == 0 ? CPU_COUNT(&cpus) : phase2_threads;
+    if (bound < phase2_threads)
+      std::cerr << "note: rank 0 is bound to " << bound << " of this node's " << phase2_threads
+                << " cores (mpirun binds each rank to a core), so the rounds after the first run on "
+                << (bound == 1 ? "it" : "them") << " alone; mpirun --bind-to none lets them use every core\n";
+  }
   viability::ViabilityResult r = viability::viability(problem, cache, phase2_threads);
   r.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
   nlohmann::json j = viability::to_json(r);

@@ -221,7 +221,11 @@ class MpiWorkers : public RemoteWorkers {
 // a long task never delays it.
 int work(const FarmTasks& tasks, int threads, int rank, const MpiFarmOptions& o) {
   LocalWorkers pool(tasks, threads, rank);
-  MPI_Send(&threads, 1, MPI_INT, 0, kReady, MPI_COMM_WORLD);
+  // A rank of thread workers holds one task more per thread than it runs, so that the next task is here when
+  // one ends instead of a round trip to rank 0 away (two polls of up to 2 ms: viability's 800 short chunks
+  // of the first round left rank 1 idle for a second). Worker processes take one task each.
+  int slots = tasks.thread_safe ? 2 * threads : threads;
+  MPI_Send(&slots, 1, MPI_INT, 0, kReady, MPI_COMM_WORLD);
   const auto period = std::chrono::duration<double>(std::min(1.0, o.worker_timeout_s / 4));
   auto beat = Clock::now();
   for (;;) {
